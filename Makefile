@@ -1,0 +1,99 @@
+# tmq — coarse quad layouts by constrained T-mesh quantization.
+# `make` builds every tool into bin/; see README.md for the other targets.
+#
+# Layout the build relies on (nothing needs editing when a file is added):
+#   formats/*.cpp                  -> $(BUILD)/libtmq_formats.a   (data model, I/O)
+#   tools/<t>/*.cpp but main.cpp   -> $(BUILD)/libtmq_<t>.a       (algorithms)
+#   tools/<t>/main.cpp             -> $(BINDIR)/tmq-<t>           (thin CLI)
+#   tests/unit/*.cpp               -> $(BUILD)/unit_tests         (GoogleTest)
+# BUILD and BINDIR may be overridden (e.g. parallel work trees: make BUILD=build-x).
+
+BUILD  ?= build
+BINDIR ?= bin
+PREFIX ?= /usr/local
+CXX    ?= g++
+OPT    ?= -O2
+CXXFLAGS ?= $(OPT) -g0
+override CXXFLAGS += -std=c++20 -Wall -Wextra -I. -I/usr/include/eigen3 -MMD -MP
+LDLIBS_ALL := -llpsolve55 -lcolamd -ldl -lpng -lgmp -lmpfr -lpthread
+JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+
+TOOLS       := $(sort $(notdir $(patsubst %/,%,$(dir $(wildcard tools/*/main.cpp)))))
+FORMATS_SRC := $(sort $(wildcard formats/*.cpp))
+FORMATS_OBJ := $(FORMATS_SRC:%.cpp=$(BUILD)/%.o)
+FORMATS_LIB := $(BUILD)/libtmq_formats.a
+tool_src     = $(filter-out tools/$(1)/main.cpp,$(sort $(wildcard tools/$(1)/*.cpp)))
+TOOL_LIBS   := $(foreach t,$(TOOLS),$(BUILD)/libtmq_$(t).a)
+BINS        := $(foreach t,$(TOOLS),$(BINDIR)/tmq-$(t))
+UNIT_SRC    := $(sort $(wildcard tests/unit/*.cpp))
+UNIT_OBJ    := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
+UNIT_BIN    := $(BUILD)/unit_tests
+ALL_LIBS     = -Wl,--start-group $(TOOL_LIBS) $(FORMATS_LIB) -Wl,--end-group
+
+.PHONY: all deps test unit e2e demo bench clean install help
+.DEFAULT_GOAL := all
+
+all: $(BINS)
+
+help:
+	@echo "make            build every tool into $(BINDIR)/"
+	@echo "make deps       install missing Debian packages (apt-get; idempotent)"
+	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
+	@echo "make demo       run the whole pipeline on the default model into out/demo/"
+	@echo "make bench      print timings and sizes of the pipeline's stages"
+	@echo "make install    install the tools into PREFIX/bin (PREFIX=$(PREFIX))"
+	@echo "make clean      remove build/, bin/ and out/"
+
+deps:
+	@bash scripts/deps.sh
+
+$(BUILD)/%.o: %.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) -c $< -o $@
+
+$(FORMATS_LIB): $(FORMATS_OBJ)
+	@mkdir -p $(@D)
+	@rm -f $@
+	ar rcs $@ $^
+
+define TOOL_RULES
+$(BUILD)/libtmq_$(1).a: $(patsubst %.cpp,$(BUILD)/%.o,$(call tool_src,$(1))) $(FORMATS_OBJ)
+	@mkdir -p $$(@D)
+	@rm -f $$@
+	ar rcs $$@ $(patsubst %.cpp,$(BUILD)/%.o,$(call tool_src,$(1)))
+$(BINDIR)/tmq-$(1): $(BUILD)/tools/$(1)/main.o $(TOOL_LIBS) $(FORMATS_LIB)
+	@mkdir -p $$(@D)
+	$(CXX) $(CXXFLAGS) $$< -o $$@ $(ALL_LIBS) $(LDLIBS_ALL)
+endef
+$(foreach t,$(TOOLS),$(eval $(call TOOL_RULES,$(t))))
+
+$(UNIT_BIN): $(UNIT_OBJ) $(TOOL_LIBS) $(FORMATS_LIB)
+	$(CXX) $(CXXFLAGS) $(UNIT_OBJ) -o $@ $(ALL_LIBS) -lgtest -lgtest_main $(LDLIBS_ALL)
+
+unit: $(UNIT_BIN)
+	$(UNIT_BIN) --gtest_brief=1
+
+e2e: $(BINS)
+	bats --print-output-on-failure tests/e2e
+
+test: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all $(UNIT_BIN)
+	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory e2e
+
+demo: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	bash scripts/demo.sh
+
+bench: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	bash scripts/bench.sh
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin
+	install -m 755 $(BINS) $(DESTDIR)$(PREFIX)/bin/
+
+clean:
+	rm -rf $(BUILD) $(BINDIR) out
+
+-include $(FORMATS_OBJ:.o=.d) $(UNIT_OBJ:.o=.d) $(foreach t,$(TOOLS),$(patsubst %.cpp,$(BUILD)/%.d,$(wildcard tools/$(t)/*.cpp)))

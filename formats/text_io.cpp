@@ -1,0 +1,160 @@
+#include "formats/text_io.h"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "formats/errors.h"
+
+namespace tmq {
+
+std::string read_text_file(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    if (std::cin.bad()) throw IoError("cannot read standard input", "-");
+    return ss.str();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open for reading", path);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError("read failed", path);
+  return s;
+}
+
+void write_text_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
+  if (path == "-") {
+    write(std::cout);
+    std::cout.flush();
+    if (!std::cout) throw IoError("cannot write standard output", "-");
+    return;
+  }
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError("cannot open for writing", path);
+    try {
+      write(out);
+      out.flush();
+    } catch (...) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw;
+    }
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw IoError("write failed (disk full?)", path);
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw IoError("cannot move the finished output into place", path);
+  }
+}
+
+std::string format_double(double x) {
+  if (x == 0) return "0";  // also folds -0 to 0: same bytes for the same value
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+bool parse_double(std::string_view t, double& out) {
+  if (t.empty()) return false;
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if (*b == '+') ++b;
+  auto r = std::from_chars(b, e, out);
+  return r.ec == std::errc() && r.ptr == e;
+}
+
+bool parse_int(std::string_view t, long long& out) {
+  if (t.empty()) return false;
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if (*b == '+') ++b;
+  auto r = std::from_chars(b, e, out);
+  return r.ec == std::errc() && r.ptr == e;
+}
+
+LineReader::LineReader(std::string text, std::string file_name)
+    : text_(std::move(text)), file_(std::move(file_name)) {}
+
+bool LineReader::next() {
+  while (pos_ < text_.size()) {
+    size_t end = text_.find('\n', pos_);
+    if (end == std::string::npos) end = text_.size();
+    ++line_no_;
+    line_ = std::string_view(text_).substr(pos_, end - pos_);
+    if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
+    pos_ = end + 1;
+    std::string_view body = line_;
+    if (size_t h = body.find('#'); h != std::string_view::npos) body = body.substr(0, h);
+    tokens_.clear();
+    size_t i = 0;
+    while (i < body.size()) {
+      while (i < body.size() && (body[i] == ' ' || body[i] == '\t')) ++i;
+      size_t j = i;
+      while (j < body.size() && body[j] != ' ' && body[j] != '\t') ++j;
+      if (j > i) tokens_.push_back(body.substr(i, j - i));
+      i = j;
+    }
+    if (!tokens_.empty()) return true;
+  }
+  tokens_.clear();
+  return false;
+}
+
+void LineReader::fail(const std::string& message) const {
+  throw ParseError(message, file_, line_no_);
+}
+
+double LineReader::real(size_t i) const {
+  if (i >= tokens_.size()) fail("expected a number in field " + std::to_string(i + 1));
+  double v;
+  if (!parse_double(tokens_[i], v)) fail("'" + std::string(tokens_[i]) + "' is not a number");
+  if (!std::isfinite(v)) fail("'" + std::string(tokens_[i]) + "' is not a finite number");
+  return v;
+}
+
+long long LineReader::integer(size_t i) const {
+  if (i >= tokens_.size()) fail("expected an integer in field " + std::to_string(i + 1));
+  long long v;
+  if (!parse_int(tokens_[i], v)) fail("'" + std::string(tokens_[i]) + "' is not an integer");
+  return v;
+}
+
+long long LineReader::index(size_t i, long long count, const char* what) const {
+  long long v = integer(i);
+  if (v < 0 || v >= count)
+    fail(std::string(what) + " index " + std::to_string(v) + " out of range [0, " +
+         std::to_string(count) + ")");
+  return v;
+}
+
+void LineReader::expect_count(size_t n) const {
+  if (tokens_.size() != n)
+    fail("expected " + std::to_string(n) + " fields, found " + std::to_string(tokens_.size()));
+}
+
+void LineReader::expect_at_least(size_t n) const {
+  if (tokens_.size() < n)
+    fail("expected at least " + std::to_string(n) + " fields, found " +
+         std::to_string(tokens_.size()));
+}
+
+void LineReader::expect_keyword(size_t i, std::string_view kw) const {
+  if (i >= tokens_.size() || tokens_[i] != kw)
+    fail("expected '" + std::string(kw) + "'" +
+         (i < tokens_.size() ? ", found '" + std::string(tokens_[i]) + "'" : std::string()));
+}
+
+}  // namespace tmq

@@ -1,0 +1,60 @@
+// Text input/output shared by every tool: whole-file reads ("-" = stdin),
+// atomic writes ("-" = stdout; otherwise a temporary file renamed into place,
+// so a failed run never leaves a half-written output), a line tokenizer that
+// keeps line numbers for messages, and shortest round-trip number printing.
+#pragma once
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tmq {
+
+// Reads the whole file (or stdin for "-"). Throws IoError naming the file.
+std::string read_text_file(const std::string& path);
+
+// Calls `write` with a stream; for a path, the bytes go to "<path>.tmp.<pid>"
+// which is renamed onto `path` only after `write` returned and the stream was
+// flushed without error. For "-" writes to stdout. Throws IoError.
+void write_text_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
+
+// Shortest decimal text that reads back to exactly the same double.
+std::string format_double(double x);
+
+// Parses a whole token as a finite or non-finite double / integer.
+// Returns false if the token is not a complete number.
+bool parse_double(std::string_view token, double& out);
+bool parse_int(std::string_view token, long long& out);
+
+// A line-oriented tokenizer: splits on blanks, strips '#' comments,
+// remembers the 1-based line number of the current line.
+class LineReader {
+ public:
+  LineReader(std::string text, std::string file_name);
+  // Advances to the next line that has at least one token. False at the end.
+  bool next();
+  const std::vector<std::string_view>& tokens() const { return tokens_; }
+  long line_number() const { return line_no_; }
+  const std::string& file_name() const { return file_; }
+  std::string_view line_text() const { return line_; }
+  // Throws ParseError "<file>:<line>: <message>".
+  [[noreturn]] void fail(const std::string& message) const;
+  // Token helpers that fail with a message naming the token on error.
+  double real(size_t i) const;
+  long long integer(size_t i) const;
+  long long index(size_t i, long long count, const char* what) const;  // 0 <= v < count
+  void expect_count(size_t n) const;          // exactly n tokens
+  void expect_at_least(size_t n) const;       // at least n tokens
+  void expect_keyword(size_t i, std::string_view kw) const;
+
+ private:
+  std::string text_, file_;
+  size_t pos_ = 0;
+  long line_no_ = 0;
+  std::string_view line_;
+  std::vector<std::string_view> tokens_;
+};
+
+}  // namespace tmq

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian packages tmq needs, only those missing (idempotent).
+set -euo pipefail
+pkgs=(g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev liblpsolve55-dev lp-solve
+      libcli11-dev libgtest-dev bats bats-support bats-assert libpng-dev python3
+      gnuplot-nox coinor-cbc hyperfine time)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+((${#missing[@]} == 0)) && exit 0
+echo "deps: installing ${missing[*]}" >&2
+if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; else SUDO=; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
