@@ -56,14 +56,20 @@ $(FORMATS_LIB): $(FORMATS_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
+# A tool links its own library, the libraries it declares in USES_<tool>
+# (other tools' algorithms it calls), and formats.
+USES_metrics  ?=
+USES_embed    ?=
+uses = $(foreach u,$(USES_$(1)),$(BUILD)/libtmq_$(u).a)
+
 define TOOL_RULES
-$(BUILD)/libtmq_$(1).a: $(patsubst %.cpp,$(BUILD)/%.o,$(call tool_src,$(1))) $(FORMATS_OBJ)
+$(BUILD)/libtmq_$(1).a: $(patsubst %.cpp,$(BUILD)/%.o,$(call tool_src,$(1)))
 	@mkdir -p $$(@D)
 	@rm -f $$@
-	ar rcs $$@ $(patsubst %.cpp,$(BUILD)/%.o,$(call tool_src,$(1)))
-$(BINDIR)/tmq-$(1): $(BUILD)/tools/$(1)/main.o $(TOOL_LIBS) $(FORMATS_LIB)
+	ar rcs $$@ $$^
+$(BINDIR)/tmq-$(1): $(BUILD)/tools/$(1)/main.o $(BUILD)/libtmq_$(1).a $(call uses,$(1)) $(FORMATS_LIB)
 	@mkdir -p $$(@D)
-	$(CXX) $(CXXFLAGS) $$< -o $$@ $(ALL_LIBS) $(LDLIBS_ALL)
+	$(CXX) $(CXXFLAGS) $$< -o $$@ -Wl,--start-group $$(filter %.a,$$^) -Wl,--end-group $(LDLIBS_ALL)
 endef
 $(foreach t,$(TOOLS),$(eval $(call TOOL_RULES,$(t))))
 
