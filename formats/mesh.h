@@ -24,6 +24,8 @@ struct TriMesh {
   std::vector<std::array<int, 2>> feature_edges;  // vertex pairs (from `l` lines)
   std::string source;                          // file name for messages ("-" = stdin)
   std::vector<long> face_line;                 // source line of each face, or empty
+  std::vector<long> feature_line;              // source line of each feature edge, or empty
+  int welded_vertices = 0;                     // vertices merged by weld_equal_positions()
 
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int num_faces() const { return static_cast<int>(faces.size()); }
@@ -31,6 +33,18 @@ struct TriMesh {
   // "face 12 (line 40 of m.obj)" or "face 12", for messages.
   std::string describe_face(int f) const;
 };
+
+// Merges vertices whose positions are exactly equal (== on every coordinate,
+// so -0 == 0): the first occurrence is kept, the others are removed, and the
+// surviving vertices keep their relative order (a stable, deterministic
+// remap). Faces and feature edges are remapped. Adds the number of removed
+// vertices to mesh.welded_vertices and returns it. UVs (per corner) are
+// untouched, which is what makes cut meshes (positions duplicated along
+// seams) become seamless meshes.
+int weld_equal_positions(TriMesh& mesh);
+
+// Vertices that no face uses (they are ignored by every stage).
+int count_isolated_vertices(const TriMesh& mesh);
 
 inline int face_of(int h) { return h / 3; }
 inline int next_halfedge(int h) { return h - h % 3 + (h % 3 + 1) % 3; }
