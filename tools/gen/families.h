@@ -1,0 +1,63 @@
+// The quad-mesh families of tmq-gen. Each family is a pure quad mesh whose
+// integer-grid map (every quad a unit square) has a known set of cones:
+//
+//   family   --n means                          cones (valence: count)
+//   cube     cells per cube edge                interior 3:8
+//   torus    cells around the ring (tube n/2)   none
+//   icosa    split of each of the 60 quads      interior 3:20, 5:12
+//   genus2   split of each of the 50 quads      interior 3:8, 5:16
+//   box      cells per cube edge (no top)       interior 3:4 (rim has no corners)
+//   disk     cells per block of an L of 3       boundary 1:5, 3:1
+//   feature  cube, its 12 edges marked          interior 3:8; features 12n edges
+//   sphere   geodesic frequency f               interior 3:20f^2, 5:12, 6:10f^2-10
+//
+// icosa is the Catmull-Clark split of an icosahedron (sphere with f = 1);
+// sphere splits a geodesic sphere (icosahedron, each triangle into f^2) the
+// same way, giving many cones (30 f^2 + 2). genus2 is the surface of a 3 x 5
+// block of unit cubes with two cubes removed (two holes). Every family can in
+// addition split each quad sub x sub (spheres are re-projected).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tools/gen/quad_mesh.h"
+
+namespace tmq {
+
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere };
+
+// All families in a stable order, and their names.
+const std::vector<Family>& all_families();
+const char* family_name(Family f);
+// Throws UsageError listing the known names.
+Family parse_family(const std::string& name);
+
+enum class Size { small, medium, large };
+Size parse_size(const std::string& name);  // throws UsageError
+
+struct FamilyParams {
+  int n = 1;    // the family's resolution (see the table above)
+  int sub = 1;  // additional split of every quad, sub x sub
+};
+
+// The parameters of a size: small ~100-1000 triangles, medium ~10k, large ~200k.
+FamilyParams size_params(Family family, Size size);
+
+// Number of triangles (2 per quad) the family gives, without building it.
+long long predicted_triangles(Family family, const FamilyParams& params);
+
+// Builds the quad mesh. Throws UsageError if n or sub is out of range.
+QuadMesh build_family(Family family, const FamilyParams& params);
+
+// The cone histograms the integer-grid map of the family must show.
+struct ExpectedCones {
+  std::map<int, int> interior;  // valence -> count, valence != 4
+  std::map<int, int> boundary;  // valence -> count, valence != 2
+};
+ExpectedCones expected_cones(Family family, const FamilyParams& params);
+
+// Euler characteristic of the family's surface.
+int family_euler_characteristic(Family family);
+
+}  // namespace tmq

@@ -1,0 +1,86 @@
+#include "tools/gen/generate.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "formats/errors.h"
+#include "formats/text_io.h"
+#include "tools/gen/quad_param.h"
+
+namespace tmq {
+
+std::string format_histogram(const std::map<int, int>& histogram) {
+  if (histogram.empty()) return "none";
+  std::string s;
+  for (const auto& [valence, count] : histogram) {
+    if (!s.empty()) s += ' ';
+    s += std::to_string(valence) + ":" + std::to_string(count);
+  }
+  return s;
+}
+
+std::string describe_options(const GenerateOptions& o) {
+  std::ostringstream s;
+  s << family_name(o.family) << " n=" << o.params.n << " sub=" << o.params.sub
+    << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
+  if (o.widths == WidthMode::random) s << " seed=" << o.seed;
+  return s.str();
+}
+
+std::string describe_stats(const GenerateStats& st) {
+  std::ostringstream s;
+  s << st.num_vertices << " vertices, " << st.num_quads << " quads -> " << st.num_triangles
+    << " triangles, " << st.num_edges << " quad edges, " << st.num_strips << " strips (widths "
+    << format_double(st.min_width) << ".." << format_double(st.max_width) << ")\n"
+    << "euler characteristic " << st.euler_characteristic << ", " << st.num_boundary_loops
+    << " boundary loops (" << st.num_boundary_edges << " edges), " << st.num_feature_edges
+    << " feature edges\n"
+    << "cones by valence: " << format_histogram(st.cones.interior_cones) << "\n"
+    << "boundary corners by valence: " << format_histogram(st.cones.boundary_corners);
+  return s.str();
+}
+
+GenerateResult generate(const GenerateOptions& o) {
+  const QuadMesh quads = build_family(o.family, o.params);
+  const QuadTopology topo = build_quad_topology(quads);
+  const QuadStrips strips = find_quad_strips(quads, topo);
+  const std::vector<double> width = strip_widths(strips.num_strips, o.widths, o.seed);
+  std::vector<double> edge_length(topo.num_edges());
+  for (int e = 0; e < topo.num_edges(); ++e) edge_length[e] = width[strips.strip_of_edge[e]];
+
+  GenerateResult r;
+  r.mesh = triangulate_quads(quads, layout_quad_charts(quads, topo, edge_length));
+  GenerateStats& st = r.stats;
+  st.num_vertices = quads.num_vertices();
+  st.num_quads = quads.num_quads();
+  st.num_triangles = r.mesh.num_faces();
+  st.num_edges = topo.num_edges();
+  st.num_strips = strips.num_strips;
+  st.num_boundary_edges = topo.num_boundary_edges;
+  st.num_boundary_loops = topo.num_boundary_loops;
+  st.num_feature_edges = static_cast<int>(quads.feature_edges.size());
+  st.euler_characteristic = topo.euler_characteristic();
+  if (!width.empty()) {
+    st.min_width = *std::min_element(width.begin(), width.end());
+    st.max_width = *std::max_element(width.begin(), width.end());
+  }
+  st.cones = valence_histogram(topo);
+
+  // Self-checks: a failure is a bug in the generator, not a user error.
+  const ExpectedCones want = expected_cones(o.family, o.params);
+  const std::string what = describe_options(o) + ": ";
+  if (st.euler_characteristic != family_euler_characteristic(o.family))
+    throw AlgorithmError(what + "Euler characteristic " + std::to_string(st.euler_characteristic) +
+                         ", expected " + std::to_string(family_euler_characteristic(o.family)));
+  if (st.cones.interior_cones != want.interior || st.cones.boundary_corners != want.boundary)
+    throw AlgorithmError(what + "cones " + format_histogram(st.cones.interior_cones) +
+                         " / boundary " + format_histogram(st.cones.boundary_corners) +
+                         ", expected " + format_histogram(want.interior) + " / " +
+                         format_histogram(want.boundary));
+  if (st.cones.index_sum != 4 * st.euler_characteristic)
+    throw AlgorithmError(what + "Poincare-Hopf fails: index sum " +
+                         std::to_string(st.cones.index_sum) + " != 4 chi");
+  return r;
+}
+
+}  // namespace tmq

@@ -1,0 +1,55 @@
+// tmq-gen's whole computation: family -> quad mesh -> strips and widths ->
+// charts -> triangle mesh with per-corner UVs, plus the statistics printed
+// with --verbose. The result is checked against the family's expected cones
+// and Poincare-Hopf before it is returned.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "formats/mesh.h"
+#include "tools/gen/families.h"
+#include "tools/gen/quad_strips.h"
+
+namespace tmq {
+
+struct GenerateOptions {
+  Family family = Family::cube;
+  FamilyParams params;
+  WidthMode widths = WidthMode::unit;
+  std::uint64_t seed = 1;
+};
+
+struct GenerateStats {
+  int num_vertices = 0;
+  int num_quads = 0;
+  int num_triangles = 0;
+  int num_edges = 0;            // of the quad mesh
+  int num_strips = 0;
+  int num_boundary_edges = 0;   // of the quad mesh (= of the triangle mesh)
+  int num_boundary_loops = 0;
+  int num_feature_edges = 0;
+  int euler_characteristic = 0; // of the surface (same for quads and triangles)
+  double min_width = 0, max_width = 0;
+  ValenceHistogram cones;       // valence histograms and index sum
+};
+
+struct GenerateResult {
+  TriMesh mesh;        // triangles 2q, 2q+1 from quad q; uvs per corner; features
+  GenerateStats stats;
+};
+
+// Throws UsageError for bad parameters; AlgorithmError if a self-check fails
+// (expected cones, Poincare-Hopf, chart layout): that would be a bug.
+GenerateResult generate(const GenerateOptions& options);
+
+// One line naming the parameters: "cube n=6 sub=1 widths=unit seed=1".
+std::string describe_options(const GenerateOptions& options);
+
+// Human-readable multi-line summary (counts, cones by valence), no trailing newline.
+std::string describe_stats(const GenerateStats& stats);
+
+// "3:8 5:12" (valence:count, ascending) or "none".
+std::string format_histogram(const std::map<int, int>& histogram);
+
+}  // namespace tmq

@@ -1,0 +1,111 @@
+// tmq-gen: exact synthetic seamless inputs (see tools/gen/generate.h).
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <iostream>
+#include <string>
+
+#include "formats/cli.h"
+#include "formats/obj_io.h"
+#include "formats/text_io.h"
+#include "tools/gen/generate.h"
+
+namespace {
+
+const char* kDescription =
+    "tmq-gen: writes an exact seamless parametrization of a synthetic quad mesh as a\n"
+    "triangle OBJ (v, vt, f v/vt, l for feature edges). Every quad becomes a rectangle\n"
+    "split along its diagonal (a,b,c),(a,c,d): with --widths unit a unit square (an\n"
+    "integer-grid map), with --widths random a rectangle of its two strips' widths\n"
+    "(k/64, k in [32,128], drawn from --seed): exactly seamless and flip-free, cones\n"
+    "no longer on integer iso-lines. A vertex of k quads is a cone of angle k*pi/2.\n";
+
+const char* kFooter =
+    "Families (--n meaning; cones by valence of the integer-grid map):\n"
+    "  cube     cells per cube edge; 8 valence-3 cones\n"
+    "  torus    cells around the ring, tube n/2 (n >= 3); no cones\n"
+    "  icosa    split of each quad of the Catmull-Clark-split icosahedron; 3:20 5:12\n"
+    "  genus2   split of each quad of a 3x5 block of cubes with two holes; 3:8 5:16\n"
+    "  box      open box (cube without top), cells per edge; 3:4, rim aligned\n"
+    "  disk     L-shaped disk of three n x n blocks; boundary corners 1:5 3:1\n"
+    "  feature  cube with its 12 sharp edges as feature lines (`l`); 3:8\n"
+    "  sphere   Catmull-Clark split of a geodesic sphere of frequency n;\n"
+    "           3:20n^2 5:12 6:10n^2-10 (30n^2+2 cones)\n"
+    "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
+    "Sizes: small ~100-1000 triangles (tests), medium ~10k, large ~200k (benches).\n"
+    "Many cones for benches: sphere --n 2 --sub 14 (94080 triangles, 122 cones),\n"
+    "sphere --n 5 --sub 2 (12000 triangles, 752 cones), sphere --n 11 (14520, 3632).\n"
+    "\n"
+    "Examples:\n"
+    "  tmq-gen cube --size small -o cube.obj\n"
+    "  tmq-gen icosa --n 4 --widths random --seed 7 --verbose > icosa.obj\n"
+    "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-quantize solve - | ...\n"
+    "\n"
+    "Exit codes: 0 ok, 2 usage error, 3 output cannot be written, 7 internal\n"
+    "self-check failed (see formats/FORMATS.md).";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tmq::run_tool("tmq-gen", [&]() -> int {
+    CLI::App app{kDescription, "tmq-gen"};
+    app.footer(kFooter);
+    app.set_version_flag("--version", tmq::version_string());
+    std::string family, size, widths = "unit", output = "-";
+    int n = 0, sub = 0;
+    std::uint64_t seed = 1;
+    bool verbose = false;
+    app.add_option("FAMILY", family,
+                   "cube, torus, icosa, genus2, box, disk, feature or sphere")
+        ->required();
+    auto* size_opt = app.add_option("--size", size, "small (default), medium or large")
+                         ->check(CLI::IsMember({"small", "medium", "large"}));
+    app.add_option("--n", n, "the family's resolution (see below), instead of --size")
+        ->check(CLI::PositiveNumber)
+        ->excludes(size_opt);
+    app.add_option("--sub", sub, "split every quad K x K in addition (default: by size, else 1)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--widths", widths, "unit (integer-grid map, default) or random")
+        ->check(CLI::IsMember({"unit", "random"}));
+    app.add_option("--seed", seed, "seed of the random widths (default 1)");
+    app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
+    app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int rc = app.exit(e);
+      return rc == 0 ? 0 : 2;
+    }
+
+    tmq::GenerateOptions opt;
+    opt.family = tmq::parse_family(family);
+    if (n > 0) {
+      opt.params.n = n;
+      opt.params.sub = 1;
+    } else {
+      opt.params = tmq::size_params(opt.family, tmq::parse_size(size.empty() ? "small" : size));
+    }
+    if (sub > 0) opt.params.sub = sub;
+    opt.widths = widths == "random" ? tmq::WidthMode::random : tmq::WidthMode::unit;
+    opt.seed = seed;
+
+    const tmq::GenerateResult result = tmq::generate(opt);
+    const std::string summary = tmq::describe_stats(result.stats);
+    tmq::ObjWriteOptions wopt;
+    wopt.share_identical_uvs = true;
+    wopt.comment = "tmq-gen " + tmq::describe_options(opt) + "\n" + summary;
+    tmq::write_text_atomically(output,
+                               [&](std::ostream& os) { tmq::write_obj(os, result.mesh, wopt); });
+    if (verbose) {
+      std::cerr << "tmq-gen: " << tmq::describe_options(opt) << "\n";
+      size_t pos = 0;
+      while (pos < summary.size()) {
+        size_t end = summary.find('\n', pos);
+        if (end == std::string::npos) end = summary.size();
+        std::cerr << "tmq-gen: " << summary.substr(pos, end - pos) << "\n";
+        pos = end + 1;
+      }
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,78 @@
+#include "tools/gen/quad_param.h"
+
+#include <string>
+
+#include "formats/errors.h"
+
+namespace tmq {
+
+std::vector<std::array<Vec2, 4>> layout_quad_charts(const QuadMesh& mesh,
+                                                    const QuadTopology& topo,
+                                                    const std::vector<double>& edge_length) {
+  const int nq = mesh.num_quads();
+  // The quad's own frame: (0,0), (w,0), (w,h), (0,h).
+  auto local = [&](int q) {
+    const double w = edge_length[topo.edge_of[4 * q + 0]];
+    const double h = edge_length[topo.edge_of[4 * q + 1]];
+    if (!(w > 0) || !(h > 0) || w != edge_length[topo.edge_of[4 * q + 2]] ||
+        h != edge_length[topo.edge_of[4 * q + 3]])
+      throw AlgorithmError("quad " + std::to_string(q) +
+                           ": edge lengths are not those of a rectangle");
+    return std::array<Vec2, 4>{Vec2{0, 0}, Vec2{w, 0}, Vec2{w, h}, Vec2{0, h}};
+  };
+  std::vector<std::array<Vec2, 4>> uv(nq);
+  std::vector<char> placed(nq, 0);
+  std::vector<int> queue;
+  queue.reserve(nq);
+  for (int root = 0; root < nq; ++root) {
+    if (placed[root]) continue;
+    uv[root] = local(root);
+    placed[root] = 1;
+    queue.assign(1, root);
+    for (size_t head = 0; head < queue.size(); ++head) {
+      const int q = queue[head];
+      for (int k = 0; k < 4; ++k) {
+        const int t = topo.twin[4 * q + k];
+        if (t < 0 || placed[t / 4]) continue;
+        const int p = t / 4, kp = t % 4;
+        // Halfedge kp of p runs from corner kp to kp+1, i.e. from q's corner
+        // k+1 to q's corner k.
+        const std::array<Vec2, 4> L = local(p);
+        const Vec2 target_from = uv[q][(k + 1) % 4], target_to = uv[q][k];
+        const Vec2 d_local = L[(kp + 1) % 4] - L[kp];
+        const Vec2 d_target = target_to - target_from;
+        int r = 0;
+        while (r < 4 && !(rotate(d_local, r) == d_target)) ++r;
+        if (r == 4)
+          throw AlgorithmError("edge " + std::to_string(mesh.quads[q][k]) + "-" +
+                               std::to_string(mesh.quads[q][(k + 1) % 4]) +
+                               ": the two quads disagree on its length or axis");
+        const Vec2 shift = target_from - rotate(L[kp], r);
+        for (int i = 0; i < 4; ++i) uv[p][i] = rotate(L[i], r) + shift;
+        placed[p] = 1;
+        queue.push_back(p);
+      }
+    }
+  }
+  return uv;
+}
+
+TriMesh triangulate_quads(const QuadMesh& mesh, const std::vector<std::array<Vec2, 4>>& charts) {
+  TriMesh t;
+  t.positions = mesh.positions;
+  t.faces.reserve(2 * mesh.quads.size());
+  if (!charts.empty()) t.uvs.reserve(6 * mesh.quads.size());
+  for (size_t q = 0; q < mesh.quads.size(); ++q) {
+    const auto& c = mesh.quads[q];
+    t.faces.push_back({c[0], c[1], c[2]});
+    t.faces.push_back({c[0], c[2], c[3]});
+    if (!charts.empty()) {
+      const auto& u = charts[q];
+      t.uvs.insert(t.uvs.end(), {u[0], u[1], u[2], u[0], u[2], u[3]});
+    }
+  }
+  t.feature_edges = mesh.feature_edges;
+  return t;
+}
+
+}  // namespace tmq
