@@ -1,0 +1,213 @@
+#!/usr/bin/env bats
+# tmq-gen end to end: every family x {unit, random} widths (small size) passes the
+# independent checker (../shared/tools/check_seamless.py) as exactly seamless,
+# flip-free, with the expected cones and aligned boundaries; output is
+# deterministic by --seed; usage errors exit 2. tmq-metrics input is run on the
+# same files when it has been built.
+
+load helpers
+
+setup() {
+  require_tool tmq-gen
+}
+
+# check_gen FAMILY WIDTHS INTERIOR BOUNDARY GENUS BOUNDARY_LOOPS
+#   INTERIOR / BOUNDARY: expected histograms of cone / boundary-corner valences as
+#   JSON, without the regular valences 4 / 2 (e.g. '{"3": 8}').
+check_gen() {
+  local family=$1 widths=$2 interior=$3 boundary=$4 genus=$5 loops=$6
+  require_check_seamless
+  local obj="$tmpdir/$family-$widths.obj"
+  run_tool 0 tmq-gen "$family" --size small --widths "$widths" --seed 17 -o "$obj"
+  [[ -s "$obj" ]] || fail "tmq-gen wrote no $obj"
+  run_tool 0 python3 "$CHECK_SEAMLESS" --json "$obj"
+  echo "$output" >"$obj.json"
+  run_tool 0 python3 - "$obj.json" "$widths" "$interior" "$boundary" "$genus" "$loops" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))[0]
+widths, genus, loops = sys.argv[2], float(sys.argv[5]), int(sys.argv[6])
+want_int, want_bnd = json.loads(sys.argv[3]), json.loads(sys.argv[4])
+cones = {k: v for k, v in r["interior_vertex_index_hist"].items() if k != "4"}
+corners = {k: v for k, v in r["boundary_vertex_index_hist"].items() if k != "2"}
+bad = []
+def check(name, ok, got):
+    if not ok: bad.append("%s: got %r" % (name, got))
+check("per_corner_uv", r["per_corner_uv"] is True, r["per_corner_uv"])
+check("seamless", r["seamless"] is True, r["seamless"])
+check("seam residual <= 1e-12 (rel. extent)", r["seam_max_residual_rel_extent"] <= 1e-12,
+      r["seam_max_residual_rel_extent"])
+check("n_edges_residual_above_1e-12_extent == 0", r["n_edges_residual_above_1e-12_extent"] == 0,
+      r["n_edges_residual_above_1e-12_extent"])
+check("n_flipped_uv == 0", r["n_flipped_uv"] == 0, r["n_flipped_uv"])
+check("n_degenerate_uv == 0", r["n_degenerate_uv"] == 0, r["n_degenerate_uv"])
+check("angle sums are exact multiples of pi/2", r["angle_sum_max_dev_from_k_pi_2"] < 1e-9,
+      r["angle_sum_max_dev_from_k_pi_2"])
+check("holonomy matches angle sums", r["n_interior_v_holonomy_vs_anglesum_mismatch_mod4"] == 0,
+      r["n_interior_v_holonomy_vs_anglesum_mismatch_mod4"])
+check("cones " + json.dumps(want_int), cones == want_int, cones)
+check("boundary corners " + json.dumps(want_bnd), corners == want_bnd, corners)
+check("Poincare-Hopf", r["gauss_bonnet_sum_quarter_turns"] == r["gauss_bonnet_expected"],
+      (r["gauss_bonnet_sum_quarter_turns"], r["gauss_bonnet_expected"]))
+check("one component", r["n_components"] == 1, r["n_components"])
+check("genus %g" % genus, r["genus"] == genus, r["genus"])
+check("%d boundary loops" % loops, r["n_boundary_loops"] == loops, r["n_boundary_loops"])
+check("manifold", r["n_nonmanifold_edges"] == 0 and r["n_misoriented_edges"] == 0,
+      (r["n_nonmanifold_edges"], r["n_misoriented_edges"]))
+if loops:
+    check("boundary aligned", r["boundary_max_misalignment"] == 0, r["boundary_max_misalignment"])
+if widths == "unit":
+    check("integer translations", r["max_translation_dist_to_Z2"] == 0, r["max_translation_dist_to_Z2"])
+    check("cones on Z^2", r["max_cone_uv_dist_to_Z2"] == 0, r["max_cone_uv_dist_to_Z2"])
+elif r["n_cut_edges"] > 0:
+    check("random widths give non-integer translations", r["max_translation_dist_to_Z2"] > 0,
+          r["max_translation_dist_to_Z2"])
+if bad:
+    print("check_seamless.py disagrees:\n  " + "\n  ".join(bad))
+    sys.exit(1)
+EOF
+  if [[ -x "$TMQ_BIN/tmq-metrics" ]]; then
+    run_tool 0 tmq-metrics input "$obj"
+  fi
+}
+
+@test "cube unit: 8 valence-3 cones, integer-grid map" {
+  check_gen cube unit '{"3": 8}' '{}' 0 0
+}
+@test "cube random" {
+  check_gen cube random '{"3": 8}' '{}' 0 0
+}
+@test "torus unit: no cones" {
+  check_gen torus unit '{}' '{}' 1 0
+}
+@test "torus random" {
+  check_gen torus random '{}' '{}' 1 0
+}
+@test "icosa unit: 20 valence-3 and 12 valence-5 cones" {
+  check_gen icosa unit '{"3": 20, "5": 12}' '{}' 0 0
+}
+@test "icosa random" {
+  check_gen icosa random '{"3": 20, "5": 12}' '{}' 0 0
+}
+@test "genus2 unit: 8 valence-3 and 16 valence-5 cones" {
+  check_gen genus2 unit '{"3": 8, "5": 16}' '{}' 2 0
+}
+@test "genus2 random" {
+  check_gen genus2 random '{"3": 8, "5": 16}' '{}' 2 0
+}
+@test "box unit: open box, 4 valence-3 cones, aligned rim" {
+  check_gen box unit '{"3": 4}' '{}' 0 1
+}
+@test "box random" {
+  check_gen box random '{"3": 4}' '{}' 0 1
+}
+@test "disk unit: L-shaped disk, 5 convex and 1 concave boundary corner" {
+  check_gen disk unit '{}' '{"1": 5, "3": 1}' 0 1
+}
+@test "disk random" {
+  check_gen disk random '{}' '{"1": 5, "3": 1}' 0 1
+}
+@test "feature unit: cube with 12 feature curves" {
+  check_gen feature unit '{"3": 8}' '{}' 0 0
+}
+@test "feature random" {
+  check_gen feature random '{"3": 8}' '{}' 0 0
+}
+@test "sphere unit: geodesic sphere split, 122 cones" {
+  check_gen sphere unit '{"3": 80, "5": 12, "6": 30}' '{}' 0 0
+}
+@test "sphere random" {
+  check_gen sphere random '{"3": 80, "5": 12, "6": 30}' '{}' 0 0
+}
+
+@test "feature: the cube's 12 edges are marked by l lines (12 n segments)" {
+  run_tool 0 tmq-gen feature --n 5 -o "$tmpdir/f.obj"
+  run grep -c '^l ' "$tmpdir/f.obj"
+  assert_output 60
+  # every l line joins two vertices that are consecutive corners of some face
+  run_tool 0 python3 - "$tmpdir/f.obj" <<'EOF'
+import sys
+edges, lines = set(), []
+for line in open(sys.argv[1]):
+    p = line.split()
+    if p and p[0] == "f":
+        c = [int(x.split("/")[0]) for x in p[1:]]
+        for i in range(3):
+            edges.add(frozenset((c[i], c[(i + 1) % 3])))
+    elif p and p[0] == "l":
+        lines.append(frozenset(map(int, p[1:])))
+missing = [sorted(l) for l in lines if l not in edges]
+if missing:
+    sys.exit("l lines that are not mesh edges: %r" % missing[:10])
+EOF
+}
+
+@test "same seed twice gives the same bytes; another seed differs (random widths)" {
+  run_tool 0 tmq-gen genus2 --widths random --seed 3 -o "$tmpdir/a.obj"
+  run_tool 0 tmq-gen genus2 --widths random --seed 3 -o "$tmpdir/b.obj"
+  run_tool 0 tmq-gen genus2 --widths random --seed 4 -o "$tmpdir/c.obj"
+  cmp "$tmpdir/a.obj" "$tmpdir/b.obj"
+  if cmp -s "$tmpdir/a.obj" "$tmpdir/c.obj"; then fail "seeds 3 and 4 gave the same file"; fi
+}
+
+@test "stdout and -o give the same bytes; unit widths do not depend on the seed" {
+  tmq-gen icosa --seed 1 >"$tmpdir/stdout.obj"
+  run_tool 0 tmq-gen icosa --seed 2 -o "$tmpdir/file.obj"
+  cmp "$tmpdir/stdout.obj" "$tmpdir/file.obj"
+}
+
+@test "--verbose prints counts and cones by valence on stderr, nothing else on stdout" {
+  run_tool 0 tmq-gen cube --n 3 --verbose -o "$tmpdir/c.obj"
+  assert_output ""
+  [[ "$stderr" == *"54 quads -> 108 triangles"* ]] || fail "stderr: $stderr"
+  [[ "$stderr" == *"cones by valence: 3:8"* ]] || fail "stderr: $stderr"
+}
+
+@test "--sub splits every quad: same cones, sub^2 times the faces" {
+  require_check_seamless
+  run_tool 0 tmq-gen icosa --n 1 --sub 3 --widths random -o "$tmpdir/i.obj"
+  run_tool 0 python3 "$CHECK_SEAMLESS" --json "$tmpdir/i.obj"
+  echo "$output" >"$tmpdir/i.json"
+  run json_value "$tmpdir/i.json" 'd[0]["n_faces"]'
+  assert_output 1080
+  run json_value "$tmpdir/i.json" 'd[0]["seamless"] and d[0]["n_flipped_uv"] == 0'
+  assert_output true
+}
+
+@test "a medium model (sphere, 12000 triangles, 752 cones) passes the checker" {
+  require_check_seamless
+  run_tool 0 tmq-gen sphere --size medium --widths random -o "$tmpdir/s.obj"
+  run_tool 0 python3 "$CHECK_SEAMLESS" --json "$tmpdir/s.obj"
+  echo "$output" >"$tmpdir/s.json"
+  run json_value "$tmpdir/s.json" \
+    '[d[0]["n_faces"], d[0]["seamless"], d[0]["n_flipped_uv"], d[0]["n_interior_cones"]]'
+  assert_output '[12000, true, 0, 752]'
+}
+
+@test "usage errors exit 2 with a message" {
+  run_tool 2 tmq-gen dodecahedron
+  [[ "$stderr" == *"unknown family 'dodecahedron'"* ]] || fail "stderr: $stderr"
+  run_tool 2 tmq-gen cube --size small --n 3
+  [[ -n "$stderr" ]]
+  run_tool 2 tmq-gen cube --size huge
+  run_tool 2 tmq-gen torus --n 2
+  [[ "$stderr" == *"--n must be >= 3"* ]] || fail "stderr: $stderr"
+  run_tool 2 tmq-gen cube --n 100000
+  [[ "$stderr" == *"would exceed"* ]] || fail "stderr: $stderr"
+  run_tool 2 tmq-gen cube --widths wide
+}
+
+@test "an unwritable output exits 3 and names the file" {
+  run_tool 3 tmq-gen cube -o "$tmpdir/no/such/dir/c.obj"
+  [[ "$stderr" == *"$tmpdir/no/such/dir/c.obj"* ]] || fail "stderr: $stderr"
+}
+
+@test "tmq-metrics input accepts every family (unit and random widths)" {
+  [[ -x "$TMQ_BIN/tmq-metrics" ]] || skip "tmq-metrics not built yet: only check_seamless.py was used"
+  local f w
+  for f in cube torus icosa genus2 box disk feature sphere; do
+    for w in unit random; do
+      run_tool 0 tmq-gen "$f" --widths "$w" --seed 9 -o "$tmpdir/$f-$w.obj"
+      run_tool 0 tmq-metrics input "$tmpdir/$f-$w.obj"
+    done
+  done
+}
