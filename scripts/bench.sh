@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# make bench: times the pipeline's stages on large synthetic models and on the
+# shared horse, and prints the figures (also written to out/bench/results.tsv).
+# Wall time: hyperfine (mean ± standard deviation over BENCH_RUNS runs) when
+# installed, else one /usr/bin/time run; peak memory: /usr/bin/time -f %M.
+# A stage whose tool is not built yet says "not yet available"; exits 0 only if
+# every step that could run passed.
+#
+# Environment: TMQ_BIN (default <repo>/bin), BENCH_OUT (default <repo>/out/bench),
+# BENCH_RUNS (default 3), SHARED_DATA (default <repo>/../shared/data).
+# To add a stage: append a line to STEPS (format: scripts/steps.bash) whose
+# command is `measure LABEL COMMAND...`.
+set -uo pipefail
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+TMQ_BIN="${TMQ_BIN:-$REPO/bin}"
+OUT="${BENCH_OUT:-$REPO/out/bench}"
+SHARED_DATA="${SHARED_DATA:-$REPO/../shared/data}"
+BENCH_RUNS="${BENCH_RUNS:-3}"
+HORSE="$SHARED_DATA/seamless/horsers-param-rot-seamless_2018.obj"
+# shellcheck source=scripts/steps.bash
+source "$REPO/scripts/steps.bash"
+[[ -x /usr/bin/time ]] || { echo "bench: /usr/bin/time is missing (Debian package 'time'; make deps)" >&2; exit 1; }
+
+# measure LABEL COMMAND... : runs COMMAND (in the current directory), appends
+# "label  runs  mean_s  sd_s  max_rss_mb" to results.tsv.
+measure() {
+  local label=$1
+  shift
+  local cmd mean sd runs rss
+  cmd=$(printf '%q ' "$@")
+  if command -v hyperfine >/dev/null; then
+    hyperfine --shell=bash --runs "$BENCH_RUNS" --warmup 1 --export-json hyperfine.json \
+      --command-name "$label" "$cmd" || return 1
+    read -r mean sd runs < <(python3 -c 'import json
+r = json.load(open("hyperfine.json"))["results"][0]
+print("%.3f %.3f %d" % (r["mean"], r["stddev"] or 0.0, len(r["times"])))') || return 1
+    rm -f hyperfine.json
+  fi
+  /usr/bin/time -f '%e %M' -o time.txt "$@" || { cat time.txt; return 1; }
+  if [[ -z "${mean:-}" ]]; then
+    mean=$(awk '{print $1}' time.txt) sd=- runs=1
+  fi
+  rss=$(awk '{printf "%.1f", $2 / 1024}' time.txt)
+  rm -f time.txt
+  printf '%s\t%s\t%s\t%s\t%s\n' "$label" "$runs" "$mean" "$sd" "$rss" >>results.tsv
+}
+export -f measure
+export BENCH_RUNS
+
+STEPS=(
+  "gen large sphere  | tmq-gen           |               | measure 'tmq-gen sphere --size large (192000 tri, 3002 cones)' tmq-gen sphere --size large --widths random -o large.obj"
+  "gen 100k sphere   | tmq-gen           |               | measure 'tmq-gen sphere --n 2 --sub 14 (94080 tri, 122 cones)' tmq-gen sphere --n 2 --sub 14 --widths random -o sphere100k.obj"
+  "gen large genus2  | tmq-gen           |               | measure 'tmq-gen genus2 --size large (202500 tri)' tmq-gen genus2 --size large -o genus2.obj"
+  "input large       | tmq-metrics input | large.obj     | measure 'tmq-metrics input large.obj' tmq-metrics input large.obj -o large.input.txt"
+  "input horse       | tmq-metrics input | horse.obj     | measure 'tmq-metrics input horse (6000 tri)' tmq-metrics input horse.obj -o horse.input.txt"
+)
+
+[[ -n "$OUT" && "$OUT" != / ]] || { echo "bench: refusing BENCH_OUT='$OUT'" >&2; exit 2; }
+rm -rf "$OUT"
+mkdir -p "$OUT"
+if [[ -f "$HORSE" ]]; then
+  ln -s "$HORSE" "$OUT/horse.obj"
+else
+  echo "bench: shared data not found at $HORSE: the horse steps are skipped"
+fi
+printf 'step\truns\tmean_s\tsd_s\tmax_rss_mb\n' >"$OUT/results.tsv"
+echo "bench: tools from $TMQ_BIN, $BENCH_RUNS runs per step, $(nproc) CPU(s), output in $OUT"
+if run_steps "$OUT" "${STEPS[@]}"; then rc=0; else rc=1; fi
+echo
+column -t -s $'\t' "$OUT/results.tsv" 2>/dev/null || cat "$OUT/results.tsv"
+if ((rc != 0)); then echo "bench: FAILED ($STEPS_FAILED step(s))" >&2; fi
+exit "$rc"

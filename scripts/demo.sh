@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# make demo: runs the pipeline on a default model into out/demo/, one step per
+# stage, with whatever stages exist. A stage whose tool is not built yet says
+# "not yet available"; the script exits 0 only if every step that could run passed.
+#
+# Environment: TMQ_BIN (default <repo>/bin), DEMO_OUT (default <repo>/out/demo),
+# DEMO_ALPHA (default 15 degrees), DEMO_MODEL (the tmq-gen arguments of the model).
+# To add a stage: append a line to STEPS (format: scripts/steps.bash).
+set -uo pipefail
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+TMQ_BIN="${TMQ_BIN:-$REPO/bin}"
+OUT="${DEMO_OUT:-$REPO/out/demo}"
+ALPHA="${DEMO_ALPHA:-15}"
+# Default model: Catmull-Clark-split icosahedron, 1080 triangles, 32 cones
+# (20 of valence 3, 12 of valence 5), random strip widths (not an integer-grid map).
+MODEL="${DEMO_MODEL:-icosa --n 3 --widths random --seed 1}"
+# shellcheck source=scripts/steps.bash
+source "$REPO/scripts/steps.bash"
+
+STEPS=(
+  "generate       | tmq-gen               |                 | tmq-gen $MODEL --verbose -o model.obj"
+  "input report   | tmq-metrics input     | model.obj       | tmq-metrics input model.obj -o input.txt && tmq-metrics input --json model.obj -o input.json && cat input.txt"
+  "trace          | tmq-trace             | model.obj       | tmq-trace --alpha $ALPHA --stats model.obj -o model.tmesh"
+  "T-mesh report  | tmq-metrics tmesh     | model.tmesh     | tmq-metrics tmesh model.tmesh -o tmesh.txt && cat tmesh.txt"
+  "quantize       | tmq-quantize solve    | model.tmesh     | tmq-quantize emit model.tmesh -o model.lp && tmq-quantize solve model.tmesh -o quantized.tmesh"
+  "embed          | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj -o layout"
+  "layout report  | tmq-metrics layout    | layout          | tmq-metrics layout layout -o layout.txt && cat layout.txt"
+)
+
+[[ -n "$OUT" && "$OUT" != / ]] || { echo "demo: refusing DEMO_OUT='$OUT'" >&2; exit 2; }
+rm -rf "$OUT"
+mkdir -p "$OUT"
+echo "demo: model 'tmq-gen $MODEL', alpha $ALPHA, tools from $TMQ_BIN, output in $OUT"
+if run_steps "$OUT" "${STEPS[@]}"; then rc=0; else rc=1; fi
+echo "demo: files in $OUT:"
+(cd "$OUT" && find . -type f ! -path './logs/*' | sort | sed 's/^\.\//  /')
+for report in "$OUT"/*.txt; do
+  [[ -f "$report" ]] || continue
+  echo "demo: ---- ${report#"$OUT"/} ----"
+  head -n 60 "$report"
+done
+if ((rc != 0)); then echo "demo: FAILED ($STEPS_FAILED step(s))" >&2; fi
+exit "$rc"
