@@ -9,9 +9,7 @@ namespace tmq {
 std::string TriMesh::describe_face(int f) const {
   std::string s = "face " + std::to_string(f);
   if (f >= 0 && f < static_cast<int>(face_line.size()) && face_line[f] > 0) {
-    s += " (line " + std::to_string(face_line[f]);
-    if (!source.empty()) s += " of " + source;
-    s += ")";
+    s += " (line " + std::to_string(face_line[f]) + ")";
   }
   return s;
 }

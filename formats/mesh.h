@@ -30,7 +30,7 @@ struct TriMesh {
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int num_faces() const { return static_cast<int>(faces.size()); }
   bool has_uvs() const { return !uvs.empty(); }
-  // "face 12 (line 40 of m.obj)" or "face 12", for messages.
+  // "face 12 (line 40)" or "face 12", for messages (which name the file first).
   std::string describe_face(int f) const;
 };
 

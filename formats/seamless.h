@@ -15,11 +15,17 @@
 //    transition[twin[h]] == transition[h].inverse();
 //  * every cone sits exactly at the fixed point of its fan's holonomy;
 //  * every boundary edge and feature edge is exactly an iso-line (u or v
-//    constant) in its face's chart.
+//    constant) in its face's chart (except the edges listed in
+//    report.unaligned_edges, which are left as they are and exist only with
+//    allow_unaligned_boundary or keep_going).
+// validate.h: check_seamless_contract() verifies all of this.
+// The algorithm, step by step, is documented in formats/FORMATS.md
+// ("Seamless OBJ") and formats/seamless.cpp.
 #pragma once
 #include <string>
 #include <vector>
 
+#include "formats/errors.h"
 #include "formats/mesh.h"
 
 namespace tmq {
@@ -38,6 +44,20 @@ struct SanitizeReport {
   double max_boundary_misalignment = 0;  // max |delta of the iso coordinate| on boundary/feature edges, before
   double grid = 0;                   // the sanitization grid spacing
   double uv_extent = 0;              // max |coordinate| of the input UVs
+  // --- added by the implementation (all measured, none assumed)
+  int seam_worst_edge = -1;          // edge of seam_residual_before (-1: no interior edge)
+  int num_seam_edges_above_tolerance = 0;
+  int num_cut_edges = 0;             // interior edges whose two sides' UVs differ
+  double max_boundary_misalignment_ratio = 0;  // max min(|du|,|dv|)/|d| (check_seamless.py's measure)
+  int boundary_worst_edge = -1;      // edge of max_boundary_misalignment
+  std::vector<int> unaligned_edges;  // edges above boundary_tolerance (left unsnapped)
+  int num_aligned_edges = 0;         // boundary + feature edges (snapped iso-lines)
+  int num_folded_faces = 0;          // signed UV area < 0 (exact, after sanitization)
+  int num_degenerate_faces = 0;      // signed UV area == 0
+  int holonomy_valence_mismatches = 0;  // interior vertices whose fan rotation != 4 - valence (mod 4)
+  int poincare_hopf_sum = 0;         // sum (4 - valence) interior + (2 - valence) boundary
+  int poincare_hopf_expected = 0;    // 4 * Euler characteristic
+  int sinkless_components = 0;       // closed components without cones (solved from a root)
 };
 
 struct SeamlessOptions {
@@ -46,6 +66,16 @@ struct SeamlessOptions {
   double boundary_tolerance = 1e-5; // relative to uv_extent: larger misalignment is refused
   bool allow_folds = false;         // true: report folded UV triangles instead of refusing
   bool allow_unaligned_boundary = false;  // true: report instead of refusing
+  // true: record every parametrization defect in SeamlessMesh::defects and go
+  // on as far as possible (for reports such as `tmq-metrics input`);
+  // topology errors still throw.
+  bool keep_going = false;
+};
+
+// A parametrization defect found by make_seamless_mesh (with keep_going).
+struct SeamlessDefect {
+  ExitCode code = ExitCode::parametrization;
+  std::string message;  // the same text the exception would carry
 };
 
 struct SeamlessMesh {
@@ -57,7 +87,10 @@ struct SeamlessMesh {
                                         // (4 regular interior, 2 regular boundary)
   std::vector<char> edge_is_feature;    // per edge (Connectivity::edge_of)
   std::vector<int> folded_faces;        // faces with non-positive signed UV area
-                                        // (non-empty only with allow_folds)
+                                        // (non-empty only with allow_folds / keep_going)
+  std::vector<int> fan_rotation;        // per vertex: sum of the transitions' quarter
+                                        // turns around its fan (interior), mod 4; 0 else
+  std::vector<SeamlessDefect> defects;  // only with keep_going
   SanitizeReport report;
 
   int num_faces() const { return mesh.num_faces(); }
@@ -66,7 +99,8 @@ struct SeamlessMesh {
 };
 
 // Throws TopologyError / ParametrizationError with precise messages
-// (which faces, edges, vertices; which file and line).
+// (which faces, edges, vertices; which file and line); ParseError for a
+// non-finite UV or a feature edge that is not a mesh edge.
 SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& options = {});
 
 }  // namespace tmq

@@ -131,7 +131,7 @@ TEST(Connectivity, NonManifoldVertex) {
 TEST(Connectivity, DegenerateFace) {
   TriMesh m = read_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2\n", "d.obj");
   std::string s = topology_message(m);
-  EXPECT_NE(s.find("degenerate face: face 1 (line 5 of d.obj)"), std::string::npos) << s;
+  EXPECT_NE(s.find("degenerate face: face 1 (line 5)"), std::string::npos) << s;
 }
 
 TEST(Predicates, Orient2dExact) {
