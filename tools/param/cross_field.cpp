@@ -1,0 +1,172 @@
+#include "tools/param/cross_field.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <complex>
+#include <cstdint>
+
+#include "formats/errors.h"
+#include "tools/param/curvature.h"
+
+namespace tmq {
+
+namespace {
+
+using Triplet = Eigen::Triplet<double>;
+using SpMat = Eigen::SparseMatrix<double>;
+
+double edge_weight(const FaceFrames& fr, int h, int t) {
+  const int f = face_of(h);
+  const Vec2 d = fr.corner_xy[f][(h % 3 + 1) % 3] - fr.corner_xy[f][h % 3];
+  return 3 * dot(d, d) / (fr.area[f] + fr.area[face_of(t)]);
+}
+
+// Deterministic pseudo-random value in [-1, 1) (splitmix64 of the index).
+double hash_unit(uint64_t i) {
+  uint64_t z = i + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+// Adds the complex entry c at block (i, j) of the real 2x2-block matrix.
+void add_block(std::vector<Triplet>& t, int i, int j, std::complex<double> c) {
+  t.emplace_back(2 * i, 2 * j, c.real());
+  t.emplace_back(2 * i, 2 * j + 1, -c.imag());
+  t.emplace_back(2 * i + 1, 2 * j, c.imag());
+  t.emplace_back(2 * i + 1, 2 * j + 1, c.real());
+}
+
+}  // namespace
+
+double cross_field_energy(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,
+                          const std::vector<double>& angle) {
+  double e = 0;
+  for (int h = 0; h < 3 * mesh.num_faces(); ++h) {
+    const int t = conn.twin[h];
+    if (t < h) continue;  // boundary (-1) or counted from the other side
+    const std::complex<double> rho = std::polar(1.0, 4 * frames.transport_angle(h, conn.twin));
+    const std::complex<double> uf = std::polar(1.0, 4 * angle[face_of(h)]);
+    const std::complex<double> ug = std::polar(1.0, 4 * angle[face_of(t)]);
+    e += edge_weight(frames, h, t) * std::norm(rho * uf - ug);
+  }
+  return e;
+}
+
+CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
+                               const FaceFrames& frames, const FieldConstraints& constraints,
+                               const CrossFieldOptions& options) {
+  const int nf = mesh.num_faces();
+  CrossField out;
+  out.angle.assign(nf, 0.0);
+  // Free faces get consecutive indices.
+  std::vector<int> index(nf, -1);
+  int n = 0;
+  for (int f = 0; f < nf; ++f)
+    if (!constraints.fixed[f]) index[f] = n++;
+  std::vector<std::complex<double>> fixed_u(nf, 0.0);
+  for (int f = 0; f < nf; ++f)
+    if (constraints.fixed[f]) {
+      fixed_u[f] = std::polar(1.0, 4 * constraints.angle[f]);
+      out.angle[f] = constraints.angle[f];
+    }
+  if (n == 0) {
+    out.energy = cross_field_energy(mesh, conn, frames, out.angle);
+    return out;
+  }
+  std::vector<Triplet> trip;
+  trip.reserve(24 * static_cast<size_t>(nf));
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
+  Eigen::VectorXd mass(2 * n);
+  double trace_a = 0, trace_m = 0;
+  for (int f = 0; f < nf; ++f)
+    if (index[f] >= 0) {
+      mass[2 * index[f]] = mass[2 * index[f] + 1] = frames.area[f];
+      trace_m += 2 * frames.area[f];
+    }
+  for (int h = 0; h < 3 * nf; ++h) {
+    const int t = conn.twin[h];
+    if (t < h) continue;
+    const int f = face_of(h), g = face_of(t);
+    const double w = edge_weight(frames, h, t);
+    const std::complex<double> rho = std::polar(1.0, 4 * frames.transport_angle(h, conn.twin));
+    // w |rho u_f - u_g|^2 = w|u_f|^2 + w|u_g|^2 - 2 Re(conj(u_g) w rho u_f)
+    const int i = index[f], j = index[g];
+    if (i >= 0) add_block(trip, i, i, w), trace_a += 2 * w;
+    if (j >= 0) add_block(trip, j, j, w), trace_a += 2 * w;
+    if (i >= 0 && j >= 0) {
+      add_block(trip, j, i, -w * rho);
+      add_block(trip, i, j, -w * std::conj(rho));
+    } else if (i >= 0 && j < 0) {
+      // gradient in u_f of -2 Re(conj(u_g) w rho u_f): rhs += w conj(rho) u_g
+      const std::complex<double> r = w * std::conj(rho) * fixed_u[g];
+      rhs[2 * i] += r.real();
+      rhs[2 * i + 1] += r.imag();
+    } else if (j >= 0 && i < 0) {
+      const std::complex<double> r = w * rho * fixed_u[f];
+      rhs[2 * j] += r.real();
+      rhs[2 * j + 1] += r.imag();
+    }
+  }
+  const double kappa = trace_m > 0 ? trace_a / trace_m : 1.0;
+  const bool curvature = options.curvature_weight > 0;
+  const bool eigen = constraints.num_fixed == 0 && !curvature;
+  if (curvature) {
+    const auto q = principal_direction_field(mesh, conn, frames);
+    const double s = options.curvature_weight * kappa;
+    for (int f = 0; f < nf; ++f)
+      if (index[f] >= 0) {
+        const int i = index[f];
+        trip.emplace_back(2 * i, 2 * i, s * frames.area[f]);
+        trip.emplace_back(2 * i + 1, 2 * i + 1, s * frames.area[f]);
+        rhs[2 * i] += s * frames.area[f] * q[f].real();
+        rhs[2 * i + 1] += s * frames.area[f] * q[f].imag();
+      }
+  }
+  if (eigen) {
+    // Small shift: A itself is singular when a parallel field exists.
+    const double shift = 1e-9 * kappa;
+    for (int i = 0; i < 2 * n; ++i) trip.emplace_back(i, i, shift * mass[i]);
+  }
+  SpMat A(2 * n, 2 * n);
+  A.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SimplicialLDLT<SpMat> solver;
+  solver.compute(A);
+  if (solver.info() != Eigen::Success)
+    throw AlgorithmError("cross field: factorization of the power-field matrix failed (" +
+                             std::to_string(2 * n) + " unknowns)",
+                         mesh.source);
+  Eigen::VectorXd x;
+  if (!eigen) {
+    x = solver.solve(rhs);
+  } else {
+    out.eigen = true;
+    x.resize(2 * n);
+    for (int i = 0; i < 2 * n; ++i) x[i] = hash_unit(static_cast<uint64_t>(i));
+    auto mnorm = [&](const Eigen::VectorXd& y) {
+      return std::sqrt(y.dot(mass.cwiseProduct(y)));
+    };
+    x /= mnorm(x);
+    for (int it = 0; it < options.max_iterations; ++it) {
+      Eigen::VectorXd y = solver.solve(mass.cwiseProduct(x));
+      y /= mnorm(y);
+      const double change = mnorm(y - x);
+      x = y;
+      out.iterations = it + 1;
+      if (change < 1e-10) break;
+    }
+  }
+  if (solver.info() != Eigen::Success || !x.allFinite())
+    throw AlgorithmError("cross field: the power-field solve failed", mesh.source);
+  for (int f = 0; f < nf; ++f)
+    if (index[f] >= 0) {
+      const int i = index[f];
+      out.angle[f] = std::atan2(x[2 * i + 1], x[2 * i]) / 4;
+    }
+  out.energy = cross_field_energy(mesh, conn, frames, out.angle);
+  return out;
+}
+
+}  // namespace tmq

@@ -1,0 +1,45 @@
+// The smoothest cross field as a power field (Knoppel et al. 2013), step 2 of
+// the seamless-param recipe.
+//
+// Unknown per face u_f = z_f^4 (complex, in the face frame). Energy
+//   E(u) = sum over interior edges e = (f, g) of w_e |rho_e u_f - u_g|^2,
+//   rho_e = exp(4 i transport_angle), w_e = 3 |e|^2 / (A_f + A_g),
+// mass M = diag(A_f). Fixed faces (boundary, features) are eliminated
+// (Dirichlet). With no fixed face and no curvature term, u is the eigenvector
+// of the smallest eigenvalue of A u = lambda M u, found by inverse power
+// iteration from a deterministic start vector with one factorization.
+// Optional curvature alignment adds c * kappa * sum_f A_f |u_f - q_f|^2,
+// kappa = trace(A) / trace(M), q from principal_direction_field().
+#pragma once
+#include <vector>
+
+#include "formats/mesh.h"
+#include "tools/param/features.h"
+#include "tools/param/frames.h"
+
+namespace tmq {
+
+struct CrossFieldOptions {
+  double curvature_weight = 0;  // c above; 0 = pure smoothness
+  int max_iterations = 50;      // inverse power iterations (eigen case)
+};
+
+struct CrossField {
+  std::vector<double> angle;  // per face: one of the four directions, angle in the
+                              // face frame (the others are angle + k pi/2)
+  double energy = 0;          // E(u) of the unit field u_f = exp(4 i angle_f)
+  int iterations = 0;         // inverse power iterations done (0: linear solve)
+  bool eigen = false;         // true: solved as the eigenproblem
+};
+
+// Input: one connected mesh, its frames, the constraints. Throws
+// AlgorithmError if the factorization fails.
+CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
+                               const FaceFrames& frames, const FieldConstraints& constraints,
+                               const CrossFieldOptions& options = {});
+
+// E(u) (see above) of a given field of unit crosses.
+double cross_field_energy(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,
+                          const std::vector<double>& angle);
+
+}  // namespace tmq

@@ -1,0 +1,45 @@
+// Flipped parametric triangles and the MIQ "local stiffening" loop that
+// removes them (step 8 of the seamless-param recipe): the weights w_f of the
+// faces with a large distortion (flipped ones most) are raised and the
+// Poisson problem is solved again, a few rounds, keeping the best result.
+#pragma once
+#include <vector>
+
+#include "formats/mesh.h"
+#include "tools/param/cut_graph.h"
+#include "tools/param/frames.h"
+#include "tools/param/seamless_solve.h"
+
+namespace tmq {
+
+// Twice the signed area of face f in the parametrization (wedge uvs).
+double signed_uv_area2(const Wedges& wedges, const std::vector<Vec2>& uv, int f);
+
+// Faces whose signed parametric area is <= 0, in increasing order.
+std::vector<int> flipped_faces(const TriMesh& mesh, const Wedges& wedges,
+                               const std::vector<Vec2>& uv);
+
+// Distortion of face f: |s1/h - 1| + |s2/h - 1|, s1 >= |s2| the singular values
+// of the map's Jacobian, s2 negative on a flipped face.
+double face_distortion(const FaceFrames& frames, const Wedges& wedges,
+                       const std::vector<Vec2>& uv, int f, double h);
+
+struct StiffeningOptions {
+  int max_rounds = 10;    // solves after the first one
+  double strength = 1.0;  // w_f += strength * distortion each round
+};
+
+struct StiffeningResult {
+  std::vector<Vec2> uv;              // per wedge: the best solution (fewest flips)
+  std::vector<int> flipped;          // its flipped faces
+  std::vector<int> flips_per_round;  // flip count of every solve, first solve first
+  int best_round = 0;
+};
+
+// Input: a prepared solver of one connected mesh, scale h.
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& conn, const FaceFrames& frames,
+                                       const Wedges& wedges, double h,
+                                       const StiffeningOptions& options = {});
+
+}  // namespace tmq

@@ -1,0 +1,107 @@
+// tmq-param: a seamless parametrization of a plain triangle mesh
+// (see tools/param/param.h and formats/FORMATS.md, "tmq-param").
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "formats/cli.h"
+#include "formats/errors.h"
+#include "formats/obj_io.h"
+#include "formats/text_io.h"
+#include "tools/param/param.h"
+
+namespace {
+
+const char* kDescription =
+    "tmq-param: computes a seamless parametrization of a plain triangle mesh and\n"
+    "writes it as an OBJ with per-corner UVs (v, vt, f v/vt, l for feature edges)\n"
+    "that tmq-trace accepts. Per connected component: a smooth cross field\n"
+    "(power field, aligned to the boundary and to feature edges), its cones, a cut\n"
+    "graph, and the MIQ Poisson energy with exact seamless constraints (rotations\n"
+    "from the field, translations continuous: seamless, not integer), boundary and\n"
+    "feature edges on iso-lines, flips reduced by local stiffening.\n";
+
+const char* kFooter =
+    "Scale: the UV unit is the target edge length (default 2.5% of the bounding-box\n"
+    "diagonal); --scale S instead maps one model unit to S UV units.\n"
+    "Features: edges with a dihedral angle above --feature-angle DEG (0 = off, the\n"
+    "default) and the `l` lines of an OBJ input (unless --no-feature-lines).\n"
+    "\n"
+    "Examples:\n"
+    "  tmq-param bunny.off -o bunny.obj --stats\n"
+    "  tmq-param fandisk.off --feature-angle 40 -o fandisk.obj\n"
+    "  tmq-param rocker-arm.obj | tmq-trace - | tmq-quantize solve - | tmq-embed - ...\n"
+    "\n"
+    "Exit codes: 0 ok, 2 usage error, 3 file cannot be read/written, 4 malformed\n"
+    "input, 5 non-manifold / non-orientable / degenerate mesh, 7 internal check\n"
+    "failed, 8 output written but flipped triangles remain (count and faces on\n"
+    "stderr). See formats/FORMATS.md.";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tmq::run_tool("tmq-param", [&]() -> int {
+    CLI::App app{kDescription, "tmq-param"};
+    app.footer(kFooter);
+    app.set_version_flag("--version", tmq::version_string());
+    std::string input, output = "-";
+    tmq::ParamOptions opt;
+    bool stats = false, no_lines = false, no_weld = false;
+    app.add_option("MESH", input, "input mesh: .obj, .off or .ply (- = OBJ on stdin)")
+        ->required();
+    app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
+    auto* el = app.add_option("--edge-length", opt.edge_length,
+                              "target edge length in model units (default: 2.5% of the "
+                              "bounding-box diagonal)")
+                   ->check(CLI::PositiveNumber);
+    app.add_option("--scale", opt.scale, "UV units per model unit (instead of --edge-length)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(el);
+    app.add_option("--curvature-weight", opt.curvature_weight,
+                   "weight of the alignment to principal curvature directions (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--feature-angle", opt.feature_angle_deg,
+                   "dihedral angle in degrees above which an edge is a sharp feature "
+                   "(default 0 = off)")
+        ->check(CLI::Range(0.0, 179.999));
+    app.add_flag("--no-feature-lines", no_lines, "ignore the `l` lines of an OBJ input");
+    app.add_option("--stiffening-rounds", opt.stiffening_rounds,
+                   "re-solves of the flip-removal loop (default 10, 0 = none)")
+        ->check(CLI::Range(0, 1000));
+    app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
+    app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int rc = app.exit(e);
+      return rc == 0 ? 0 : 2;
+    }
+    opt.use_feature_lines = !no_lines;
+    tmq::MeshReadOptions ro;
+    ro.weld = !no_weld;
+    tmq::TriMesh mesh = tmq::read_mesh_file(input, ro);
+    mesh.uvs.clear();
+    const tmq::ParamResult res = tmq::parametrize(mesh, opt);
+    tmq::ObjWriteOptions wo;
+    wo.share_identical_uvs = true;
+    wo.comment = "tmq-param: seamless parametrization of " +
+                 (input == "-" ? std::string("stdin") : input);
+    tmq::write_text_atomically(output,
+                               [&](std::ostream& out) { tmq::write_obj(out, res.mesh, wo); });
+    if (stats) std::cerr << "tmq-param: statistics\n" << tmq::format_param_stats(res.stats);
+    if (!res.flipped.empty()) {
+      std::ostringstream msg;
+      msg << res.flipped.size() << " parametric triangle(s) flipped or degenerate (output written to "
+          << output << "): faces";
+      for (size_t i = 0; i < res.flipped.size() && i < 20; ++i)
+        msg << " " << res.flipped[i];
+      if (res.flipped.size() > 20) msg << " ...";
+      msg << "; try --stiffening-rounds 30, a larger --edge-length, or remesh the input";
+      std::cerr << "tmq-param: error: " << msg.str() << "\n";
+      return static_cast<int>(tmq::ExitCode::flawed_output);
+    }
+    return 0;
+  });
+}

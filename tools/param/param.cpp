@@ -1,0 +1,274 @@
+#include "tools/param/param.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "formats/connectivity.h"
+#include "formats/errors.h"
+#include "formats/text_io.h"
+#include "tools/param/comb.h"
+#include "tools/param/cones.h"
+#include "tools/param/cross_field.h"
+#include "tools/param/cut_graph.h"
+#include "tools/param/features.h"
+#include "tools/param/flips.h"
+#include "tools/param/frames.h"
+#include "tools/param/seamless_solve.h"
+
+namespace tmq {
+
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(ParamStats& s) : stats_(s), last_(std::chrono::steady_clock::now()) {}
+  void lap(const std::string& name) {
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    for (auto& [n, t] : stats_.seconds)
+      if (n == name) {
+        t += dt;
+        return;
+      }
+    stats_.seconds.push_back({name, dt});
+  }
+
+ private:
+  ParamStats& stats_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+struct Component {
+  TriMesh mesh;
+  std::vector<int> face_id;    // sub face -> input face
+  std::vector<int> vertex_id;  // sub vertex -> input vertex
+};
+
+// Per component: per corner uvs, flipped faces (sub ids).
+struct ComponentResult {
+  std::vector<Vec2> corner_uv;
+  std::vector<int> flipped;
+};
+
+ComponentResult parametrize_component(const Component& comp, const ParamOptions& options,
+                                      double h, ParamStats& stats, StageClock& clock) {
+  const TriMesh& mesh = comp.mesh;
+  const Connectivity conn = build_connectivity(mesh);
+  const FaceFrames frames = compute_face_frames(mesh);
+  clock.lap("frames");
+  FeatureOptions fo;
+  fo.feature_angle_deg = 0;  // features were detected on the whole mesh
+  fo.use_feature_lines = true;
+  const std::vector<char> feature = detect_feature_edges(mesh, conn, frames, fo);
+  const FieldConstraints constraints = alignment_constraints(mesh, conn, frames, feature);
+  stats.fixed_faces += constraints.num_fixed;
+  clock.lap("features");
+  CrossFieldOptions cfo;
+  cfo.curvature_weight = options.curvature_weight;
+  const CrossField field = compute_cross_field(mesh, conn, frames, constraints, cfo);
+  stats.field_energy += field.energy;
+  stats.field_iterations = std::max(stats.field_iterations, field.iterations);
+  clock.lap("cross field");
+  const ConeSet cones = compute_cones(mesh, conn, frames, field.angle);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (conn.vertex_halfedge[v] < 0) continue;
+    if (conn.vertex_on_boundary[v]) {
+      if (cones.valence[v] != 2) ++stats.boundary_corners[cones.valence[v]];
+    } else if (cones.valence[v] != 4) {
+      ++stats.cones[cones.valence[v]];
+    }
+  }
+  clock.lap("cones");
+  const CutGraph cut = compute_cut_graph(mesh, conn, cones.is_cone);
+  const Wedges wedges = compute_wedges(mesh, conn, cut);
+  check_cut_mesh_is_disk(mesh, conn, cut, wedges);
+  stats.cut_edges += cut.num_cut_edges;
+  stats.chains += static_cast<int>(cut.chains.size());
+  stats.wedges += wedges.count();
+  clock.lap("cut graph");
+  const CombedField combed = comb_field(mesh, conn, frames, field.angle, cut);
+  clock.lap("comb");
+  std::vector<char> iso(conn.num_edges(), 0);
+  for (int e = 0; e < conn.num_edges(); ++e)
+    iso[e] = feature[e] || conn.twin[conn.edge_halfedge[e]] < 0;
+  SeamlessSolver solver(mesh, conn, frames, combed, cut, wedges, cones.is_cone, iso);
+  stats.constraint_rows += solver.stats().num_rows;
+  stats.dependent_rows += solver.stats().num_dependent;
+  stats.free_unknowns += solver.stats().num_free;
+  stats.iso_edges += solver.stats().num_iso_edges;
+  clock.lap("constraints");
+  StiffeningOptions so;
+  so.max_rounds = options.stiffening_rounds;
+  StiffeningResult sr = solve_with_stiffening(solver, mesh, conn, frames, wedges, h, so);
+  stats.flips_per_round.push_back(sr.flips_per_round);
+  clock.lap("poisson");
+  ComponentResult out;
+  out.corner_uv.resize(3 * mesh.num_faces());
+  for (int c = 0; c < 3 * mesh.num_faces(); ++c) out.corner_uv[c] = sr.uv[wedges.corner_wedge[c]];
+  out.flipped = std::move(sr.flipped);
+  // Checks on the result: seam residual, boundary / feature alignment.
+  for (int hh = 0; hh < 3 * mesh.num_faces(); ++hh) {
+    const int t = conn.twin[hh];
+    if (t < 0) {
+      const int axis = solver.iso_axis()[conn.edge_of[hh]];
+      if (axis >= 0)
+        stats.boundary_misalignment =
+            std::max(stats.boundary_misalignment,
+                     std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
+      continue;
+    }
+    if (t < hh) continue;
+    const int r = combed.rotation[hh];
+    // the oriented edge a -> b: in face(hh) from corner hh to next(hh); in
+    // face(t) from corner next(t) to t
+    const Vec2 ef = out.corner_uv[next_halfedge(hh)] - out.corner_uv[hh];
+    const Vec2 eg = out.corner_uv[t] - out.corner_uv[next_halfedge(t)];
+    stats.seam_residual = std::max(stats.seam_residual, norm(rotate(ef, r) - eg));
+    const int axis = solver.iso_axis()[conn.edge_of[hh]];
+    if (axis >= 0)
+      stats.boundary_misalignment =
+          std::max(stats.boundary_misalignment,
+                   std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
+  }
+  clock.lap("check");
+  return out;
+}
+
+}  // namespace
+
+ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
+  if (options.edge_length < 0 || options.scale < 0 || !std::isfinite(options.edge_length) ||
+      !std::isfinite(options.scale))
+    throw UsageError("--edge-length and --scale must be positive numbers");
+  if (options.edge_length > 0 && options.scale > 0)
+    throw UsageError("give either --edge-length or --scale, not both");
+  if (options.curvature_weight < 0 || !std::isfinite(options.curvature_weight))
+    throw UsageError("--curvature-weight must be >= 0");
+  if (options.feature_angle_deg < 0 || options.feature_angle_deg >= 180)
+    throw UsageError("--feature-angle must be in [0, 180) degrees (0 = off)");
+  ParamResult result;
+  ParamStats& stats = result.stats;
+  StageClock clock(stats);
+  if (input.num_faces() == 0)
+    throw TopologyError("the mesh has no faces: nothing to parametrize", input.source);
+  const Connectivity conn = build_connectivity(input);
+  const FaceFrames frames = compute_face_frames(input);  // refuses degenerate triangles
+  FeatureOptions fo;
+  fo.feature_angle_deg = options.feature_angle_deg;
+  fo.use_feature_lines = options.use_feature_lines;
+  const std::vector<char> feature = detect_feature_edges(input, conn, frames, fo);
+  std::vector<int> face_comp;
+  const int ncomp = face_components(input, conn, &face_comp);
+  stats.vertices = input.num_vertices();
+  stats.faces = input.num_faces();
+  stats.components = ncomp;
+  for (int e = 0; e < conn.num_edges(); ++e) {
+    stats.boundary_edges += conn.twin[conn.edge_halfedge[e]] < 0;
+    stats.feature_edges += feature[e];
+  }
+  stats.edge_length = options.scale > 0 ? 1.0 / options.scale
+                      : options.edge_length > 0
+                          ? options.edge_length
+                          : kDefaultEdgeLengthFraction * frames.bbox_diagonal;
+  stats.h = 1.0 / stats.edge_length;
+  clock.lap("clean-up");
+  // Split into components.
+  std::vector<Component> comps(ncomp);
+  std::vector<int> local(input.num_vertices(), -1);
+  for (int f = 0; f < input.num_faces(); ++f) comps[face_comp[f]].face_id.push_back(f);
+  for (int c = 0; c < ncomp; ++c) {
+    Component& comp = comps[c];
+    std::vector<int> verts;
+    for (int f : comp.face_id)
+      for (int v : input.faces[f]) verts.push_back(v);
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    comp.vertex_id = verts;
+    for (size_t i = 0; i < verts.size(); ++i) local[verts[i]] = static_cast<int>(i);
+    comp.mesh.source = input.source;
+    for (int v : verts) comp.mesh.positions.push_back(input.positions[v]);
+    for (int f : comp.face_id) {
+      const auto& F = input.faces[f];
+      comp.mesh.faces.push_back({local[F[0]], local[F[1]], local[F[2]]});
+      if (!input.face_line.empty()) comp.mesh.face_line.push_back(input.face_line[f]);
+    }
+  }
+  for (int e = 0; e < conn.num_edges(); ++e) {
+    if (!feature[e]) continue;
+    const int h = conn.edge_halfedge[e];
+    const int a = input.faces[face_of(h)][h % 3], b = input.faces[face_of(h)][(h % 3 + 1) % 3];
+    Component& comp = comps[face_comp[face_of(h)]];
+    auto idx = [&](int v) {
+      return static_cast<int>(std::lower_bound(comp.vertex_id.begin(), comp.vertex_id.end(), v) -
+                              comp.vertex_id.begin());
+    };
+    comp.mesh.feature_edges.push_back({idx(a), idx(b)});
+  }
+  clock.lap("clean-up");
+  result.mesh = input;
+  result.mesh.uvs.assign(3 * input.num_faces(), Vec2{});
+  for (const Component& comp : comps) {
+    ComponentResult cr = parametrize_component(comp, options, stats.h, stats, clock);
+    for (size_t i = 0; i < comp.face_id.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        result.mesh.uvs[3 * comp.face_id[i] + k] = cr.corner_uv[3 * i + k];
+    for (int f : cr.flipped) result.flipped.push_back(comp.face_id[f]);
+  }
+  std::sort(result.flipped.begin(), result.flipped.end());
+  stats.flips = static_cast<int>(result.flipped.size());
+  for (const Vec2& p : result.mesh.uvs)
+    stats.uv_extent = std::max({stats.uv_extent, std::fabs(p.u), std::fabs(p.v)});
+  return result;
+}
+
+std::string format_param_stats(const ParamStats& s) {
+  std::ostringstream o;
+  auto hist = [](const std::map<int, int>& m) {
+    std::string t;
+    for (auto [k, n] : m) t += (t.empty() ? "" : ", ") + std::to_string(k) + ":" + std::to_string(n);
+    return t.empty() ? std::string("none") : t;
+  };
+  int ncones = 0, ncorners = 0;
+  for (auto [k, n] : s.cones) ncones += n;
+  for (auto [k, n] : s.boundary_corners) ncorners += n;
+  o << "  faces " << s.faces << ", vertices " << s.vertices << ", components " << s.components
+    << ", boundary edges " << s.boundary_edges << ", feature edges " << s.feature_edges << "\n";
+  o << "  target edge length " << format_double(s.edge_length) << " (h = " << format_double(s.h)
+    << ")\n";
+  o << "  cross field: " << s.fixed_faces << " fixed faces, energy " << format_double(s.field_energy)
+    << ", " << s.field_iterations << " inverse iterations\n";
+  o << "  cones " << ncones << " by valence {" << hist(s.cones) << "}, boundary corners "
+    << ncorners << " by valence {" << hist(s.boundary_corners) << "}\n";
+  o << "  cut: " << s.cut_edges << " edges in " << s.chains << " chains, " << s.wedges
+    << " cut-mesh vertices\n";
+  o << "  constraints: " << s.constraint_rows << " rows (" << s.dependent_rows
+    << " dependent, removed), " << s.iso_edges << " iso-line edges, " << s.free_unknowns
+    << " free unknowns\n";
+  o << "  flips per solve:";
+  for (size_t c = 0; c < s.flips_per_round.size(); ++c) {
+    o << (c ? " |" : "");
+    for (int n : s.flips_per_round[c]) o << " " << n;
+  }
+  o << "\n  flipped faces " << s.flips << "\n";
+  o << "  seam residual " << format_double(s.seam_residual) << " (relative to UV extent "
+    << format_double(s.uv_extent) << ": "
+    << format_double(s.uv_extent > 0 ? s.seam_residual / s.uv_extent : 0) << ")"
+    << ", boundary/feature misalignment " << format_double(s.boundary_misalignment) << "\n";
+  o << "  time:";
+  double total = 0;
+  for (const auto& [n, t] : s.seconds) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " %s %.3fs", n.c_str(), t);
+    o << buf;
+    total += t;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ", total %.3fs\n", total);
+  o << buf;
+  return o.str();
+}
+
+}  // namespace tmq

@@ -1,0 +1,61 @@
+// tmq-param's driver: a seamless parametrization of a plain triangle mesh,
+// following /work/shared/design/seamless-param.md, per connected component:
+//   frames -> features -> power cross field -> cones -> cut graph -> comb ->
+//   Poisson energy with exact seamless + iso-line constraints -> stiffening.
+#pragma once
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "formats/mesh.h"
+
+namespace tmq {
+
+// Default target edge length: this fraction of the bounding-box diagonal.
+constexpr double kDefaultEdgeLengthFraction = 0.025;
+
+struct ParamOptions {
+  double edge_length = 0;       // target edge length (model units); 0 = default
+  double scale = 0;             // or h directly (UV units per model unit); 0 = unused
+  double curvature_weight = 0;  // alignment to principal curvature directions; 0 = off
+  double feature_angle_deg = 0; // dihedral angle above which an edge is a feature; 0 = off
+  bool use_feature_lines = true;  // OBJ `l` lines are features
+  int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
+};
+
+struct ParamStats {
+  int vertices = 0, faces = 0, components = 0;
+  int boundary_edges = 0, feature_edges = 0, fixed_faces = 0;
+  std::map<int, int> cones;             // valence -> count (interior, valence != 4)
+  std::map<int, int> boundary_corners;  // valence -> count (boundary, valence != 2)
+  double field_energy = 0;              // sum over components of the power-field energy
+  int field_iterations = 0;             // inverse power iterations (max over components)
+  int cut_edges = 0, chains = 0, wedges = 0;
+  int constraint_rows = 0, dependent_rows = 0, free_unknowns = 0, iso_edges = 0;
+  int flips = 0;                        // flipped or degenerate UV triangles in the output
+  std::vector<std::vector<int>> flips_per_round;  // per component: count after each solve
+  double h = 0, edge_length = 0;
+  double uv_extent = 0;                 // max |coordinate|
+  double seam_residual = 0;             // max |rotate(e_f, r) - e_g| over interior edges
+  double boundary_misalignment = 0;     // max |difference of the iso coordinate| on
+                                        // boundary and feature edges
+  std::vector<std::pair<std::string, double>> seconds;  // wall time per stage
+};
+
+struct ParamResult {
+  TriMesh mesh;                 // the input with uvs (3 per face) set
+  std::vector<int> flipped;     // faces with non-positive parametric area (input ids)
+  ParamStats stats;
+};
+
+// Input: a triangle mesh (UVs, if any, are ignored and replaced).
+// Throws TopologyError for non-manifold / non-orientable / degenerate input,
+// ParseError for `l` lines that are not edges, UsageError for bad options,
+// AlgorithmError when an internal invariant fails.
+ParamResult parametrize(const TriMesh& input, const ParamOptions& options = {});
+
+// Human-readable statistics (several lines, each starting with "  ").
+std::string format_param_stats(const ParamStats& stats);
+
+}  // namespace tmq

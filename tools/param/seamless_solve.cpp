@@ -1,0 +1,280 @@
+#include "tools/param/seamless_solve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "formats/errors.h"
+#include "tools/param/cones.h"
+
+namespace tmq {
+
+namespace {
+
+using Row = std::map<int, double>;     // scalar unknown -> coefficient
+using Expr = std::vector<std::pair<int, double>>;
+
+// A wedge's uv: rotate(Y_vertex, a) + sum_j rotate(t_chain_j, b_j).
+struct WedgeExpr {
+  int a = 0;
+  std::vector<std::pair<int, int>> t;  // (chain, rotation)
+};
+
+// Coordinate `axis` of rotate(p, k) = sign * p[src].
+std::pair<int, double> rotated_coord(int k, int axis) {
+  switch (((k % 4) + 4) % 4) {
+    case 0: return {axis, 1.0};
+    case 1: return axis == 0 ? std::pair<int, double>{1, -1.0} : std::pair<int, double>{0, 1.0};
+    case 2: return {axis, -1.0};
+    default: return axis == 0 ? std::pair<int, double>{1, 1.0} : std::pair<int, double>{0, -1.0};
+  }
+}
+
+constexpr double kDrop = 1e-12;
+
+void add_to(Row& row, int var, double c) {
+  auto [it, inserted] = row.emplace(var, c);
+  if (!inserted) {
+    it->second += c;
+    if (std::fabs(it->second) <= kDrop) row.erase(it);
+  } else if (std::fabs(c) <= kDrop) {
+    row.erase(it);
+  }
+}
+
+}  // namespace
+
+SeamlessSolver::~SeamlessSolver() = default;
+
+SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
+                               const FaceFrames& frames, const CombedField& field,
+                               const CutGraph& cut, const Wedges& wedges,
+                               const std::vector<char>& is_cone,
+                               const std::vector<char>& edge_is_iso)
+    : mesh_(mesh), frames_(frames), field_(field), wedges_(wedges) {
+  const int nv = mesh.num_vertices(), nw = wedges.count();
+  const int nc = static_cast<int>(cut.chains.size());
+  stats_.num_wedges = nw;
+  stats_.num_chains = nc;
+  const int t_base = 2 * nv;
+  const int nvars = 2 * nv + 2 * nc;
+  auto y_var = [&](int v, int axis) { return 2 * v + axis; };
+  auto t_var = [&](int c, int axis) { return t_base + 2 * c + axis; };
+
+  // 1. Wedge expressions by walking each fan; closure rows at cut vertices.
+  std::vector<WedgeExpr> wexpr(nw);
+  std::vector<Row> rows;
+  auto coord_row = [&](const WedgeExpr& e, int v, int axis, double s, Row& row) {
+    auto [src, sign] = rotated_coord(e.a, axis);
+    add_to(row, y_var(v, src), s * sign);
+    for (auto [c, b] : e.t) {
+      auto [tsrc, tsign] = rotated_coord(b, axis);
+      add_to(row, t_var(c, tsrc), s * tsign);
+    }
+  };
+  // Anchor first: the first vertex that is used and not a cone.
+  for (int v = 0; v < nv; ++v)
+    if (conn.vertex_halfedge[v] >= 0 && !is_cone[v]) {
+      rows.push_back(Row{{y_var(v, 0), 1.0}});
+      rows.push_back(Row{{y_var(v, 1), 1.0}});
+      break;
+    }
+  for (int v = 0; v < nv; ++v) {
+    const std::vector<int> fan = vertex_fan(conn, v);
+    const int m = static_cast<int>(fan.size());
+    if (m == 0) continue;
+    const bool interior = !conn.vertex_on_boundary[v];
+    int first = 0;
+    bool has_cut = false;
+    for (int i = 0; i < m; ++i)
+      if (cut.edge_is_cut[conn.edge_of[fan[i]]]) {
+        if (!has_cut && interior) first = i;
+        has_cut = true;
+        if (interior) break;
+      }
+    WedgeExpr cur;
+    auto cross_into = [&](int h_from, int h_to) {
+      const int e = conn.edge_of[h_to];
+      if (!cut.edge_is_cut[e]) return;
+      const int c = cut.edge_chain[e];
+      const int hc = cut.edge_chain_halfedge[e];
+      const int r = field.rotation[hc];
+      if (face_of(h_from) == face_of(hc)) {  // left -> right: W' = R^r W + t
+        cur.a += r;
+        for (auto& term : cur.t) term.second += r;
+        cur.t.push_back({c, 0});
+      } else {  // right -> left: W' = R^-r (W - t)
+        cur.a -= r;
+        for (auto& term : cur.t) term.second -= r;
+        cur.t.push_back({c, 2 - r});
+      }
+      cur.a = ((cur.a % 4) + 4) % 4;
+      for (auto& term : cur.t) term.second = ((term.second % 4) + 4) % 4;
+    };
+    for (int j = 0; j < m; ++j) {
+      const int h = fan[(first + j) % m];
+      if (j > 0) cross_into(fan[(first + j - 1) % m], h);
+      const int w = wedges.corner_wedge[h];
+      if (j == 0 || cut.edge_is_cut[conn.edge_of[h]]) wexpr[w] = cur;
+    }
+    if (interior && has_cut) {
+      cross_into(fan[(first + m - 1) % m], fan[first]);
+      for (int axis = 0; axis < 2; ++axis) {
+        Row row;
+        coord_row(cur, v, axis, 1.0, row);
+        add_to(row, y_var(v, axis), -1.0);
+        if (!row.empty()) rows.push_back(std::move(row));
+      }
+    }
+  }
+  // Iso-line rows.
+  iso_axis_.assign(conn.num_edges(), -1);
+  for (int e = 0; e < conn.num_edges(); ++e) {
+    if (!edge_is_iso[e]) continue;
+    const int h = conn.edge_halfedge[e];
+    const int f = face_of(h);
+    const int q = snap_quarter(frames.edge_angle[h] - field.angle[f]);
+    const int axis = (q % 2 == 0) ? 1 : 0;  // along u: v constant; along v: u constant
+    iso_axis_[e] = axis;
+    ++stats_.num_iso_edges;
+    const int wa = wedges.corner_wedge[h], wb = wedges.corner_wedge[next_halfedge(h)];
+    Row row;
+    coord_row(wexpr[wa], wedges.wedge_vertex[wa], axis, 1.0, row);
+    coord_row(wexpr[wb], wedges.wedge_vertex[wb], axis, -1.0, row);
+    if (!row.empty()) rows.push_back(std::move(row));
+  }
+  stats_.num_rows = static_cast<int>(rows.size());
+
+  // 2. Sparse Gauss-Jordan elimination of the rows.
+  std::vector<int> step(nvars, -1);
+  std::vector<Expr> expr(nvars);
+  std::vector<int> order;  // eliminated variables in elimination order
+  for (Row& row : rows) {
+    // Substitute eliminated variables, earliest eliminated first.
+    while (true) {
+      int best = -1;
+      for (const auto& [var, c] : row)
+        if (step[var] >= 0 && (best < 0 || step[var] < step[best])) best = var;
+      if (best < 0) break;
+      const double c = row[best];
+      row.erase(best);
+      for (auto [var, d] : expr[best]) add_to(row, var, c * d);
+    }
+    if (row.empty()) {
+      ++stats_.num_dependent;
+      continue;
+    }
+    // Pivot: largest |coefficient|, then a vertex unknown, then the lowest id.
+    int pivot = -1;
+    double pc = 0;
+    for (const auto& [var, c] : row) {
+      const double a = std::fabs(c);
+      if (pivot < 0 || a > std::fabs(pc) * (1 + 1e-9) ||
+          (a >= std::fabs(pc) * (1 - 1e-9) && var < t_base && pivot >= t_base)) {
+        pivot = var;
+        pc = c;
+      }
+    }
+    Expr ex;
+    for (const auto& [var, c] : row)
+      if (var != pivot) ex.push_back({var, -c / pc});
+    expr[pivot] = std::move(ex);
+    step[pivot] = static_cast<int>(order.size());
+    order.push_back(pivot);
+  }
+  // Back-substitution: final expressions in free variables only.
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    Row full;
+    for (auto [var, c] : expr[*it]) {
+      if (step[var] >= 0) {
+        for (auto [fv, d] : expr[var]) add_to(full, fv, c * d);
+      } else {
+        add_to(full, var, c);
+      }
+    }
+    expr[*it].assign(full.begin(), full.end());
+  }
+
+  // 3. Q: wedge coordinates in the free variables.
+  std::vector<Row> qrows(2 * nw);
+  for (int w = 0; w < nw; ++w)
+    for (int axis = 0; axis < 2; ++axis) {
+      Row direct;
+      coord_row(wexpr[w], wedges.wedge_vertex[w], axis, 1.0, direct);
+      Row& out = qrows[2 * w + axis];
+      for (auto [var, c] : direct) {
+        if (step[var] >= 0) {
+          for (auto [fv, d] : expr[var]) add_to(out, fv, c * d);
+        } else {
+          add_to(out, var, c);
+        }
+      }
+    }
+  std::vector<int> column(nvars, -1);
+  for (const Row& r : qrows)
+    for (const auto& [var, c] : r) column[var] = 0;
+  int ncol = 0;
+  for (int var = 0; var < nvars; ++var)
+    if (column[var] == 0) column[var] = ncol++;
+  stats_.num_free = ncol;
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int i = 0; i < 2 * nw; ++i)
+    for (const auto& [var, c] : qrows[i]) trip.emplace_back(i, column[var], c);
+  q_.resize(2 * nw, ncol);
+  q_.setFromTriplets(trip.begin(), trip.end());
+  q_.makeCompressed();
+  ldlt_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+}
+
+std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, double h) {
+  const int nf = mesh_.num_faces(), nw = wedges_.count();
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(18 * static_cast<size_t>(nf));
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * nw);
+  for (int f = 0; f < nf; ++f) {
+    const auto& p = frames_.corner_xy[f];
+    const double area = frames_.area[f];
+    Vec2 grad[3];
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 d = p[(i + 2) % 3] - p[(i + 1) % 3];
+      grad[i] = (1.0 / (2 * area)) * Vec2{-d.v, d.u};
+    }
+    const double th = field_.angle[f];
+    const Vec2 X{std::cos(th), std::sin(th)}, Y{-std::sin(th), std::cos(th)};
+    const double s = area * face_weight[f];
+    for (int i = 0; i < 3; ++i) {
+      const int wi = wedges_.corner_wedge[3 * f + i];
+      for (int j = 0; j < 3; ++j) {
+        const int wj = wedges_.corner_wedge[3 * f + j];
+        const double k = s * dot(grad[i], grad[j]);
+        trip.emplace_back(2 * wi, 2 * wj, k);
+        trip.emplace_back(2 * wi + 1, 2 * wj + 1, k);
+      }
+      b[2 * wi] += s * h * dot(grad[i], X);
+      b[2 * wi + 1] += s * h * dot(grad[i], Y);
+    }
+  }
+  Eigen::SparseMatrix<double> L(2 * nw, 2 * nw);
+  L.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SparseMatrix<double> K = Eigen::SparseMatrix<double>(q_.transpose()) * L * q_;
+  const Eigen::VectorXd rhs = q_.transpose() * b;
+  if (!analyzed_) {
+    ldlt_->analyzePattern(K);
+    analyzed_ = true;
+  }
+  ldlt_->factorize(K);
+  if (ldlt_->info() != Eigen::Success)
+    throw AlgorithmError("seamless solve: factorization failed (" + std::to_string(K.rows()) +
+                             " unknowns)",
+                         mesh_.source);
+  const Eigen::VectorXd y = ldlt_->solve(rhs);
+  const Eigen::VectorXd x = q_ * y;
+  if (!x.allFinite())
+    throw AlgorithmError("seamless solve: the solution is not finite", mesh_.source);
+  std::vector<Vec2> uv(nw);
+  for (int w = 0; w < nw; ++w) uv[w] = {x[2 * w], x[2 * w + 1]};
+  return uv;
+}
+
+}  // namespace tmq

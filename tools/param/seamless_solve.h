@@ -1,0 +1,73 @@
+// The MIQ Poisson energy with exact seamless constraints (steps 6-7 of the
+// seamless-param recipe), translations continuous (seamless, not integer).
+//
+// Unknowns: (u, v) per wedge (cut-mesh vertex). Energy
+//   sum_f A_f w_f (|grad u - h X_f|^2 + |grad v - h Y_f|^2),
+// X_f the combed field, Y_f = X_f turned by +pi/2, h = 1 / target edge length.
+// Constraints, all exact linear equalities:
+//  * seamless: per cut chain c a translation t_c; for every vertex x on the
+//    chain, uv(right wedge of x) = rotate(uv(left wedge of x), r_c) + t_c;
+//  * iso-lines: every boundary and feature edge keeps one coordinate constant
+//    (the one across the field axis it follows);
+//  * one anchor vertex at (0, 0).
+// They are eliminated exactly: each wedge is written as rotate(Y_v, a) plus a
+// sum of rotated chain translations (walking its vertex's fan from a reference
+// wedge), which leaves as rows the closure of every interior cut vertex, the
+// iso-lines and the anchor. These rows (coefficients 0, +-1, +-1/2) are
+// reduced by sparse Gauss-Jordan elimination on the scalar unknowns; rows that
+// reduce to zero are the dependent ones and are dropped. The result is
+// uv = Q y with y free, and the energy is minimized over y with a sparse
+// Cholesky (LDLT) factorization whose symbolic analysis is reused.
+#pragma once
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <memory>
+#include <vector>
+
+#include "formats/mesh.h"
+#include "tools/param/comb.h"
+#include "tools/param/cut_graph.h"
+#include "tools/param/frames.h"
+
+namespace tmq {
+
+struct SeamlessStats {
+  int num_wedges = 0;
+  int num_chains = 0;
+  int num_rows = 0;        // constraint rows built
+  int num_dependent = 0;   // rows found dependent and dropped
+  int num_free = 0;        // free scalar unknowns after elimination
+  int num_iso_edges = 0;   // boundary + feature edges constrained to iso-lines
+};
+
+class SeamlessSolver {
+ public:
+  // Input: one connected mesh, frames, combed field, cut graph, wedges,
+  // per vertex is_cone, per edge iso (boundary or feature: iso-line constraint).
+  // The references must outlive the solver.
+  SeamlessSolver(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,
+                 const CombedField& field, const CutGraph& cut, const Wedges& wedges,
+                 const std::vector<char>& is_cone, const std::vector<char>& edge_is_iso);
+  ~SeamlessSolver();
+
+  // Minimizes the energy with per-face weights w_f (> 0) and scale h.
+  // Output: per wedge its (u, v). Throws AlgorithmError if the factorization fails.
+  std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
+
+  const SeamlessStats& stats() const { return stats_; }
+  // Per edge: the iso axis of an iso edge (0: u constant, 1: v constant), -1 otherwise.
+  const std::vector<int>& iso_axis() const { return iso_axis_; }
+
+ private:
+  const TriMesh& mesh_;
+  const FaceFrames& frames_;
+  const CombedField& field_;
+  const Wedges& wedges_;
+  SeamlessStats stats_;
+  std::vector<int> iso_axis_;
+  Eigen::SparseMatrix<double> q_;  // (2 #wedges) x #free
+  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
+  bool analyzed_ = false;
+};
+
+}  // namespace tmq
