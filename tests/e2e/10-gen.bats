@@ -1,9 +1,10 @@
 #!/usr/bin/env bats
-# tmq-gen end to end: every family x {unit, random} widths (small size) passes the
-# independent checker (../shared/tools/check_seamless.py) as exactly seamless,
-# flip-free, with the expected cones and aligned boundaries; output is
-# deterministic by --seed; usage errors exit 2. tmq-metrics input is run on the
-# same files when it has been built.
+# tmq-gen end to end: every family x {unit, random} widths (small size) passes
+#  * the independent checker ../shared/tools/check_seamless.py (when present), and
+#  * tmq-metrics input --json (when built),
+# as exactly seamless, flip-free, with the expected cones and aligned boundaries
+# (each test skips only when neither checker is available); output is
+# deterministic by --seed; usage errors exit 2.
 
 load helpers
 
@@ -11,15 +12,68 @@ setup() {
   require_tool tmq-gen
 }
 
-# check_gen FAMILY WIDTHS INTERIOR BOUNDARY GENUS BOUNDARY_LOOPS
+have_check_seamless() { command -v python3 >/dev/null && [[ -f "$CHECK_SEAMLESS" ]]; }
+
+# check_gen FAMILY WIDTHS INTERIOR BOUNDARY GENUS BOUNDARY_LOOPS [FEATURE_EDGES]
 #   INTERIOR / BOUNDARY: expected histograms of cone / boundary-corner valences as
 #   JSON, without the regular valences 4 / 2 (e.g. '{"3": 8}').
 check_gen() {
-  local family=$1 widths=$2 interior=$3 boundary=$4 genus=$5 loops=$6
-  require_check_seamless
+  local family=$1 widths=$2 interior=$3 boundary=$4 genus=$5 loops=$6 features=${7:-0}
+  have_check_seamless || [[ -x "$TMQ_BIN/tmq-metrics" ]] ||
+    skip "neither $CHECK_SEAMLESS nor tmq-metrics is available"
   local obj="$tmpdir/$family-$widths.obj"
   run_tool 0 tmq-gen "$family" --size small --widths "$widths" --seed 17 -o "$obj"
   [[ -s "$obj" ]] || fail "tmq-gen wrote no $obj"
+  if [[ -x "$TMQ_BIN/tmq-metrics" ]]; then
+    check_with_metrics "$obj" "$interior" "$boundary" "$genus" "$loops" "$features"
+  fi
+  if have_check_seamless; then
+    check_with_checker "$obj" "$widths" "$interior" "$boundary" "$genus" "$loops"
+  fi
+}
+
+# tmq-metrics input --json on OBJ: usable, exact, expected cones and corners.
+check_with_metrics() {
+  local obj=$1
+  run_tool 0 tmq-metrics input --json "$obj"
+  echo "$output" >"$obj.metrics.json"
+  run_tool 0 python3 - "$obj.metrics.json" "${@:2}" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+want_int, want_bnd = json.loads(sys.argv[2]), json.loads(sys.argv[3])
+genus, loops, features = int(sys.argv[4]), int(sys.argv[5]), int(sys.argv[6])
+bad = []
+def check(name, ok, got):
+    if not ok: bad.append("%s: got %r" % (name, got))
+check("usable", r["usable"] is True, r["verdict"])
+check("contract_ok", r["contract_ok"] is True, r["contract_ok"])
+check("no defects", r["defects"] == [], r["defects"])
+check("seam residual before sanitization == 0", r["seam_residual_before"] == 0, r["seam_residual_before"])
+check("sanitization moved nothing", r["max_uv_displacement"] == 0, r["max_uv_displacement"])
+check("no folded uv triangles", r["folded_uv_triangles"] == 0, r["folded_uv_triangles"])
+check("no degenerate uv triangles", r["degenerate_uv_triangles"] == 0, r["degenerate_uv_triangles"])
+check("cones " + json.dumps(want_int), r["cones_by_valence"] == want_int, r["cones_by_valence"])
+check("boundary corners " + json.dumps(want_bnd), r["boundary_corners_by_valence"] == want_bnd,
+      r["boundary_corners_by_valence"])
+check("Poincare-Hopf", r["poincare_hopf_sum"] == r["poincare_hopf_expected"],
+      (r["poincare_hopf_sum"], r["poincare_hopf_expected"]))
+check("holonomy", r["holonomy_valence_mismatches"] == 0, r["holonomy_valence_mismatches"])
+check("one component of genus %d" % genus,
+      len(r["components"]) == 1 and r["components"][0]["genus"] == genus, r["components"])
+check("%d boundary loops" % loops, r["boundary_loops"] == loops, r["boundary_loops"])
+check("boundary aligned", r["boundary_max_misalignment"] == 0 and r["unaligned_edges"] == 0,
+      (r["boundary_max_misalignment"], r["unaligned_edges"]))
+check("%d feature edges" % features, r["feature_edges"] == features, r["feature_edges"])
+check("nothing welded", r["welded_vertices"] == 0, r["welded_vertices"])
+if bad:
+    print("tmq-metrics input disagrees:\n  " + "\n  ".join(bad))
+    sys.exit(1)
+EOF
+}
+
+# check_seamless.py --json on OBJ: seamless to 1e-12, flip-free, expected cones.
+check_with_checker() {
+  local obj=$1 widths=$2 interior=$3 boundary=$4 genus=$5 loops=$6
   run_tool 0 python3 "$CHECK_SEAMLESS" --json "$obj"
   echo "$output" >"$obj.json"
   run_tool 0 python3 - "$obj.json" "$widths" "$interior" "$boundary" "$genus" "$loops" <<'EOF'
@@ -65,9 +119,6 @@ if bad:
     print("check_seamless.py disagrees:\n  " + "\n  ".join(bad))
     sys.exit(1)
 EOF
-  if [[ -x "$TMQ_BIN/tmq-metrics" ]]; then
-    run_tool 0 tmq-metrics input "$obj"
-  fi
 }
 
 @test "cube unit: 8 valence-3 cones, integer-grid map" {
@@ -107,10 +158,10 @@ EOF
   check_gen disk random '{}' '{"1": 5, "3": 1}' 0 1
 }
 @test "feature unit: cube with 12 feature curves" {
-  check_gen feature unit '{"3": 8}' '{}' 0 0
+  check_gen feature unit '{"3": 8}' '{}' 0 0 72
 }
 @test "feature random" {
-  check_gen feature random '{"3": 8}' '{}' 0 0
+  check_gen feature random '{"3": 8}' '{}' 0 0 72
 }
 @test "sphere unit: geodesic sphere split, 122 cones" {
   check_gen sphere unit '{"3": 80, "5": 12, "6": 30}' '{}' 0 0
@@ -201,13 +252,12 @@ EOF
   [[ "$stderr" == *"$tmpdir/no/such/dir/c.obj"* ]] || fail "stderr: $stderr"
 }
 
-@test "tmq-metrics input accepts every family (unit and random widths)" {
-  [[ -x "$TMQ_BIN/tmq-metrics" ]] || skip "tmq-metrics not built yet: only check_seamless.py was used"
-  local f w
+@test "tmq-metrics input accepts the medium model of every family (random widths)" {
+  require_tool tmq-metrics
+  local f
   for f in cube torus icosa genus2 box disk feature sphere; do
-    for w in unit random; do
-      run_tool 0 tmq-gen "$f" --widths "$w" --seed 9 -o "$tmpdir/$f-$w.obj"
-      run_tool 0 tmq-metrics input "$tmpdir/$f-$w.obj"
-    done
+    run_tool 0 tmq-gen "$f" --size medium --widths random --seed 9 -o "$tmpdir/$f.obj"
+    run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
+    [[ "$output" == *'"usable": true'* ]] || fail "$f medium: $output"
   done
 }
