@@ -53,16 +53,19 @@ STEPS=(
   "gen large genus2  | tmq-gen           |               | measure 'tmq-gen genus2 --size large (202500 tri)' tmq-gen genus2 --size large -o genus2.obj"
   "input large       | tmq-metrics input | large.obj     | measure 'tmq-metrics input large.obj' tmq-metrics input large.obj -o large.input.txt"
   "input horse       | tmq-metrics input | horse.obj     | measure 'tmq-metrics input horse (6000 tri)' tmq-metrics input horse.obj -o horse.input.txt"
+  "param rocker arm  | tmq-param         | rocker.obj    | measure 'tmq-param rocker-arm (20088 tri)' tmq-param rocker.obj -o rocker-param.obj"
 )
 
 [[ -n "$OUT" && "$OUT" != / ]] || { echo "bench: refusing BENCH_OUT='$OUT'" >&2; exit 2; }
 rm -rf "$OUT"
 mkdir -p "$OUT"
-if [[ -f "$HORSE" ]]; then
-  ln -s "$HORSE" "$OUT/horse.obj"
-else
-  echo "bench: shared data not found at $HORSE: the horse steps are skipped"
-fi
+for link in "horse.obj:$HORSE" "rocker.obj:$SHARED_DATA/plain/rocker-arm.obj"; do
+  if [[ -f "${link#*:}" ]]; then
+    ln -s "${link#*:}" "$OUT/${link%%:*}"
+  else
+    echo "bench: shared data not found at ${link#*:}: the steps that need ${link%%:*} are skipped"
+  fi
+done
 printf 'step\truns\tmean_s\tsd_s\tmax_rss_mb\n' >"$OUT/results.tsv"
 echo "bench: tools from $TMQ_BIN, $BENCH_RUNS runs per step, $(nproc) CPU(s), output in $OUT"
 if run_steps "$OUT" "${STEPS[@]}"; then rc=0; else rc=1; fi

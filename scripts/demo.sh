@@ -4,13 +4,17 @@
 # "not yet available"; the script exits 0 only if every step that could run passed.
 #
 # Environment: TMQ_BIN (default <repo>/bin), DEMO_OUT (default <repo>/out/demo),
-# DEMO_ALPHA (default 15 degrees), DEMO_MODEL (the tmq-gen arguments of the model).
+# DEMO_ALPHA (default 15 degrees), DEMO_MODEL (the tmq-gen arguments of the model),
+# DEMO_PLAIN (a plain mesh for tmq-param; default the shared rocker arm, 5000 faces).
 # To add a stage: append a line to STEPS (format: scripts/steps.bash).
 set -uo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 TMQ_BIN="${TMQ_BIN:-$REPO/bin}"
 OUT="${DEMO_OUT:-$REPO/out/demo}"
 ALPHA="${DEMO_ALPHA:-15}"
+SHARED_DATA="${SHARED_DATA:-$REPO/../shared/data}"
+# A real plain mesh for the tmq-param steps (skipped when the shared data is absent).
+PLAIN="${DEMO_PLAIN:-$SHARED_DATA/plain/rocker-arm2500.obj}"
 # Default model: Catmull-Clark-split icosahedron, 1080 triangles, 32 cones
 # (20 of valence 3, 12 of valence 5), random strip widths (not an integer-grid map).
 MODEL="${DEMO_MODEL:-icosa --n 3 --widths random --seed 1}"
@@ -25,11 +29,18 @@ STEPS=(
   "quantize       | tmq-quantize solve    | model.tmesh     | tmq-quantize emit model.tmesh -o model.lp && tmq-quantize solve model.tmesh -o quantized.tmesh"
   "embed          | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj -o layout"
   "layout report  | tmq-metrics layout    | layout          | tmq-metrics layout layout -o layout.txt && cat layout.txt"
+  "param plain    | tmq-param             | plain.obj       | tmq-param --stats plain.obj -o plain-param.obj"
+  "param report   | tmq-metrics input     | plain-param.obj | tmq-metrics input plain-param.obj -o plain-param.txt"
 )
 
 [[ -n "$OUT" && "$OUT" != / ]] || { echo "demo: refusing DEMO_OUT='$OUT'" >&2; exit 2; }
 rm -rf "$OUT"
 mkdir -p "$OUT"
+if [[ -f "$PLAIN" ]]; then
+  ln -s "$PLAIN" "$OUT/plain.obj"
+else
+  echo "demo: plain mesh not found at $PLAIN: the tmq-param steps are skipped"
+fi
 echo "demo: model 'tmq-gen $MODEL', alpha $ALPHA, tools from $TMQ_BIN, output in $OUT"
 if run_steps "$OUT" "${STEPS[@]}"; then rc=0; else rc=1; fi
 echo "demo: files in $OUT:"
