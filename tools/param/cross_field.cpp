@@ -1,5 +1,7 @@
 #include "tools/param/cross_field.h"
 
+#include "tools/param/eigen_config.h"  // before Eigen
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <cmath>
@@ -13,8 +15,6 @@ namespace tmq {
 
 namespace {
 
-using Triplet = Eigen::Triplet<double>;
-using SpMat = Eigen::SparseMatrix<double>;
 
 double edge_weight(const FaceFrames& fr, int h, int t) {
   const int f = face_of(h);
@@ -29,14 +29,6 @@ double hash_unit(uint64_t i) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;
   return static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
-// Adds the complex entry c at block (i, j) of the real 2x2-block matrix.
-void add_block(std::vector<Triplet>& t, int i, int j, std::complex<double> c) {
-  t.emplace_back(2 * i, 2 * j, c.real());
-  t.emplace_back(2 * i, 2 * j + 1, -c.imag());
-  t.emplace_back(2 * i + 1, 2 * j, c.imag());
-  t.emplace_back(2 * i + 1, 2 * j + 1, c.real());
 }
 
 }  // namespace
@@ -76,38 +68,34 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
     out.energy = cross_field_energy(mesh, conn, frames, out.angle);
     return out;
   }
-  std::vector<Triplet> trip;
-  trip.reserve(24 * static_cast<size_t>(nf));
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
-  Eigen::VectorXd mass(2 * n);
+  using Complex = std::complex<double>;
+  std::vector<Eigen::Triplet<Complex>> trip;
+  trip.reserve(5 * static_cast<size_t>(nf));
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(n);
+  Eigen::VectorXd mass(n);
   double trace_a = 0, trace_m = 0;
   for (int f = 0; f < nf; ++f)
     if (index[f] >= 0) {
-      mass[2 * index[f]] = mass[2 * index[f] + 1] = frames.area[f];
-      trace_m += 2 * frames.area[f];
+      mass[index[f]] = frames.area[f];
+      trace_m += frames.area[f];
     }
   for (int h = 0; h < 3 * nf; ++h) {
     const int t = conn.twin[h];
     if (t < h) continue;
     const int f = face_of(h), g = face_of(t);
     const double w = edge_weight(frames, h, t);
-    const std::complex<double> rho = std::polar(1.0, 4 * frames.transport_angle(h, conn.twin));
+    const Complex rho = std::polar(1.0, 4 * frames.transport_angle(h, conn.twin));
     // w |rho u_f - u_g|^2 = w|u_f|^2 + w|u_g|^2 - 2 Re(conj(u_g) w rho u_f)
     const int i = index[f], j = index[g];
-    if (i >= 0) add_block(trip, i, i, w), trace_a += 2 * w;
-    if (j >= 0) add_block(trip, j, j, w), trace_a += 2 * w;
+    if (i >= 0) trip.emplace_back(i, i, w), trace_a += w;
+    if (j >= 0) trip.emplace_back(j, j, w), trace_a += w;
     if (i >= 0 && j >= 0) {
-      add_block(trip, j, i, -w * rho);
-      add_block(trip, i, j, -w * std::conj(rho));
+      trip.emplace_back(j, i, -w * rho);
+      trip.emplace_back(i, j, -w * std::conj(rho));
     } else if (i >= 0 && j < 0) {
-      // gradient in u_f of -2 Re(conj(u_g) w rho u_f): rhs += w conj(rho) u_g
-      const std::complex<double> r = w * std::conj(rho) * fixed_u[g];
-      rhs[2 * i] += r.real();
-      rhs[2 * i + 1] += r.imag();
+      rhs[i] += w * std::conj(rho) * fixed_u[g];
     } else if (j >= 0 && i < 0) {
-      const std::complex<double> r = w * rho * fixed_u[f];
-      rhs[2 * j] += r.real();
-      rhs[2 * j + 1] += r.imag();
+      rhs[j] += w * rho * fixed_u[f];
     }
   }
   const double kappa = trace_m > 0 ? trace_a / trace_m : 1.0;
@@ -118,53 +106,49 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
     const double s = options.curvature_weight * kappa;
     for (int f = 0; f < nf; ++f)
       if (index[f] >= 0) {
-        const int i = index[f];
-        trip.emplace_back(2 * i, 2 * i, s * frames.area[f]);
-        trip.emplace_back(2 * i + 1, 2 * i + 1, s * frames.area[f]);
-        rhs[2 * i] += s * frames.area[f] * q[f].real();
-        rhs[2 * i + 1] += s * frames.area[f] * q[f].imag();
+        trip.emplace_back(index[f], index[f], s * frames.area[f]);
+        rhs[index[f]] += s * frames.area[f] * q[f];
       }
   }
   if (eigen) {
     // Small shift: A itself is singular when a parallel field exists.
     const double shift = 1e-9 * kappa;
-    for (int i = 0; i < 2 * n; ++i) trip.emplace_back(i, i, shift * mass[i]);
+    for (int i = 0; i < n; ++i) trip.emplace_back(i, i, shift * mass[i]);
   }
-  SpMat A(2 * n, 2 * n);
+  Eigen::SparseMatrix<Complex> A(n, n);
   A.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<SpMat> solver;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>> solver;
   solver.compute(A);
   if (solver.info() != Eigen::Success)
     throw AlgorithmError("cross field: factorization of the power-field matrix failed (" +
-                             std::to_string(2 * n) + " unknowns)",
+                             std::to_string(n) + " unknowns)",
                          mesh.source);
-  Eigen::VectorXd x;
+  Eigen::VectorXcd x;
   if (!eigen) {
     x = solver.solve(rhs);
   } else {
     out.eigen = true;
-    x.resize(2 * n);
-    for (int i = 0; i < 2 * n; ++i) x[i] = hash_unit(static_cast<uint64_t>(i));
-    auto mnorm = [&](const Eigen::VectorXd& y) {
-      return std::sqrt(y.dot(mass.cwiseProduct(y)));
+    x.resize(n);
+    for (int i = 0; i < n; ++i)
+      x[i] = Complex(hash_unit(2 * static_cast<uint64_t>(i)),
+                     hash_unit(2 * static_cast<uint64_t>(i) + 1));
+    auto mnorm = [&](const Eigen::VectorXcd& y) {
+      return std::sqrt((y.cwiseAbs2().cwiseProduct(mass)).sum());
     };
     x /= mnorm(x);
     for (int it = 0; it < options.max_iterations; ++it) {
-      Eigen::VectorXd y = solver.solve(mass.cwiseProduct(x));
+      Eigen::VectorXcd y = solver.solve(mass.cast<Complex>().cwiseProduct(x));
       y /= mnorm(y);
       const double change = mnorm(y - x);
       x = y;
       out.iterations = it + 1;
-      if (change < 1e-10) break;
+      if (change < 1e-8) break;
     }
   }
   if (solver.info() != Eigen::Success || !x.allFinite())
     throw AlgorithmError("cross field: the power-field solve failed", mesh.source);
   for (int f = 0; f < nf; ++f)
-    if (index[f] >= 0) {
-      const int i = index[f];
-      out.angle[f] = std::atan2(x[2 * i + 1], x[2 * i]) / 4;
-    }
+    if (index[f] >= 0) out.angle[f] = std::arg(x[index[f]]) / 4;
   out.energy = cross_field_energy(mesh, conn, frames, out.angle);
   return out;
 }

@@ -39,7 +39,7 @@ double face_distortion(const FaceFrames& frames, const Wedges& wedges,
 }
 
 StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
-                                       const Connectivity& conn, const FaceFrames& frames,
+                                       const Connectivity& /*conn*/, const FaceFrames& frames,
                                        const Wedges& wedges, double h,
                                        const StiffeningOptions& options) {
   const int nf = mesh.num_faces();
@@ -55,24 +55,18 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
       best.best_round = round;
     }
     if (best.flipped.empty() || round == options.max_rounds) break;
-    // Raise the weights by the distortion of the current solution, then
-    // spread them a little to the neighbours.
+    // Raise the weights multiplicatively by the distortion of the current
+    // solution (flipped faces have the largest), then rescale so that the
+    // smallest weight is 1; the ratio is capped at 1e8 for the conditioning.
     const std::vector<Vec2>& cur = best.best_round == round ? best.uv : uv;
-    std::vector<double> raised(nf);
+    double lowest = 0;
     for (int f = 0; f < nf; ++f) {
       double d = face_distortion(frames, wedges, cur, f, h);
       if (!std::isfinite(d)) d = 10;
-      raised[f] = weight[f] + options.strength * std::min(d, 10.0);
+      weight[f] *= 1 + options.strength * std::min(d, 10.0);
+      lowest = f == 0 ? weight[f] : std::min(lowest, weight[f]);
     }
-    for (int f = 0; f < nf; ++f) {
-      double sum = raised[f];
-      int n = 1;
-      for (int k = 0; k < 3; ++k) {
-        const int t = conn.twin[3 * f + k];
-        if (t >= 0) sum += raised[face_of(t)], ++n;
-      }
-      weight[f] = std::max(raised[f], sum / n);
-    }
+    for (double& w : weight) w = std::min(w / lowest, 1e8);
   }
   return best;
 }

@@ -2,6 +2,8 @@
 // removes them (step 8 of the seamless-param recipe): the weights w_f of the
 // faces with a large distortion (flipped ones most) are raised and the
 // Poisson problem is solved again, a few rounds, keeping the best result.
+// (Bommes et al. 2009 add strength * distortion; a multiplicative update
+// removes the last flips near cones in fewer rounds on the models tried.)
 #pragma once
 #include <vector>
 
@@ -26,7 +28,7 @@ double face_distortion(const FaceFrames& frames, const Wedges& wedges,
 
 struct StiffeningOptions {
   int max_rounds = 10;    // solves after the first one
-  double strength = 1.0;  // w_f += strength * distortion each round
+  double strength = 3.0;  // w_f *= 1 + strength * min(distortion, 10) each round
 };
 
 struct StiffeningResult {

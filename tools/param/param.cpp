@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -80,6 +82,12 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
     } else if (cones.valence[v] != 4) {
       ++stats.cones[cones.valence[v]];
     }
+  }
+  if (std::getenv("TMQ_PARAM_DEBUG")) {
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (cones.is_cone[v] || (conn.vertex_on_boundary[v] && cones.valence[v] != 2))
+        std::fprintf(stderr, "debug: cone vertex %d valence %d%s\n", comp.vertex_id[v],
+                     cones.valence[v], conn.vertex_on_boundary[v] ? " (boundary)" : "");
   }
   clock.lap("cones");
   const CutGraph cut = compute_cut_graph(mesh, conn, cones.is_cone);
@@ -210,6 +218,15 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   clock.lap("clean-up");
   result.mesh = input;
   result.mesh.uvs.assign(3 * input.num_faces(), Vec2{});
+  // Every feature edge (detected or from `l` lines) is written as an `l` line.
+  result.mesh.feature_edges.clear();
+  result.mesh.feature_line.clear();
+  for (int e = 0; e < conn.num_edges(); ++e)
+    if (feature[e]) {
+      const int h = conn.edge_halfedge[e];
+      result.mesh.feature_edges.push_back(
+          {input.faces[face_of(h)][h % 3], input.faces[face_of(h)][(h % 3 + 1) % 3]});
+    }
   for (const Component& comp : comps) {
     ComponentResult cr = parametrize_component(comp, options, stats.h, stats, clock);
     for (size_t i = 0; i < comp.face_id.size(); ++i)

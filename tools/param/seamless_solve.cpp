@@ -1,7 +1,12 @@
 #include "tools/param/seamless_solve.h"
 
+#include "tools/param/eigen_config.h"  // before Eigen
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -255,20 +260,31 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, 
       b[2 * wi + 1] += s * h * dot(grad[i], Y);
     }
   }
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&](const char* what) {
+    if (!std::getenv("TMQ_PARAM_DEBUG")) return;
+    auto t1 = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "debug: solve %s %.3fs\n", what, std::chrono::duration<double>(t1 - t0).count());
+    t0 = t1;
+  };
   Eigen::SparseMatrix<double> L(2 * nw, 2 * nw);
   L.setFromTriplets(trip.begin(), trip.end());
   Eigen::SparseMatrix<double> K = Eigen::SparseMatrix<double>(q_.transpose()) * L * q_;
   const Eigen::VectorXd rhs = q_.transpose() * b;
+  lap("assemble");
   if (!analyzed_) {
     ldlt_->analyzePattern(K);
     analyzed_ = true;
   }
+  lap("analyze");
   ldlt_->factorize(K);
+  lap("factorize");
+  if (std::getenv("TMQ_PARAM_DEBUG")) std::fprintf(stderr, "debug: K %d nnz %ld, Q nnz %ld, L nnz %ld\n", (int)K.rows(), (long)K.nonZeros(), (long)q_.nonZeros(), (long)ldlt_->matrixL().nestedExpression().nonZeros());
   if (ldlt_->info() != Eigen::Success)
     throw AlgorithmError("seamless solve: factorization failed (" + std::to_string(K.rows()) +
                              " unknowns)",
                          mesh_.source);
-  const Eigen::VectorXd y = ldlt_->solve(rhs);
+  Eigen::VectorXd y = ldlt_->solve(rhs);
   const Eigen::VectorXd x = q_ * y;
   if (!x.allFinite())
     throw AlgorithmError("seamless solve: the solution is not finite", mesh_.source);

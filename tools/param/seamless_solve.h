@@ -19,6 +19,8 @@
 // uv = Q y with y free, and the energy is minimized over y with a sparse
 // Cholesky (LDLT) factorization whose symbolic analysis is reused.
 #pragma once
+#include "tools/param/eigen_config.h"  // before Eigen
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <memory>
