@@ -327,33 +327,7 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
                  ")); this happens when the rotations around a handle do not close up: "
                  "re-parametrize the mesh");
   }
-  // ---- 4. corner UVs from one reference corner per vertex
-  std::vector<Vec2> ref(nv);
-  std::vector<char> ref_fixed(nv, 0);
-  std::vector<Vec2>& uv = mesh.uvs;
-  auto propagate = [&](int v) {
-    const int n = fans.size(v);
-    const int* fh = fans.of(v);
-    Vec2 p = ref[v];
-    uv[fh[0]] = p;
-    for (int i = 0; i + 1 < n; ++i) {
-      p = trans(prev_halfedge(fh[i])).apply(p);
-      uv[fh[i + 1]] = p;
-    }
-  };
-  for (int v = 0; v < nv; ++v) {
-    if (conn.vertex_halfedge[v] < 0) continue;
-    const int h0 = conn.vertex_halfedge[v];
-    if (!conn.vertex_on_boundary[v] && S.fan_rotation[v] != 0) {
-      ref[v] = fixed_point(holonomy(v));
-      ref_fixed[v] = 1;
-    } else {
-      ref[v] = round_to(uv_in[h0], g);
-    }
-    propagate(v);
-  }
-
-  // ---- 5. boundary and feature alignment
+  // ---- 5a. boundary and feature edges: which are aligned (checked on the input UVs)
   S.edge_is_feature.assign(ne, 0);
   if (!mesh.feature_edges.empty()) {
     std::unordered_map<uint64_t, int> edge_by_pair;
@@ -423,14 +397,62 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
          "only report it";
     defect(ExitCode::parametrization, s);
   }
-  if (!aligned.empty()) {
+
+  // ---- 4 + 5b. corner UVs from one reference corner per vertex, then exact
+  // snapping of the aligned edges. Re-runnable: the repair below changes
+  // translations and runs it again.
+  std::vector<Vec2> ref(nv);
+  std::vector<char> ref_fixed(nv, 0);
+  std::vector<Vec2>& uv = mesh.uvs;
+  auto propagate = [&](int v) {
+    const int n = fans.size(v);
+    const int* fh = fans.of(v);
+    Vec2 p = ref[v];
+    uv[fh[0]] = p;
+    for (int i = 0; i + 1 < n; ++i) {
+      p = trans(prev_halfedge(fh[i])).apply(p);
+      uv[fh[i + 1]] = p;
+    }
+  };
+  std::vector<char> in_constraint(nv, 0);
+  for (const Aligned& al : aligned) {
+    in_constraint[vertex_at(mesh, al.h)] = 1;
+    in_constraint[vertex_at(mesh, next_halfedge(al.h))] = 1;
+  }
+  // coordinate X of T(ref) = s * ref[axis'] + t[X]
+  auto coord = [](const Transition& T, int X, int& sg, int& ax, double& o) {
+    switch (T.r) {
+      case 0: sg = 1; ax = X; break;
+      case 1: sg = X == 0 ? -1 : 1; ax = 1 - X; break;
+      case 2: sg = -1; ax = X; break;
+      default: sg = X == 0 ? 1 : -1; ax = 1 - X; break;
+    }
+    o = T.t[X];
+  };
+  // A constraint that cannot hold with the current translations.
+  struct Conflict {
+    size_t index;   // in `aligned`
+    int node;       // (vertex, axis) node of its corner a
+    double amount;  // cycle: the shift around the loop; tie: the difference of the two values
+    bool cycle;
+    std::string text;
+  };
+  std::vector<int> node_root(2 * nv, -1);
+  auto place_and_snap = [&](std::vector<Conflict>& conflicts) {
+    conflicts.clear();
+    for (int v = 0; v < nv; ++v) {
+      if (conn.vertex_halfedge[v] < 0) continue;
+      if (!conn.vertex_on_boundary[v] && S.fan_rotation[v] != 0) {
+        ref[v] = fixed_point(holonomy(v));
+        ref_fixed[v] = 1;
+      } else {
+        ref[v] = round_to(uv_in[conn.vertex_halfedge[v]], g);
+      }
+      propagate(v);
+    }
+    if (aligned.empty()) return;
     // corner transitions from the reference chart: P[corner]
     std::vector<Transition> P(nh);
-    std::vector<char> in_constraint(nv, 0);
-    for (const Aligned& a : aligned) {
-      in_constraint[vertex_at(mesh, a.h)] = 1;
-      in_constraint[vertex_at(mesh, next_halfedge(a.h))] = 1;
-    }
     for (int v = 0; v < nv; ++v) {
       if (!in_constraint[v]) continue;
       const int n = fans.size(v);
@@ -442,102 +464,210 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
         P[fh[i + 1]] = T;
       }
     }
-    // coordinate X of P(ref) = s * ref[axis'] + t[X]
-    auto coord = [](const Transition& T, int X, int& s, int& ax, double& o) {
-      switch (T.r) {
-        case 0: s = 1; ax = X; break;
-        case 1: s = X == 0 ? -1 : 1; ax = 1 - X; break;
-        case 2: s = -1; ax = X; break;
-        default: s = X == 0 ? 1 : -1; ax = 1 - X; break;
-      }
-      o = T.t[X];
-    };
     AxisUnionFind uf(2 * nv);
     std::vector<char> has_fixed(2 * nv, 0);
     std::vector<double> fixed_val(2 * nv, 0);
-    std::vector<std::string> loop_problems;
-    auto fix_root = [&](int root, double value, int edge_h) {
+    auto fix_root = [&](int root, double value, size_t index, int node) {
       if (has_fixed[root] && fixed_val[root] != value) {
-        loop_problems.push_back("edge " + edge_name(mesh, edge_h) + " (" + mesh.describe_face(edge_h / 3) +
-                                ") ties two fixed values " + format_double(fixed_val[root]) + " and " +
-                                format_double(value));
+        const int h = aligned[index].h;
+        conflicts.push_back({index, node, value - fixed_val[root], false,
+                             "edge " + edge_name(mesh, h) + " (" + mesh.describe_face(h / 3) +
+                                 ") joins iso-lines fixed at " + format_double(fixed_val[root]) + " and " +
+                                 format_double(value) + " (cones or closed loops)"});
         return;
       }
       has_fixed[root] = 1;
       fixed_val[root] = value;
     };
-    // cones' coordinates are fixed
-    for (int v = 0; v < nv; ++v)
+    for (int v = 0; v < nv; ++v)  // cones' coordinates are fixed
       if (in_constraint[v] && ref_fixed[v])
         for (int ax = 0; ax < 2; ++ax) {
           has_fixed[2 * v + ax] = 1;
           fixed_val[2 * v + ax] = ref[v][ax];
         }
-    for (const Aligned& a : aligned) {
-      const int ca = a.h, cb = next_halfedge(a.h);
+    for (size_t i = 0; i < aligned.size(); ++i) {
+      const Aligned& al = aligned[i];
+      const int ca = al.h, cb = next_halfedge(al.h);
       const int va = vertex_at(mesh, ca), vb = vertex_at(mesh, cb);
       int sa, axa, sb, axb;
       double oa, ob;
-      coord(P[ca], a.axis, sa, axa, oa);
-      coord(P[cb], a.axis, sb, axb, ob);
+      coord(P[ca], al.axis, sa, axa, oa);
+      coord(P[cb], al.axis, sb, axb, ob);
       // sa x_A + oa = sb x_B + ob  =>  x_A = (sa sb) x_B + sa (ob - oa)
       const int nA = 2 * va + axa, nB = 2 * vb + axb;
-      const int s = sa * sb;
+      const int sab = sa * sb;
       const double o = sa * (ob - oa);
       int S1, S2;
       double O1, O2;
       const int r1 = uf.find(nA, S1, O1), r2 = uf.find(nB, S2, O2);
-      // S1 x_r1 + O1 = s (S2 x_r2 + O2) + o  =>  x_r1 = S1 s S2 x_r2 + S1 (s O2 + o - O1)
-      const int sr = S1 * s * S2;
-      const double orr = S1 * (s * O2 + o - O1);
+      // S1 x_r1 + O1 = sab (S2 x_r2 + O2) + o  =>  x_r1 = sr x_r2 + orr
+      const int sr = S1 * sab * S2;
+      const double orr = S1 * (sab * O2 + o - O1);
       if (r1 == r2) {
         if (sr == 1) {
           if (orr != 0)
-            loop_problems.push_back("the iso-line through " + edge_name(mesh, a.h) + " (" +
-                                    mesh.describe_face(a.h / 3) +
-                                    ") closes a loop of boundary/feature edges whose transitions shift "
-                                    "its iso coordinate by " + format_double(orr));
+            conflicts.push_back({i, nA, orr, true,
+                                 "the iso-line through edge " + edge_name(mesh, al.h) + " (" +
+                                     mesh.describe_face(al.h / 3) +
+                                     ") closes a loop of boundary/feature edges whose transitions shift it by " +
+                                     format_double(orr)});
         } else {
-          fix_root(r1, orr / 2, a.h);  // x = -x + orr
+          fix_root(r1, orr / 2, i, nA);  // x = -x + orr
         }
         continue;
       }
-      // x_r1 = sr x_r2 + orr, i.e. x_r2 = sr x_r1 - sr orr. The smaller root stays
-      // the root, so a class's root is its smallest node (deterministic).
+      // x_r2 = sr x_r1 - sr orr. The smaller root stays the root, so a class's
+      // root is its smallest node (deterministic).
       if (r1 < r2) {
         uf.parent[r2] = r1;
         uf.sign[r2] = sr;
         uf.off[r2] = -sr * orr;
-        if (has_fixed[r2]) fix_root(r1, sr * fixed_val[r2] + orr, a.h);
+        if (has_fixed[r2]) fix_root(r1, sr * fixed_val[r2] + orr, i, nA);
       } else {
         uf.parent[r1] = r2;
         uf.sign[r1] = sr;
         uf.off[r1] = orr;
-        if (has_fixed[r1]) fix_root(r2, sr * (fixed_val[r1] - orr), a.h);
+        if (has_fixed[r1]) fix_root(r2, sr * (fixed_val[r1] - orr), i, nA);
       }
     }
-    if (!loop_problems.empty()) {
-      std::string s = "boundary/feature iso-lines cannot be made exact: ";
-      for (size_t i = 0; i < loop_problems.size() && i < 10; ++i) s += (i ? "; " : "") + loop_problems[i];
-      if (loop_problems.size() > 10) s += "; ...";
-      s += "; re-parametrize with consistently aligned boundaries and features";
-      defect(ExitCode::parametrization, s);
-    }
-    // class values: fixed, or the (grid) value of the smallest member, which is the root
+    // class values: fixed, or the (grid) value of the class's smallest node (its root)
     for (int v = 0; v < nv; ++v) {
-      if (!in_constraint[v] || ref_fixed[v]) continue;
+      if (!in_constraint[v]) continue;
       for (int ax = 0; ax < 2; ++ax) {
-        int s;
+        int sg;
         double o;
-        const int r = uf.find(2 * v + ax, s, o);
-        double xr;
-        if (has_fixed[r]) xr = fixed_val[r];
-        else xr = ref[r / 2][r % 2];  // the root is the class's smallest node; its ref is on the grid
-        ref[v][ax] = s * xr + o;
+        const int r = uf.find(2 * v + ax, sg, o);
+        node_root[2 * v + ax] = r;
+        if (ref_fixed[v]) continue;
+        const double xr = has_fixed[r] ? fixed_val[r] : ref[r / 2][r % 2];
+        ref[v][ax] = sg * xr + o;
       }
     }
     for (int v = 0; v < nv; ++v)
-      if (in_constraint[v]) propagate(v);
+      if (in_constraint[v] && !ref_fixed[v]) propagate(v);
+  };
+
+  // Repair of conflicts. Rounding the translations to the grid can leave a
+  // closed iso-line (a boundary loop around a handle or hole, say) shifted by
+  // a few grid steps when it comes round, or two cones on one iso-line a few
+  // steps apart. A "slide" along a path of interior edges from a vertex of the
+  // conflict to another sink (cone or boundary vertex) adds a translation
+  // delta to every transition crossing the path from its right to its left
+  // side (transported along the path): every vertex inside the path keeps its
+  // holonomy exactly, only the path's two ends (sinks) see the change, and the
+  // faces along the path stretch by delta. delta is solved exactly from the
+  // (linear, +-1 / +-1/2) effect measured with unit trials.
+  auto halfedge_from_to = [&](int a, int b) {
+    for (int i = 0; i < fans.size(a); ++i) {
+      const int h = fans.of(a)[i];
+      if (vertex_at(mesh, next_halfedge(h)) == b) return h;
+    }
+    return -1;
+  };
+  // Adds delta (in the chart of the left face of the path's first edge) along `path`.
+  auto slide = [&](const std::vector<int>& path, Vec2 delta) {
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      const int hl = halfedge_from_to(path[i], path[i + 1]);  // in the left face
+      const int hr = conn.twin[hl];                           // right face -> left face
+      const int e = conn.edge_of[hl];
+      if (hr == conn.edge_halfedge[e]) t_edge[e] = t_edge[e] + delta;
+      else t_edge[e] = t_edge[e] - rotate(delta, rot[hl]);
+      if (i + 2 < path.size()) {
+        // transport delta from left(e_i) to left(e_{i+1}) clockwise around path[i+1]:
+        // the ccw composite C from left(e_{i+1}) to left(e_i), inverted
+        const int p = path[i + 1];
+        const int h_out = halfedge_from_to(p, path[i + 2]);
+        Transition C;
+        int h = h_out;
+        while (h / 3 != hl / 3) {
+          C = C.then(trans(prev_halfedge(h)));
+          h = conn.twin[prev_halfedge(h)];
+        }
+        delta = C.inverse().apply_vector(delta);
+      }
+    }
+  };
+  std::vector<Conflict> conflicts;
+  place_and_snap(conflicts);
+  std::vector<char> class_done(2 * nv, 0);
+  for (int round = 0; !conflicts.empty() && round < 4 * static_cast<int>(aligned.size()) + 8; ++round) {
+    // pick the first conflict that has a sink in its class
+    const Conflict cf = conflicts.front();
+    const int root = node_root[cf.node];
+    std::vector<char> in_class(nv, 0);
+    for (int n = 0; n < 2 * nv; ++n)
+      if (node_root[n] == root) in_class[n / 2] = 1;
+    int start = -1;
+    for (int v = 0; v < nv && start < 0; ++v)
+      if (in_class[v] && is_sink[v]) start = v;
+    if (start < 0) break;
+    // BFS through vertices outside every constraint to the best sink outside the class
+    std::vector<int> from(nv, -2);
+    std::vector<int> q{start};
+    from[start] = -1;
+    int best = -1, best_prio = 9;
+    for (size_t head = 0; head < q.size() && best_prio > 0; ++head) {
+      const int v = q[head];
+      const int n = fans.size(v);
+      const int crossings = conn.vertex_on_boundary[v] ? n - 1 : n;
+      for (int i = 0; i < crossings; ++i) {
+        const int w = vertex_at(mesh, prev_halfedge(fans.of(v)[i]));
+        if (from[w] != -2 || in_class[w]) continue;
+        from[w] = v;
+        if (is_sink[w]) {
+          const int prio = !in_constraint[w] ? 0 : class_done[node_root[2 * w]] || class_done[node_root[2 * w + 1]] ? 2 : 1;
+          if (prio < best_prio) best = w, best_prio = prio;
+          continue;  // paths end at sinks
+        }
+        if (!in_constraint[w]) q.push_back(w);
+      }
+    }
+    if (best < 0) break;
+    std::vector<int> path;
+    for (int v = best; v >= 0; v = from[v]) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    // measure the effect of unit slides on this conflict's amount
+    const std::vector<Vec2> saved = t_edge;
+    auto amount_after = [&](Vec2 d, bool& found) {
+      t_edge = saved;
+      slide(path, d);
+      std::vector<Conflict> c2;
+      place_and_snap(c2);
+      for (const Conflict& x : c2)
+        if (x.index == cf.index) {
+          found = true;
+          return x.amount;
+        }
+      found = false;
+      return 0.0;
+    };
+    bool fu, fv;
+    const double au = amount_after({g, 0}, fu), av = amount_after({0, g}, fv);
+    const double cu = fu ? (au - cf.amount) / g : -cf.amount / g;
+    const double cv = fv ? (av - cf.amount) / g : -cf.amount / g;
+    Vec2 d{};
+    bool ok = false;
+    for (int ax = 0; ax < 2 && !ok; ++ax) {
+      const double c = ax == 0 ? cu : cv;
+      if (c == 0) continue;
+      const double k = -cf.amount / c / g;  // number of grid steps
+      if (k == std::nearbyint(k)) {
+        d[ax] = k * g;
+        ok = true;
+      }
+    }
+    t_edge = saved;
+    if (!ok) break;
+    slide(path, d);
+    class_done[root] = 1;
+    place_and_snap(conflicts);
+  }
+  if (!conflicts.empty()) {
+    std::string s = "boundary/feature iso-lines cannot be made exact: ";
+    for (size_t i = 0; i < conflicts.size() && i < 10; ++i) s += (i ? "; " : "") + conflicts[i].text;
+    if (conflicts.size() > 10) s += "; ...";
+    s += "; re-parametrize with consistently aligned boundaries and features";
+    defect(ExitCode::parametrization, s);
   }
 
   // displacement
