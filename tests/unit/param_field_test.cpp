@@ -1,0 +1,215 @@
+// tmq-param: frames, power cross field, cones, cut graph (tools/param/).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "formats/connectivity.h"
+#include "tests/unit/param_meshes.h"
+#include "tools/param/comb.h"
+#include "tools/param/cones.h"
+#include "tools/param/cross_field.h"
+#include "tools/param/cut_graph.h"
+#include "tools/param/features.h"
+#include "tools/param/frames.h"
+
+namespace tmq {
+namespace {
+
+struct FieldRun {
+  TriMesh mesh;
+  Connectivity conn;
+  FaceFrames frames;
+  std::vector<char> feature;
+  FieldConstraints constraints;
+  CrossField field;
+  ConeSet cones;
+};
+
+FieldRun run_field(TriMesh mesh, const FeatureOptions& fo = {}, double curvature_weight = 0) {
+  FieldRun r;
+  r.mesh = std::move(mesh);
+  r.conn = build_connectivity(r.mesh);
+  r.frames = compute_face_frames(r.mesh);
+  r.feature = detect_feature_edges(r.mesh, r.conn, r.frames, fo);
+  r.constraints = alignment_constraints(r.mesh, r.conn, r.frames, r.feature);
+  CrossFieldOptions cfo;
+  cfo.curvature_weight = curvature_weight;
+  r.field = compute_cross_field(r.mesh, r.conn, r.frames, r.constraints, cfo);
+  r.cones = compute_cones(r.mesh, r.conn, r.frames, r.field.angle);
+  return r;
+}
+
+double total_edge_weight(const FieldRun& r) {
+  // sum of w_e = 3|e|^2 / (A_f + A_g) over interior edges: the energy scale
+  double s = 0;
+  for (int h = 0; h < 3 * r.mesh.num_faces(); ++h) {
+    const int t = r.conn.twin[h];
+    if (t < h) continue;
+    const int f = face_of(h);
+    const Vec2 d = r.frames.corner_xy[f][(h % 3 + 1) % 3] - r.frames.corner_xy[f][h % 3];
+    s += 3 * dot(d, d) / (r.frames.area[f] + r.frames.area[face_of(t)]);
+  }
+  return s;
+}
+
+TEST(ParamFrames, OrthonormalAndTransportMatchesSharedEdge) {
+  const TriMesh m = test::subdivided_cube(2);
+  const Connectivity c = build_connectivity(m);
+  const FaceFrames fr = compute_face_frames(m);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    EXPECT_NEAR(dot(fr.e1[f], fr.e2[f]), 0, 1e-12);
+    EXPECT_NEAR(norm(fr.e2[f]), 1, 1e-12);
+    EXPECT_NEAR(dot(fr.normal[f], fr.e1[f]), 0, 1e-12);
+  }
+  // Transporting the direction of the shared edge gives its direction in the other face.
+  for (int h = 0; h < 3 * m.num_faces(); ++h) {
+    const int t = c.twin[h];
+    const double moved = fr.edge_angle[h] + fr.transport_angle(h, c.twin);
+    EXPECT_NEAR(wrap_angle(moved - (fr.edge_angle[t] + M_PI)), 0, 1e-12);
+  }
+}
+
+TEST(ParamCrossField, SubdividedCubeHasEightValence3ConesAndNearZeroEnergy) {
+  for (int n : {1, 3, 6}) {
+    const FieldRun r = run_field(test::subdivided_cube(n));
+    EXPECT_TRUE(r.field.eigen);
+    EXPECT_EQ(r.cones.num_cones, 8) << "n = " << n;
+    int valence3 = 0;
+    for (int v = 0; v < r.mesh.num_vertices(); ++v) valence3 += r.cones.is_cone[v] && r.cones.valence[v] == 3;
+    EXPECT_EQ(valence3, 8);
+    // Exactly the cube corners.
+    for (int v = 0; v < r.mesh.num_vertices(); ++v) {
+      const Vec3 p = r.mesh.positions[v];
+      const bool corner = std::fabs(std::fabs(p.x) - 1) < 1e-12 && std::fabs(std::fabs(p.y) - 1) < 1e-12 &&
+                          std::fabs(std::fabs(p.z) - 1) < 1e-12;
+      EXPECT_EQ(static_cast<bool>(r.cones.is_cone[v]), corner) << "vertex " << v;
+    }
+    // A wrong transport sign gives an energy of the order of the weights.
+    EXPECT_LT(r.field.energy, 1e-8 * total_edge_weight(r)) << "n = " << n;
+    EXPECT_EQ(r.cones.index_sum, 4 * 2);
+    EXPECT_LT(r.cones.max_index_deviation, 1e-9);
+  }
+}
+
+TEST(ParamCrossField, CurvatureAlignedTorusHasNoCones) {
+  // The smoothest field of a torus of revolution has cone pairs (its parallels
+  // curve geodesically); aligned to the principal directions it has none.
+  for (auto [n, m] : {std::pair{24, 8}, std::pair{40, 12}}) {
+    const FieldRun r = run_field(test::torus(n, m), {}, 1.0);
+    EXPECT_FALSE(r.field.eigen);
+    EXPECT_EQ(r.cones.num_cones, 0) << n << "x" << m;
+    EXPECT_EQ(r.cones.euler_characteristic, 0);
+    EXPECT_EQ(r.cones.index_sum, 0);
+    // the field follows the parallels / meridians: the direction of the ring
+    // edges (i -> i+1) is on a field axis
+    double worst = 0;
+    for (int f = 0; f < r.mesh.num_faces(); f += 2) {
+      const double rel = r.frames.edge_angle[3 * f] - r.field.angle[f];
+      worst = std::max(worst, std::fabs(rel - M_PI / 2 * std::round(rel / (M_PI / 2))));
+    }
+    EXPECT_LT(worst, 0.2) << n << "x" << m;
+  }
+}
+
+TEST(ParamCrossField, SmoothestTorusFieldSatisfiesPoincareHopf) {
+  const FieldRun r = run_field(test::torus(24, 8));
+  EXPECT_TRUE(r.field.eigen);
+  EXPECT_EQ(r.cones.index_sum, 0);
+  int below = 0, above = 0;
+  for (int v = 0; v < r.mesh.num_vertices(); ++v) {
+    if (!r.cones.is_cone[v]) continue;
+    (r.cones.valence[v] < 4 ? below : above) += 1;
+  }
+  EXPECT_GT(below, 0);
+  EXPECT_GT(above, 0);
+}
+
+TEST(ParamCrossField, DeterministicAndSeedFree) {
+  const FieldRun a = run_field(test::torus(20, 7));
+  const FieldRun b = run_field(test::torus(20, 7));
+  ASSERT_EQ(a.field.angle.size(), b.field.angle.size());
+  for (size_t i = 0; i < a.field.angle.size(); ++i) EXPECT_EQ(a.field.angle[i], b.field.angle[i]);
+}
+
+TEST(ParamCrossField, DiskIsBoundaryAlignedWithFourCorners) {
+  const FieldRun r = run_field(test::square_disk(10));
+  EXPECT_FALSE(r.field.eigen);
+  EXPECT_GT(r.constraints.num_fixed, 0);
+  EXPECT_EQ(r.cones.num_cones, 0);
+  EXPECT_EQ(r.cones.num_boundary_corners, 4);
+  for (int v = 0; v < r.mesh.num_vertices(); ++v) {
+    if (!r.conn.vertex_on_boundary[v]) continue;
+    const Vec3 p = r.mesh.positions[v];
+    const bool corner = (p.x == 0 || p.x == 1) && (p.y == 0 || p.y == 1);
+    EXPECT_EQ(r.cones.valence[v], corner ? 1 : 2) << "vertex " << v;
+  }
+  EXPECT_EQ(r.cones.index_sum, 4 * 1);
+  // Boundary faces follow their boundary edge.
+  for (int h = 0; h < 3 * r.mesh.num_faces(); ++h) {
+    if (r.conn.twin[h] >= 0) continue;
+    const double rel = r.frames.edge_angle[h] - r.field.angle[face_of(h)];
+    EXPECT_NEAR(rel - M_PI / 2 * std::round(rel / (M_PI / 2)), 0, 1e-9);
+  }
+}
+
+TEST(ParamCrossField, AnnulusPoincareHopf) {
+  const FieldRun r = run_field(test::annulus(32, 4));
+  EXPECT_EQ(r.cones.euler_characteristic, 0);
+  EXPECT_EQ(r.cones.index_sum, 0);
+  EXPECT_EQ(r.cones.num_cones, 0);
+  EXPECT_EQ(r.cones.num_boundary_corners, 0);
+}
+
+TEST(ParamCrossField, FeatureLinesFixTheirFaces) {
+  TriMesh m = test::subdivided_cube(3);
+  // every cube edge (dihedral 90 degrees) becomes a feature
+  FeatureOptions fo;
+  fo.feature_angle_deg = 45;
+  const FieldRun r = run_field(m, fo);
+  int features = 0;
+  for (char f : r.feature) features += f;
+  EXPECT_EQ(features, 12 * 3);
+  EXPECT_FALSE(r.field.eigen);
+  EXPECT_EQ(r.cones.num_cones, 8);
+}
+
+TEST(ParamCutGraph, CubeCutConnectsTheConesAndOpensADisk) {
+  const FieldRun r = run_field(test::subdivided_cube(4));
+  const CutGraph cut = compute_cut_graph(r.mesh, r.conn, r.cones.is_cone);
+  const Wedges w = compute_wedges(r.mesh, r.conn, cut);
+  EXPECT_NO_THROW(check_cut_mesh_is_disk(r.mesh, r.conn, cut, w));
+  // no dangling branch at a regular vertex
+  for (int v = 0; v < r.mesh.num_vertices(); ++v)
+    if (cut.cut_degree[v] == 1) {
+      EXPECT_TRUE(r.cones.is_cone[v]) << "vertex " << v;
+    }
+  // every cone is on the cut (a tree through the 8 cones)
+  for (int v = 0; v < r.mesh.num_vertices(); ++v)
+    if (r.cones.is_cone[v]) {
+      EXPECT_GE(cut.cut_degree[v], 1);
+    }
+  const CombedField comb = comb_field(r.mesh, r.conn, r.frames, r.field.angle, cut);
+  for (int h = 0; h < 3 * r.mesh.num_faces(); ++h)
+    if (!cut.edge_is_cut[r.conn.edge_of[h]]) {
+      EXPECT_EQ(comb.rotation[h], 0);
+    }
+}
+
+TEST(ParamCutGraph, DiskNeedsNoCutTorusNeedsTwoLoops) {
+  {
+    const FieldRun r = run_field(test::square_disk(6));
+    const CutGraph cut = compute_cut_graph(r.mesh, r.conn, r.cones.is_cone);
+    EXPECT_EQ(cut.num_cut_edges, 0);
+  }
+  {
+    const FieldRun r = run_field(test::torus(12, 6), {}, 1.0);
+    const CutGraph cut = compute_cut_graph(r.mesh, r.conn, r.cones.is_cone);
+    const Wedges w = compute_wedges(r.mesh, r.conn, cut);
+    EXPECT_NO_THROW(check_cut_mesh_is_disk(r.mesh, r.conn, cut, w));
+    EXPECT_GT(cut.num_cut_edges, 0);
+    for (int v = 0; v < r.mesh.num_vertices(); ++v) EXPECT_NE(cut.cut_degree[v], 1);
+  }
+}
+
+}  // namespace
+}  // namespace tmq
