@@ -17,15 +17,14 @@ namespace {
 
 // Resolves an OBJ index (1-based, or negative = relative to the count so far).
 int resolve_index(const LineReader& in, std::string_view tok, long long count,
-                  const char* what) {
+                  const char* what, const char* plural) {
   long long i;
   if (!parse_int(tok, i)) in.fail("'" + std::string(tok) + "' is not a valid " + what + " index");
   if (i == 0) in.fail(std::string(what) + " index 0 is invalid (OBJ indices start at 1)");
   long long r = i > 0 ? i - 1 : count + i;
   if (r < 0 || r >= count)
     in.fail(std::string(what) + " index " + std::to_string(i) + " out of range (" +
-            std::to_string(count) + " " + what + (count == 1 ? "" : "s") +
-            " defined so far)");
+            std::to_string(count) + " " + (count == 1 ? what : plural) + " defined so far)");
   return static_cast<int>(r);
 }
 
@@ -76,14 +75,14 @@ TriMesh read_obj(const std::string& text, const std::string& file_name,
         std::string_view c = t[1 + k];
         size_t s1 = c.find('/');
         std::string_view vtok = c.substr(0, s1);
-        f[k] = resolve_index(in, vtok, static_cast<long long>(m.positions.size()), "vertex");
+        f[k] = resolve_index(in, vtok, static_cast<long long>(m.positions.size()), "vertex", "vertices");
         ft[k] = -1;
         if (s1 != std::string_view::npos) {
           std::string_view rest = c.substr(s1 + 1);
           size_t s2 = rest.find('/');
           std::string_view ttok = rest.substr(0, s2);
           if (!ttok.empty()) {
-            ft[k] = resolve_index(in, ttok, static_cast<long long>(vts.size()), "texture vertex");
+            ft[k] = resolve_index(in, ttok, static_cast<long long>(vts.size()), "texture vertex", "texture vertices");
             ++with_vt;
           }
           if (s2 != std::string_view::npos) {
@@ -104,7 +103,7 @@ TriMesh read_obj(const std::string& text, const std::string& file_name,
       for (size_t i = 1; i < t.size(); ++i) {
         std::string_view c = t[i];
         int v = resolve_index(in, c.substr(0, c.find('/')),
-                              static_cast<long long>(m.positions.size()), "vertex");
+                              static_cast<long long>(m.positions.size()), "vertex", "vertices");
         if (prev >= 0 && prev != v) {
           m.feature_edges.push_back({prev, v});
           m.feature_line.push_back(in.line_number());

@@ -110,6 +110,7 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
   };
 
   if (nf == 0) throw TopologyError("the mesh has no faces", file);
+  const Connectivity conn = build_connectivity(mesh);  // topology first
   if (!mesh.has_uvs())
     throw ParametrizationError(
         "missing UVs: the mesh has no texture coordinates (vt); a seamless "
@@ -130,7 +131,6 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
       throw ParseError("non-finite position of vertex " + std::to_string(v), file);
   }
 
-  const Connectivity conn = build_connectivity(mesh);
   const Fans fans = build_fans(mesh, conn);
   const int ne = conn.num_edges();
   const std::vector<Vec2> uv_in = mesh.uvs;
