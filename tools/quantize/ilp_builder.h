@@ -1,0 +1,90 @@
+// The integer linear program of the T-mesh quantization (paper, Sections 4-5),
+// in the reduced form of Section 5.2:
+//   - one integer variable per class of arcs that consistency forces equal
+//     (union-find over patches whose opposite sides are single arcs);
+//   - consistency rows (2) only for side pairs with more than one arc, after
+//     cancelling identical variables (rows that become 0 = 0 are dropped);
+//   - at most one ">= 1" row per trace: the shortest candidate prefix among
+//     the validity prefix S_j* (3) and the layout prefixes (4);
+//   - objective (5): sum over arcs of l_perp * q, grouped by variable.
+// Lower bounds q >= 0 (1) are implicit (every solver's default).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "formats/tmesh.h"
+
+namespace tmq {
+
+struct IlpOptions {
+  // The angle bound for motorcycle traces in degrees; unset = the T-mesh's
+  // alpha. It may only raise it (a T-mesh traced with alpha serves alpha' >=
+  // alpha); a lower value throws UsageError. Boundary and feature traces always
+  // use 0 (Section 4.4).
+  std::optional<double> alpha;
+};
+
+enum class RowKind : char {
+  consistency,  // P<patch>_u / P<patch>_v: sum(side k) - sum(side k+2) = 0
+  validity,     // T<trace>_valid: prefix up to n_j* (the other trace was first)
+  layout,       // T<trace>_layout: prefix up to a crossing with l_self/l_other > tan alpha
+  end,          // T<trace>_end: whole trace, it ends at a singular node without earlier candidate
+};
+const char* to_string(RowKind k);
+
+struct IlpTerm {
+  int var = -1;
+  long coef = 0;
+  friend bool operator==(IlpTerm a, IlpTerm b) { return a.var == b.var && a.coef == b.coef; }
+};
+
+struct IlpRow {
+  RowKind kind = RowKind::validity;
+  std::string name;
+  std::vector<IlpTerm> terms;  // sorted by variable, non-zero coefficients
+  bool equality = false;       // true: "= rhs", false: ">= rhs"
+  long rhs = 0;
+  // Provenance.
+  int patch = -1, pair = -1;   // consistency: patch and side pair (0: sides 0/2, 1: sides 1/3)
+  int trace = -1;              // trace rows
+  int crossing = -1;           // index into the trace's crossings (-1 for `end` rows)
+  int prefix_arcs = 0;         // trace rows: number of arcs of the prefix
+  int node = -1;               // trace rows: the node where the prefix ends
+};
+
+struct IlpVariable {
+  std::string name;        // "q_a<representative>"
+  int representative = -1; // smallest arc id of the class
+  std::vector<int> arcs;   // the class, ascending
+  double cost = 0;         // sum of the arcs' l_perp
+};
+
+struct IlpModel {
+  std::string source;          // the T-mesh's file name (for comments)
+  double traced_alpha = 0;     // the T-mesh's alpha
+  double alpha = 0;            // the alpha used for motorcycle traces
+  int n_arcs = 0, n_traces = 0, n_patches = 0;
+  std::vector<IlpVariable> vars;     // ordered by representative
+  std::vector<int> var_of_arc;       // arc -> variable
+  std::vector<IlpRow> rows;          // consistency rows (by patch), then trace rows (by trace)
+  long dropped_consistency = 0;      // multi-arc side pairs whose row cancelled to 0 = 0
+  long traces_without_row = 0;
+
+  long count(RowKind k) const;
+};
+
+// Builds the model. Throws UsageError for an alpha below the T-mesh's or
+// outside (0, 45], AlgorithmError if the T-mesh breaks an invariant the
+// construction needs (e.g. crossing records that do not follow the arcs).
+IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string& source_name);
+
+// Value of a row's left-hand side for per-variable values x.
+long row_activity(const IlpRow& row, const std::vector<long>& x);
+bool row_satisfied(const IlpRow& row, const std::vector<long>& x);
+// Indices of the rows x violates (and of nothing else: x >= 0 is not checked).
+std::vector<int> violated_rows(const IlpModel& m, const std::vector<long>& x);
+// Objective value of x.
+double objective_value(const IlpModel& m, const std::vector<long>& x);
+
+}  // namespace tmq

@@ -1,0 +1,52 @@
+// Solves an LP-format text (lp_solve's LP format) with the lp_solve 5.5
+// library: read_lp on the very same text (so what is written is what is
+// solved), then solve() under an optional time limit. lp_solve writes nothing
+// to stdout (verbosity CRITICAL, output file disabled), so a T-mesh may go to
+// stdout; its parse messages are captured and turned into a ParseError with
+// the line number.
+#pragma once
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tmq {
+
+enum class SolveStatus : char {
+  optimal,      // proven optimal
+  suboptimal,   // stopped (time limit) with an incumbent: values are feasible
+  infeasible,
+  unbounded,
+  no_solution,  // stopped (time limit) before any feasible solution was found
+  numerical,    // lp_solve reported a numerical or B&B failure
+};
+const char* to_string(SolveStatus s);
+
+struct SolveOptions {
+  double time_limit = 0;  // seconds (fractions allowed); <= 0: no limit
+  // A point to test the rows against when the model is infeasible (e.g. the
+  // all-positive baseline): the rows and bounds it violates are reported in
+  // SolveResult::probe_violations. Columns not named here count as 0.
+  // Called only when the model turns out infeasible.
+  std::function<std::vector<std::pair<std::string, double>>()> probe;
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::numerical;
+  int lp_status = 0;            // lp_solve's solve() return code
+  std::string lp_status_text;   // lp_solve's text for it
+  double objective = 0;         // for optimal / suboptimal
+  std::vector<std::string> names;  // every column, in lp_solve's order
+  std::vector<double> values;      // their values (optimal / suboptimal only)
+  int n_rows = 0;
+  double parse_ms = 0, solve_ms = 0;
+  std::vector<std::string> probe_violations;  // infeasible only: rows/bounds the probe violates
+  bool has_values() const { return status == SolveStatus::optimal || status == SolveStatus::suboptimal; }
+};
+
+// Throws ParseError(file_name, line) if lp_solve cannot read `text`, and
+// Error(internal) if lp_solve runs out of memory. Solver outcomes are not
+// exceptions: they are in SolveResult::status.
+SolveResult solve_lp_text(const std::string& text, const std::string& file_name, const SolveOptions& options);
+
+}  // namespace tmq

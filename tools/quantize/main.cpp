@@ -1,0 +1,258 @@
+// tmq-quantize: the quantization ILP of a T-mesh (paper Sections 4-5):
+// emit it as an LP file, solve it with lp_solve, or apply a solution.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "formats/cli.h"
+#include "formats/errors.h"
+#include "formats/quantization_check.h"
+#include "formats/text_io.h"
+#include "formats/tmesh.h"
+#include "tools/quantize/apply.h"
+#include "tools/quantize/ilp_builder.h"
+#include "tools/quantize/lp_writer.h"
+#include "tools/quantize/mps_writer.h"
+#include "tools/quantize/quantize.h"
+#include "tools/quantize/solution_reader.h"
+
+namespace {
+
+const char* kTool = "tmq-quantize";
+
+const char* kDescription =
+    "tmq-quantize: the integer program of the T-mesh quantization (paper, Sections 4-5).\n"
+    "One integer variable per class of arcs that consistency forces equal, consistency\n"
+    "rows where a patch side has several arcs, one >= 1 row per trace (its shortest\n"
+    "validity/layout prefix; alpha = 0 for boundary and feature traces), objective\n"
+    "sum of l_perp * q. The LP file is lp_solve's LP format, readable and editable.\n";
+
+const char* kFooter =
+    "Subcommands:\n"
+    "  emit  IN.tmesh [-o OUT.lp] [--mps OUT.mps]   write the ILP (LP text; MPS for CBC, GLPK, ...)\n"
+    "  solve IN.tmesh [-o OUT.tmesh] [--lp EDITED.lp] [--time-limit S]\n"
+    "                                               solve with the lp_solve library and write the\n"
+    "                                               quantized T-mesh (q on every arc)\n"
+    "  apply IN.tmesh SOLUTION [-o OUT.tmesh]       quantize with a solution computed elsewhere:\n"
+    "                                               `lp_solve -S3 FILE.lp` output, a CBC solution\n"
+    "                                               file, or plain `name value` lines\n"
+    "\n"
+    "Examples:\n"
+    "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-quantize solve - -o cube.q.tmesh\n"
+    "  tmq-quantize emit cube.tmesh -o cube.lp        # edit cube.lp by hand, then:\n"
+    "  lp_solve -S3 cube.lp > cube.sol && tmq-quantize apply cube.tmesh cube.sol -o cube.q.tmesh\n"
+    "  tmq-quantize emit cube.tmesh --mps cube.mps -o /dev/null\n"
+    "  cbc cube.mps solve solu cube.sol && tmq-quantize apply cube.tmesh cube.sol -o cube.q.tmesh\n"
+    "\n"
+    "Every output is checked (formats/quantization_check.h): opposite patch sides have equal\n"
+    "q-sums, and no two cones/corners coincide (no zero-length connection between them).\n"
+    "\n"
+    "Exit codes: 0 optimal, 2 usage, 3 I/O, 4 parse error (T-mesh, LP or solution, with line),\n"
+    "7 check failed on an emitted model (a bug), 8 output written but inconsistent or invalid\n"
+    "(hand-edited LP or solution), 9 time limit hit: best solution written (sub-optimal),\n"
+    "10 infeasible, 11 unbounded, 12 time limit hit without any solution, 13 numerical\n"
+    "failure (see formats/FORMATS.md).";
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string ms(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", x);
+  return buf;
+}
+
+void stat(const std::string& key, const std::string& value) {
+  std::cerr << kTool << ": stats: " << key << " " << value << "\n";
+}
+
+void model_stats(const tmq::IlpModel& m) {
+  using tmq::RowKind;
+  stat("arcs", std::to_string(m.n_arcs));
+  stat("traces", std::to_string(m.n_traces));
+  stat("patches", std::to_string(m.n_patches));
+  stat("alpha", tmq::format_double(m.alpha));
+  stat("variables", std::to_string(m.vars.size()));
+  stat("rows", std::to_string(m.rows.size()));
+  stat("rows_consistency", std::to_string(m.count(RowKind::consistency)));
+  stat("rows_validity", std::to_string(m.count(RowKind::validity)));
+  stat("rows_layout", std::to_string(m.count(RowKind::layout)));
+  stat("rows_end", std::to_string(m.count(RowKind::end)));
+  stat("traces_without_row", std::to_string(m.traces_without_row));
+  stat("consistency_cancelled", std::to_string(m.dropped_consistency));
+}
+
+tmq::TMesh load(const std::string& path) { return tmq::read_tmesh(tmq::read_text_file(path), path); }
+
+// Prints the defects; returns whether the quantization is consistent and valid.
+bool report_check(const tmq::TMesh& t, const tmq::QuantizationReport& r) {
+  for (const std::string& line : tmq::describe_defects(t, r)) tmq::warn(kTool, line);
+  return r.ok();
+}
+
+void warn_unknown(const std::vector<std::string>& unknown, const std::string& where) {
+  if (unknown.empty()) return;
+  std::string s;
+  for (size_t i = 0; i < unknown.size() && i < 5; ++i) s += (i ? ", " : "") + unknown[i];
+  if (unknown.size() > 5) s += ", ...";
+  tmq::warn(kTool, std::to_string(unknown.size()) + " name(s) in " + where +
+                       " are no variable of this T-mesh and were ignored: " + s);
+}
+
+void warn_violated(const tmq::IlpModel& m, const std::vector<int>& rows) {
+  if (rows.empty()) return;
+  std::string s;
+  for (size_t i = 0; i < rows.size() && i < 8; ++i) s += (i ? ", " : "") + m.rows[rows[i]].name;
+  if (rows.size() > 8) s += ", ...";
+  tmq::warn(kTool, "the solution violates " + std::to_string(rows.size()) +
+                       " row(s) of the ILP emitted for this T-mesh (hand edit?): " + s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tmq::run_tool(kTool, [&]() -> int {
+    CLI::App app{kDescription, kTool};
+    app.footer(kFooter);
+    app.set_version_flag("--version", tmq::version_string());
+    app.require_subcommand(1);
+
+    std::string input, output = "-", mps, lp_in, lp_out, solution;
+    double alpha = 0, time_limit = 0;
+    bool stats = false;
+
+    auto* emit = app.add_subcommand("emit", "write the ILP as an lp_solve LP file (and optionally MPS)");
+    emit->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
+    emit->add_option("-o,--output", output, "LP file to write, - for stdout (default)");
+    emit->add_option("--mps", mps, "also write the model as free MPS to this file");
+    emit->add_option("--alpha", alpha, "angle bound in degrees, at least the T-mesh's (default: the T-mesh's)")
+        ->check(CLI::Range(0.0, 45.0));
+    emit->add_flag("--stats", stats, "print sizes and timings on stderr");
+
+    auto* solve = app.add_subcommand("solve", "solve the ILP with lp_solve and write the quantized T-mesh");
+    solve->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
+    solve->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
+    solve->add_option("--alpha", alpha, "angle bound in degrees, at least the T-mesh's (default: the T-mesh's)")
+        ->check(CLI::Range(0.0, 45.0));
+    solve->add_option("--time-limit", time_limit,
+                      "seconds (fractions allowed); on time-out the best solution is written (exit 9)")
+        ->check(CLI::PositiveNumber);
+    solve->add_option("--lp", lp_in, "solve this (hand-edited) LP file instead of the emitted one");
+    solve->add_option("--write-lp", lp_out, "also write the emitted LP text to this file");
+    solve->add_flag("--stats", stats, "print sizes and timings on stderr");
+
+    auto* apply = app.add_subcommand("apply", "write the T-mesh quantized by a solution computed elsewhere");
+    apply->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
+    apply->add_option("SOLUTION", solution, "lp_solve -S3/-S4 output, CBC solution file or `name value` lines")
+        ->required();
+    apply->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
+    apply->add_flag("--stats", stats, "print sizes on stderr");
+
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int rc = app.exit(e);
+      return rc == 0 ? 0 : 2;
+    }
+    if (input == "-" && solution == "-") throw tmq::UsageError("IN and SOLUTION cannot both be stdin");
+    tmq::IlpOptions ilp;
+    if (alpha > 0) ilp.alpha = alpha;
+    else if (emit->count("--alpha") + solve->count("--alpha") > 0)
+      throw tmq::UsageError("--alpha must be in (0, 45] degrees");
+
+    auto t0 = Clock::now();
+    tmq::TMesh t = load(input);
+    const double read_ms = ms_since(t0);
+
+    if (*emit) {
+      auto t1 = Clock::now();
+      tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
+      const double build_ms = ms_since(t1);
+      auto t2 = Clock::now();
+      tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_lp_text(o, m, t); });
+      if (!mps.empty()) tmq::write_text_atomically(mps, [&](std::ostream& o) { tmq::write_mps_text(o, m); });
+      const double write_ms = ms_since(t2);
+      if (stats) {
+        model_stats(m);
+        stat("read_ms", ms(read_ms));
+        stat("build_ms", ms(build_ms));
+        stat("write_ms", ms(write_ms));
+      }
+      return 0;
+    }
+
+    if (*apply) {
+      tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
+      const std::string text = tmq::read_text_file(solution);
+      tmq::SolutionFile sol = tmq::read_solution(text, solution);
+      std::vector<std::string> unknown;
+      std::vector<long> x = tmq::variable_values(m, sol.values, solution, &unknown, sol.omits_zeros);
+      warn_unknown(unknown, solution);
+      warn_violated(m, tmq::violated_rows(m, x));
+      tmq::apply_quantization(t, m, x);
+      tmq::QuantizationReport rep = tmq::check_quantization(t);
+      const bool ok = report_check(t, rep);
+      tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
+      if (stats) {
+        model_stats(m);
+        stat("solution_format", tmq::to_string(sol.format));
+        stat("objective", tmq::format_double(tmq::objective_value(m, x)));
+      }
+      if (!ok) {
+        tmq::warn(kTool, "the quantization is " + std::string(rep.consistent() ? "" : "inconsistent") +
+                             (rep.consistent() || rep.valid() ? "" : " and ") + (rep.valid() ? "" : "invalid") +
+                             "; output written anyway (exit 8)");
+        return static_cast<int>(tmq::ExitCode::flawed_output);
+      }
+      if (sol.suboptimal) {
+        tmq::warn(kTool, "the solver reports a sub-optimal solution (\"" + sol.status + "\"); output written (exit 9)");
+        return static_cast<int>(tmq::ExitCode::suboptimal);
+      }
+      return 0;
+    }
+
+    // solve
+    tmq::QuantizeOptions qo;
+    qo.ilp = ilp;
+    qo.solve.time_limit = time_limit;
+    std::string edited;
+    if (!lp_in.empty()) edited = tmq::read_text_file(lp_in);
+    tmq::QuantizeRun run = tmq::run_quantize(t, input, qo, lp_in.empty() ? nullptr : &edited, lp_in);
+    if (!lp_out.empty()) tmq::write_text_atomically(lp_out, [&](std::ostream& o) { o << run.lp_text; });
+    if (stats) {
+      model_stats(run.model);
+      stat("read_ms", ms(read_ms));
+      stat("build_ms", ms(run.build_ms));
+      stat("lp_write_ms", ms(run.write_ms));
+      stat("lp_parse_ms", ms(run.result.parse_ms));
+      stat("solve_ms", ms(run.result.solve_ms));
+      stat("status", tmq::to_string(run.result.status));
+      if (run.result.has_values()) stat("objective", tmq::format_double(run.result.objective));
+    }
+    const tmq::ExitCode code = tmq::exit_code(run.result.status);
+    if (!run.applied) throw tmq::Error(code, tmq::describe_outcome(run, time_limit), run.lp_name);
+    warn_unknown(run.unknown_columns, run.lp_name);
+    if (run.edited) warn_violated(run.model, run.violated_model_rows);
+    const bool ok = report_check(t, run.report);
+    if (!ok && !run.edited)
+      throw tmq::AlgorithmError("the solution of the emitted ILP fails the quantization check (see above): "
+                                "a bug in tmq-quantize or a T-mesh the ILP construction does not cover; "
+                                "no output written");
+    tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
+    if (!ok) {
+      tmq::warn(kTool, "the quantization of the edited LP fails the check (see above); output written anyway (exit 8)");
+      return static_cast<int>(tmq::ExitCode::flawed_output);
+    }
+    if (run.result.status == tmq::SolveStatus::suboptimal) {
+      tmq::warn(kTool, tmq::describe_outcome(run, time_limit));
+      return static_cast<int>(code);
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,123 @@
+#include "tools/quantize/quantize.h"
+
+#include <chrono>
+#include <sstream>
+
+#include "formats/text_io.h"
+#include "tools/quantize/apply.h"
+#include "tools/quantize/baseline.h"
+#include "tools/quantize/lp_writer.h"
+#include "tools/quantize/solution_reader.h"
+
+namespace tmq {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string name_list(const std::vector<std::string>& names, size_t limit) {
+  std::string s;
+  for (size_t i = 0; i < names.size() && i < limit; ++i) s += (i ? ", " : "") + names[i];
+  if (names.size() > limit) s += ", ... (" + std::to_string(names.size() - limit) + " more)";
+  return s;
+}
+
+}  // namespace
+
+ExitCode exit_code(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::optimal: return ExitCode::ok;
+    case SolveStatus::suboptimal: return ExitCode::suboptimal;
+    case SolveStatus::infeasible: return ExitCode::infeasible;
+    case SolveStatus::unbounded: return ExitCode::unbounded;
+    case SolveStatus::no_solution: return ExitCode::no_solution;
+    case SolveStatus::numerical: return ExitCode::numerical;
+  }
+  return ExitCode::internal;
+}
+
+QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
+                         const std::string* edited_lp, const std::string& edited_name) {
+  QuantizeRun run;
+  auto t0 = Clock::now();
+  run.model = build_ilp(t, options.ilp, source_name);
+  run.build_ms = ms_since(t0);
+  if (edited_lp) {
+    run.lp_text = *edited_lp;
+    run.lp_name = edited_name;
+    run.edited = true;
+  } else {
+    auto t1 = Clock::now();
+    std::ostringstream lp;
+    write_lp_text(lp, run.model, t);
+    run.lp_text = lp.str();
+    run.lp_name = "(emitted LP of " + (source_name.empty() ? std::string("-") : source_name) + ")";
+    run.write_ms = ms_since(t1);
+  }
+  SolveOptions so = options.solve;
+  if (!so.probe) {
+    // For infeasibility reports: the rows the all-positive baseline violates.
+    const IlpModel* m = &run.model;
+    so.probe = [m]() {
+      std::vector<long> base;
+      try {
+        base = baseline_quantization(*m);
+      } catch (const Error&) {
+        base.assign(m->vars.size(), 1);
+      }
+      std::vector<std::pair<std::string, double>> p;
+      for (size_t v = 0; v < base.size(); ++v) p.push_back({m->vars[v].name, static_cast<double>(base[v])});
+      return p;
+    };
+  }
+  run.result = solve_lp_text(run.lp_text, run.lp_name, so);
+  if (!run.result.has_values()) return run;
+  std::vector<long> x = variable_values(run.model, named_values(run.result), run.lp_name, &run.unknown_columns);
+  run.violated_model_rows = violated_rows(run.model, x);
+  apply_quantization(t, run.model, x);
+  run.applied = true;
+  run.report = check_quantization(t);
+  return run;
+}
+
+std::string describe_outcome(const QuantizeRun& run, double time_limit) {
+  const SolveResult& r = run.result;
+  const std::string limit = time_limit > 0 ? format_double(time_limit) + " s" : "no limit";
+  switch (r.status) {
+    case SolveStatus::optimal: return "optimal";
+    case SolveStatus::suboptimal:
+      return "time limit (" + limit + ") reached: the best solution found so far (objective " +
+             format_double(r.objective) + ") is written but not proven optimal; allow more time with --time-limit";
+    case SolveStatus::infeasible: {
+      std::string s = "the ILP is infeasible (lp_solve: " + r.lp_status_text + "). ";
+      if (run.edited)
+        s += "The all-positive baseline of Section 5.1 satisfies every row emitted for a valid T-mesh, so a hand edit "
+             "made it infeasible";
+      else
+        s += "This should not happen for a valid T-mesh: the all-positive baseline of Section 5.1 satisfies every "
+             "row; please report it with the T-mesh";
+      if (!r.probe_violations.empty())
+        s += "; rows the baseline violates: " + name_list(r.probe_violations, 10);
+      else
+        s += "; the baseline violates no single row, so look at combinations of rows (e.g. T<trace>_* rows whose "
+             "variables consistency rows P<patch>_* force to 0)";
+      return s;
+    }
+    case SolveStatus::unbounded:
+      return "the ILP is unbounded (lp_solve: " + r.lp_status_text +
+             "): with non-negative costs it cannot be; was the objective sense (min:) or a cost sign edited?";
+    case SolveStatus::no_solution:
+      return "no feasible solution was found within the time limit (" + limit + "; lp_solve: " + r.lp_status_text +
+             "); the ILP always has one (Section 5.1): allow more time, or solve the MPS export with another solver";
+    case SolveStatus::numerical:
+      return "lp_solve failed numerically (" + r.lp_status_text +
+             "); try another solver on the MPS export (tmq-quantize emit --mps FILE.mps) and apply its solution";
+  }
+  return "?";
+}
+
+}  // namespace tmq

@@ -1,0 +1,51 @@
+// The `solve` pipeline of tmq-quantize as a library call: build the ILP,
+// write it as LP text (or take a hand-edited LP text), solve that text with
+// lp_solve, apply the values to every arc and check the result with the
+// independent checks of formats/quantization_check.h. Solver outcomes map to
+// the exit codes of formats/errors.h (see exit_code()).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "formats/errors.h"
+#include "formats/quantization_check.h"
+#include "formats/tmesh.h"
+#include "tools/quantize/ilp_builder.h"
+#include "tools/quantize/lp_solve_driver.h"
+
+namespace tmq {
+
+struct QuantizeOptions {
+  IlpOptions ilp;
+  SolveOptions solve;
+};
+
+struct QuantizeRun {
+  IlpModel model;
+  std::string lp_text;        // what was solved
+  std::string lp_name;        // its name in messages ("(emitted)" or the file)
+  bool edited = false;        // lp_text came from the caller (hand-edited LP)
+  SolveResult result;
+  bool applied = false;       // q was written into the T-mesh
+  std::vector<std::string> unknown_columns;  // LP columns that are no variable of the model
+  std::vector<int> violated_model_rows;      // rows of the emitted model the solution violates
+  QuantizationReport report;  // valid when applied
+  double build_ms = 0, write_ms = 0;
+};
+
+// Quantizes t in place (t.arcs[].q) when the solver returns values (optimal or
+// suboptimal). `edited_lp`: if non-null, the LP text to solve instead of the
+// emitted one, named `edited_name` in messages. Throws ParseError for an LP
+// lp_solve cannot read and for values that are not a quantization (missing
+// variable, non-integral, negative).
+QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
+                         const std::string* edited_lp = nullptr, const std::string& edited_name = {});
+
+// The exit code of a solver outcome (ok for optimal).
+ExitCode exit_code(SolveStatus s);
+
+// One-paragraph explanation of a non-optimal outcome, naming rows where it can
+// (for infeasible: the rows the all-positive baseline violates).
+std::string describe_outcome(const QuantizeRun& run, double time_limit);
+
+}  // namespace tmq
