@@ -32,6 +32,7 @@ const char* to_string(StopReason k) {
   switch (k) {
     case StopReason::criterion: return "criterion";
     case StopReason::boundary: return "boundary";
+    case StopReason::singularity: return "singularity";
     case StopReason::cap: return "cap";
     case StopReason::extent: return "extent";
   }
@@ -133,7 +134,7 @@ void check_tmesh(const TMesh& t) {
       int node = t.arcs[tr.arcs[j]].to;
       bool last = j + 1 == tr.arcs.size();
       NodeKind nk = t.nodes[node].kind;
-      if (last && (nk == NodeKind::cone || nk == NodeKind::corner)) continue;
+      if (last && (nk == NodeKind::cone || nk == NodeKind::corner || tr.end == tr.origin)) continue;
       if (k >= tr.crossings.size() || tr.crossings[k].node != node)
         fail(ti + ": crossing record " + std::to_string(k) + " should be at node " + std::to_string(node));
       const TCrossing& c = tr.crossings[k];
@@ -314,8 +315,10 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     tr.kind = *k;
     tr.origin = static_cast<int>(r.index(2, nn, "node"));
     tr.end = static_cast<int>(r.index(3, nn, "node"));
-    auto s = parse_kind(r.tokens()[4], {StopReason::criterion, StopReason::boundary, StopReason::cap, StopReason::extent});
-    if (!s) r.fail("unknown stop reason '" + std::string(r.tokens()[4]) + "' (criterion, boundary, cap, extent)");
+    auto s = parse_kind(r.tokens()[4], {StopReason::criterion, StopReason::boundary, StopReason::singularity,
+                                             StopReason::cap, StopReason::extent});
+    if (!s)
+      r.fail("unknown stop reason '" + std::string(r.tokens()[4]) + "' (criterion, boundary, singularity, cap, extent)");
     tr.stop = *s;
     tr.length = r.real(5);
     long long na = r.integer(6);

@@ -30,6 +30,8 @@ enum class TraceKind : char {
 enum class StopReason : char {
   criterion,  // the alpha stopping rule ended it (T-junction)
   boundary,   // it reached the boundary (T-junction on a boundary trace)
+  singularity,  // its exact iso-line runs into a cone or corner: it ends there (at
+                // the crossing, infinitesimally close, with that node's trace)
   cap,        // the safety length cap ended it at its next crossing (warned)
   extent,     // boundary/feature trace: ends at its fixed end
 };
@@ -64,11 +66,13 @@ struct TCrossing {
 struct TTrace {
   TraceKind kind = TraceKind::motorcycle;
   int origin = -1;     // node where it starts
-  int end = -1;        // node where it ends (== origin for a closed loop)
+  int end = -1;        // node where it ends (== origin for a closed boundary loop
+                       // without corners: it starts and ends at its first hit)
   StopReason stop = StopReason::criterion;
   double length = 0;   // parametric length (exact part)
   std::vector<int> arcs;            // in order along the trace
-  std::vector<TCrossing> crossings; // in order along the trace (every node after origin)
+  std::vector<TCrossing> crossings; // in order along the trace: every node after the
+                                    // origin, except a cone/corner end and the end of a closed loop
 };
 
 struct TArc {
