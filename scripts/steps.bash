@@ -21,7 +21,8 @@
 # The subcommands a tool's --help lists (CLI11 "Subcommands:" section).
 tool_subcommands() {
   "$TMQ_BIN/$1" --help 2>/dev/null </dev/null |
-    awk 'toupper($0) ~ /^SUBCOMMANDS:/ {s = 1; next} s && /^[^ ]/ {s = 0} s && NF {print $1}'
+    awk 'toupper($0) ~ /^SUBCOMMANDS:/ {s = 1; next} s && (!NF || /^[^ ]/) {exit}
+         s && /^  [^ ]/ {print $1}'
 }
 
 have_command() {

@@ -23,9 +23,11 @@ tools() {
 
 # Subcommand names listed in the tool's --help, one per line.
 subcommands() {
-  "$1" --help | awk 'toupper($0) ~ /^SUBCOMMANDS:/ {s = 1; next}
-                     s && /^[^ ]/ {s = 0}
-                     s && NF {print $1}'
+  # The first "Subcommands:" section only (a footer may repeat the word); names
+  # are on lines indented by exactly two blanks; the section ends at a blank line.
+  "$1" --help </dev/null | awk 'toupper($0) ~ /^SUBCOMMANDS:/ {s = 1; next}
+                               s && (!NF || /^[^ ]/) {exit}
+                               s && /^  [^ ]/ {print $1}'
 }
 
 # Every tool and every "tool subcommand", one per line (words separated by blanks).
