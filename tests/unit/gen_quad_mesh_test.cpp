@@ -193,6 +193,7 @@ TEST(GenFamilies, NamesRoundTripAndBadInputIsAUsageError) {
   EXPECT_THROW(build_family(Family::torus, {2, 1}), UsageError);
   EXPECT_THROW(build_family(Family::cube, {0, 1}), UsageError);
   EXPECT_THROW(build_family(Family::cube, {100000, 1}), UsageError);
+  EXPECT_THROW(build_family(Family::sphere, {1000000, 1000000}), UsageError);  // no overflow
 }
 
 TEST(GenFamilies, SphereConeCountGrowsWithFrequency) {

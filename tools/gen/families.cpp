@@ -219,7 +219,9 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
     throw UsageError(std::string("--n must be >= ") + std::to_string(min_n) + " for " +
                      family_name(family) + ", got " + std::to_string(p.n));
   if (p.sub < 1) throw UsageError("--sub must be >= 1, got " + std::to_string(p.sub));
-  if (p.n > 1'000'000 || p.sub > 1'000'000 || predicted_triangles(family, p) > kMaxTriangles)
+  // The size guard in double (the exact count could overflow for absurd n, sub).
+  const double estimate = 120.0 * p.n * p.n * static_cast<double>(p.sub) * p.sub;
+  if (estimate > 120.0 * kMaxTriangles || predicted_triangles(family, p) > kMaxTriangles)
     throw UsageError(std::string(family_name(family)) + " with n=" + std::to_string(p.n) +
                      " sub=" + std::to_string(p.sub) + " would exceed " +
                      std::to_string(kMaxTriangles) + " triangles; choose smaller --n/--sub");
