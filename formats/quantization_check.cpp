@@ -143,18 +143,19 @@ QuantizationReport check_quantization(const TMesh& t, size_t max_reports) {
   std::map<int, std::vector<int>> singular_by_root;  // ordered by smallest node id (root)
   for (int n = 0; n < N; ++n)
     if (is_singular(t.nodes[n])) singular_by_root[uf.find(n)].push_back(n);
-  std::vector<std::pair<int, int>> pairs;
+  std::vector<std::array<int, 3>> pairs;  // node_a, node_b, group size
   for (const auto& [root, nodes] : singular_by_root) {
     if (nodes.size() < 2) continue;
     ++r.n_collapsed_groups;
     r.n_collapsed_nodes += static_cast<long>(nodes.size());
-    pairs.push_back({nodes[0], nodes[1]});
+    pairs.push_back({nodes[0], nodes[1], static_cast<int>(nodes.size())});
   }
   std::sort(pairs.begin(), pairs.end());
   for (size_t i = 0; i < pairs.size() && i < max_reports; ++i) {
     CollapsedPair c;
-    c.node_a = pairs[i].first;
-    c.node_b = pairs[i].second;
+    c.node_a = pairs[i][0];
+    c.node_b = pairs[i][1];
+    c.group_size = pairs[i][2];
     // Prefer a chain of zero arcs (the paper's zero-length arc path).
     c.path = find_path(adj, links, c.node_a, c.node_b, true);
     if (c.path.empty()) c.path = find_path(adj, links, c.node_a, c.node_b, false);
@@ -188,8 +189,9 @@ std::vector<std::string> describe_defects(const TMesh& t, const QuantizationRepo
     const TNode& a = t.nodes[c.node_a];
     const TNode& b = t.nodes[c.node_b];
     std::string s = std::string(to_string(a.kind)) + " node " + std::to_string(c.node_a) + " and " +
-                    to_string(b.kind) + " node " + std::to_string(c.node_b) + " coincide (invalid): node " +
-                    std::to_string(c.node_a);
+                    to_string(b.kind) + " node " + std::to_string(c.node_b) + " coincide (invalid" +
+                    (c.group_size > 2 ? ", with " + std::to_string(c.group_size - 2) + " more singular node(s)" : "") +
+                    "): node " + std::to_string(c.node_a);
     for (const ZeroLink& l : c.path) {
       if (l.arc >= 0)
         s += " -arc " + std::to_string(l.arc) + " (q=0)-> node " + std::to_string(l.to);

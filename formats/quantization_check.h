@@ -40,7 +40,8 @@ struct ZeroLink {
 
 // Two singular nodes that coincide, with one zero-length connection between them.
 struct CollapsedPair {
-  int node_a = -1, node_b = -1;  // node_a < node_b
+  int node_a = -1, node_b = -1;  // the two smallest singular nodes of a group, node_a < node_b
+  int group_size = 0;            // singular nodes in the group (>= 2)
   std::vector<ZeroLink> path;    // from node_a to node_b
   bool through_patch() const;    // the path crosses a collapsed patch
 };
