@@ -1,0 +1,92 @@
+#!/usr/bin/env bats
+# tmq-trace end to end: every tmq-gen family, the shared real inputs, pipes,
+# determinism, refusals.
+
+load helpers
+
+setup() {
+  require_tool tmq-trace
+  require_tool tmq-gen
+}
+
+# count of a section in a T-mesh file: section_count FILE KEYWORD
+section_count() { awk -v k="$2" '$1 == k && NF == 2 { print $2; exit }' "$1"; }
+
+@test "trace: every tmq-gen family with cones or corners, unit and random widths, alpha 5/15/35" {
+  for fam in cube icosa genus2 box disk sphere feature; do
+    for w in unit random; do
+      run_tool 0 tmq-gen "$fam" --widths "$w" --seed 5 -o "$tmpdir/$fam-$w.obj"
+      for a in 5 15 35; do
+        run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$fam-$w.obj" -o "$tmpdir/$fam-$w-$a.tmesh"
+        head -1 "$tmpdir/$fam-$w-$a.tmesh" | grep -qx 'tmesh 1'
+        [[ $(section_count "$tmpdir/$fam-$w-$a.tmesh" patches) -gt 0 ]]
+      done
+      # the number of traces does not depend on alpha
+      t5=$(section_count "$tmpdir/$fam-$w-5.tmesh" traces)
+      t35=$(section_count "$tmpdir/$fam-$w-35.tmesh" traces)
+      [[ "$t5" -eq "$t35" ]]
+      a5=$(section_count "$tmpdir/$fam-$w-5.tmesh" arcs)
+      a35=$(section_count "$tmpdir/$fam-$w-35.tmesh" arcs)
+      [[ "$a5" -ge "$a35" ]]
+    done
+  done
+}
+
+@test "trace: the cube gives 8 cones, 24 traces, 6 faces plus 12 zero-width strips at every alpha" {
+  run_tool 0 tmq-gen cube --n 3 -o "$tmpdir/cube.obj"
+  for a in 5 15 35; do
+    run_tool 0 tmq-trace --alpha "$a" --stats "$tmpdir/cube.obj" -o "$tmpdir/cube.tmesh"
+    [[ "$stderr" == *"cones 8,"* ]]
+    [[ "$stderr" == *"traces 24 "* ]]
+    [[ "$stderr" == *"patches 18,"* ]]
+    # 6 patches of 3 x 3
+    run awk '/^patches /{p=1; next} p && $1 != "end" && $2 == 3 && $3 == 3 {n++} END {print n+0}' "$tmpdir/cube.tmesh"
+    assert_output 6
+  done
+}
+
+@test "trace: reads stdin and writes stdout (a pipe), byte-identical across runs" {
+  tmq-gen icosa --widths random --seed 2 | tmq-trace --alpha 15 - > "$tmpdir/a.tmesh"
+  tmq-gen icosa --widths random --seed 2 | tmq-trace --alpha 15 - > "$tmpdir/b.tmesh"
+  [[ -s "$tmpdir/a.tmesh" ]]
+  cmp "$tmpdir/a.tmesh" "$tmpdir/b.tmesh"
+}
+
+@test "trace: shared spherer and horse (rot and full): traces fixed, arcs grow as alpha shrinks" {
+  require_shared_data seamless/horsers-param-rot-seamless_2018.obj
+  for f in spherer-param horsers-param-rot-seamless_2018 horsers-param-full-seamless_2018 horsers-param-rot-seamless_2025; do
+    prev=0
+    for a in 35 15 5; do
+      run_tool 0 tmq-trace --alpha "$a" "$SHARED_DATA/seamless/$f.obj" -o "$tmpdir/$f-$a.tmesh"
+      arcs=$(section_count "$tmpdir/$f-$a.tmesh" arcs)
+      traces=$(section_count "$tmpdir/$f-$a.tmesh" traces)
+      case $f in
+        spherer*) [[ "$traces" -eq 24 ]] ;;
+        *) [[ "$traces" -eq 168 ]] ;;   # 26 x 3 + 18 x 5
+      esac
+      [[ "$arcs" -gt "$prev" ]]
+      prev=$arcs
+    done
+  done
+  # the horse printed with 6 digits traces to the same T-mesh sizes as the 2018 one
+  for a in 5 15 35; do
+    [[ $(section_count "$tmpdir/horsers-param-rot-seamless_2025-$a.tmesh" arcs) -eq \
+       $(section_count "$tmpdir/horsers-param-rot-seamless_2018-$a.tmesh" arcs) ]]
+  done
+}
+
+@test "trace: refuses inputs it cannot take, with the foundation's messages and codes" {
+  run_tool 0 tmq-gen torus -o "$tmpdir/torus.obj"
+  run_tool 6 tmq-trace --alpha 15 "$tmpdir/torus.obj" -o "$tmpdir/t.tmesh"
+  [[ "$stderr" == *"no cones"* ]]
+  [[ ! -e "$tmpdir/t.tmesh" ]]
+  run_tool 2 tmq-trace --alpha 50 "$tmpdir/torus.obj"
+  run_tool 2 tmq-trace --alpha 0 "$tmpdir/torus.obj"
+  run_tool 3 tmq-trace --alpha 15 "$tmpdir/does-not-exist.obj"
+  require_shared_data seamless/duck_miq_4_param.obj
+  run_tool 6 tmq-trace --alpha 15 "$SHARED_DATA/seamless/duck_miq_4_param.obj" -o "$tmpdir/d.tmesh"
+  [[ "$stderr" == *"folded"* ]]
+  run_tool 6 tmq-trace --alpha 15 "$SHARED_DATA/seamless/lilium-param.obj" -o "$tmpdir/l.tmesh"
+  [[ "$stderr" == *"not aligned"* ]]
+  [[ ! -e "$tmpdir/d.tmesh" && ! -e "$tmpdir/l.tmesh" ]]
+}

@@ -1,0 +1,252 @@
+// Unit tests of tmq-trace's motorcycle graph on exact synthetic inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "formats/errors.h"
+#include "formats/obj_io.h"
+#include "formats/seamless.h"
+#include "formats/tmesh.h"
+#include "tools/gen/generate.h"
+#include "tools/trace/motorcycle_graph.h"
+#include "tools/trace/symbolic.h"
+
+namespace tmq {
+namespace {
+
+SeamlessMesh make_input(Family f, int n, WidthMode w = WidthMode::unit, std::uint64_t seed = 1) {
+  GenerateOptions o;
+  o.family = f;
+  o.params.n = n;
+  o.widths = w;
+  o.seed = seed;
+  TriMesh m = generate(o).mesh;
+  m.source = "test";
+  return make_seamless_mesh(std::move(m));
+}
+
+TMesh trace(const SeamlessMesh& m, double alpha, trace::TraceStats* st = nullptr) {
+  trace::TraceOptions o;
+  o.alpha = alpha;
+  return trace::build_tmesh(m, o, st);
+}
+
+std::string to_text(const TMesh& t) {
+  std::ostringstream os;
+  write_tmesh(os, t);
+  return os.str();
+}
+
+int count_nodes(const TMesh& t, NodeKind k) {
+  int c = 0;
+  for (const TNode& n : t.nodes) c += n.kind == k;
+  return c;
+}
+
+TEST(TraceSymbolic, CompareUsesValueThenLargestInfinitesimal) {
+  using trace::Sym;
+  EXPECT_LT(trace::compare(Sym{1}, Sym{2}), 0);
+  EXPECT_EQ(trace::compare(Sym{1}, Sym{1}), 0);
+  // 1 - eps_3 < 1 < 1 + eps_7
+  EXPECT_LT(trace::compare(Sym{1, 3, -1}, Sym{1}), 0);
+  EXPECT_GT(trace::compare(Sym{1, 7, +1}, Sym{1}), 0);
+  // eps_2 dominates eps_5: 1 + eps_5 < 1 + eps_2, and 1 - eps_2 < 1 - eps_5
+  EXPECT_LT(trace::compare(Sym{1, 5, +1}, Sym{1, 2, +1}), 0);
+  EXPECT_LT(trace::compare(Sym{1, 2, -1}, Sym{1, 5, -1}), 0);
+}
+
+TEST(TraceAlpha, WithinAlphaIsExactAtTies) {
+  EXPECT_EQ(tan_degrees(45), 1.0);
+  EXPECT_TRUE(within_alpha(1, 1, tan_degrees(45)));       // 45 deg exactly: within
+  EXPECT_FALSE(within_alpha(1, 1, tan_degrees(44.999)));
+  const double t = tan_degrees(15);
+  EXPECT_TRUE(within_alpha(t * 8, 8, t));                   // t*8 exact (power of two)
+  EXPECT_FALSE(within_alpha(std::nextafter(t * 8, 1e9), 8, t));
+}
+
+// Subdivided cube, integer-grid map: every trace runs along a cube edge into the
+// next cone and ends there. 8 cones x 3 = 24 traces; the layout is the six faces
+// plus twelve zero-width strips between the head-on traces of each edge.
+TEST(TraceCube, TwentyFourTracesSixFaces) {
+  for (int n : {1, 3}) {
+    SeamlessMesh m = make_input(Family::cube, n);
+    for (double alpha : {5.0, 15.0, 35.0}) {
+      trace::TraceStats st;
+      TMesh t = trace(m, alpha, &st);
+      EXPECT_EQ(count_nodes(t, NodeKind::cone), 8);
+      ASSERT_EQ(t.traces.size(), 24u);
+      for (const TTrace& tr : t.traces) EXPECT_EQ(tr.stop, StopReason::singularity);
+      EXPECT_EQ(t.nodes.size(), 32u);
+      EXPECT_EQ(t.arcs.size(), 48u);
+      ASSERT_EQ(t.patches.size(), 18u);
+      int faces = 0, strips = 0;
+      for (const TPatch& p : t.patches) {
+        if (p.width > 0 && p.height > 0) {
+          ++faces;
+          EXPECT_EQ(p.width, n);
+          EXPECT_EQ(p.height, n);
+        } else {
+          ++strips;
+          EXPECT_EQ(std::max(p.width, p.height), n);
+        }
+      }
+      EXPECT_EQ(faces, 6);
+      EXPECT_EQ(strips, 12);
+      EXPECT_EQ(st.capped, 0);
+    }
+  }
+}
+
+// A disk (boundary corners): 6 boundary corners, the reflex ones emit motorcycles.
+TEST(TraceDisk, BoundaryCornersAndSides) {
+  SeamlessMesh m = make_input(Family::disk, 1);
+  TMesh t = trace(m, 15);
+  int corners = count_nodes(t, NodeKind::corner);
+  EXPECT_GT(corners, 0);
+  int boundary = 0, motorcycles = 0;
+  for (const TTrace& tr : t.traces) {
+    if (tr.kind == TraceKind::boundary) {
+      ++boundary;
+      EXPECT_EQ(tr.stop, StopReason::extent);
+      EXPECT_EQ(t.nodes[tr.origin].kind, NodeKind::corner);
+      EXPECT_EQ(t.nodes[tr.end].kind, NodeKind::corner);
+    } else {
+      ++motorcycles;
+      EXPECT_TRUE(tr.stop == StopReason::boundary || tr.stop == StopReason::singularity ||
+                  tr.stop == StopReason::criterion);
+    }
+  }
+  EXPECT_EQ(boundary, corners);  // one side per corner
+  // sum over corners of (valence - 1) motorcycles
+  int expected = 0;
+  for (const TNode& n : t.nodes)
+    if (n.kind == NodeKind::corner) expected += n.valence - 1;
+  EXPECT_EQ(motorcycles, expected);
+  for (const TPatch& p : t.patches) EXPECT_GT(p.width + p.height, 0);
+}
+
+// The open box: its rim is a boundary loop without corners (straight, angle pi at
+// every vertex): a closed boundary trace from its first T-junction back to it.
+TEST(TraceBox, RimIsAClosedBoundaryLoop) {
+  SeamlessMesh m = make_input(Family::box, 2);
+  TMesh t = trace(m, 15);
+  EXPECT_EQ(count_nodes(t, NodeKind::cone), 4);
+  int loops = 0;
+  for (const TTrace& tr : t.traces)
+    if (tr.kind == TraceKind::boundary) {
+      ++loops;
+      EXPECT_EQ(tr.origin, tr.end);
+      EXPECT_EQ(t.nodes[tr.origin].kind, NodeKind::tjunction);
+      EXPECT_EQ(tr.length, 4 * 2);  // the rim of a 2x2x2 box
+    }
+  EXPECT_EQ(loops, 1);
+  int real = 0;
+  for (const TPatch& p : t.patches) real += p.width > 0 && p.height > 0;
+  EXPECT_EQ(real, 5);  // bottom + four sides
+}
+
+// With random strip widths cones no longer line up: smaller alpha gives longer
+// traces and more arcs, the number of traces stays the same (paper, Fig. 4).
+TEST(TraceAlpha, SmallerAlphaMoreArcsSameTraces) {
+  SeamlessMesh m = make_input(Family::sphere, 2, WidthMode::random, 7);
+  TMesh t5 = trace(m, 5), t15 = trace(m, 15), t35 = trace(m, 35);
+  EXPECT_EQ(t5.traces.size(), t15.traces.size());
+  EXPECT_EQ(t15.traces.size(), t35.traces.size());
+  EXPECT_GE(t5.arcs.size(), t15.arcs.size());
+  EXPECT_GE(t15.arcs.size(), t35.arcs.size());
+  EXPECT_GT(t5.arcs.size(), t35.arcs.size());
+}
+
+// Every patch of every family is a rectangle with equal opposite sides and the
+// T-mesh passes its own reader; output is byte-identical and round-trips.
+TEST(TraceFamilies, ValidDeterministicRoundTrip) {
+  for (Family f : {Family::cube, Family::icosa, Family::genus2, Family::box, Family::disk, Family::sphere}) {
+    for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+      SeamlessMesh m = make_input(f, 1, w, 3);
+      for (double alpha : {5.0, 35.0}) {
+        TMesh a = trace(m, alpha), b = trace(m, alpha);
+        std::string ta = to_text(a);
+        ASSERT_EQ(ta, to_text(b));
+        TMesh r = read_tmesh(ta, "roundtrip.tmesh");
+        EXPECT_EQ(ta, to_text(r));
+        for (const TPatch& p : r.patches) {
+          double w0 = 0, w2 = 0;
+          for (auto& h : p.sides[0]) w0 += r.arcs[h.arc].length;
+          for (auto& h : p.sides[2]) w2 += r.arcs[h.arc].length;
+          EXPECT_EQ(w0, w2);
+        }
+      }
+    }
+  }
+}
+
+TEST(TraceInput, ClosedSurfaceWithoutConesIsRefused) {
+  SeamlessMesh m = make_input(Family::torus, 4);
+  try {
+    trace(m, 15);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::parametrization);
+    EXPECT_NE(std::string(e.what()).find("no cones"), std::string::npos);
+  }
+}
+
+TEST(TraceInput, AlphaOutOfRangeIsAUsageError) {
+  SeamlessMesh m = make_input(Family::cube, 1);
+  for (double a : {0.0, -5.0, 46.0}) {
+    try {
+      trace(m, a);
+      FAIL() << "alpha " << a;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::usage);
+    }
+  }
+}
+
+// The reader names the broken invariant of a hand edit.
+TEST(TMeshReader, RejectsBrokenHandEdits) {
+  SeamlessMesh m = make_input(Family::cube, 2);
+  std::string text = to_text(trace(m, 15));
+  auto expect_fail = [&](const std::string& edited, const std::string& needle) {
+    try {
+      read_tmesh(edited, "edited.tmesh");
+      FAIL() << "accepted an edit that should fail with: " << needle;
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  // change the length of arc 0 (field 5 of its record)
+  {
+    std::istringstream in(text);
+    std::ostringstream out;
+    std::string line;
+    bool in_arcs = false, done = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("arcs ", 0) == 0) in_arcs = true;
+      else if (in_arcs && !done && line.rfind("0 ", 0) == 0) {
+        std::istringstream ls(line);
+        std::vector<std::string> tok;
+        for (std::string s; ls >> s;) tok.push_back(s);
+        tok[4] = "1.5";
+        line.clear();
+        for (size_t i = 0; i < tok.size(); ++i) line += (i ? " " : "") + tok[i];
+        done = true;
+      }
+      out << line << "\n";
+    }
+    expect_fail(out.str(), "length");
+  }
+  expect_fail("tmesh 2\n", "version");
+  expect_fail(text.substr(0, text.size() / 2), "");
+  {
+    std::string t2 = text;
+    t2.replace(t2.find("alpha 15"), 8, "alpha 50");
+    expect_fail(t2, "alpha");
+  }
+}
+
+}  // namespace
+}  // namespace tmq
