@@ -188,7 +188,7 @@ hard_lp() {
   # all zero: consistent, but the four corners coincide -> written, exit 8
   printf 'q_a0 0\nq_a1 0\n' >"$tmpdir/zero.sol"
   run_tool 8 tmq-quantize apply "$FIX/single-patch.tmesh" "$tmpdir/zero.sol" -o "$tmpdir/zero.tmesh"
-  [[ "$stderr" == *"coincide (invalid)"* && "$stderr" == *"violates 4 row(s)"* ]] || fail "$stderr"
+  [[ "$stderr" == *"coincide (invalid, with 2 more singular node(s))"* && "$stderr" == *"violates 4 row(s)"* ]] || fail "$stderr"
   [[ -s "$tmpdir/zero.tmesh" ]]
 }
 
