@@ -220,6 +220,10 @@ trace_and_quantize() {
   for fam in cube torus icosa genus2 box disk feature sphere; do
     for w in unit random; do
       run_tool 0 tmq-gen "$fam" --size small --widths "$w" --seed 3 -o "$tmpdir/g.obj"
+      if [[ $fam == torus ]]; then  # no cones: no motorcycle graph, nothing to quantize
+        run_tool 6 tmq-trace --alpha 15 "$tmpdir/g.obj"
+        continue
+      fi
       trace_and_quantize "$fam-$w" "$tmpdir/g.obj" 15
       [[ "$(stat_of status)" == optimal ]] || fail "$fam $w: $(stat_of status)"
     done

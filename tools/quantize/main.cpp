@@ -233,7 +233,7 @@ int main(int argc, char** argv) {
       stat("lp_parse_ms", ms(run.result.parse_ms));
       stat("solve_ms", ms(run.result.solve_ms));
       stat("status", tmq::to_string(run.result.status));
-      if (run.result.has_values()) stat("objective", tmq::format_double(run.result.objective));
+      if (run.applied) stat("objective", tmq::format_double(tmq::objective_value(run.model, tmq::values_of(t, run.model))));
     }
     const tmq::ExitCode code = tmq::exit_code(run.result.status);
     if (!run.applied) throw tmq::Error(code, tmq::describe_outcome(run, time_limit), run.lp_name);
