@@ -134,7 +134,8 @@ void check_tmesh(const TMesh& t) {
       int node = t.arcs[tr.arcs[j]].to;
       bool last = j + 1 == tr.arcs.size();
       NodeKind nk = t.nodes[node].kind;
-      if (last && (nk == NodeKind::cone || nk == NodeKind::corner || tr.end == tr.origin)) continue;
+      if (last && (nk == NodeKind::cone || nk == NodeKind::corner || t.nodes[node].vertex >= 0 || tr.end == tr.origin))
+        continue;
       if (k >= tr.crossings.size() || tr.crossings[k].node != node)
         fail(ti + ": crossing record " + std::to_string(k) + " should be at node " + std::to_string(node));
       const TCrossing& c = tr.crossings[k];

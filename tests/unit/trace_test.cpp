@@ -250,3 +250,85 @@ TEST(TMeshReader, RejectsBrokenHandEdits) {
 
 }  // namespace
 }  // namespace tmq
+
+namespace tmq {
+namespace {
+
+// Adds the cube-face chain through the given 3D points as feature edges.
+void add_feature_chain(TriMesh& m, const std::vector<Vec3>& pts) {
+  auto find = [&](Vec3 p) {
+    for (int i = 0; i < m.num_vertices(); ++i)
+      if (norm(m.positions[i] - p) < 1e-12) return i;
+    ADD_FAILURE() << "no vertex at " << p.x << " " << p.y << " " << p.z;
+    return 0;
+  };
+  for (size_t i = 0; i + 1 < pts.size(); ++i) m.feature_edges.push_back({find(pts[i]), find(pts[i + 1])});
+}
+
+TMesh trace_with_features(WidthMode w, const std::vector<std::vector<Vec3>>& chains, double alpha) {
+  GenerateOptions o;
+  o.family = Family::cube;
+  o.params.n = 4;
+  o.widths = w;
+  TriMesh m = generate(o).mesh;
+  for (const auto& c : chains) add_feature_chain(m, c);
+  SeamlessMesh s = make_seamless_mesh(std::move(m));
+  return trace(s, alpha);
+}
+
+// The cube with its 12 edges as features: the feature curves replace the
+// head-on motorcycles, and the T-mesh is exactly the six faces.
+TEST(TraceFeatures, FeatureCubeIsSixFaces) {
+  SeamlessMesh m = make_input(Family::feature, 2);
+  for (double alpha : {5.0, 35.0}) {
+    TMesh t = trace(m, alpha);
+    int feature = 0;
+    for (const TTrace& tr : t.traces) {
+      EXPECT_EQ(tr.kind, TraceKind::feature);
+      feature += tr.kind == TraceKind::feature;
+    }
+    EXPECT_EQ(feature, 12);
+    EXPECT_EQ(t.patches.size(), 6u);
+    for (const TPatch& p : t.patches) {
+      EXPECT_EQ(p.width, 2);
+      EXPECT_EQ(p.height, 2);
+    }
+  }
+}
+
+// A feature segment on a face, ending at two regular vertices: each end is a
+// node with motorcycles in its three other directions, other motorcycles cross
+// the feature under the alpha rule (crossing records name the feature trace).
+TEST(TraceFeatures, DanglingSegmentAndCross) {
+  const std::vector<Vec3> seg = {{-0.5, 0, 1}, {0, 0, 1}, {0.5, 0, 1}};
+  const std::vector<Vec3> cross_seg = {{0, -0.5, 1}, {0, 0, 1}, {0, 0.5, 1}};
+  for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+    TMesh a = trace_with_features(w, {seg}, 15);
+    int features = 0, motorcycles = 0;
+    for (const TTrace& tr : a.traces) {
+      features += tr.kind == TraceKind::feature;
+      motorcycles += tr.kind == TraceKind::motorcycle;
+    }
+    EXPECT_EQ(features, 1);
+    EXPECT_EQ(motorcycles, 24 + 2 * 3);
+    // the two ends are regular nodes at mesh vertices
+    int vertex_nodes = 0;
+    for (const TNode& n : a.nodes) vertex_nodes += n.vertex >= 0 && n.kind != NodeKind::cone;
+    EXPECT_EQ(vertex_nodes, 2);
+    // round trip through the reader
+    std::string text = to_text(a);
+    EXPECT_EQ(text, to_text(read_tmesh(text, "f.tmesh")));
+    // a cross of two feature curves: a degree-4 node in the middle
+    TMesh x = trace_with_features(w, {seg, cross_seg}, 15);
+    features = 0;
+    for (const TTrace& tr : x.traces) features += tr.kind == TraceKind::feature;
+    EXPECT_EQ(features, 4);
+    // traces get longer for smaller alpha
+    TMesh x5 = trace_with_features(w, {seg, cross_seg}, 5), x35 = trace_with_features(w, {seg, cross_seg}, 35);
+    EXPECT_EQ(x5.traces.size(), x35.traces.size());
+    EXPECT_GT(x5.arcs.size(), x35.arcs.size());
+  }
+}
+
+}  // namespace
+}  // namespace tmq

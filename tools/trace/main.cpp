@@ -52,8 +52,8 @@ int main(int argc, char** argv) {
     tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
     if (stats) {
       std::cerr << "tmq-trace: cones " << st.cones << ", corners " << st.corners << ", traces "
-                << st.motorcycles + st.boundary_traces << " (" << st.motorcycles << " motorcycles, "
-                << st.boundary_traces << " boundary), nodes " << st.nodes << ", arcs " << st.arcs << ", patches "
+                << st.motorcycles + st.boundary_traces + st.feature_traces << " (" << st.motorcycles << " motorcycles, "
+                << st.boundary_traces << " boundary, " << st.feature_traces << " feature), nodes " << st.nodes << ", arcs " << st.arcs << ", patches "
                 << st.patches << ", face visits " << st.segments << ", capped " << st.capped << "\n"
                 << "tmq-trace: time trace " << tmq::format_double(st.trace_ms) << " ms, build "
                 << tmq::format_double(st.build_ms) << " ms\n";

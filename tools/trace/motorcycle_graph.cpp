@@ -95,10 +95,34 @@ struct Hit {
   bool live = false;
 };
 
+// A feature curve between two feature nodes, along mesh edges (exact iso-lines).
+struct FeatureTrace {
+  int from_vertex = -1, to_vertex = -1;
+  int out_slot = -1, in_slot = -1;  // slot positions at its two end nodes
+  std::vector<int> hes;              // halfedges along it, in order
+  double length = 0;
+};
+
+struct FeatureCross {
+  int m, seg, he, feature;
+  int index;  // position of the crossed edge along the feature
+  Sym lm, lf;
+  Vec2 x;
+  int face;
+  bool live = false, t_end = false;
+};
+
+// One iso-direction at a node vertex, in counter-clockwise order.
+struct NodeDir {
+  int slot;
+  int start_he, start_dir;  // the perturbed trace's first face (corner) and direction there
+  int feature_he = -1;      // the halfedge v -> w if the direction runs along a feature edge
+};
+
 struct Event {
   Sym key;
   int trace;
-  int kind;  // 0 crossing, 1 hit
+  int kind;  // 0 crossing, 1 boundary hit, 2 feature crossing
   int id;
 };
 struct EventLater {
@@ -129,6 +153,12 @@ class Tracer {
   std::vector<BoundarySide> sides_;
   std::vector<int> he_side_, he_side_index_;  // per halfedge
   std::vector<Hit> hits_;
+  std::vector<FeatureTrace> features_;
+  std::vector<FeatureCross> fcross_;
+  std::vector<int> fe_trace_, fe_index_, fe_dir_;  // per halfedge of a feature edge
+  std::vector<Vec2> fe_origin_;
+  std::vector<char> feature_node_;                // per vertex
+  std::vector<int> node_kind_arcs_;               // per vertex: number of arcs at a regular feature node
   std::priority_queue<Event, std::vector<Event>, EventLater> events_;
   std::vector<int> vertex_node_;
   std::vector<std::string> warnings_;
@@ -138,6 +168,10 @@ class Tracer {
 
   void collect_boundary_sides();
   void start_motorcycles();
+  std::vector<NodeDir> directions_at(int v, bool corner) const;
+  void walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeDir>>& node_dirs);
+  void apply_rule(int t, const Sym& l_self, double l_other, double l_other_len, int d_self, int d_other,
+                  bool& t_end);
   void advance(int t);
   void detect_crossings(int s);
   int orient_sym(Vec2 p, Vec2 q, Vec2 x, int id_a, int ax_a, int s_a, int id_b, int ax_b, int s_b, int he) const;
@@ -230,76 +264,198 @@ void Tracer::collect_boundary_sides() {
 }
 
 // ---- motorcycles at cones and corners ------------------------------------------
+std::vector<NodeDir> Tracer::directions_at(int v, bool corner) const {
+  const auto& C = M_.conn;
+  std::vector<NodeDir> out;
+  int slot = corner ? 1 : 0;
+  int h = C.vertex_halfedge[v];
+  const int h0 = h;
+  do {
+    const Vec2 p = uv(h), en = uv(next_halfedge(h)) - p, ep = uv(prev_halfedge(h)) - p;
+    // axis directions d with angle in [en, ep): the half-open wedge of this corner
+    std::vector<int> dirs;
+    for (int d = 0; d < 4; ++d) {
+      Vec2 dv = direction_vector(d);
+      double c1 = cross(en, dv), c2 = cross(dv, ep);
+      bool in = (c1 > 0 || (c1 == 0 && dot(en, dv) > 0)) && c2 > 0;
+      if (in) dirs.push_back(d);
+    }
+    if (dirs.size() == 2) {  // ccw order from en
+      Vec2 a = direction_vector(dirs[0]), b = direction_vector(dirs[1]);
+      if (cross(a, b) < 0) std::swap(dirs[0], dirs[1]);
+    }
+    for (int d : dirs) {
+      const bool along_edge = cross(en, direction_vector(d)) == 0;
+      if (corner && h == h0 && along_edge) continue;  // the boundary side itself
+      NodeDir nd;
+      nd.slot = slot++;
+      if (along_edge && M_.edge_is_feature[C.edge_of[h]]) nd.feature_he = h;
+      // The perturbed trace starts at v + eps*L (L: left of d). Its first
+      // face is the one whose corner wedge contains L' = L + delta*d, found
+      // by rotating counter-clockwise from this face, carrying d along.
+      int hh = h, dd = d;
+      for (int guard = 0;; ++guard) {
+        const Vec2 q = uv(hh), a = uv(next_halfedge(hh)) - q, b = uv(prev_halfedge(hh)) - q;
+        const Vec2 L = direction_vector(dd + 1), dv = direction_vector(dd);
+        auto cs = [](Vec2 x, Vec2 y1, Vec2 y2) {  // sign of cross(x, y1 + delta*y2)
+          double c = cross(x, y1);
+          return c != 0 ? sgn(c) : sgn(cross(x, y2));
+        };
+        auto cs2 = [](Vec2 y1, Vec2 y2, Vec2 x) {  // sign of cross(y1 + delta*y2, x)
+          double c = cross(y1, x);
+          return c != 0 ? sgn(c) : sgn(cross(y2, x));
+        };
+        if (cs(a, L, dv) > 0 && cs2(L, dv, b) > 0) break;
+        const int nx = C.twin[prev_halfedge(hh)];
+        if (nx < 0 || guard > 64)
+          throw AlgorithmError("internal: no first face for the trace from vertex " + std::to_string(v));
+        dd = (dd + M_.transition[prev_halfedge(hh)].r) % 4;
+        hh = nx;
+      }
+      nd.start_he = hh;
+      nd.start_dir = dd;
+      out.push_back(nd);
+    }
+    if (corner && C.twin[prev_halfedge(h)] < 0) break;
+    h = C.twin[prev_halfedge(h)];
+  } while (h != h0 && h >= 0);
+  return out;
+}
+
 void Tracer::start_motorcycles() {
   const auto& C = M_.conn;
-  vertex_node_.assign(M_.num_vertices(), -1);
-  for (int v = 0; v < M_.num_vertices(); ++v) {
-    VertexKind k = M_.vertex_kind[v];
-    if (k != VertexKind::cone && k != VertexKind::boundary_corner) continue;
-    const bool corner = k == VertexKind::boundary_corner;
+  const int V = M_.num_vertices();
+  vertex_node_.assign(V, -1);
+  feature_node_.assign(V, 0);
+  node_kind_arcs_.assign(V, 0);
+  std::vector<int> fdeg(V, 0);
+  for (int e = 0; e < C.num_edges(); ++e)
+    if (M_.edge_is_feature[e]) {
+      int h = C.edge_halfedge[e];
+      ++fdeg[M_.mesh.faces[face_of(h)][h % 3]];
+      ++fdeg[M_.mesh.faces[face_of(h)][(h + 1) % 3]];
+    }
+  std::vector<std::vector<NodeDir>> node_dirs(V);
+  for (int v = 0; v < V; ++v) {
+    const VertexKind k = M_.vertex_kind[v];
+    const bool cone = k == VertexKind::cone, corner = k == VertexKind::boundary_corner;
+    if (!cone && !corner && fdeg[v] == 0) continue;
+    if (k == VertexKind::boundary && fdeg[v] > 0)
+      throw ParametrizationError("a feature curve meets the boundary at vertex " + std::to_string(v) +
+                                 ", which is not a boundary corner: not supported yet (end the feature at a "
+                                 "corner, or remove its `l` lines)",
+                                 M_.mesh.source);
+    std::vector<NodeDir> D = directions_at(v, corner);
     const int expected = corner ? M_.vertex_valence[v] - 1 : M_.vertex_valence[v];
-    int slot = corner ? 1 : 0, found = 0;
-    int h = C.vertex_halfedge[v];
-    const int h0 = h;
-    do {
-      const Vec2 p = uv(h), en = uv(next_halfedge(h)) - p, ep = uv(prev_halfedge(h)) - p;
-      // axis directions d with angle in [en, ep): the half-open wedge of this corner
-      std::vector<int> dirs;
-      for (int d = 0; d < 4; ++d) {
-        Vec2 dv = direction_vector(d);
-        double c1 = cross(en, dv), c2 = cross(dv, ep);
-        bool in = (c1 > 0 || (c1 == 0 && dot(en, dv) > 0)) && c2 > 0;
-        if (in) dirs.push_back(d);
+    if (static_cast<int>(D.size()) != expected)
+      throw AlgorithmError("vertex " + std::to_string(v) + " (valence " + std::to_string(M_.vertex_valence[v]) +
+                           ") has " + std::to_string(D.size()) + " iso-directions in its triangles, expected " +
+                           std::to_string(expected));
+    int nfeat = 0;
+    for (const NodeDir& d : D) nfeat += d.feature_he >= 0;
+    if (nfeat != fdeg[v])
+      throw ParametrizationError("the feature edges at vertex " + std::to_string(v) +
+                                 " do not all leave it along iso-directions", M_.mesh.source);
+    std::vector<char> is_feat(D.size(), 0);
+    for (size_t i = 0; i < D.size(); ++i) is_feat[i] = D[i].feature_he >= 0;
+    if (!cone && !corner) {
+      // a regular vertex on feature curves: a node unless a curve passes straight through
+      if (fdeg[v] == 2) {
+        int a = -1, b = -1;
+        for (size_t i = 0; i < 4; ++i)
+          if (is_feat[i]) (a < 0 ? a : b) = static_cast<int>(i);
+        if (b - a == 2) continue;
       }
-      // ccw order from en: sort by angle relative to en (at most 2 directions)
-      if (dirs.size() == 2) {
-        Vec2 a = direction_vector(dirs[0]), b = direction_vector(dirs[1]);
-        if (cross(a, b) < 0) std::swap(dirs[0], dirs[1]);
-      }
-      for (int d : dirs) {
-        const bool along_boundary = corner && h == h0 && cross(en, direction_vector(d)) == 0;
-        if (along_boundary) continue;  // that is the boundary side itself
-        Motorcycle m;
-        m.vertex = v;
-        m.slot = slot++;
-        // The perturbed trace starts at v + eps*L (L: left of d). Its first
-        // face is the one whose corner wedge contains L' = L + delta*d, found
-        // by rotating counter-clockwise from this face, carrying d along.
-        int hh = h, dd = d;
-        for (int guard = 0;; ++guard) {
-          const Vec2 q = uv(hh), a = uv(next_halfedge(hh)) - q, b = uv(prev_halfedge(hh)) - q;
-          const Vec2 L = direction_vector(dd + 1), dv = direction_vector(dd);
-          auto cs = [](Vec2 x, Vec2 y1, Vec2 y2) {  // sign of cross(x, y1 + delta*y2)
-            double c = cross(x, y1);
-            return c != 0 ? sgn(c) : sgn(cross(x, y2));
-          };
-          auto cs2 = [](Vec2 y1, Vec2 y2, Vec2 x) {  // sign of cross(y1 + delta*y2, x)
-            double c = cross(y1, x);
-            return c != 0 ? sgn(c) : sgn(cross(y2, x));
-          };
-          if (cs(a, L, dv) > 0 && cs2(L, dv, b) > 0) break;
-          const int nx = C.twin[prev_halfedge(hh)];
-          if (nx < 0 || guard > 64)
-            throw AlgorithmError("internal: no first face for the trace from vertex " + std::to_string(v));
-          dd = (dd + M_.transition[prev_halfedge(hh)].r) % 4;
-          hh = nx;
-        }
-        m.start_face = face_of(hh);
-        m.start_corner = hh;
-        m.face = face_of(hh);
-        m.dir = dd;
-        m.origin = uv(hh);
-        mc_.push_back(m);
-        ++found;
-      }
-      if (corner && C.twin[prev_halfedge(h)] < 0) break;
-      h = C.twin[prev_halfedge(h)];
-    } while (h != h0 && h >= 0);
-    if (found != expected)
-      throw AlgorithmError("vertex " + std::to_string(v) + " (" + (corner ? "boundary corner" : "cone") + " of valence " +
-                           std::to_string(M_.vertex_valence[v]) + ") has " + std::to_string(found) +
-                           " iso-directions in its triangles, expected " + std::to_string(expected));
+    }
+    feature_node_[v] = fdeg[v] > 0;
+    int arcs = 0;
+    for (size_t i = 0; i < D.size(); ++i) {
+      const NodeDir& d = D[i];
+      if (is_feat[i]) { ++arcs; continue; }
+      // At a regular feature node (a curve ends, turns or branches) every
+      // direction without a feature curve gets a motorcycle, as at a cone: the
+      // continuations carry the curve on, and the node always has a trace in
+      // every direction (so a trace running exactly into it ends there).
+      Motorcycle m;
+      m.vertex = v;
+      m.slot = d.slot;
+      m.start_face = face_of(d.start_he);
+      m.start_corner = d.start_he;
+      m.face = m.start_face;
+      m.dir = d.start_dir;
+      m.origin = uv(d.start_he);
+      mc_.push_back(m);
+      ++arcs;
+    }
+    node_kind_arcs_[v] = arcs;
+    node_dirs[v] = std::move(D);
   }
+  // feature curves between feature nodes
+  const int H = 3 * M_.num_faces();
+  fe_trace_.assign(H, -1);
+  fe_index_.assign(H, -1);
+  fe_dir_.assign(H, -1);
+  fe_origin_.assign(H, Vec2{});
+  for (int v = 0; v < V; ++v)
+    for (const NodeDir& d : node_dirs[v])
+      if (d.feature_he >= 0 && fe_trace_[d.feature_he] < 0) walk_feature(v, d, node_dirs);
+  for (int e = 0; e < C.num_edges(); ++e)
+    if (M_.edge_is_feature[e] && fe_trace_[C.edge_halfedge[e]] < 0) {
+      int h = C.edge_halfedge[e];
+      throw ParametrizationError("a closed feature curve (through vertex " +
+                                     std::to_string(M_.mesh.faces[face_of(h)][h % 3]) +
+                                     ") has no cone, corner or junction on it: not supported yet",
+                                 M_.mesh.source);
+    }
+}
+
+void Tracer::walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeDir>>& node_dirs) {
+  const auto& C = M_.conn;
+  const int id = static_cast<int>(features_.size());
+  FeatureTrace F;
+  F.from_vertex = v;
+  F.out_slot = d.slot;
+  int h = d.feature_he;
+  Vec2 O = uv(h);
+  for (int guard = 0; guard <= M_.conn.num_edges(); ++guard) {
+    const Vec2 e = uv(next_halfedge(h)) - uv(h);
+    const int dir = dir_of_vector(e);
+    if (dir < 0) throw ParametrizationError("feature edge is not an iso-line after sanitization", M_.mesh.source);
+    const int idx = static_cast<int>(F.hes.size());
+    F.hes.push_back(h);
+    fe_trace_[h] = id; fe_index_[h] = idx; fe_dir_[h] = dir; fe_origin_[h] = O;
+    const int tw = C.twin[h];
+    if (tw >= 0) {
+      const Transition& T = M_.transition[h];
+      fe_trace_[tw] = id; fe_index_[tw] = idx; fe_dir_[tw] = (dir + T.r) % 4; fe_origin_[tw] = T.apply(O);
+    }
+    F.length += std::fabs(e.u + e.v);
+    const int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
+    const int edge = C.edge_of[h];
+    if (feature_node_[w] || M_.vertex_kind[w] == VertexKind::cone || M_.vertex_kind[w] == VertexKind::boundary_corner) {
+      F.to_vertex = w;
+      for (const NodeDir& nd : node_dirs[w])
+        if (nd.feature_he >= 0 && C.edge_of[nd.feature_he] == edge && nd.feature_he != h) F.in_slot = nd.slot;
+      if (F.in_slot < 0)
+        throw AlgorithmError("internal: feature curve from vertex " + std::to_string(v) + " finds no slot at vertex " +
+                             std::to_string(w));
+      features_.push_back(std::move(F));
+      return;
+    }
+    // continue straight through the regular vertex w: its other feature edge
+    int g = next_halfedge(h);
+    Vec2 Og = O;
+    for (int k = 0;; ++k) {
+      if (M_.edge_is_feature[C.edge_of[g]] && C.edge_of[g] != edge) break;
+      const int t2 = C.twin[g];
+      if (t2 < 0 || k > 64) throw AlgorithmError("internal: feature curve lost at vertex " + std::to_string(w));
+      Og = M_.transition[g].apply(Og);
+      g = next_halfedge(t2);
+    }
+    h = g;
+    O = Og;
+  }
+  throw AlgorithmError("internal: feature curve from vertex " + std::to_string(v) + " does not end");
 }
 
 // ---- exact geometry -------------------------------------------------------------
@@ -387,6 +543,27 @@ void Tracer::advance(int t) {
   m.segs.push_back(sid);
   detect_crossings(sid);
   face_segs_[f].push_back(sid);
+  if (fe_trace_[exit] >= 0) {
+    // crossing a feature curve (an exact iso-line along mesh edges)
+    FeatureCross fc;
+    fc.m = t;
+    fc.seg = sid;
+    fc.he = exit;
+    fc.feature = fe_trace_[exit];
+    fc.index = fe_index_[exit];
+    fc.face = f;
+    const int df = fe_dir_[exit];
+    const Vec2 Of = fe_origin_[exit];
+    Vec2 x;
+    x[ca] = c;
+    x[const_axis(df)] = uv(exit)[const_axis(df)];
+    fc.x = x;
+    fc.lm = Sym{along_sign(m.dir) * (x[along_axis(m.dir)] - m.origin[along_axis(m.dir)])};
+    fc.lf = Sym{along_sign(df) * (x[along_axis(df)] - Of[along_axis(df)]), t, along_sign(df) * ps};
+    const int fid = static_cast<int>(fcross_.size());
+    fcross_.push_back(fc);
+    events_.push(Event{fc.lm, t, 2, fid});
+  }
   const int tw = M_.conn.twin[exit];
   if (tw < 0) {
     // boundary hit
@@ -454,6 +631,39 @@ void Tracer::detect_crossings(int sid) {
 }
 
 // ---- the sweep ------------------------------------------------------------------
+// The stopping rule at a live crossing of trace t (the later one, at l_self)
+// with a trace that was there first (at l_other; l_other_len: that trace's
+// length if it has a fixed extent, else -1).
+void Tracer::apply_rule(int t, const Sym& l_self, double l_other, double l_other_len, int d_self, int d_other,
+                        bool& t_end) {
+  Motorcycle& m = mc_[t];
+  auto stop = [&](StopReason r) {
+    m.stopped = true;
+    m.stop = l_self;
+    m.reason = r;
+    t_end = true;
+  };
+  if (l_other == 0 || l_other == l_other_len) {
+    // the exact iso-line of t passes through the other trace's origin (or end)
+    // node: t ran into that node and ends there
+    stop(StopReason::singularity);
+    return;
+  }
+  if (within_alpha(l_other, l_self.value, tan_alpha_)) {
+    // the other trace's origin lies left of t's direction iff cross(d_self, d_other) < 0
+    if (cross_dirs(d_self, d_other) < 0) m.left = true;
+    else m.right = true;
+  }
+  if (m.left && m.right) {
+    stop(StopReason::criterion);
+  } else if (l_self.value > cap_) {
+    stop(StopReason::cap);
+    warnings_.push_back("trace " + std::to_string(t) + " (from vertex " + std::to_string(m.vertex) +
+                        ") reached the safety cap of " + format_double(cap_) +
+                        " parametric units and was ended at its next crossing");
+  }
+}
+
 void Tracer::process(const Event& e) {
   if (e.kind == 1) {
     Hit& h = hits_[e.id];
@@ -465,38 +675,19 @@ void Tracer::process(const Event& e) {
     h.live = true;
     return;
   }
+  if (e.kind == 2) {
+    FeatureCross& fc = fcross_[e.id];
+    if (!alive_at(fc.m, fc.lm)) return;
+    fc.live = true;
+    apply_rule(fc.m, fc.lm, fc.lf.value, features_[fc.feature].length, segs_[fc.seg].dir,
+               fe_dir_[fc.he], fc.t_end);
+    return;
+  }
   Crossing& c = crossings_[e.id];
   if (!alive_at(c.a, c.la)) return;
   if (c.a != c.b && !alive_at(c.b, c.lb)) return;
   c.live = true;
-  Motorcycle& m = mc_[c.a];
-  const int da = segs_[c.seg_a].dir, db = segs_[c.seg_b].dir;
-  if (within_alpha(c.lb.value, c.la.value, tan_alpha_)) {
-    // the other trace's origin lies left of a's direction iff cross(da, db) < 0
-    if (cross_dirs(da, db) < 0) m.left = true;
-    else m.right = true;
-  }
-  if (c.lb.value == 0 && c.a != c.b) {
-    // the exact iso-line of a passes through b's origin (a cone or corner):
-    // a ran into that singularity and ends there
-    m.stopped = true;
-    m.stop = c.la;
-    m.reason = StopReason::singularity;
-    c.t_end = true;
-  } else if (m.left && m.right) {
-    m.stopped = true;
-    m.stop = c.la;
-    m.reason = StopReason::criterion;
-    c.t_end = true;
-  } else if (c.la.value > cap_) {
-    m.stopped = true;
-    m.stop = c.la;
-    m.reason = StopReason::cap;
-    c.t_end = true;
-    warnings_.push_back("trace " + std::to_string(c.a) + " (from vertex " + std::to_string(m.vertex) +
-                        ") reached the safety cap of " + format_double(cap_) +
-                        " parametric units and was ended at its next crossing");
-  }
+  apply_rule(c.a, c.la, c.lb.value, -1, segs_[c.seg_a].dir, segs_[c.seg_b].dir, c.t_end);
 }
 
 void Tracer::sweep() {
@@ -579,15 +770,20 @@ TMesh Tracer::build(TraceStats* stats) {
   };
   for (int v = 0; v < M_.num_vertices(); ++v) {
     VertexKind k = M_.vertex_kind[v];
-    if (k != VertexKind::cone && k != VertexKind::boundary_corner) continue;
-    int h = M_.conn.vertex_halfedge[v];
-    vertex_node_[v] = add_node(k == VertexKind::cone ? NodeKind::cone : NodeKind::corner, M_.vertex_valence[v], v,
-                               face_of(h), uv(h));
+    const int h = M_.conn.vertex_halfedge[v];
+    if (k == VertexKind::cone || k == VertexKind::boundary_corner)
+      vertex_node_[v] = add_node(k == VertexKind::cone ? NodeKind::cone : NodeKind::corner, M_.vertex_valence[v], v,
+                                 face_of(h), uv(h));
+    else if (feature_node_[v])  // a regular vertex where feature curves end, turn or meet
+      vertex_node_[v] = add_node(node_kind_arcs_[v] == 3 ? NodeKind::tjunction : NodeKind::crossing,
+                                 node_kind_arcs_[v] == 3 ? 3 : 4, v, face_of(h), uv(h));
   }
   const int nm = static_cast<int>(mc_.size());
   const int ns = static_cast<int>(sides_.size());
-  // trace ids in the T-mesh: motorcycles first, then boundary sides
-  std::vector<std::vector<Entry>> E(nm + ns);
+  const int nf = static_cast<int>(features_.size());
+  const int nt = nm + ns + nf;
+  // trace ids in the T-mesh: motorcycles first, then boundary sides, then feature curves
+  std::vector<std::vector<Entry>> E(nt);
   for (int t = 0; t < nm; ++t) {
     const Motorcycle& m = mc_[t];
     Entry e{};
@@ -650,6 +846,40 @@ TMesh Tracer::build(TraceStats* stats) {
     E[h.m].push_back(em);
     E[nm + h.side].push_back(eb);
   }
+  for (int f = 0; f < nf; ++f) {
+    const FeatureTrace& F = features_[f];
+    Entry e{};
+    e.dist = Sym{};
+    e.node = vertex_node_[F.from_vertex];
+    e.out_pos = F.out_slot;
+    e.in_pos = -1;
+    e.seg = 0;
+    e.face = face_of(F.hes.front());
+    e.x = fe_origin_[F.hes.front()];
+    e.dir = fe_dir_[F.hes.front()];
+    E[nm + ns + f].push_back(e);
+    Entry z{};
+    z.dist = Sym{F.length};
+    z.node = vertex_node_[F.to_vertex];
+    z.out_pos = -1;
+    z.in_pos = F.in_slot;
+    z.seg = static_cast<int>(F.hes.size());
+    z.face = -1;
+    E[nm + ns + f].push_back(z);
+  }
+  for (const FeatureCross& fc : fcross_) {
+    if (!fc.live) continue;
+    const int dm = segs_[fc.seg].dir, df = fe_dir_[fc.he];
+    const int node =
+        add_node(fc.t_end ? NodeKind::tjunction : NodeKind::crossing, fc.t_end ? 3 : 4, -1, fc.face, fc.x);
+    const int ft = nm + ns + fc.feature;
+    Entry em{fc.lm, node, fc.t_end ? -1 : dm, (dm + 2) % 4, fc.seg, fc.face, fc.x, dm, {}, true};
+    em.rec = TCrossing{node, ft, fc.lm.value, fc.lf.value, true, side_of(dm, df), fc.t_end, false};
+    Entry ef{fc.lf, node, df, (df + 2) % 4, fc.index, fc.face, fc.x, df, {}, true};
+    ef.rec = TCrossing{node, fc.m, fc.lf.value, fc.lm.value, false, side_of(df, dm), false, fc.t_end};
+    E[fc.m].push_back(em);
+    E[ft].push_back(ef);
+  }
   // closed boundary loops: start at their first hit, end there again
   for (int s = 0; s < ns; ++s) {
     const BoundarySide& bs = sides_[s];
@@ -680,10 +910,10 @@ TMesh Tracer::build(TraceStats* stats) {
     HalfArc out;
   };
   std::vector<std::vector<Slot>> slots(T.nodes.size());
-  T.traces.resize(nm + ns);
-  for (int t = 0; t < nm + ns; ++t) {
+  T.traces.resize(nt);
+  for (int t = 0; t < nt; ++t) {
     auto& L = E[t];
-    if (!(t >= nm && sides_[t - nm].closed))
+    if (!(t >= nm && t < nm + ns && sides_[t - nm].closed))
       std::stable_sort(L.begin(), L.end(), [](const Entry& a, const Entry& b) { return compare(a.dist, b.dist) < 0; });
     for (size_t k = 1; k < L.size(); ++k)
       if (compare(L[k - 1].dist, L[k].dist) == 0)
@@ -692,8 +922,8 @@ TMesh Tracer::build(TraceStats* stats) {
                              ", distance " + format_double(L[k].dist.value) + " + " + std::to_string(L[k].dist.sign) +
                              " eps_" + std::to_string(L[k].dist.id) + ")");
     TTrace& tr = T.traces[t];
-    const bool is_m = t < nm;
-    tr.kind = is_m ? TraceKind::motorcycle : TraceKind::boundary;
+    const bool is_m = t < nm, is_f = t >= nm + ns;
+    tr.kind = is_m ? TraceKind::motorcycle : is_f ? TraceKind::feature : TraceKind::boundary;
     tr.origin = L.front().node;
     tr.end = L.back().node;
     tr.stop = is_m ? mc_[t].reason : StopReason::extent;
@@ -709,6 +939,11 @@ TMesh Tracer::build(TraceStats* stats) {
       if (is_m) {
         const int s0 = segs_[L[k].seg].index, s1 = segs_[L[k + 1].seg].index;
         for (int s = s0; s < s1; ++s) a.path.push_back(segs_[mc_[t].segs[s]].exit_he);
+      } else if (is_f) {
+        const FeatureTrace& F = features_[t - nm - ns];
+        const int i0 = L[k].seg, i1 = std::min<int>(L[k + 1].seg, static_cast<int>(F.hes.size()) - 1);
+        for (int s = i0; s <= i1; ++s) a.path.push_back(F.hes[s]);
+        if (k == 0) a.face = face_of(F.hes.front());
       } else {
         const BoundarySide& bs = sides_[t - nm];
         const int nh = static_cast<int>(bs.hes.size());
@@ -891,7 +1126,7 @@ TMesh Tracer::run(TraceStats* stats) {
   face_segs_.assign(M_.num_faces(), {});
   collect_boundary_sides();
   start_motorcycles();
-  if (mc_.empty() && sides_.empty())
+  if (mc_.empty() && sides_.empty() && features_.empty())
     throw ParametrizationError(
         "the surface has no cones and no boundary corners: a quad layout needs at least one singular node "
         "(a closed surface without cones, like a flat torus, has no motorcycle graph)",
@@ -907,6 +1142,7 @@ TMesh Tracer::run(TraceStats* stats) {
   }
   st->motorcycles = static_cast<int>(mc_.size());
   st->boundary_traces = static_cast<int>(sides_.size());
+  st->feature_traces = static_cast<int>(features_.size());
   st->segments = static_cast<long>(segs_.size());
   st->candidate_crossings = candidates_;
   for (const Motorcycle& m : mc_) st->capped += m.reason == StopReason::cap;
