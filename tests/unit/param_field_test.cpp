@@ -11,6 +11,7 @@
 #include "tools/param/cut_graph.h"
 #include "tools/param/features.h"
 #include "tools/param/frames.h"
+#include "tools/param/iso_lines.h"
 
 namespace tmq {
 namespace {
@@ -171,6 +172,67 @@ TEST(ParamCrossField, FeatureLinesFixTheirFaces) {
   EXPECT_EQ(features, 12 * 3);
   EXPECT_FALSE(r.field.eigen);
   EXPECT_EQ(r.cones.num_cones, 8);
+}
+
+TEST(ParamIsoLines, CubeFeatureSectorsAreRightAngles) {
+  FeatureOptions fo;
+  fo.feature_angle_deg = 45;
+  const FieldRun r = run_field(test::subdivided_cube(3), fo);
+  const std::vector<long> snaps = iso_snaps(r.conn, r.frames, r.field.angle, r.constraints);
+  for (int v = 0; v < r.mesh.num_vertices(); ++v) {
+    const std::vector<int> s = sector_valences(r.conn, r.frames, r.field.angle, snaps, r.feature, v);
+    if (s.empty()) continue;
+    if (r.cones.is_cone[v])
+      EXPECT_EQ(s, (std::vector<int>{1, 1, 1})) << "corner " << v;
+    else
+      EXPECT_EQ(s, (std::vector<int>{2, 2})) << "edge vertex " << v;
+  }
+  const IsoRelaxation rel = relax_iso_edges(r.mesh, r.conn, r.frames, r.field.angle, r.constraints, r.feature);
+  EXPECT_TRUE(rel.released.empty());
+  EXPECT_EQ(rel.cusps, 0);
+}
+
+TEST(ParamIsoLines, NarrowSectorReleasesAFeature) {
+  // A flat fan of 8 triangles around the origin, two feature edges 30 degrees
+  // apart: the sector between them cannot stay a wedge of two iso-lines.
+  TriMesh m;
+  m.positions.push_back({0, 0, 0});
+  const double a[8] = {0, 30, 80, 130, 180, 230, 280, 320};
+  for (double d : a) m.positions.push_back({std::cos(d * M_PI / 180), std::sin(d * M_PI / 180), 0});
+  for (int i = 0; i < 8; ++i) m.faces.push_back({0, 1 + i, 1 + (i + 1) % 8});
+  m.feature_edges = {{0, 1}, {0, 2}};
+  const FieldRun r = run_field(m);
+  const IsoRelaxation rel = relax_iso_edges(r.mesh, r.conn, r.frames, r.field.angle, r.constraints, r.feature);
+  EXPECT_EQ(rel.released.size(), 1u);
+  const std::vector<int> s = sector_valences(r.conn, r.frames, r.field.angle, rel.snaps, rel.edge_is_iso, 0);
+  for (int k : s) EXPECT_GT(k, 0);
+}
+
+TEST(ParamIsoLines, BoundaryCuspIsTurnedToARightAngle) {
+  // A flat pentagon around vertex 0 whose boundary has a 19-degree spike at vertex 1.
+  TriMesh m;
+  m.positions = {{0, 0, 0}, {4, 0, 0}, {1, 0.5, 0}, {-1, 1, 0}, {-1, -1, 0}, {1, -0.5, 0}};
+  for (int i = 1; i <= 5; ++i) m.faces.push_back({0, i, i % 5 + 1});
+  {
+    const FieldRun before = run_field(m);
+    auto snaps = iso_snaps(before.conn, before.frames, before.field.angle, before.constraints);
+    std::vector<char> bnd(before.conn.num_edges());
+    for (int e = 0; e < before.conn.num_edges(); ++e) bnd[e] = before.conn.twin[before.conn.edge_halfedge[e]] < 0;
+    EXPECT_EQ(sector_valences(before.conn, before.frames, before.field.angle, snaps, bnd, 1),
+              (std::vector<int>{0}));  // a cusp before the turn
+  }
+  const FieldRun r = run_field(m);
+  const IsoRelaxation rel = relax_iso_edges(r.mesh, r.conn, r.frames, r.field.angle, r.constraints, r.feature);
+  EXPECT_EQ(rel.cusps, 0);
+  int index_sum = 0;
+  EXPECT_EQ(rel.turned.size(), 1u);
+  for (int v = 1; v < 6; ++v) {
+    const std::vector<int> s = sector_valences(r.conn, r.frames, r.field.angle, rel.snaps, rel.edge_is_iso, v);
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_GE(s[0], 1) << "vertex " << v;
+    index_sum += 2 - s[0];
+  }
+  EXPECT_EQ(index_sum, 4);  // Poincare-Hopf of a disk (no interior cone)
 }
 
 TEST(ParamCutGraph, CubeCutConnectsTheConesAndOpensADisk) {

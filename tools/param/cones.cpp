@@ -9,8 +9,10 @@ namespace tmq {
 
 namespace {
 constexpr double kQuarter = M_PI / 2;
-double reduce_quarter(double a) {  // to (-pi/4, pi/4]
-  return a - kQuarter * std::round(a / kQuarter);
+double jump_angle(const FaceFrames& frames, const Connectivity& conn,
+                  const std::vector<double>& angle, int h) {
+  const int t = conn.twin[h];
+  return angle[face_of(t)] - angle[face_of(h)] - frames.transport_angle(h, conn.twin);
 }
 }  // namespace
 
@@ -19,10 +21,54 @@ int snap_quarter(double relative_angle) {
   return static_cast<int>(((k % 4) + 4) % 4);
 }
 
+long period_jump(const FaceFrames& frames, const Connectivity& conn,
+                 const std::vector<double>& angle, int h) {
+  return std::lround(jump_angle(frames, conn, angle, h) / kQuarter);
+}
+
 double field_delta(const FaceFrames& frames, const Connectivity& conn,
                    const std::vector<double>& angle, int h) {
-  const int t = conn.twin[h];
-  return reduce_quarter(angle[face_of(t)] - angle[face_of(h)] - frames.transport_angle(h, conn.twin));
+  const double x = jump_angle(frames, conn, angle, h);
+  return x - kQuarter * static_cast<double>(std::lround(x / kQuarter));
+}
+
+long snap_halfedge(const FaceFrames& frames, const std::vector<double>& angle, int h) {
+  return std::lround((frames.edge_angle[h] - angle[face_of(h)]) / kQuarter);
+}
+
+int sector_valence(const Connectivity& conn, const FaceFrames& frames,
+                   const std::vector<double>& angle, int h0,
+                   const std::function<bool(int edge)>& stop,
+                   const std::function<long(int halfedge)>& snap, int* last) {
+  // Unfold the sector: the start edge at angle 0, the field of its face at
+  // phi0 relative to it, carried along with the deltas (psi), while the
+  // integer jumps between the faces' own field representatives add up in jumps.
+  const double phi0 = angle[face_of(h0)] - frames.edge_angle[h0];
+  double sum_alpha = 0, psi = phi0;
+  long jumps = 0;
+  int h = h0, p = -1;
+  for (int guard = 0; guard < 1 << 20; ++guard) {
+    sum_alpha += frames.corner_angle[h];
+    p = prev_halfedge(h);
+    if (conn.twin[p] < 0 || stop(conn.edge_of[p])) break;
+    psi += field_delta(frames, conn, angle, p);
+    jumps += period_jump(frames, conn, angle, p);
+    h = conn.twin[p];
+  }
+  if (last) *last = p;
+  // snap() is only meaningful modulo 4 (a transferred snap may differ from the
+  // face's own by whole turns): take the representative nearest to the real.
+  auto nearest = [](long s, double real) {
+    return s + 4 * std::lround((real - static_cast<double>(s)) / 4);
+  };
+  const long s0 = nearest(snap(h0), -phi0 / kQuarter);
+  // The closing edge, outgoing from v: relative to its face's own field
+  // (reversed halfedge p: +2) ...
+  const long local = nearest(snap(p) + 2, (frames.edge_angle[p] + M_PI - angle[face_of(p)]) / kQuarter);
+  // ... and relative to the unfolded field (whole turns from the 2 pi ambiguity).
+  const double unfolded = (sum_alpha - psi) / kQuarter;
+  const long m = std::lround((unfolded - static_cast<double>(local + jumps)) / 4);
+  return static_cast<int>(local + jumps + 4 * m - s0);
 }
 
 ConeSet compute_cones(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,
@@ -32,6 +78,8 @@ ConeSet compute_cones(const TriMesh& mesh, const Connectivity& conn, const FaceF
   cs.valence.assign(nv, 0);
   cs.is_cone.assign(nv, 0);
   int used_vertices = 0;
+  auto never = [](int) { return false; };
+  auto snap = [&](int h) { return snap_halfedge(frames, angle, h); };
   for (int v = 0; v < nv; ++v) {
     const int start = conn.vertex_halfedge[v];
     if (start < 0) continue;
@@ -58,28 +106,7 @@ ConeSet compute_cones(const TriMesh& mesh, const Connectivity& conn, const FaceF
       if (cs.valence[v] != 4) cs.is_cone[v] = 1, ++cs.num_cones;
       cs.index_sum += 4 - cs.valence[v];
     } else {
-      // Unfold the fan around v: the first boundary edge (start, outgoing) is at
-      // unfolded angle 0; the field of the first face at phi0 relative to it.
-      int h = start;
-      const int f0 = face_of(h);
-      const double phi0 = angle[f0] - frames.edge_angle[h];
-      double sum_alpha = 0, psi = phi0;
-      int last = h;
-      while (true) {
-        sum_alpha += frames.corner_angle[h];
-        last = h;
-        const int p = prev_halfedge(h);
-        if (conn.twin[p] < 0) break;
-        psi += field_delta(frames, conn, angle, p);
-        h = conn.twin[p];
-      }
-      (void)last;
-      // Edge directions relative to the (continuously unfolded) field.
-      const double a0 = -phi0;
-      const double am = sum_alpha - psi;
-      const long k0 = std::lround(a0 / kQuarter);
-      const long km = std::lround(am / kQuarter);
-      cs.valence[v] = static_cast<int>(km - k0);
+      cs.valence[v] = sector_valence(conn, frames, angle, start, never, snap);
       if (cs.valence[v] != 2) ++cs.num_boundary_corners;
       cs.index_sum += 2 - cs.valence[v];
     }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <string>
 #include <unordered_map>
 
@@ -54,24 +53,20 @@ FieldConstraints alignment_constraints(const TriMesh& mesh, const Connectivity& 
   FieldConstraints c;
   c.fixed.assign(nf, 0);
   c.angle.assign(nf, 0.0);
+  c.primary_halfedge.assign(nf, -1);
   for (int f = 0; f < nf; ++f) {
-    std::complex<double> sum = 0;
-    double longest = -1, longest_angle = 0;
-    bool any = false;
+    double longest = -1;
     for (int k = 0; k < 3; ++k) {
       const int h = 3 * f + k;
       if (conn.twin[h] >= 0 && !edge_is_feature[conn.edge_of[h]]) continue;
-      any = true;
       const Vec2 d = frames.corner_xy[f][(k + 1) % 3] - frames.corner_xy[f][k];
       const double len = norm(d);
-      const double a = frames.edge_angle[h];
-      sum += len * std::polar(1.0, 4 * a);
-      if (len > longest) longest = len, longest_angle = a;
+      if (len > longest) longest = len, c.primary_halfedge[f] = h;
     }
-    if (!any) continue;
+    if (c.primary_halfedge[f] < 0) continue;
     c.fixed[f] = 1;
     ++c.num_fixed;
-    c.angle[f] = std::abs(sum) > 1e-6 * longest ? std::arg(sum) / 4 : longest_angle;
+    c.angle[f] = frames.edge_angle[c.primary_halfedge[f]];
   }
   return c;
 }

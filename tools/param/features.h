@@ -31,12 +31,13 @@ struct FieldConstraints {
   std::vector<char> fixed;      // per face
   std::vector<double> angle;    // per face: the fixed direction (angle in the face
                                 // frame; meaningful modulo pi/2), 0 when free
+  std::vector<int> primary_halfedge;  // per face: the boundary / feature halfedge it
+                                      // follows, -1 when free
   int num_fixed = 0;
 };
 
-// Faces with a boundary or feature edge are fixed to that edge's direction.
-// A face with several such edges takes the length-weighted average of their
-// 4th powers (the longest edge's direction when they cancel).
+// Faces with a boundary or feature edge are fixed to that edge's direction;
+// a face with several such edges follows the longest (its primary edge).
 FieldConstraints alignment_constraints(const TriMesh& mesh, const Connectivity& conn,
                                        const FaceFrames& frames,
                                        const std::vector<char>& edge_is_feature);

@@ -17,6 +17,7 @@
 #include "tools/param/features.h"
 #include "tools/param/flips.h"
 #include "tools/param/frames.h"
+#include "tools/param/iso_lines.h"
 #include "tools/param/seamless_solve.h"
 
 namespace tmq {
@@ -56,7 +57,8 @@ struct ComponentResult {
 };
 
 ComponentResult parametrize_component(const Component& comp, const ParamOptions& options,
-                                      double h, ParamStats& stats, StageClock& clock) {
+                                      double h, ParamStats& stats, StageClock& clock,
+                                      std::vector<std::array<int, 2>>& out_features) {
   const TriMesh& mesh = comp.mesh;
   const Connectivity conn = build_connectivity(mesh);
   const FaceFrames frames = compute_face_frames(mesh);
@@ -75,14 +77,6 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
   stats.field_iterations = std::max(stats.field_iterations, field.iterations);
   clock.lap("cross field");
   const ConeSet cones = compute_cones(mesh, conn, frames, field.angle);
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    if (conn.vertex_halfedge[v] < 0) continue;
-    if (conn.vertex_on_boundary[v]) {
-      if (cones.valence[v] != 2) ++stats.boundary_corners[cones.valence[v]];
-    } else if (cones.valence[v] != 4) {
-      ++stats.cones[cones.valence[v]];
-    }
-  }
   if (std::getenv("TMQ_PARAM_DEBUG")) {
     for (int v = 0; v < mesh.num_vertices(); ++v)
       if (cones.is_cone[v] || (conn.vertex_on_boundary[v] && cones.valence[v] != 2))
@@ -90,6 +84,17 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
                      cones.valence[v], conn.vertex_on_boundary[v] ? " (boundary)" : "");
   }
   clock.lap("cones");
+  const IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, field.angle, constraints, feature);
+  stats.released_features += static_cast<int>(relaxed.released.size());
+  stats.cusps += relaxed.cusps;
+  stats.turned_boundary_edges += static_cast<int>(relaxed.turned.size());
+  for (int e = 0; e < conn.num_edges(); ++e)
+    if (feature[e] && relaxed.edge_is_iso[e]) {
+      const int h = conn.edge_halfedge[e];
+      out_features.push_back({comp.vertex_id[mesh.faces[face_of(h)][h % 3]],
+                              comp.vertex_id[mesh.faces[face_of(h)][(h % 3 + 1) % 3]]});
+    }
+  clock.lap("iso-lines");
   const CutGraph cut = compute_cut_graph(mesh, conn, cones.is_cone);
   const Wedges wedges = compute_wedges(mesh, conn, cut);
   check_cut_mesh_is_disk(mesh, conn, cut, wedges);
@@ -99,9 +104,8 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
   clock.lap("cut graph");
   const CombedField combed = comb_field(mesh, conn, frames, field.angle, cut);
   clock.lap("comb");
-  std::vector<char> iso(conn.num_edges(), 0);
-  for (int e = 0; e < conn.num_edges(); ++e)
-    iso[e] = feature[e] || conn.twin[conn.edge_halfedge[e]] < 0;
+  const IsoLines iso = assign_iso_lines(conn, frames, field.angle, combed.angle, constraints,
+                                        relaxed);
   SeamlessSolver solver(mesh, conn, frames, combed, cut, wedges, cones.is_cone, iso);
   stats.constraint_rows += solver.stats().num_rows;
   stats.dependent_rows += solver.stats().num_dependent;
@@ -121,7 +125,7 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
   for (int hh = 0; hh < 3 * mesh.num_faces(); ++hh) {
     const int t = conn.twin[hh];
     if (t < 0) {
-      const int axis = solver.iso_axis()[conn.edge_of[hh]];
+      const int axis = iso.axis[conn.edge_of[hh]];
       if (axis >= 0)
         stats.boundary_misalignment =
             std::max(stats.boundary_misalignment,
@@ -135,11 +139,27 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
     const Vec2 ef = out.corner_uv[next_halfedge(hh)] - out.corner_uv[hh];
     const Vec2 eg = out.corner_uv[t] - out.corner_uv[next_halfedge(t)];
     stats.seam_residual = std::max(stats.seam_residual, norm(rotate(ef, r) - eg));
-    const int axis = solver.iso_axis()[conn.edge_of[hh]];
+    const int axis = iso.axis[conn.edge_of[hh]];
     if (axis >= 0)
       stats.boundary_misalignment =
           std::max(stats.boundary_misalignment,
                    std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
+  }
+  // Cones and boundary corners of the result: UV angle sums in quarter turns.
+  std::vector<double> angle_sum(mesh.num_vertices(), 0.0);
+  for (int c = 0; c < 3 * mesh.num_faces(); ++c) {
+    const Vec2 p = out.corner_uv[c], q = out.corner_uv[next_halfedge(c)],
+               r = out.corner_uv[prev_halfedge(c)];
+    angle_sum[mesh.faces[face_of(c)][c % 3]] += std::atan2(cross(q - p, r - p), dot(q - p, r - p));
+  }
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (conn.vertex_halfedge[v] < 0) continue;
+    const int k = static_cast<int>(std::lround(angle_sum[v] / (M_PI / 2)));
+    if (conn.vertex_on_boundary[v]) {
+      if (k != 2) ++stats.boundary_corners[k];
+    } else if (k != 4) {
+      ++stats.cones[k];
+    }
   }
   clock.lap("check");
   return out;
@@ -218,17 +238,12 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   clock.lap("clean-up");
   result.mesh = input;
   result.mesh.uvs.assign(3 * input.num_faces(), Vec2{});
-  // Every feature edge (detected or from `l` lines) is written as an `l` line.
+  // Every feature edge kept as an iso-line is written as an `l` line.
   result.mesh.feature_edges.clear();
   result.mesh.feature_line.clear();
-  for (int e = 0; e < conn.num_edges(); ++e)
-    if (feature[e]) {
-      const int h = conn.edge_halfedge[e];
-      result.mesh.feature_edges.push_back(
-          {input.faces[face_of(h)][h % 3], input.faces[face_of(h)][(h % 3 + 1) % 3]});
-    }
   for (const Component& comp : comps) {
-    ComponentResult cr = parametrize_component(comp, options, stats.h, stats, clock);
+    ComponentResult cr =
+        parametrize_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges);
     for (size_t i = 0; i < comp.face_id.size(); ++i)
       for (int k = 0; k < 3; ++k)
         result.mesh.uvs[3 * comp.face_id[i] + k] = cr.corner_uv[3 * i + k];
@@ -259,11 +274,13 @@ std::string format_param_stats(const ParamStats& s) {
     << ", " << s.field_iterations << " inverse iterations\n";
   o << "  cones " << ncones << " by valence {" << hist(s.cones) << "}, boundary corners "
     << ncorners << " by valence {" << hist(s.boundary_corners) << "}\n";
+  o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
+    << " feature edges released (they would fold), " << s.turned_boundary_edges
+    << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";
   o << "  cut: " << s.cut_edges << " edges in " << s.chains << " chains, " << s.wedges
     << " cut-mesh vertices\n";
   o << "  constraints: " << s.constraint_rows << " rows (" << s.dependent_rows
-    << " dependent, removed), " << s.iso_edges << " iso-line edges, " << s.free_unknowns
-    << " free unknowns\n";
+    << " dependent, removed), " << s.free_unknowns << " free unknowns\n";
   o << "  flips per solve:";
   for (size_t c = 0; c < s.flips_per_round.size(); ++c) {
     o << (c ? " |" : "");

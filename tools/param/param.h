@@ -27,12 +27,17 @@ struct ParamOptions {
 struct ParamStats {
   int vertices = 0, faces = 0, components = 0;
   int boundary_edges = 0, feature_edges = 0, fixed_faces = 0;
+  // Of the result (UV angle sums in quarter turns; equal to the field's where
+  // no triangle is flipped):
   std::map<int, int> cones;             // valence -> count (interior, valence != 4)
   std::map<int, int> boundary_corners;  // valence -> count (boundary, valence != 2)
   double field_energy = 0;              // sum over components of the power-field energy
   int field_iterations = 0;             // inverse power iterations (max over components)
   int cut_edges = 0, chains = 0, wedges = 0;
   int constraint_rows = 0, dependent_rows = 0, free_unknowns = 0, iso_edges = 0;
+  int released_features = 0;            // feature edges not kept as iso-lines (iso_lines.h)
+  int turned_boundary_edges = 0;        // boundary edges turned to the other axis at cusps
+  int cusps = 0;                        // boundary sectors of valence <= 0 left
   int flips = 0;                        // flipped or degenerate UV triangles in the output
   std::vector<std::vector<int>> flips_per_round;  // per component: count after each solve
   double h = 0, edge_length = 0;
@@ -44,7 +49,8 @@ struct ParamStats {
 };
 
 struct ParamResult {
-  TriMesh mesh;                 // the input with uvs (3 per face) set
+  TriMesh mesh;                 // the input with uvs (3 per face) set; feature_edges =
+                                // the feature edges that are iso-lines (`l` lines)
   std::vector<int> flipped;     // faces with non-positive parametric area (input ids)
   ParamStats stats;
 };

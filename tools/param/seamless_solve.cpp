@@ -11,7 +11,6 @@
 #include <string>
 
 #include "formats/errors.h"
-#include "tools/param/cones.h"
 
 namespace tmq {
 
@@ -55,8 +54,7 @@ SeamlessSolver::~SeamlessSolver() = default;
 SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
                                const FaceFrames& frames, const CombedField& field,
                                const CutGraph& cut, const Wedges& wedges,
-                               const std::vector<char>& is_cone,
-                               const std::vector<char>& edge_is_iso)
+                               const std::vector<char>& is_cone, const IsoLines& iso)
     : mesh_(mesh), frames_(frames), field_(field), wedges_(wedges) {
   const int nv = mesh.num_vertices(), nw = wedges.count();
   const int nc = static_cast<int>(cut.chains.size());
@@ -78,9 +76,11 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
       add_to(row, t_var(c, tsrc), s * tsign);
     }
   };
-  // Anchor first: the first vertex that is used and not a cone.
+  // Anchor first: the reference wedge of the first vertex at (0, 0) (a cone
+  // works too: its closure rows then fix the translations around it).
+  (void)is_cone;
   for (int v = 0; v < nv; ++v)
-    if (conn.vertex_halfedge[v] >= 0 && !is_cone[v]) {
+    if (conn.vertex_halfedge[v] >= 0) {
       rows.push_back(Row{{y_var(v, 0), 1.0}});
       rows.push_back(Row{{y_var(v, 1), 1.0}});
       break;
@@ -134,14 +134,10 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     }
   }
   // Iso-line rows.
-  iso_axis_.assign(conn.num_edges(), -1);
   for (int e = 0; e < conn.num_edges(); ++e) {
-    if (!edge_is_iso[e]) continue;
-    const int h = conn.edge_halfedge[e];
-    const int f = face_of(h);
-    const int q = snap_quarter(frames.edge_angle[h] - field.angle[f]);
-    const int axis = (q % 2 == 0) ? 1 : 0;  // along u: v constant; along v: u constant
-    iso_axis_[e] = axis;
+    const int h = iso.halfedge[e];
+    if (h < 0) continue;
+    const int axis = iso.axis[e];
     ++stats_.num_iso_edges;
     const int wa = wedges.corner_wedge[h], wb = wedges.corner_wedge[next_halfedge(h)];
     Row row;

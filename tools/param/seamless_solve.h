@@ -30,6 +30,7 @@
 #include "tools/param/comb.h"
 #include "tools/param/cut_graph.h"
 #include "tools/param/frames.h"
+#include "tools/param/iso_lines.h"
 
 namespace tmq {
 
@@ -45,11 +46,11 @@ struct SeamlessStats {
 class SeamlessSolver {
  public:
   // Input: one connected mesh, frames, combed field, cut graph, wedges,
-  // per vertex is_cone, per edge iso (boundary or feature: iso-line constraint).
+  // per vertex is_cone, the iso-line constraints (boundary and feature edges).
   // The references must outlive the solver.
   SeamlessSolver(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,
                  const CombedField& field, const CutGraph& cut, const Wedges& wedges,
-                 const std::vector<char>& is_cone, const std::vector<char>& edge_is_iso);
+                 const std::vector<char>& is_cone, const IsoLines& iso);
   ~SeamlessSolver();
 
   // Minimizes the energy with per-face weights w_f (> 0) and scale h.
@@ -57,8 +58,6 @@ class SeamlessSolver {
   std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
 
   const SeamlessStats& stats() const { return stats_; }
-  // Per edge: the iso axis of an iso edge (0: u constant, 1: v constant), -1 otherwise.
-  const std::vector<int>& iso_axis() const { return iso_axis_; }
 
  private:
   const TriMesh& mesh_;
@@ -66,7 +65,6 @@ class SeamlessSolver {
   const CombedField& field_;
   const Wedges& wedges_;
   SeamlessStats stats_;
-  std::vector<int> iso_axis_;
   Eigen::SparseMatrix<double> q_;  // (2 #wedges) x #free
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
   bool analyzed_ = false;
