@@ -2,6 +2,7 @@
 // Each mode is a subcommand whose logic lives in its own library file
 // (tools/metrics/<mode>_report.{h,cpp}); this file only parses options.
 //   input   a seamless mesh before the pipeline (input_report.h)
+//   tmesh   a T-mesh from tmq-trace / tmq-quantize (tmesh_report.h)
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -10,21 +11,26 @@
 #include "formats/cli.h"
 #include "formats/text_io.h"
 #include "tools/metrics/input_report.h"
+#include "tools/metrics/tmesh_report.h"
 
 namespace {
 
 const char* kDescription =
     "tmq-metrics: measures the pipeline's inputs and outputs.\n"
-    "Modes (subcommands): input MESH.obj -- is this seamless mesh usable?";
+    "Modes (subcommands):\n"
+    "  input MESH.obj     is this seamless mesh usable?\n"
+    "  tmesh FILE.tmesh   statistics and checks of a T-mesh (quantized or not)";
 
 const char* kFooter =
     "Examples:\n"
     "  tmq-metrics input model.obj\n"
     "  tmq-metrics input --json model.obj | jq .cones_by_valence\n"
     "  tmq-gen cube | tmq-metrics input -\n"
+    "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-metrics tmesh -\n"
     "  tmq-param plain.off -o m.obj && tmq-metrics input m.obj && tmq-trace m.obj ...\n"
     "Exit codes (formats/FORMATS.md): 0 ok, 2 usage, 3 i/o, 4 parse, 5 topology,\n"
-    "6 parametrization (not seamless, folds, unaligned boundary, missing UVs).";
+    "6 parametrization (not seamless, folds, unaligned boundary, missing UVs),\n"
+    "7 a check of a quantized T-mesh failed (consistency or validity).";
 
 const char* kInputFooter =
     "Prints counts, components with Euler characteristic and genus, boundary loops,\n"
@@ -66,6 +72,21 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     input->add_option("-o,--output", in_output, "report file, - for stdout (default)");
 
+    // --- tmesh
+    CLI::App* tm = app.add_subcommand("tmesh", "statistics and checks of a T-mesh file (- = stdin)");
+    tm->footer(
+        "Reads the T-mesh with all invariant checks of its reader (exit 4 naming the line or element),\n"
+        "prints nodes by kind, cones by valence, traces by kind and stop reason, arcs, patches, V - E + F;\n"
+        "for a quantized T-mesh also the independent consistency check (opposite patch sides of equal\n"
+        "q-sum) and validity check (no two cones/corners joined by zero-length arcs or collapsed\n"
+        "patches), exit 7 if either fails.\n"
+        "Example: tmq-trace --alpha 15 horse.obj | tmq-metrics tmesh --json -");
+    std::string tm_path, tm_output = "-";
+    bool tm_json = false;
+    tm->add_option("TMESH", tm_path, "T-mesh file, - for stdin")->required();
+    tm->add_flag("--json", tm_json, "print the report as JSON");
+    tm->add_option("-o,--output", tm_output, "report file, - for stdout (default)");
+
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -82,6 +103,15 @@ int main(int argc, char** argv) {
       });
       for (const auto& d : report.defects)
         std::cerr << "tmq-metrics: error: " << report.file << ": " << d.message << "\n";
+      return report.exit_code;
+    }
+    if (tm->parsed()) {
+      const tmq::TMeshReport report = tmq::make_tmesh_report(tm_path);
+      tmq::write_text_atomically(tm_output, [&](std::ostream& out) {
+        if (tm_json) tmq::write_tmesh_report_json(out, report);
+        else tmq::write_tmesh_report_text(out, report);
+      });
+      for (const auto& d : report.defects) std::cerr << "tmq-metrics: error: " << report.file << ": " << d << "\n";
       return report.exit_code;
     }
     return 2;
