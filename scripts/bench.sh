@@ -45,6 +45,22 @@ print("%.3f %.3f %d" % (r["mean"], r["stddev"] or 0.0, len(r["times"])))') || re
   printf '%s\t%s\t%s\t%s\t%s\n' "$label" "$runs" "$mean" "$sd" "$rss" >>results.tsv
 }
 export -f measure
+
+# The motorcycle-graph time measured inside tmq-trace (t_MCG of the paper's
+# Table 1: tracing + T-mesh assembly, without reading the mesh), median of 5 runs.
+trace_internal_times() {
+  local f a
+  for f in horse.obj sphere100k.obj large.obj; do
+    [[ -e $f ]] || continue
+    for a in 15 5; do
+      for _ in 1 2 3 4 5; do
+        tmq-trace --alpha "$a" --stats "$f" -o /dev/null 2>&1 |
+          awk '/time trace/ { gsub(",", ""); print $4 + $7 }'
+      done | sort -g | awk -v f="$f" -v a="$a" '{ v[NR] = $1 } END { printf "t_MCG %s alpha %s: median %.1f ms (trace + build, 5 runs)\n", f, a, v[3] }'
+    done
+  done | tee -a internal.txt
+}
+export -f trace_internal_times
 export BENCH_RUNS
 
 STEPS=(
@@ -54,6 +70,12 @@ STEPS=(
   "input large       | tmq-metrics input | large.obj     | measure 'tmq-metrics input large.obj' tmq-metrics input large.obj -o large.input.txt"
   "input horse       | tmq-metrics input | horse.obj     | measure 'tmq-metrics input horse (6000 tri)' tmq-metrics input horse.obj -o horse.input.txt"
   "param rocker arm  | tmq-param         | rocker.obj    | measure 'tmq-param rocker-arm (20088 tri)' tmq-param rocker.obj -o rocker-param.obj"
+  "trace horse a15   | tmq-trace         | horse.obj     | measure 'tmq-trace --alpha 15 horse (6000 tri, 44 cones)' tmq-trace --alpha 15 horse.obj -o horse15.tmesh"
+  "trace horse a5    | tmq-trace         | horse.obj     | measure 'tmq-trace --alpha 5 horse' tmq-trace --alpha 5 horse.obj -o horse5.tmesh"
+  "trace 100k a15    | tmq-trace         | sphere100k.obj | measure 'tmq-trace --alpha 15 sphere100k (94080 tri, 122 cones)' tmq-trace --alpha 15 sphere100k.obj -o sphere100k-15.tmesh"
+  "trace 100k a5     | tmq-trace         | sphere100k.obj | measure 'tmq-trace --alpha 5 sphere100k' tmq-trace --alpha 5 sphere100k.obj -o sphere100k-5.tmesh"
+  "trace large a15   | tmq-trace         | large.obj     | measure 'tmq-trace --alpha 15 large (192000 tri, 3002 cones)' tmq-trace --alpha 15 large.obj -o large-15.tmesh"
+  "t_MCG (in-tool)   | tmq-trace         |               | trace_internal_times"
 )
 
 [[ -n "$OUT" && "$OUT" != / ]] || { echo "bench: refusing BENCH_OUT='$OUT'" >&2; exit 2; }
@@ -71,5 +93,10 @@ echo "bench: tools from $TMQ_BIN, $BENCH_RUNS runs per step, $(nproc) CPU(s), ou
 if run_steps "$OUT" "${STEPS[@]}"; then rc=0; else rc=1; fi
 echo
 column -t -s $'\t' "$OUT/results.tsv" 2>/dev/null || cat "$OUT/results.tsv"
+if [[ -s "$OUT/internal.txt" ]]; then
+  echo
+  echo "Times measured inside the tools (stage only, without reading and writing files):"
+  cat "$OUT/internal.txt"
+fi
 if ((rc != 0)); then echo "bench: FAILED ($STEPS_FAILED step(s))" >&2; fi
 exit "$rc"
