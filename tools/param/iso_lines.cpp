@@ -149,17 +149,31 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
     bool changed = false;
     for (int v = 0; v < mesh.num_vertices(); ++v)
       for (const Sector& s : sectors_of(conn, frames, field_angle, snaps, r.edge_is_iso, v)) {
-        if (s.valence > 0 || !is_boundary_edge(s.first_edge) || !is_boundary_edge(s.last_edge))
+        // a sector of a single face is a triangle corner: exactly one quarter turn
+        const bool ear = face_of(s.first_halfedge) == face_of(s.last_halfedge);
+        if (!(s.valence <= 0 || (ear && s.valence >= 2)) || !is_boundary_edge(s.first_edge) ||
+            !is_boundary_edge(s.last_edge))
           continue;
         const long d = 1 - s.valence;
         const int h0 = s.first_halfedge, p = s.last_halfedge;
         // h0 closes a sector at its end vertex; p opens one at its start vertex
         const int end_h0 = mesh.faces[face_of(h0)][(h0 % 3 + 1) % 3];
         const int start_p = mesh.faces[face_of(p)][p % 3];
-        const int va = sector_with_edge(end_h0, h0, true);
-        const int vb = sector_with_edge(start_p, p, false);
-        const bool use_first = va > vb || (va == vb && edge_length(mesh, conn, s.first_edge) <=
-                                                           edge_length(mesh, conn, s.last_edge));
+        // Turn the edge that moves least from its field direction, unless that
+        // would leave the neighbour sector (which gives up d) invalid.
+        auto cost = [&](int h, long d_snap) {
+          const double real = (frames.edge_angle[h] - field_angle[face_of(h)]) / kQuarter;
+          const long cur = snaps[h] + 4 * std::lround((real - static_cast<double>(snaps[h])) / 4);
+          return std::fabs(static_cast<double>(cur + d_snap) - real);
+        };
+        auto valid = [](int valence, bool single_face) {
+          return valence >= 1 && (!single_face || valence == 1);
+        };
+        const int na = sector_with_edge(end_h0, h0, true) - static_cast<int>(d);
+        const int nb = sector_with_edge(start_p, p, false) - static_cast<int>(d);
+        const bool ok_a = valid(na, false), ok_b = valid(nb, false);
+        const double ca = cost(h0, -d), cb = cost(p, d);
+        const bool use_first = ok_a != ok_b ? ok_a : ca <= cb;
         if (use_first)
           snaps[h0] -= d;
         else
@@ -173,7 +187,9 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
   // Cusps left on the boundary.
   for (int v = 0; v < mesh.num_vertices(); ++v)
     for (const Sector& s : sectors_of(conn, frames, field_angle, snaps, r.edge_is_iso, v))
-      if (s.valence <= 0) ++r.cusps;
+      if (s.valence <= 0 ||
+          (s.valence >= 2 && face_of(s.first_halfedge) == face_of(s.last_halfedge)))
+        ++r.cusps;
   return r;
 }
 

@@ -11,7 +11,9 @@
 // same field axis (all three corners on one iso-line). Boundary edges are
 // never released: at a boundary sector of valence <= 0 (a cusp, a spike
 // narrower than 45 degrees) one of its two edges is turned to the other axis,
-// which makes the sector a right angle; what is left is counted.
+// which makes the sector a right angle; so is a boundary "ear" (a vertex with
+// a single face) of valence >= 2, which no triangle can realize. What is left
+// is counted.
 #pragma once
 #include <vector>
 

@@ -281,10 +281,22 @@ std::string format_param_stats(const ParamStats& s) {
     << " cut-mesh vertices\n";
   o << "  constraints: " << s.constraint_rows << " rows (" << s.dependent_rows
     << " dependent, removed), " << s.free_unknowns << " free unknowns\n";
+  // Flip counts per solve: every component when there are few, else the sums.
   o << "  flips per solve:";
-  for (size_t c = 0; c < s.flips_per_round.size(); ++c) {
-    o << (c ? " |" : "");
-    for (int n : s.flips_per_round[c]) o << " " << n;
+  if (s.flips_per_round.size() <= 4) {
+    for (size_t c = 0; c < s.flips_per_round.size(); ++c) {
+      o << (c ? " |" : "");
+      for (int n : s.flips_per_round[c]) o << " " << n;
+    }
+  } else {
+    size_t rounds = 0;
+    for (const auto& r : s.flips_per_round) rounds = std::max(rounds, r.size());
+    for (size_t i = 0; i < rounds; ++i) {
+      int sum = 0;
+      for (const auto& r : s.flips_per_round) sum += r.empty() ? 0 : r[std::min(i, r.size() - 1)];
+      o << " " << sum;
+    }
+    o << " (sums over " << s.flips_per_round.size() << " components)";
   }
   o << "\n  flipped faces " << s.flips << "\n";
   o << "  seam residual " << format_double(s.seam_residual) << " (relative to UV extent "
