@@ -90,3 +90,14 @@ section_count() { awk -v k="$2" '$1 == k && NF == 2 { print $2; exit }' "$1"; }
   [[ "$stderr" == *"not aligned"* ]]
   [[ ! -e "$tmpdir/d.tmesh" && ! -e "$tmpdir/l.tmesh" ]]
 }
+
+@test "trace: the safety cap ends runaway traces at their next crossing, with warnings" {
+  require_shared_data seamless/horsers-param-rot-seamless_2018.obj
+  run_tool 0 tmq-trace --alpha 5 --cap-factor 0.05 --stats "$SHARED_DATA/seamless/horsers-param-rot-seamless_2018.obj" -o "$tmpdir/cap.tmesh"
+  [[ "$stderr" == *"warning: trace "*"reached the safety cap"* ]]
+  [[ "$stderr" == *"more traces ended by the cap"* ]]
+  [[ "$stderr" == *"capped 168"* ]]
+  run awk '/^traces /{t=1; next} /^crossings /{t=0} t && $5 == "cap" {n++} END {print n+0}' "$tmpdir/cap.tmesh"
+  assert_output 168
+  run_tool 2 tmq-trace --alpha 5 --cap-factor 0 "$SHARED_DATA/seamless/horsers-param-rot-seamless_2018.obj"
+}

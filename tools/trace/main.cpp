@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
     tmq::SeamlessMesh mesh = tmq::make_seamless_mesh(tmq::read_mesh_file(input, ro));
     tmq::trace::TraceStats st;
     tmq::TMesh t = tmq::trace::build_tmesh(mesh, opt, &st);
-    for (const std::string& w : st.warnings) tmq::warn("tmq-trace", w);
+    for (size_t i = 0; i < st.warnings.size() && i < 10; ++i) tmq::warn("tmq-trace", st.warnings[i]);
+    if (st.warnings.size() > 10)
+      tmq::warn("tmq-trace", "... and " + std::to_string(st.warnings.size() - 10) + " more traces ended by the cap");
     tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
     if (stats) {
       std::cerr << "tmq-trace: cones " << st.cones << ", corners " << st.corners << ", traces "
