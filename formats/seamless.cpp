@@ -438,7 +438,8 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
     std::string text;
   };
   std::vector<int> node_root(2 * nv, -1);
-  auto place_and_snap = [&](std::vector<Conflict>& conflicts) {
+  // Fills `conflicts`; with all_events also the tie / loop equations that hold.
+  auto place_and_snap = [&](std::vector<Conflict>& conflicts, bool all_events = false) {
     conflicts.clear();
     for (int v = 0; v < nv; ++v) {
       if (conn.vertex_halfedge[v] < 0) continue;
@@ -468,7 +469,7 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
     std::vector<char> has_fixed(2 * nv, 0);
     std::vector<double> fixed_val(2 * nv, 0);
     auto fix_root = [&](int root, double value, size_t index, int node) {
-      if (has_fixed[root] && fixed_val[root] != value) {
+      if (has_fixed[root] && (fixed_val[root] != value || all_events)) {
         const int h = aligned[index].h;
         conflicts.push_back({index, node, value - fixed_val[root], false,
                              "edge " + edge_name(mesh, h) + " (" + mesh.describe_face(h / 3) +
@@ -505,7 +506,7 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
       const double orr = S1 * (sab * O2 + o - O1);
       if (r1 == r2) {
         if (sr == 1) {
-          if (orr != 0)
+          if (orr != 0 || all_events)
             conflicts.push_back({i, nA, orr, true,
                                  "the iso-line through edge " + edge_name(mesh, al.h) + " (" +
                                      mesh.describe_face(al.h / 3) +
@@ -590,9 +591,8 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
   std::vector<Conflict> conflicts;
   place_and_snap(conflicts);
   std::vector<char> class_done(2 * nv, 0);
-  for (int round = 0; !conflicts.empty() && round < 4 * static_cast<int>(aligned.size()) + 8; ++round) {
-    // pick the first conflict that has a sink in its class
-    const Conflict cf = conflicts.front();
+  // Tries one slide for conflict cf; true if applied (then re-run place_and_snap).
+  auto try_repair = [&](const Conflict cf) -> bool {
     const int root = node_root[cf.node];
     std::vector<char> in_class(nv, 0);
     for (int n = 0; n < 2 * nv; ++n)
@@ -600,7 +600,7 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
     int start = -1;
     for (int v = 0; v < nv && start < 0; ++v)
       if (in_class[v] && is_sink[v]) start = v;
-    if (start < 0) break;
+    if (start < 0) return false;
     // BFS through vertices outside every constraint to the best sink outside the class
     std::vector<int> from(nv, -2);
     std::vector<int> q{start};
@@ -622,7 +622,7 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
         if (!in_constraint[w]) q.push_back(w);
       }
     }
-    if (best < 0) break;
+    if (best < 0) return false;
     std::vector<int> path;
     for (int v = best; v >= 0; v = from[v]) path.push_back(v);
     std::reverse(path.begin(), path.end());
@@ -657,11 +657,234 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
       }
     }
     t_edge = saved;
-    if (!ok) break;
+    if (!ok) return false;
     slide(path, d);
     class_done[root] = 1;
+    return true;
+  };
+  if (!conflicts.empty()) {
+    std::vector<char> hopeless(aligned.size(), 0);
+    // one slide per conflict, in order; coupled conflicts (one slide undoing
+    // another) are left to the joint solve below, so the rounds are bounded
+    const int max_rounds = 2 * static_cast<int>(conflicts.size()) + 2;
+    for (int round = 0; round < max_rounds; ++round) {
+      const Conflict* next = nullptr;
+      for (const Conflict& c : conflicts)
+        if (!hopeless[c.index]) {
+          next = &c;
+          break;
+        }
+      if (!next) break;
+      const Conflict cf = *next;
+      if (!try_repair(cf)) hopeless[cf.index] = 1;
+      place_and_snap(conflicts);
+    }
+  }
+
+  // Coupled conflicts (cones tied by several feature lines, say): slides
+  // between every sink of a conflict's class and its nearest other sink,
+  // their effects on all conflicts measured (exact: multiples of 1/2 grid
+  // step per step), and the small system solved exactly for integer steps.
+  for (int pass = 0; pass < 3 && !conflicts.empty() && conflicts.size() <= 400; ++pass) {
+    std::vector<char> involved(nv, 0);
+    for (const Conflict& cf : conflicts) {
+      const int root = node_root[cf.node];
+      std::vector<int> q;
+      std::vector<char> seen(nv, 0);
+      bool has_sink = false;
+      for (int n = 0; n < 2 * nv; ++n)
+        if (node_root[n] == root) {
+          if (is_sink[n / 2]) involved[n / 2] = 1, has_sink = true;
+          if (!seen[n / 2]) seen[n / 2] = 1, q.push_back(n / 2);
+        }
+      if (has_sink) continue;
+      // a closed loop through constrained vertices only: the sinks nearest to it
+      int found = 0;
+      for (size_t head = 0; head < q.size() && found < 6; ++head) {
+        const int v = q[head];
+        const int n = fans.size(v);
+        const int crossings = conn.vertex_on_boundary[v] ? n - 1 : n;
+        for (int i = 0; i < crossings && found < 6; ++i) {
+          const int w = vertex_at(mesh, prev_halfedge(fans.of(v)[i]));
+          if (seen[w]) continue;
+          seen[w] = 1;
+          if (is_sink[w]) {
+            involved[w] = 1;
+            ++found;
+          } else {
+            q.push_back(w);
+          }
+        }
+      }
+    }
+    std::vector<std::vector<int>> paths;
+    std::vector<std::pair<int, int>> used_pairs;
+    for (int sv = 0; sv < nv; ++sv) {
+      if (!involved[sv]) continue;
+      // up to 3 slides from sv, to its nearest sinks (each pair once)
+      std::vector<int> from(nv, -2);
+      std::vector<int> q{sv};
+      from[sv] = -1;
+      std::vector<int> found;
+      for (size_t head = 0; head < q.size() && found.size() < 3; ++head) {
+        const int v = q[head];
+        const int n = fans.size(v);
+        const int crossings = conn.vertex_on_boundary[v] ? n - 1 : n;
+        for (int i = 0; i < crossings && found.size() < 3; ++i) {
+          const int w = vertex_at(mesh, prev_halfedge(fans.of(v)[i]));
+          if (from[w] != -2) continue;
+          from[w] = v;
+          if (is_sink[w]) {
+            const std::pair<int, int> pr{std::min(sv, w), std::max(sv, w)};
+            if (std::find(used_pairs.begin(), used_pairs.end(), pr) == used_pairs.end()) {
+              found.push_back(w);
+              used_pairs.push_back(pr);
+            }
+            continue;
+          }
+          q.push_back(w);  // through feature vertices too: their effect is measured
+        }
+      }
+      for (int best : found) {
+        std::vector<int> path;
+        for (int v = best; v >= 0; v = from[v]) path.push_back(v);
+        std::reverse(path.begin(), path.end());
+        paths.push_back(std::move(path));
+      }
+    }
+    if (paths.empty()) break;
+    // every tie / loop equation is a row, also those that hold now
+    std::vector<Conflict> events;
+    place_and_snap(events, true);
+    const size_t m = events.size(), ncol = 2 * paths.size();
+    if (m > 2000) break;
+    std::vector<std::pair<size_t, bool>> keys;
+    for (const Conflict& cf : events) keys.push_back({cf.index, cf.cycle});
+    auto amounts = [&](const std::vector<Conflict>& cs) {
+      std::vector<double> a(m, 0);
+      size_t r = 0;
+      for (const Conflict& c : cs) {  // same order as `events` (same union-find structure)
+        while (r < m && keys[r] != std::make_pair(c.index, c.cycle)) ++r;
+        if (r < m) a[r++] = c.amount;
+      }
+      return a;
+    };
+    const std::vector<double> a0 = amounts(events);
+    const std::vector<Vec2> saved = t_edge;
+    // integer matrix: 2 x (change of amount per grid step)
+    std::vector<std::vector<long long>> A(m, std::vector<long long>(ncol + 1, 0));
+    bool exact = true;
+    for (size_t j = 0; j < ncol && exact; ++j) {
+      t_edge = saved;
+      slide(paths[j / 2], j % 2 == 0 ? Vec2{g, 0} : Vec2{0, g});
+      std::vector<Conflict> c2;
+      place_and_snap(c2, true);
+      const std::vector<double> a1 = amounts(c2);
+      for (size_t r = 0; r < m; ++r) {
+        const double x = 2 * (a1[r] - a0[r]) / g;
+        if (x != std::nearbyint(x) || std::fabs(x) > 64) exact = false;
+        A[r][j] = static_cast<long long>(x);
+      }
+    }
+    t_edge = saved;
+    for (size_t r = 0; r < m && exact; ++r) {
+      const double b = -2 * a0[r] / g;  // A k = b  with k in grid steps
+      if (b != std::nearbyint(b) || std::fabs(b) > 1e12) exact = false;
+      A[r][ncol] = static_cast<long long>(b);
+    }
+    if (!exact) break;
+    // exact Gauss-Jordan elimination over the rationals (fraction-free rows)
+    std::vector<int> pivot_col(m, -1);
+    bool overflow = false;
+    size_t rank = 0;
+    for (size_t col = 0; col < ncol && rank < m && !overflow; ++col) {
+      size_t pr = m;
+      for (size_t r = rank; r < m; ++r)  // prefer a unit pivot
+        if (A[r][col] != 0 && (pr == m || std::llabs(A[r][col]) < std::llabs(A[pr][col]))) pr = r;
+      if (pr == m) continue;
+      std::swap(A[pr], A[rank]);
+      for (size_t r = 0; r < m; ++r) {
+        if (r == rank || A[r][col] == 0) continue;
+        const long long f = A[r][col], pv = A[rank][col];
+        long long gg = 0;
+        for (size_t c = 0; c <= ncol; ++c) {
+          long long x, y, z;
+          if (__builtin_mul_overflow(A[r][c], pv, &x) || __builtin_mul_overflow(A[rank][c], f, &y) ||
+              __builtin_sub_overflow(x, y, &z)) {
+            overflow = true;
+            break;
+          }
+          A[r][c] = z;
+          gg = std::gcd(gg, std::llabs(z));
+        }
+        if (gg > 1)
+          for (size_t c = 0; c <= ncol; ++c) A[r][c] /= gg;
+      }
+      pivot_col[rank] = static_cast<int>(col);
+      ++rank;
+    }
+    if (overflow) break;
+    bool solvable = true;
+    for (size_t r = rank; r < m; ++r)
+      if (A[r][ncol] != 0) solvable = false;  // inconsistent
+    // Integer steps: rows read pv k_pivot + sum a_f k_free = b. Choose the free
+    // steps in {0, 1} so that every row with |pv| = 2 has the right parity
+    // (a system over GF(2)); rows with |pv| = 1 are always whole.
+    std::vector<long long> k(ncol, 0);
+    if (solvable) {
+      std::vector<char> is_pivot(ncol, 0);
+      for (size_t r = 0; r < rank; ++r) is_pivot[pivot_col[r]] = 1;
+      std::vector<size_t> free_cols;
+      for (size_t c = 0; c < ncol; ++c)
+        if (!is_pivot[c]) free_cols.push_back(c);
+      std::vector<std::vector<char>> G;  // parity rows: bits of free columns + rhs
+      for (size_t r = 0; r < rank && solvable; ++r) {
+        const long long pv = std::llabs(A[r][pivot_col[r]]);
+        if (pv == 1) continue;
+        if (pv != 2) {
+          solvable = false;
+          break;
+        }
+        std::vector<char> row(free_cols.size() + 1, 0);
+        for (size_t i = 0; i < free_cols.size(); ++i) row[i] = static_cast<char>(A[r][free_cols[i]] & 1);
+        row.back() = static_cast<char>(A[r][ncol] & 1);
+        G.push_back(std::move(row));
+      }
+      std::vector<int> gp;  // pivot column of each reduced parity row
+      size_t gr = 0;
+      for (size_t c = 0; c < free_cols.size() && gr < G.size(); ++c) {
+        size_t pr = gr;
+        while (pr < G.size() && !G[pr][c]) ++pr;
+        if (pr == G.size()) continue;
+        std::swap(G[pr], G[gr]);
+        for (size_t r = 0; r < G.size(); ++r)
+          if (r != gr && G[r][c])
+            for (size_t i = 0; i <= free_cols.size(); ++i) G[r][i] ^= G[gr][i];
+        gp.push_back(static_cast<int>(c));
+        ++gr;
+      }
+      for (size_t r = gr; r < G.size(); ++r)
+        if (G[r].back()) solvable = false;  // parity cannot be met
+      if (solvable) {
+        for (size_t r = 0; r < gr; ++r) k[free_cols[gp[r]]] = G[r].back();
+        for (size_t r = 0; r < rank && solvable; ++r) {
+          long long rhs = A[r][ncol];
+          for (size_t c : free_cols) rhs -= A[r][c] * k[c];
+          const long long pv = A[r][pivot_col[r]];
+          if (rhs % pv != 0) {
+            solvable = false;  // not a whole number of grid steps
+          } else {
+            k[pivot_col[r]] = rhs / pv;
+          }
+        }
+      }
+    }
+    if (!solvable) break;
+    for (size_t j = 0; j < ncol; ++j)
+      if (k[j] != 0) slide(paths[j / 2], j % 2 == 0 ? Vec2{k[j] * g, 0} : Vec2{0, k[j] * g});
     place_and_snap(conflicts);
   }
+  place_and_snap(conflicts);  // the state after the last trial
   if (!conflicts.empty()) {
     std::string s = "boundary/feature iso-lines cannot be made exact: ";
     for (size_t i = 0; i < conflicts.size() && i < 10; ++i) s += (i ? "; " : "") + conflicts[i].text;

@@ -259,40 +259,54 @@ TEST(Seamless, LargerNoisyMeshes) {
   }
 }
 
-// The cube's 12 edges as feature lines: every feature segment runs between
-// two cones (fixed points). With an exact (dyadic) input nothing moves.
-// (Noisy input of this kind can be refused: see FORMATS.md, known limits.)
+// The unit cube, n x n cells per face, with its 12 edges as feature lines.
+TriMesh cube_with_features(int n, int digits, uint64_t seed) {
+  TriMesh m = noisy_cube(n, digits, seed);
+  auto count01 = [](Vec3 p) {
+    int k = 0;
+    for (double x : {p.x, p.y, p.z}) k += x == 0 || x == 1;
+    return k;
+  };
+  for (const auto& f : m.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[k], b = f[(k + 1) % 3];
+      const Vec3 pa = m.positions[a], pb = m.positions[b];
+      // both ends and the midpoint on a cube edge: the mesh edge runs along it
+      if (a < b && count01(pa) >= 2 && count01(pb) >= 2 && count01(pa + 0.5 * (pb - pa)) >= 2)
+        m.feature_edges.push_back({a, b});
+    }
+  return m;
+}
+
+// Every feature segment runs between two cones (fixed points). With an exact
+// (dyadic) input nothing moves.
 TEST(Seamless, ExactCubeWithFeatureEdgesBetweenCones) {
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     SCOPED_TRACE(seed);
-    TriMesh m = noisy_cube(4, 0, seed);
+    TriMesh m = cube_with_features(4, 0, seed);
     for (Vec2& p : m.uvs) p = Vec2{std::round(p.u * 64) / 64, std::round(p.v * 64) / 64};
-    auto on_cube_edge = [&](int v) {
-      const Vec3 p = m.positions[v];
-      int k = 0;
-      for (double x : {p.x, p.y, p.z}) k += x == 0 || x == 1;
-      return k >= 2;
-    };
-    for (const auto& f : m.faces)
-      for (int k = 0; k < 3; ++k) {
-        const int a = f[k], b = f[(k + 1) % 3];
-        const Vec3 pa = m.positions[a], pb = m.positions[b];
-        const int same = (pa.x == pb.x) + (pa.y == pb.y) + (pa.z == pb.z);
-        if (a < b && on_cube_edge(a) && on_cube_edge(b) && same == 2) {
-          // both on the same cube edge (not a diagonal across a face)
-          const Vec3 d = pb - pa;
-          const Vec3 mid = pa + 0.5 * d;
-          int k2 = 0;
-          for (double x : {mid.x, mid.y, mid.z}) k2 += x == 0 || x == 1;
-          if (k2 >= 2) m.feature_edges.push_back({a, b});
-        }
-      }
     ASSERT_EQ(m.feature_edges.size(), 48u);
     SeamlessMesh S = make_seamless_mesh(m);
     expect_exact(S);
     EXPECT_EQ(S.report.num_aligned_edges, 48);
     EXPECT_EQ(S.report.max_uv_displacement, 0);
     EXPECT_EQ(S.mesh.uvs, m.uvs);
+  }
+}
+
+// With noisy UVs, rounding leaves the cones a few grid steps off their
+// common iso-lines; the coupled slides must bring them back exactly.
+TEST(Seamless, NoisyCubeWithFeatureEdgesBetweenCones) {
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    for (int digits : {6, 7, 9}) {
+      SCOPED_TRACE(testing::Message() << "seed " << seed << " digits " << digits);
+      TriMesh m = cube_with_features(5, digits, seed);
+      ASSERT_EQ(m.feature_edges.size(), 60u);
+      SeamlessMesh S = make_seamless_mesh(m);
+      expect_exact(S);
+      EXPECT_EQ(S.report.num_aligned_edges, 60);
+      EXPECT_LT(S.report.max_uv_displacement, 1e-4);
+    }
   }
 }
 
