@@ -1,0 +1,621 @@
+#include "tools/embed/embed.h"
+
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "formats/errors.h"
+#include "formats/predicates.h"
+#include "formats/text_io.h"
+#include "tools/embed/base_complex.h"
+#include "tools/embed/coarse_quad_mesh.h"
+#include "tools/embed/patch_frames.h"
+
+namespace tmq::embed {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+[[noreturn]] void fail(const std::string& m) { throw AlgorithmError(m); }
+
+// ---- exact rational helpers
+struct QPoint {
+  mpq_class u, v;
+};
+// Intersection of the lines (a0,a1) and (b0,b1); false when parallel. t: parameter along a.
+bool intersect(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, QPoint& X, double& t) {
+  mpq_class ax(a0.u), ay(a0.v), dax = mpq_class(a1.u) - ax, day = mpq_class(a1.v) - ay;
+  mpq_class bx(b0.u), by(b0.v), dbx = mpq_class(b1.u) - bx, dby = mpq_class(b1.v) - by;
+  mpq_class den = dax * dby - day * dbx;
+  if (sgn(den) == 0) return false;
+  mpq_class s = ((bx - ax) * dby - (by - ay) * dbx) / den;
+  X.u = ax + s * dax;
+  X.v = ay + s * day;
+  t = s.get_d();
+  return true;
+}
+int orient_q(Vec2 a, Vec2 b, const QPoint& X) {
+  mpq_class ax(a.u), ay(a.v);
+  mpq_class c = (mpq_class(b.u) - ax) * (X.v - ay) - (mpq_class(b.v) - ay) * (X.u - ax);
+  return sgn(c);
+}
+bool collinear(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) { return orient2d(a0, a1, b0) == 0 && orient2d(a0, a1, b1) == 0; }
+
+// Position along a traced line: points at 2*i, segment i at 2*i+1 with parameter mu.
+struct Pos {
+  long k = 0;
+  double mu = 0;
+  friend bool operator<(const Pos& a, const Pos& b) { return a.k != b.k ? a.k < b.k : a.mu < b.mu; }
+};
+
+struct Meeting {
+  int s[2] = {-1, -1};
+  Pos pos[2];
+  SurfacePoint at;
+  int node = -1;
+};
+
+// Per outgoing coarse halfedge at a singular vertex: the T-mesh trace it continues.
+struct StartFrame {
+  int trace = -1;
+  int face = -1;
+  int dir = 0;
+};
+
+double signed_angle(Vec2 a, Vec2 b) { return std::atan2(cross(a, b), dot(a, b)); }  // in (-pi, pi]
+
+double angle_of(Vec2 a, Vec2 b) {  // ccw angle from a to b in [0, 2pi)
+  double x = std::atan2(cross(a, b), dot(a, b));
+  return x < 0 ? x + 2 * M_PI : x;
+}
+
+int corner_of(const SeamlessMesh& M, int f, int v) {
+  for (int k = 0; k < 3; ++k)
+    if (M.mesh.faces[f][k] == v) return k;
+  return -1;
+}
+
+}  // namespace
+
+EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptions& opt, EmbedStats* stats) {
+  const auto t0 = Clock::now();
+  if (t.mesh_faces != M.num_faces() || t.mesh_vertices != M.num_vertices())
+    throw ParseError("the T-mesh was traced from a mesh with " + std::to_string(t.mesh_vertices) + " vertices and " +
+                         std::to_string(t.mesh_faces) + " faces, not this one (" + std::to_string(M.num_vertices()) +
+                         ", " + std::to_string(M.num_faces()) + ")",
+                     M.mesh.source);
+  const double alpha = opt.alpha > 0 ? opt.alpha : t.alpha;
+  const double tan_alpha = tan_degrees(alpha);
+  const PatchFrames frames = build_patch_frames(t);
+  const CoarseQuadMesh cq = build_coarse_quad_mesh(t, frames);
+  const BaseComplex bc = build_base_complex(cq);
+  const double comb_ms = ms_since(t0);
+  const auto t1 = Clock::now();
+
+  const int S = static_cast<int>(bc.separatrices.size());
+  auto node_name = [&](int ln) {
+    return std::string(to_string(bc.node_kind[ln])) + " node " + std::to_string(ln);
+  };
+  auto sep_name = [&](int s) {
+    const auto& sp = bc.separatrices[s];
+    return "separatrix " + std::to_string(s) + " (" + to_string(sp.kind) + ", from " +
+           node_name(bc.vertex_node[sp.from]) + " to " + node_name(bc.vertex_node[sp.to]) + ")";
+  };
+
+  // ---- start frames: which T-mesh trace every outgoing halfedge at a singular vertex continues
+  std::map<int, StartFrame> start_frame;  // by outgoing coarse halfedge
+  std::map<int, double> trace_angle_in_face;  // trace -> signed angle of its start direction from its face's first edge
+  {
+    std::vector<std::vector<int>> traces_at(t.nodes.size());
+    for (size_t i = 0; i < t.traces.size(); ++i) traces_at[t.traces[i].origin].push_back(static_cast<int>(i));
+    for (int cv = 0; cv < cq.num_vertices; ++cv) {
+      const int n = cq.vertex_singular[cv];
+      if (n < 0) continue;
+      const int mv = t.nodes[n].vertex;
+      // physical angles of the traces leaving the node, around its mesh vertex
+      std::vector<std::pair<double, int>> sorted;
+      std::map<int, std::pair<double, Vec2>> face_angle;  // face -> (angle at its first edge, first edge)
+      double total = 0;
+      {
+        int h = M.conn.vertex_halfedge[mv];
+        double acc = 0;
+        for (int steps = 0; steps < 1000 && h >= 0; ++steps) {
+          const int f = h / 3, c = h % 3;
+          const Vec2 e1 = M.uv(3 * f + (c + 1) % 3) - M.uv(h), e2 = M.uv(3 * f + (c + 2) % 3) - M.uv(h);
+          face_angle[f] = {acc, e1};
+          acc += angle_of(e1, e2);
+          h = M.conn.twin[prev_halfedge(h)];
+          if (h == M.conn.vertex_halfedge[mv]) break;
+        }
+        total = acc;
+      }
+      const bool open_fan = M.conn.vertex_on_boundary[mv];
+      for (int tr : traces_at[n]) {
+        const TArc& a = t.arcs[t.traces[tr].arcs[0]];
+        auto it = face_angle.find(a.face);
+        if (it == face_angle.end()) fail("trace " + std::to_string(tr) + " does not start in a face of its node's vertex");
+        // the start face is next to the direction (symbolic perturbation), not always around it
+        double theta = it->second.first + signed_angle(it->second.second, direction_vector(a.dir));
+        if (!open_fan) theta = std::fmod(theta + 2 * total, total);
+        sorted.push_back({theta, tr});
+        trace_angle_in_face[tr] = signed_angle(it->second.second, direction_vector(a.dir));
+      }
+      std::sort(sorted.begin(), sorted.end());
+      std::vector<int> out;  // outgoing coarse halfedges ccw
+      for (int c = 0, h = cq.vertex_halfedge[cv]; c < cq.valence[cv] && h >= 0; ++c, h = cq.rotate_ccw(h)) out.push_back(h);
+      const int k = static_cast<int>(out.size());
+      const bool corner = cq.on_boundary[cv];
+      int shift = 0;
+      if (!corner) {
+        if (static_cast<int>(sorted.size()) != k)
+          fail("cone node " + std::to_string(n) + " has " + std::to_string(sorted.size()) + " traces but " +
+               std::to_string(k) + " edges in the coarse quad mesh");
+        int found = -1;
+        for (int j = 0; j < k; ++j) {
+          const TTrace& tr = t.traces[sorted[j].second];
+          int a = -1;
+          for (int x : tr.arcs)
+            if (t.arcs[x].q > 0) { a = x; break; }
+          if (a < 0) continue;
+          int h = cq.unit_halfedge[a][0];
+          if (!cq.unit_forward[a][0]) h = cq.twin[h];
+          auto pos = std::find(out.begin(), out.end(), h);
+          if (h < 0 || pos == out.end()) continue;
+          int sh = ((static_cast<int>(pos - out.begin()) - j) % k + k) % k;
+          if (found >= 0 && sh != found)
+            fail("cone node " + std::to_string(n) + ": its traces and its coarse quad mesh edges are in different cyclic orders");
+          found = sh;
+        }
+        if (found < 0) fail("cone node " + std::to_string(n) + ": no trace of it has a positive arc, its separatrices cannot be oriented");
+        shift = found;
+      }
+      for (int i = 0; i < k; ++i) {
+        int j;
+        if (corner) {
+          if (i == 0) continue;  // the boundary separatrix
+          j = i;
+          if (j >= static_cast<int>(sorted.size())) fail("corner node " + std::to_string(n) + " has too few traces");
+        } else {
+          j = ((i - shift) % k + k) % k;
+        }
+        const TArc& a = t.arcs[t.traces[sorted[j].second].arcs[0]];
+        start_frame[out[i]] = {sorted[j].second, a.face, a.dir};
+      }
+    }
+  }
+
+  // ---- embed every separatrix but the boundary ones
+  std::vector<TracedLine> lines(S);
+  std::vector<LayoutSeparatrix> lseps(S);
+  for (int s = 0; s < S; ++s) {
+    const BaseSeparatrix& sp = bc.separatrices[s];
+    LayoutSeparatrix& ls = lseps[s];
+    ls.kind = sp.kind;
+    ls.from = bc.vertex_node[sp.from];
+    ls.to = bc.vertex_node[sp.to];
+    ls.arcs = bc.separatrix_arcs[s];
+    if (sp.kind == SeparatrixKind::boundary) continue;
+    const int h1 = sp.halfedges.front(), hm = sp.halfedges.back();
+    auto sf = start_frame.find(h1);
+    if (sf == start_frame.end()) fail(sep_name(s) + ": no T-mesh trace leaves its start in its direction");
+    const Vec2 e = direction_vector(h1 % 4);
+    Vec2 D = e;
+    int target = -1;
+    if (sp.kind == SeparatrixKind::interior) {
+      Transition T;
+      for (size_t i = 0; i + 1 < sp.halfedges.size(); ++i) T = T.then(cq.transition[CoarseQuadMesh::next(sp.halfedges[i])]);
+      const Vec2 pa = cq.singular_position[h1];
+      const Vec2 pb = cq.singular_position[CoarseQuadMesh::next(hm)];
+      D = T.inverse().apply(pb) - pa;
+      const double major = dot(D, e), minor = cross(e, D);
+      ls.displacement = {major, minor};
+      if (!(major > 0) || !within_alpha(std::abs(minor), major, tan_alpha))
+        fail(sep_name(s) + " deviates " + format_double(std::atan2(std::abs(minor), major) * 180 / M_PI) +
+             " degrees from the iso-lines, more than alpha = " + format_double(alpha) +
+             " (parametric displacement " + format_double(major) + " along, " + format_double(minor) + " across)");
+      ls.d = std::atan2(std::abs(minor), major) * 180 / M_PI;
+      target = t.nodes[cq.vertex_singular[sp.to]].vertex;
+    } else {
+      ls.displacement = {1, 0};
+    }
+    const int r = ((sf->second.dir - h1 % 4) % 4 + 4) % 4;
+    LineStart st;
+    st.vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
+    st.halfedge = 3 * sf->second.face + corner_of(M, sf->second.face, st.vertex);
+    st.direction = rotate(D, r);
+    // which way round the start vertex the direction lies from the start face's first edge
+    const double ang = trace_angle_in_face[sf->second.trace] + signed_angle(direction_vector(sf->second.dir), st.direction);
+    st.rotate = ang < 0 ? -1 : 1;
+    st.target = target;
+    lines[s] = trace_line(M, st, sep_name(s));
+  }
+
+  // ---- meetings of the traced separatrices
+  std::vector<Meeting> meetings;
+  {
+    std::map<int, std::vector<std::pair<int, int>>> vertex_hits, edge_hits, edge_along, face_chords;
+    for (int s = 0; s < S; ++s) {
+      const TracedLine& L = lines[s];
+      if (L.points.empty()) continue;
+      const int np = static_cast<int>(L.points.size());
+      for (int j = 1; j < np; ++j) {
+        const CurvePoint& p = L.points[j];
+        if (j == np - 1) continue;  // the end: a singularity or the boundary
+        if (p.kind == CurvePoint::Kind::vertex) vertex_hits[p.vertex].push_back({s, j});
+        else edge_hits[M.conn.edge_of[p.halfedge]].push_back({s, j});
+      }
+      for (int i = 0; i < static_cast<int>(L.segments.size()); ++i) {
+        const CurveSegment& g = L.segments[i];
+        if (g.along_edge) {
+          int h = (g.to_corner == (g.from_corner + 1) % 3) ? 3 * g.face + g.from_corner : 3 * g.face + g.to_corner;
+          edge_along[M.conn.edge_of[h]].push_back({s, i});
+        } else {
+          face_chords[g.face].push_back({s, i});
+        }
+      }
+    }
+    auto add = [&](int s0, Pos p0, int s1, Pos p1, const SurfacePoint& at) {
+      Meeting m;
+      m.s[0] = s0, m.s[1] = s1, m.pos[0] = p0, m.pos[1] = p1, m.at = at;
+      meetings.push_back(m);
+    };
+    for (auto& [v, hits] : vertex_hits)
+      for (size_t a = 0; a < hits.size(); ++a)
+        for (size_t b = a + 1; b < hits.size(); ++b)
+          add(hits[a].first, {2L * hits[a].second, 0}, hits[b].first, {2L * hits[b].second, 0},
+              lines[hits[a].first].points[hits[a].second].at);
+    auto hit_line = [&](int s, int j, int in_halfedge, Vec2& q0, Vec2& q1) {
+      const CurvePoint& p = lines[s].points[j];
+      const CurveSegment& g = lines[s].segments[j - 1];
+      q0 = g.p0, q1 = g.p1;
+      if (p.halfedge != in_halfedge) {  // the twin: into the chart of face(in_halfedge)
+        const Transition& T = M.transition[p.halfedge];
+        q0 = T.apply(q0), q1 = T.apply(q1);
+      }
+    };
+    for (auto& [e, hits] : edge_hits) {
+      for (size_t a = 0; a < hits.size(); ++a)
+        for (size_t b = a + 1; b < hits.size(); ++b) {
+          const int h = lines[hits[a].first].points[hits[a].second].halfedge;
+          Vec2 a0, a1, b0, b1;
+          hit_line(hits[a].first, hits[a].second, h, a0, a1);
+          hit_line(hits[b].first, hits[b].second, h, b0, b1);
+          QPoint X;
+          double tt;
+          if (!intersect(a0, a1, b0, b1, X, tt)) {
+            if (collinear(a0, a1, b0, b1))
+              fail(sep_name(hits[a].first) + " and " + sep_name(hits[b].first) + " overlap (they run on one line)");
+            continue;
+          }
+          const Vec2 ua = M.uv(h), ub = M.uv(3 * (h / 3) + (h % 3 + 1) % 3);
+          if (orient_q(ua, ub, X) != 0) continue;
+          add(hits[a].first, {2L * hits[a].second, 0}, hits[b].first, {2L * hits[b].second, 0},
+              lines[hits[a].first].points[hits[a].second].at);
+        }
+      auto al = edge_along.find(e);
+      if (al == edge_along.end()) continue;
+      for (auto [s1, i1] : al->second)
+        for (auto [s2, j2] : hits) {
+          const CurveSegment& g = lines[s1].segments[i1];
+          const CurvePoint& p = lines[s2].points[j2];
+          const int va = M.mesh.faces[g.face][g.from_corner];
+          const int hv = M.mesh.faces[p.halfedge / 3][p.halfedge % 3];
+          const double mu = hv == va ? p.lambda : 1 - p.lambda;
+          add(s1, {2L * i1 + 1, mu}, s2, {2L * j2, 0}, p.at);
+        }
+    }
+    for (auto& [e, al] : edge_along)
+      if (al.size() > 1) fail(sep_name(al[0].first) + " and " + sep_name(al[1].first) + " run along the same mesh edge");
+    for (auto& [f, chords] : face_chords)
+      for (size_t a = 0; a < chords.size(); ++a)
+        for (size_t b = a + 1; b < chords.size(); ++b) {
+          const CurveSegment& g1 = lines[chords[a].first].segments[chords[a].second];
+          const CurveSegment& g2 = lines[chords[b].first].segments[chords[b].second];
+          QPoint X;
+          double t1, t2;
+          if (!intersect(g1.p0, g1.p1, g2.p0, g2.p1, X, t1)) {
+            if (collinear(g1.p0, g1.p1, g2.p0, g2.p1))
+              fail(sep_name(chords[a].first) + " and " + sep_name(chords[b].first) + " overlap in face " + std::to_string(f));
+            continue;
+          }
+          const Vec2 u0 = M.uv(3 * f), u1 = M.uv(3 * f + 1), u2 = M.uv(3 * f + 2);
+          if (orient_q(u0, u1, X) <= 0 || orient_q(u1, u2, X) <= 0 || orient_q(u2, u0, X) <= 0) continue;
+          QPoint Y;
+          intersect(g2.p0, g2.p1, g1.p0, g1.p1, Y, t2);
+          add(chords[a].first, {2L * chords[a].second + 1, t1}, chords[b].first, {2L * chords[b].second + 1, t2},
+              face_point(M, f, {X.u.get_d(), X.v.get_d()}));
+        }
+  }
+  // per separatrix: its meetings in order along it
+  std::vector<std::vector<std::pair<Pos, std::pair<int, int>>>> along(S);  // (pos, (meeting, side))
+  for (int m = 0; m < static_cast<int>(meetings.size()); ++m)
+    for (int k = 0; k < 2; ++k) along[meetings[m].s[k]].push_back({meetings[m].pos[k], {m, k}});
+  for (int s = 0; s < S; ++s) {
+    auto& v = along[s];
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (size_t i = 1; i < v.size(); ++i)
+      if (!(v[i - 1].first < v[i].first))
+        fail(sep_name(s) + ": three separatrices meet in one point");
+  }
+  // compare with the combinatorial crossings; name the nodes
+  for (int s = 0; s < S; ++s) {
+    const BaseSeparatrix& sp = bc.separatrices[s];
+    if (sp.kind == SeparatrixKind::boundary) continue;
+    std::vector<std::pair<int, int>> expect;  // (node, other separatrix)
+    for (size_t i = 0; i + 1 < sp.halfedges.size(); ++i) {
+      const int w = cq.to(sp.halfedges[i]);
+      const int n = bc.vertex_node[w];
+      if (n >= 0) expect.push_back({n, bc.halfedge_separatrix[CoarseQuadMesh::next(sp.halfedges[i])]});
+    }
+    const auto& got = along[s];
+    auto list = [&](auto get, size_t count) {
+      std::string r;
+      for (size_t i = 0; i < count && i < 12; ++i) r += (i ? " " : "") + std::to_string(get(i));
+      return r + (count > 12 ? " ..." : "");
+    };
+    bool ok = expect.size() == got.size();
+    for (size_t i = 0; ok && i < got.size(); ++i) {
+      const Meeting& m = meetings[got[i].second.first];
+      ok = m.s[1 - got[i].second.second] == expect[i].second;
+    }
+    if (!ok)
+      fail(sep_name(s) + " is not embedded like the layout: on the surface it meets the separatrices [" +
+           list([&](size_t i) { const Meeting& m = meetings[got[i].second.first]; return m.s[1 - got[i].second.second]; }, got.size()) +
+           "] in this order, the layout has it crossing [" +
+           list([&](size_t i) { return expect[i].second; }, expect.size()) + "]");
+    for (size_t i = 0; i < got.size(); ++i) {
+      Meeting& m = meetings[got[i].second.first];
+      if (m.node >= 0 && m.node != expect[i].first)
+        fail(sep_name(s) + ": its crossing with separatrix " + std::to_string(expect[i].second) +
+             " lands on a different layout node than seen from the other one");
+      m.node = expect[i].first;
+    }
+  }
+
+  // ---- layout nodes
+  const int NN = static_cast<int>(bc.node_vertex.size());
+  Layout L;
+  L.input = t.input;
+  L.mesh_vertices = M.num_vertices();
+  L.mesh_faces = M.num_faces();
+  L.alpha = alpha;
+  L.nodes.resize(NN);
+  std::vector<char> placed(NN, 0);
+  for (int n = 0; n < NN; ++n) {
+    LayoutNode& ln = L.nodes[n];
+    ln.kind = bc.node_kind[n];
+    ln.valence = bc.node_valence[n];
+    const int sn = cq.vertex_singular[bc.node_vertex[n]];
+    if (sn >= 0) {
+      ln.vertex = t.nodes[sn].vertex;
+      const int h = M.conn.vertex_halfedge[ln.vertex];
+      ln.at = corner_point(M, h / 3, h % 3);
+      placed[n] = 1;
+    }
+  }
+  for (const Meeting& m : meetings)
+    if (m.node >= 0) L.nodes[m.node].at = m.at, placed[m.node] = 1;
+  // T-points: ends of separatrices on the boundary
+  std::vector<int> boundary_end_of_node(NN, -1);  // node -> to_boundary separatrix ending there
+  for (int s = 0; s < S; ++s)
+    if (bc.separatrices[s].kind == SeparatrixKind::to_boundary) {
+      const int n = lseps[s].to;
+      L.nodes[n].at = lines[s].points.back().at;
+      placed[n] = 1;
+      boundary_end_of_node[n] = s;
+    }
+  for (int n = 0; n < NN; ++n)
+    if (!placed[n]) fail(node_name(n) + " has no position on the surface (no embedded separatrix reaches it)");
+
+  // ---- arc curves of the traced separatrices, cut at their nodes
+  EmbedResult res;
+  res.arc_curves.resize(bc.arcs.size());
+  for (int s = 0; s < S; ++s) {
+    if (bc.separatrices[s].kind == SeparatrixKind::boundary) continue;
+    const TracedLine& Lt = lines[s];
+    const auto& cuts = along[s];
+    const auto& arcs = bc.separatrix_arcs[s];
+    size_t ai = 0, ci = 0;
+    ArcCurve cur;
+    cur.points.push_back(Lt.points[0]);
+    auto close = [&](const CurvePoint& p) {
+      if (ai >= arcs.size()) fail(sep_name(s) + ": more pieces on the surface than arcs in the layout");
+      res.arc_curves[arcs[ai++]] = cur;
+      cur = ArcCurve{};
+      cur.points.push_back(p);
+    };
+    for (size_t i = 0; i < Lt.segments.size(); ++i) {
+      while (ci < cuts.size() && cuts[ci].first.k == 2L * static_cast<long>(i) + 1) {
+        CurvePoint p;
+        p.kind = CurvePoint::Kind::inside;
+        p.at = meetings[cuts[ci].second.first].at;
+        if (Lt.segments[i].along_edge) {  // a crossing on an edge this one runs along
+          p.kind = CurvePoint::Kind::edge;
+          const CurveSegment& g = Lt.segments[i];
+          p.halfedge = (g.to_corner == (g.from_corner + 1) % 3) ? 3 * g.face + g.from_corner : 3 * g.face + g.to_corner;
+          p.lambda = p.halfedge == 3 * g.face + g.from_corner ? cuts[ci].first.mu : 1 - cuts[ci].first.mu;
+        }
+        cur.segments.push_back(Lt.segments[i]);
+        cur.points.push_back(p);
+        close(p);
+        ++ci;
+      }
+      cur.segments.push_back(Lt.segments[i]);
+      cur.points.push_back(Lt.points[i + 1]);
+      if (ci < cuts.size() && cuts[ci].first.k == 2L * static_cast<long>(i + 1)) {
+        close(Lt.points[i + 1]);
+        ++ci;
+      }
+    }
+    if (ai + 1 != arcs.size()) fail(sep_name(s) + ": fewer pieces on the surface than arcs in the layout");
+    res.arc_curves[arcs[ai]] = cur;
+  }
+
+  // ---- boundary separatrices: along the mesh boundary, cut at the T-points
+  for (int s = 0; s < S; ++s) {
+    const BaseSeparatrix& sp = bc.separatrices[s];
+    if (sp.kind != SeparatrixKind::boundary) continue;
+    // the mesh boundary path and where it starts
+    std::vector<int> path;
+    double lambda0 = 0;
+    if (!sp.closed) {
+      const int v0 = t.nodes[cq.vertex_singular[sp.from]].vertex;
+      const int v1 = t.nodes[cq.vertex_singular[sp.to]].vertex;
+      int h = M.conn.vertex_halfedge[v0];
+      for (int steps = 0;; ++steps) {
+        if (h < 0 || M.conn.twin[h] >= 0 || steps > 3 * M.num_faces()) fail(sep_name(s) + ": cannot follow the mesh boundary");
+        path.push_back(h);
+        const int w = M.mesh.faces[h / 3][(h % 3 + 1) % 3];
+        if (M.vertex_kind[w] == VertexKind::boundary_corner) {
+          if (w != v1) fail(sep_name(s) + ": the mesh boundary from vertex " + std::to_string(v0) + " reaches corner vertex " +
+                            std::to_string(w) + ", not " + std::to_string(v1));
+          break;
+        }
+        h = M.conn.vertex_halfedge[w];
+      }
+    } else {
+      const int ts = boundary_end_of_node[lseps[s].from];
+      if (ts < 0) fail(sep_name(s) + ": no separatrix ends at its start");
+      const CurvePoint& p = lines[ts].points.back();
+      int h;
+      if (p.kind == CurvePoint::Kind::edge) h = p.halfedge, lambda0 = p.lambda;
+      else h = M.conn.vertex_halfedge[p.vertex];
+      const int h0 = h;
+      for (int steps = 0;; ++steps) {
+        if (steps > 3 * M.num_faces()) fail(sep_name(s) + ": cannot follow the mesh boundary loop");
+        path.push_back(h);
+        const int w = M.mesh.faces[h / 3][(h % 3 + 1) % 3];
+        h = M.conn.vertex_halfedge[w];
+        if (h == h0) break;
+      }
+      if (p.kind == CurvePoint::Kind::edge) path.push_back(h0);  // the loop ends on its first edge again
+    }
+    std::map<int, int> index_of;  // boundary halfedge -> first index in path
+    for (int i = static_cast<int>(path.size()) - 1; i >= 0; --i) index_of[path[i]] = i;
+    // the T-points on it, ordered along it
+    struct TP {
+      Pos pos;
+      int node;
+      CurvePoint p;
+    };
+    std::vector<TP> tps;
+    for (size_t i = 0; i < sp.halfedges.size(); ++i) {
+      if (!sp.closed && i + 1 == sp.halfedges.size()) break;
+      const int n = bc.vertex_node[cq.to(sp.halfedges[i])];
+      if (n < 0) continue;
+      if (sp.closed && i + 1 == sp.halfedges.size()) break;
+      const int ts = boundary_end_of_node[n];
+      if (ts < 0) fail(sep_name(s) + ": " + node_name(n) + " on it is not the end of a separatrix");
+      const CurvePoint& p = lines[ts].points.back();
+      int hh = p.kind == CurvePoint::Kind::edge ? p.halfedge : M.conn.vertex_halfedge[p.vertex];
+      auto it = index_of.find(hh);
+      if (it == index_of.end()) fail(sep_name(ts) + " ends on the boundary away from " + sep_name(s));
+      Pos pos{it->second, p.kind == CurvePoint::Kind::edge ? p.lambda : 0};
+      if (sp.closed && pos.k == 0 && pos.mu < lambda0) pos.k = static_cast<long>(path.size()) - 1;
+      tps.push_back({pos, n, p});
+    }
+    std::vector<int> expect_order;
+    for (const TP& x : tps) expect_order.push_back(x.node);
+    std::stable_sort(tps.begin(), tps.end(), [](const TP& a, const TP& b) { return a.pos < b.pos; });
+    for (size_t i = 0; i < tps.size(); ++i) {
+      if (tps[i].node != expect_order[i])
+        fail(sep_name(s) + ": the separatrices reach it in another order than in the layout (at " + node_name(expect_order[i]) + ")");
+      if (i > 0 && !(tps[i - 1].pos < tps[i].pos)) fail(sep_name(s) + ": two separatrices end in the same boundary point");
+    }
+    // polyline
+    const auto& arcs = bc.separatrix_arcs[s];
+    size_t ai = 0, ti = 0;
+    ArcCurve cur;
+    auto vertex_point = [&](int h) {
+      CurvePoint q;
+      q.kind = CurvePoint::Kind::vertex;
+      q.vertex = M.mesh.faces[h / 3][h % 3];
+      q.at = corner_point(M, h / 3, h % 3);
+      return q;
+    };
+    auto seg = [&](int h) {
+      CurveSegment g;
+      g.face = h / 3, g.along_edge = true, g.from_corner = h % 3, g.to_corner = (h % 3 + 1) % 3;
+      return g;
+    };
+    auto close = [&](const CurvePoint& p) {
+      if (ai >= arcs.size()) fail(sep_name(s) + ": more pieces than arcs");
+      res.arc_curves[arcs[ai++]] = cur;
+      cur = ArcCurve{};
+      cur.points.push_back(p);
+    };
+    if (sp.closed) {
+      const int ts = boundary_end_of_node[lseps[s].from];
+      cur.points.push_back(lines[ts].points.back());
+    } else {
+      cur.points.push_back(vertex_point(path[0]));
+    }
+    const bool start_mid = sp.closed && lines[boundary_end_of_node[lseps[s].from]].points.back().kind == CurvePoint::Kind::edge;
+    for (size_t i = 0; i < path.size(); ++i) {
+      const int h = path[i];
+      const bool last = i + 1 == path.size();
+      // T-points on this edge (or at its start vertex, handled as mu 0)
+      while (ti < tps.size() && tps[ti].pos.k == static_cast<long>(i)) {
+        const TP& x = tps[ti++];
+        if (x.p.kind == CurvePoint::Kind::vertex) {  // at the start vertex of this edge: already the last point
+          close(x.p);
+          continue;
+        }
+        cur.segments.push_back(seg(h));
+        cur.points.push_back(x.p);
+        close(x.p);
+      }
+      if (last && start_mid) {  // ends at the loop's start point on this edge
+        cur.segments.push_back(seg(h));
+        cur.points.push_back(lines[boundary_end_of_node[lseps[s].from]].points.back());
+        break;
+      }
+      cur.segments.push_back(seg(h));
+      const int nh = 3 * (h / 3) + (h % 3 + 1) % 3;
+      if (!last || !sp.closed) cur.points.push_back(vertex_point(nh));
+      else cur.points.push_back(lines[boundary_end_of_node[lseps[s].from]].points.back());
+    }
+    if (ai + 1 != arcs.size()) fail(sep_name(s) + ": fewer pieces than arcs (" + std::to_string(ai + 1) + " of " + std::to_string(arcs.size()) + ")");
+    res.arc_curves[arcs[ai]] = cur;
+  }
+
+  // ---- assemble
+  L.separatrices = lseps;
+  L.arcs.resize(bc.arcs.size());
+  for (size_t a = 0; a < bc.arcs.size(); ++a) {
+    LayoutArc& la = L.arcs[a];
+    la.from = bc.arcs[a].from;
+    la.to = bc.arcs[a].to;
+    la.separatrix = bc.arcs[a].separatrix;
+    la.length = bc.arcs[a].count;
+    for (const CurvePoint& p : res.arc_curves[a].points) la.polyline.push_back(p.at);
+  }
+  L.patches = bc.patches;
+  check_layout(L);
+  res.layout = std::move(L);
+  if (stats) {
+    stats->cells = cq.num_cells();
+    stats->coarse_vertices = cq.num_vertices;
+    stats->separatrices = S;
+    stats->nodes = NN;
+    stats->arcs = static_cast<int>(bc.arcs.size());
+    stats->patches = static_cast<int>(bc.patches.size());
+    int crossings = 0;
+    for (int n = 0; n < NN; ++n) crossings += bc.node_kind[n] == LayoutNodeKind::crossing;
+    stats->crossings = crossings;
+    stats->d_max = res.layout.d_max();
+    stats->d_mean = res.layout.d_mean();
+    stats->combinatorial_ms = comb_ms;
+    stats->embedding_ms = ms_since(t1);
+  }
+  return res;
+}
+
+}  // namespace tmq::embed

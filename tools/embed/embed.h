@@ -1,0 +1,49 @@
+// tmq-embed's algorithm (paper Section 6, route 1 of pipeline.md): the
+// quantized T-mesh -> coarse quad mesh -> base complex (the conforming layout,
+// combinatorially) -> every separatrix embedded as the straight segment in the
+// input parametrization along its homotopy class (iso-line to the boundary;
+// the boundary itself), traced exactly -> regular nodes at the crossings,
+// checked against the combinatorial layout -> the Layout (formats/layout.h).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "formats/layout.h"
+#include "formats/seamless.h"
+#include "formats/tmesh.h"
+#include "tools/embed/line_tracer.h"
+
+namespace tmq::embed {
+
+struct EmbedOptions {
+  double alpha = 0;  // the bound d_max must meet; 0: the T-mesh's alpha
+};
+
+struct EmbedStats {
+  long cells = 0, coarse_vertices = 0;
+  int separatrices = 0, nodes = 0, arcs = 0, patches = 0;
+  int crossings = 0;
+  double d_max = 0, d_mean = 0;
+  double combinatorial_ms = 0, embedding_ms = 0;
+};
+
+// A layout arc's curve on the mesh, for splitting the mesh along it.
+struct ArcCurve {
+  std::vector<CurvePoint> points;      // from the arc's `from` node to its `to` node
+  std::vector<CurveSegment> segments;  // points.size() - 1 (boundary arcs: along edges)
+};
+
+struct EmbedResult {
+  Layout layout;
+  std::vector<ArcCurve> arc_curves;    // per layout arc
+};
+
+// Throws AlgorithmError naming the element when a check fails: the coarse quad
+// mesh is not a valid quad mesh whose irregular vertices are exactly the cones
+// and corners, a patch is not four-sided, a separatrix deviates more than alpha
+// or cannot be embedded straight, or the embedded separatrices meet elsewhere
+// than at the layout's nodes.
+EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
+                         EmbedStats* stats = nullptr);
+
+}  // namespace tmq::embed

@@ -1,0 +1,208 @@
+#include "tools/embed/line_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formats/errors.h"
+#include "formats/predicates.h"
+
+namespace tmq::embed {
+namespace {
+
+constexpr Vec2 kOrigin{0, 0};
+
+int sgn_cross(Vec2 a, Vec2 b) { return orient2d(kOrigin, a, b); }
+double approx_side(Vec2 p0, Vec2 p1, Vec2 x) { return cross(p1 - p0, x - p0); }
+
+Vec3 lerp(Vec3 a, Vec3 b, double t) { return (1 - t) * a + t * b; }
+
+}  // namespace
+
+SurfacePoint corner_point(const SeamlessMesh& M, int f, int k) {
+  SurfacePoint p;
+  p.face = f;
+  p.bary = {0, 0, 0};
+  p.bary[k] = 1;
+  p.x = M.mesh.positions[M.mesh.faces[f][k]];
+  return p;
+}
+
+SurfacePoint face_point(const SeamlessMesh& M, int f, Vec2 uv) {
+  const Vec2 a = M.uv(3 * f), b = M.uv(3 * f + 1), c = M.uv(3 * f + 2);
+  double area = cross(b - a, c - a);
+  double l0 = cross(b - uv, c - uv) / area, l1 = cross(c - uv, a - uv) / area;
+  l0 = std::clamp(l0, 0.0, 1.0), l1 = std::clamp(l1, 0.0, 1.0 - l0);
+  SurfacePoint p;
+  p.face = f;
+  p.bary = {l0, l1, 1 - l0 - l1};
+  const auto& fv = M.mesh.faces[f];
+  p.x = l0 * M.mesh.positions[fv[0]] + l1 * M.mesh.positions[fv[1]] + p.bary[2] * M.mesh.positions[fv[2]];
+  return p;
+}
+
+TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::string& name) {
+  const auto& twin = M.conn.twin;
+  auto fail = [&](const std::string& m) -> void { throw AlgorithmError(name + ": " + m); };
+  TracedLine out;
+  int f = start.halfedge / 3, c = start.halfedge % 3;
+  Vec2 p0 = M.uv(3 * f + c);
+  Vec2 p1 = p0 + start.direction;
+  const Vec2 dir = start.direction;  // rotated along with the charts below
+  Vec2 d = dir;
+  auto move = [&](int h) {  // into the chart of face(twin h)
+    const Transition& T = M.transition[h];
+    p0 = T.apply(p0), p1 = T.apply(p1), d = T.apply_vector(d);
+  };
+  auto uvk = [&](int k) { return M.uv(3 * f + (k % 3)); };
+  auto vert = [&](int k) { return M.mesh.faces[f][k % 3]; };
+
+  CurvePoint first;
+  first.kind = CurvePoint::Kind::vertex;
+  first.vertex = start.vertex;
+  first.at = corner_point(M, f, c);
+  out.points.push_back(first);
+
+  enum { AT_VERTEX, FROM_VERTEX, FROM_EDGE } state = AT_VERTEX;
+  int rotate = start.rotate;
+  const long limit = 40L * M.num_faces() + 100;
+  bool first_vertex = true;
+  for (long steps = 0; steps < limit; ++steps) {
+    if (state == AT_VERTEX) {
+      const int v = vert(c);
+      if (!first_vertex) {
+        if (uvk(c) == p1 && start.target >= 0) {
+          if (v != start.target) fail("ends at mesh vertex " + std::to_string(v) + ", not at its target vertex " + std::to_string(start.target));
+          return out;
+        }
+        VertexKind vk = M.vertex_kind[v];
+        if (vk == VertexKind::cone || vk == VertexKind::boundary_corner)
+          fail("runs into the " + std::string(vk == VertexKind::cone ? "cone" : "boundary corner") + " at mesh vertex " +
+               std::to_string(v) + " on its way (a separatrix may meet singularities only at its ends)");
+      }
+      // find the face (or edge) around v containing direction d
+      bool boundary_vertex = M.conn.vertex_on_boundary[v];
+      int tries = 0;
+      bool found = false;
+      int way = rotate != 0 ? rotate : 1;
+      const int f0 = f, c0 = c;
+      const Vec2 s0 = p0, s1 = p1, sd = d;
+      while (!found) {
+        if (++tries > 4 * 64 + 8) fail("cannot find its way around mesh vertex " + std::to_string(v));
+        const Vec2 e1 = uvk(c + 1) - uvk(c), e2 = uvk(c + 2) - uvk(c);
+        const int o1 = sgn_cross(e1, d), o2 = sgn_cross(d, e2);
+        const int h = 3 * f + c;
+        if (o1 == 0 && dot(e1, d) > 0) {  // along edge c -> c+1
+          CurveSegment s{f, true, c, (c + 1) % 3, p0, p1};
+          out.segments.push_back(s);
+          c = (c + 1) % 3;
+          CurvePoint q;
+          q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
+          out.points.push_back(q);
+          found = true;
+          state = AT_VERTEX;
+          break;
+        }
+        if (o2 == 0 && dot(e2, d) > 0 && twin[3 * f + (c + 2) % 3] < 0) {  // along a boundary edge c -> c+2
+          CurveSegment s{f, true, c, (c + 2) % 3, p0, p1};
+          out.segments.push_back(s);
+          c = (c + 2) % 3;
+          CurvePoint q;
+          q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
+          out.points.push_back(q);
+          found = true;
+          state = AT_VERTEX;
+          break;
+        }
+        if (o1 > 0 && o2 > 0) {
+          state = FROM_VERTEX;
+          found = true;
+          break;
+        }
+        // rotate
+        if (rotate == 0 && !boundary_vertex) way = 1;
+        int g;
+        if (way > 0) {
+          int hp = 3 * f + (c + 2) % 3;  // arrives at v
+          g = twin[hp];
+          if (g >= 0) move(hp), f = g / 3, c = g % 3;
+        } else {
+          g = twin[h];
+          if (g >= 0) move(h), f = g / 3, c = (g % 3 + 1) % 3;
+        }
+        if (g < 0) {
+          if (rotate == 0 && way > 0) {  // open fan: try the other way from where we began
+            way = -1;
+            f = f0, c = c0, p0 = s0, p1 = s1, d = sd;
+            continue;
+          }
+          // the direction leaves the surface here
+          if (start.target >= 0 || first_vertex) fail("leaves the surface at boundary vertex " + std::to_string(v));
+          out.hit_boundary = true;
+          return out;
+        }
+      }
+      first_vertex = false;
+      rotate = 0;
+      if (state == AT_VERTEX) continue;
+    }
+    if (state == FROM_VERTEX || state == FROM_EDGE) {
+      // target inside this face but not at a vertex?
+      if (start.target >= 0) {
+        int a0 = orient2d(uvk(0), uvk(1), p1), a1 = orient2d(uvk(1), uvk(2), p1), a2 = orient2d(uvk(2), uvk(0), p1);
+        if (a0 >= 0 && a1 >= 0 && a2 >= 0 && !(uvk(0) == p1 || uvk(1) == p1 || uvk(2) == p1))
+          fail("does not end at a mesh vertex (its parametric end point lies in face " + std::to_string(f) +
+               "): the developed displacement does not match its target vertex " + std::to_string(start.target));
+      }
+      int exit_h = -1, exit_vertex_corner = -1;
+      if (state == FROM_VERTEX) {
+        exit_h = 3 * f + (c + 1) % 3;  // edge opposite the vertex
+      } else {
+        const int k = c;  // entered through the edge k -> k+1
+        const int w = (k + 2) % 3;
+        const int sw = orient2d(p0, p1, uvk(w));
+        if (sw == 0) exit_vertex_corner = w;
+        else {
+          const int sk = orient2d(p0, p1, uvk(k));
+          exit_h = sk == sw ? 3 * f + (k + 1) % 3 : 3 * f + (k + 2) % 3;
+        }
+      }
+      CurveSegment s{f, false, -1, -1, p0, p1};
+      out.segments.push_back(s);
+      if (exit_vertex_corner >= 0) {
+        c = exit_vertex_corner;
+        CurvePoint q;
+        q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
+        out.points.push_back(q);
+        state = AT_VERTEX;
+        continue;
+      }
+      const int k = exit_h % 3;
+      const double sa = approx_side(p0, p1, uvk(k)), sb = approx_side(p0, p1, uvk(k + 1));
+      double lambda = sa == sb ? 0.5 : sa / (sa - sb);
+      lambda = std::clamp(lambda, 0.0, 1.0);
+      CurvePoint q;
+      q.kind = CurvePoint::Kind::edge;
+      q.halfedge = exit_h;
+      q.lambda = lambda;
+      q.at.face = f;
+      q.at.bary = {0, 0, 0};
+      q.at.bary[k] = 1 - lambda;
+      q.at.bary[(k + 1) % 3] = lambda;
+      q.at.x = lerp(M.mesh.positions[vert(k)], M.mesh.positions[vert(k + 1)], lambda);
+      out.points.push_back(q);
+      const int g = twin[exit_h];
+      if (g < 0) {
+        if (start.target >= 0) fail("leaves the surface through a boundary edge of face " + std::to_string(f));
+        out.hit_boundary = true;
+        return out;
+      }
+      move(exit_h);
+      f = g / 3, c = g % 3;
+      state = FROM_EDGE;
+    }
+  }
+  fail("does not end (more than " + std::to_string(limit) + " steps)");
+  return out;
+}
+
+}  // namespace tmq::embed
