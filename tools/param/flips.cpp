@@ -51,6 +51,7 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
     best.flips_per_round.push_back(static_cast<int>(flipped.size()));
     if (round == 0 || flipped.size() < best.flipped.size()) {
       best.uv = std::move(uv);
+      best.y = solver.last_solution();
       best.flipped = std::move(flipped);
       best.best_round = round;
     }

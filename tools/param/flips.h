@@ -33,6 +33,7 @@ struct StiffeningOptions {
 
 struct StiffeningResult {
   std::vector<Vec2> uv;              // per wedge: the best solution (fewest flips)
+  Eigen::VectorXd y;                 // its free unknowns (SeamlessSolver::uv_of(y) == uv)
   std::vector<int> flipped;          // its flipped faces
   std::vector<int> flips_per_round;  // flip count of every solve, first solve first
   int best_round = 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "formats/connectivity.h"
@@ -50,18 +51,31 @@ struct Component {
   std::vector<int> vertex_id;  // sub vertex -> input vertex
 };
 
-// Per component: per corner uvs, flipped faces (sub ids).
-struct ComponentResult {
-  std::vector<Vec2> corner_uv;
-  std::vector<int> flipped;
+// Everything one component's solution needs until the output is written
+// (the solver keeps references to the other members: held by pointer).
+struct ComponentState {
+  const Component* comp = nullptr;
+  Connectivity conn;
+  FaceFrames frames;
+  CutGraph cut;
+  Wedges wedges;
+  CombedField combed;
+  IsoLines iso;
+  std::unique_ptr<SeamlessSolver> solver;
+  StiffeningResult best;
 };
 
-ComponentResult parametrize_component(const Component& comp, const ParamOptions& options,
-                                      double h, ParamStats& stats, StageClock& clock,
-                                      std::vector<std::array<int, 2>>& out_features) {
+// Phase 1: field, cones, cut, constraints, Poisson solves with stiffening.
+std::unique_ptr<ComponentState> solve_component(const Component& comp, const ParamOptions& options,
+                                                double h, ParamStats& stats, StageClock& clock,
+                                                std::vector<std::array<int, 2>>& out_features) {
+  auto st = std::make_unique<ComponentState>();
+  st->comp = &comp;
   const TriMesh& mesh = comp.mesh;
-  const Connectivity conn = build_connectivity(mesh);
-  const FaceFrames frames = compute_face_frames(mesh);
+  st->conn = build_connectivity(mesh);
+  st->frames = compute_face_frames(mesh);
+  const Connectivity& conn = st->conn;
+  const FaceFrames& frames = st->frames;
   clock.lap("frames");
   FeatureOptions fo;
   fo.feature_angle_deg = 0;  // features were detected on the whole mesh
@@ -95,18 +109,21 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
                               comp.vertex_id[mesh.faces[face_of(h)][(h % 3 + 1) % 3]]});
     }
   clock.lap("iso-lines");
-  const CutGraph cut = compute_cut_graph(mesh, conn, cones.is_cone);
-  const Wedges wedges = compute_wedges(mesh, conn, cut);
+  st->cut = compute_cut_graph(mesh, conn, cones.is_cone);
+  st->wedges = compute_wedges(mesh, conn, st->cut);
+  const CutGraph& cut = st->cut;
+  const Wedges& wedges = st->wedges;
   check_cut_mesh_is_disk(mesh, conn, cut, wedges);
   stats.cut_edges += cut.num_cut_edges;
   stats.chains += static_cast<int>(cut.chains.size());
   stats.wedges += wedges.count();
   clock.lap("cut graph");
-  const CombedField combed = comb_field(mesh, conn, frames, field.angle, cut);
+  st->combed = comb_field(mesh, conn, frames, field.angle, cut);
   clock.lap("comb");
-  const IsoLines iso = assign_iso_lines(conn, frames, field.angle, combed.angle, constraints,
-                                        relaxed);
-  SeamlessSolver solver(mesh, conn, frames, combed, cut, wedges, cones.is_cone, iso);
+  st->iso = assign_iso_lines(conn, frames, field.angle, st->combed.angle, constraints, relaxed);
+  st->solver = std::make_unique<SeamlessSolver>(mesh, conn, frames, st->combed, cut, wedges,
+                                                cones.is_cone, st->iso);
+  SeamlessSolver& solver = *st->solver;
   stats.constraint_rows += solver.stats().num_rows;
   stats.dependent_rows += solver.stats().num_dependent;
   stats.free_unknowns += solver.stats().num_free;
@@ -114,36 +131,60 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
   clock.lap("constraints");
   StiffeningOptions so;
   so.max_rounds = options.stiffening_rounds;
-  StiffeningResult sr = solve_with_stiffening(solver, mesh, conn, frames, wedges, h, so);
-  stats.flips_per_round.push_back(sr.flips_per_round);
+  st->best = solve_with_stiffening(solver, mesh, conn, frames, wedges, h, so);
+  stats.flips_per_round.push_back(st->best.flips_per_round);
   clock.lap("poisson");
+  return st;
+}
+
+// Per component: per corner uvs, flipped faces (sub ids).
+struct ComponentResult {
+  std::vector<Vec2> corner_uv;
+  std::vector<int> flipped;
+};
+
+// Phase 2: the solution on the exact grid (when Q is dyadic), checks, stats.
+ComponentResult finish_component(ComponentState& st, double grid, ParamStats& stats) {
+  const TriMesh& mesh = st.comp->mesh;
+  const Connectivity& conn = st.conn;
+  const Wedges& wedges = st.wedges;
+  const CombedField& combed = st.combed;
+  const IsoLines& iso = st.iso;
+  std::vector<Vec2> uv = st.best.uv;
+  std::vector<int> flipped = st.best.flipped;
+  if (std::getenv("TMQ_PARAM_DEBUG"))
+    std::fprintf(stderr, "debug: dyadic shift %d\n", st.solver->dyadic_shift());
+  if (grid > 0 && st.solver->dyadic_shift() >= 0) {
+    std::vector<Vec2> exact = st.solver->uv_of(st.solver->round_to_grid(st.best.y, grid));
+    std::vector<int> f2 = flipped_faces(mesh, wedges, exact);
+    if (f2.size() <= flipped.size()) {
+      uv = std::move(exact);
+      flipped = std::move(f2);
+      ++stats.exact_components;
+    }
+  }
   ComponentResult out;
   out.corner_uv.resize(3 * mesh.num_faces());
-  for (int c = 0; c < 3 * mesh.num_faces(); ++c) out.corner_uv[c] = sr.uv[wedges.corner_wedge[c]];
-  out.flipped = std::move(sr.flipped);
+  for (int c = 0; c < 3 * mesh.num_faces(); ++c) out.corner_uv[c] = uv[wedges.corner_wedge[c]];
+  out.flipped = std::move(flipped);
   // Checks on the result: seam residual, boundary / feature alignment.
   for (int hh = 0; hh < 3 * mesh.num_faces(); ++hh) {
     const int t = conn.twin[hh];
-    if (t < 0) {
-      const int axis = iso.axis[conn.edge_of[hh]];
-      if (axis >= 0)
-        stats.boundary_misalignment =
-            std::max(stats.boundary_misalignment,
-                     std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
-      continue;
-    }
-    if (t < hh) continue;
+    if (t < hh) continue;  // boundary (-1) or seen from the other side
     const int r = combed.rotation[hh];
     // the oriented edge a -> b: in face(hh) from corner hh to next(hh); in
     // face(t) from corner next(t) to t
     const Vec2 ef = out.corner_uv[next_halfedge(hh)] - out.corner_uv[hh];
     const Vec2 eg = out.corner_uv[t] - out.corner_uv[next_halfedge(t)];
     stats.seam_residual = std::max(stats.seam_residual, norm(rotate(ef, r) - eg));
-    const int axis = iso.axis[conn.edge_of[hh]];
-    if (axis >= 0)
-      stats.boundary_misalignment =
-          std::max(stats.boundary_misalignment,
-                   std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
+  }
+  for (int e = 0; e < conn.num_edges(); ++e) {
+    const int hh = iso.halfedge[e];
+    if (hh < 0) continue;
+    const int axis = iso.axis[e];
+    stats.boundary_misalignment =
+        std::max(stats.boundary_misalignment,
+                 std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
   }
   // Cones and boundary corners of the result: UV angle sums in quarter turns.
   std::vector<double> angle_sum(mesh.num_vertices(), 0.0);
@@ -161,7 +202,6 @@ ComponentResult parametrize_component(const Component& comp, const ParamOptions&
       ++stats.cones[k];
     }
   }
-  clock.lap("check");
   return out;
 }
 
@@ -241,14 +281,31 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   // Every feature edge kept as an iso-line is written as an `l` line.
   result.mesh.feature_edges.clear();
   result.mesh.feature_line.clear();
-  for (const Component& comp : comps) {
-    ComponentResult cr =
-        parametrize_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges);
+  std::vector<std::unique_ptr<ComponentState>> states;
+  for (const Component& comp : comps)
+    states.push_back(solve_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges));
+  // One dyadic grid for the whole output, twice the one make_seamless_mesh()
+  // snaps to (formats/seamless.h), so that its sanitization leaves it unchanged.
+  double extent = 0;
+  for (const auto& st : states)
+    for (const Vec2& p : st->best.uv) extent = std::max({extent, std::fabs(p.u), std::fabs(p.v)});
+  double grid = 0;
+  if (extent > 0) {
+    int ex;
+    const double mant = std::frexp(extent, &ex);
+    grid = std::ldexp(1.0, (mant == 0.5 ? ex - 1 : ex) - 29);
+  }
+  stats.grid = grid;
+  for (size_t c = 0; c < comps.size(); ++c) {
+    const Component& comp = comps[c];
+    ComponentResult cr = finish_component(*states[c], grid, stats);
+    states[c].reset();
     for (size_t i = 0; i < comp.face_id.size(); ++i)
       for (int k = 0; k < 3; ++k)
         result.mesh.uvs[3 * comp.face_id[i] + k] = cr.corner_uv[3 * i + k];
     for (int f : cr.flipped) result.flipped.push_back(comp.face_id[f]);
   }
+  clock.lap("check");
   std::sort(result.flipped.begin(), result.flipped.end());
   stats.flips = static_cast<int>(result.flipped.size());
   for (const Vec2& p : result.mesh.uvs)
@@ -299,6 +356,8 @@ std::string format_param_stats(const ParamStats& s) {
     o << " (sums over " << s.flips_per_round.size() << " components)";
   }
   o << "\n  flipped faces " << s.flips << "\n";
+  o << "  exact dyadic output (grid " << format_double(s.grid) << "): " << s.exact_components
+    << " of " << s.components << " components\n";
   o << "  seam residual " << format_double(s.seam_residual) << " (relative to UV extent "
     << format_double(s.uv_extent) << ": "
     << format_double(s.uv_extent > 0 ? s.seam_residual / s.uv_extent : 0) << ")"

@@ -42,6 +42,9 @@ struct ParamStats {
   std::vector<std::vector<int>> flips_per_round;  // per component: count after each solve
   double h = 0, edge_length = 0;
   double uv_extent = 0;                 // max |coordinate|
+  double grid = 0;                      // the dyadic grid of an exact output
+  int exact_components = 0;             // components written on that grid (Q dyadic):
+                                        // seam residual and iso-lines then exactly 0
   double seam_residual = 0;             // max |rotate(e_f, r) - e_g| over interior edges
   double boundary_misalignment = 0;     // max |difference of the iso coordinate| on
                                         // boundary and feature edges

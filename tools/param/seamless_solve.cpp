@@ -151,6 +151,7 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
   std::vector<int> step(nvars, -1);
   std::vector<Expr> expr(nvars);
   std::vector<int> order;  // eliminated variables in elimination order
+  const std::vector<Row> original_rows = std::getenv("TMQ_PARAM_DEBUG") ? rows : std::vector<Row>{};
   for (Row& row : rows) {
     // Substitute eliminated variables, earliest eliminated first.
     while (true) {
@@ -166,15 +167,27 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
       ++stats_.num_dependent;
       continue;
     }
-    // Pivot: largest |coefficient|, then a vertex unknown, then the lowest id.
+    // Pivot: a coefficient that is a power of two (then the elimination stays
+    // exact in double: all coefficients remain dyadic), the largest, then a
+    // vertex unknown, then the lowest id.
+    auto power_of_two = [](double c) {
+      int e;
+      return std::frexp(std::fabs(c), &e) == 0.5;
+    };
     int pivot = -1;
     double pc = 0;
+    bool p2 = false;
     for (const auto& [var, c] : row) {
       const double a = std::fabs(c);
-      if (pivot < 0 || a > std::fabs(pc) * (1 + 1e-9) ||
-          (a >= std::fabs(pc) * (1 - 1e-9) && var < t_base && pivot >= t_base)) {
+      const bool q2 = power_of_two(c);
+      const bool better =
+          pivot < 0 || (q2 && !p2) ||
+          (q2 == p2 && (a > std::fabs(pc) * (1 + 1e-9) ||
+                        (a >= std::fabs(pc) * (1 - 1e-9) && var < t_base && pivot >= t_base)));
+      if (better) {
         pivot = var;
         pc = c;
+        p2 = q2;
       }
     }
     Expr ex;
@@ -197,6 +210,24 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     expr[*it].assign(full.begin(), full.end());
   }
 
+  if (!original_rows.empty()) {
+    int bad = 0;
+    double worst = 0;
+    for (const Row& row : original_rows) {
+      Row full;
+      for (auto [var, c] : row) {
+        if (step[var] >= 0)
+          for (auto [fv, d] : expr[var]) add_to(full, fv, c * d);
+        else
+          add_to(full, var, c);
+      }
+      double m = 0;
+      for (auto [var, c] : full) m = std::max(m, std::fabs(c));
+      if (m > 1e-9) ++bad;
+      worst = std::max(worst, m);
+    }
+    std::fprintf(stderr, "debug: elimination check: %d of %zu rows violated (worst %g)\n", bad, original_rows.size(), worst);
+  }
   // 3. Q: wedge coordinates in the free variables.
   std::vector<Row> qrows(2 * nw);
   for (int w = 0; w < nw; ++w)
@@ -225,6 +256,19 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
   q_.resize(2 * nw, ncol);
   q_.setFromTriplets(trip.begin(), trip.end());
   q_.makeCompressed();
+  // The smallest k with every entry of Q a multiple of 2^-k.
+  dyadic_shift_ = 0;
+  for (int k = 0; k < q_.nonZeros(); ++k) {
+    const double c = q_.valuePtr()[k];
+    int shift = 0;
+    while (shift <= 20 && std::ldexp(c, shift) != std::nearbyint(std::ldexp(c, shift))) ++shift;
+    if (shift > 20) {
+      if (std::getenv("TMQ_PARAM_DEBUG")) std::fprintf(stderr, "debug: non-dyadic Q entry %.17g\n", c);
+      dyadic_shift_ = -1;
+      break;
+    }
+    dyadic_shift_ = std::max(dyadic_shift_, shift);
+  }
   ldlt_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
 }
 
@@ -280,13 +324,25 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, 
     throw AlgorithmError("seamless solve: factorization failed (" + std::to_string(K.rows()) +
                              " unknowns)",
                          mesh_.source);
-  Eigen::VectorXd y = ldlt_->solve(rhs);
-  const Eigen::VectorXd x = q_ * y;
-  if (!x.allFinite())
+  last_y_ = ldlt_->solve(rhs);
+  if (!last_y_.allFinite())
     throw AlgorithmError("seamless solve: the solution is not finite", mesh_.source);
+  return uv_of(last_y_);
+}
+
+std::vector<Vec2> SeamlessSolver::uv_of(const Eigen::VectorXd& y) const {
+  const Eigen::VectorXd x = q_ * y;
+  const int nw = wedges_.count();
   std::vector<Vec2> uv(nw);
   for (int w = 0; w < nw; ++w) uv[w] = {x[2 * w], x[2 * w + 1]};
   return uv;
+}
+
+Eigen::VectorXd SeamlessSolver::round_to_grid(const Eigen::VectorXd& y, double step) const {
+  const double s = std::ldexp(step, std::max(dyadic_shift_, 0));
+  Eigen::VectorXd r(y.size());
+  for (Eigen::Index i = 0; i < y.size(); ++i) r[i] = std::nearbyint(y[i] / s) * s;
+  return r;
 }
 
 }  // namespace tmq

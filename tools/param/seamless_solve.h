@@ -57,6 +57,18 @@ class SeamlessSolver {
   // Output: per wedge its (u, v). Throws AlgorithmError if the factorization fails.
   std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
 
+  // The free unknowns y of the last solve, and the wedge uvs Q y of any y.
+  const Eigen::VectorXd& last_solution() const { return last_y_; }
+  std::vector<Vec2> uv_of(const Eigen::VectorXd& y) const;
+
+  // Exact output: every entry of Q is a multiple of 2^-k for this k (0..20),
+  // or -1 when some entry is not such a dyadic number. Then, for y on a grid
+  // step * 2^k, every coordinate of Q y is a multiple of step and computed
+  // exactly, so the seamless and iso-line constraints hold exactly in double.
+  int dyadic_shift() const { return dyadic_shift_; }
+  // y rounded to multiples of step * 2^dyadic_shift() (requires dyadic_shift() >= 0).
+  Eigen::VectorXd round_to_grid(const Eigen::VectorXd& y, double step) const;
+
   const SeamlessStats& stats() const { return stats_; }
 
  private:
@@ -68,6 +80,8 @@ class SeamlessSolver {
   Eigen::SparseMatrix<double> q_;  // (2 #wedges) x #free
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
   bool analyzed_ = false;
+  Eigen::VectorXd last_y_;
+  int dyadic_shift_ = -1;
 };
 
 }  // namespace tmq
