@@ -91,43 +91,55 @@ double side_length(const TMesh& t, const std::vector<HalfArc>& side) {
 
 }  // namespace
 
-void check_tmesh(const TMesh& t) {
-  auto fail = [](const std::string& m) { throw AlgorithmError("T-mesh invariant broken: " + m); };
+void check_tmesh(const TMesh& t) { check_tmesh(t, nullptr, {}); }
+
+void check_tmesh(const TMesh& t, const TMeshLines* lines, const std::string& file_name) {
+  enum class W { none, node, trace, arc, patch };
+  auto fail = [&](W w, long i, const std::string& m) {
+    long line = 0;
+    if (lines && i >= 0) {
+      const std::vector<long>* v = w == W::node ? &lines->node : w == W::trace ? &lines->trace
+                                 : w == W::arc ? &lines->arc : w == W::patch ? &lines->patch : nullptr;
+      if (v && static_cast<size_t>(i) < v->size()) line = (*v)[i];
+    }
+    if (lines) throw ParseError("T-mesh invariant broken: " + m, file_name, line);
+    throw AlgorithmError("T-mesh invariant broken: " + m);
+  };
   const int N = static_cast<int>(t.nodes.size());
   const int A = static_cast<int>(t.arcs.size());
   const int T = static_cast<int>(t.traces.size());
   for (int i = 0; i < N; ++i) {
     const TNode& n = t.nodes[i];
     if ((n.kind == NodeKind::cone || n.kind == NodeKind::corner) && n.vertex < 0)
-      fail("node " + std::to_string(i) + " is a " + to_string(n.kind) + " without a mesh vertex");
+      fail(W::node, i, "node " + std::to_string(i) + " is a " + to_string(n.kind) + " without a mesh vertex");
     if (n.face < 0 || (t.mesh_faces > 0 && n.face >= t.mesh_faces))
-      fail("node " + std::to_string(i) + " has face " + std::to_string(n.face) + " out of range");
+      fail(W::node, i, "node " + std::to_string(i) + " has face " + std::to_string(n.face) + " out of range");
   }
   std::vector<int> arc_owner(A, -1);
   for (int i = 0; i < T; ++i) {
     const TTrace& tr = t.traces[i];
     const std::string ti = "trace " + std::to_string(i);
     if (tr.origin < 0 || tr.origin >= N || tr.end < 0 || tr.end >= N)
-      fail(ti + ": origin/end node out of range");
-    if (tr.arcs.empty()) fail(ti + " has no arcs");
+      fail(W::trace, i, ti + ": origin/end node out of range");
+    if (tr.arcs.empty()) fail(W::trace, i, ti + " has no arcs");
     double len = 0;
     int at = tr.origin;
     for (int a : tr.arcs) {
-      if (a < 0 || a >= A) fail(ti + ": arc " + std::to_string(a) + " out of range");
-      if (arc_owner[a] >= 0) fail("arc " + std::to_string(a) + " listed by two traces");
+      if (a < 0 || a >= A) fail(W::trace, i, ti + ": arc " + std::to_string(a) + " out of range");
+      if (arc_owner[a] >= 0) fail(W::trace, i, "arc " + std::to_string(a) + " listed by two traces");
       arc_owner[a] = i;
       const TArc& arc = t.arcs[a];
-      if (arc.trace != i) fail("arc " + std::to_string(a) + " says trace " + std::to_string(arc.trace) + " but " + ti + " lists it");
+      if (arc.trace != i) fail(W::arc, a, "arc " + std::to_string(a) + " says trace " + std::to_string(arc.trace) + " but " + ti + " lists it");
       if (arc.from != at)
-        fail(ti + ": arc " + std::to_string(a) + " starts at node " + std::to_string(arc.from) +
+        fail(W::arc, a, ti + ": arc " + std::to_string(a) + " starts at node " + std::to_string(arc.from) +
              " but the previous arc ends at node " + std::to_string(at));
-      if (!(arc.length >= 0)) fail("arc " + std::to_string(a) + " has negative length");
+      if (!(arc.length >= 0)) fail(W::arc, a, "arc " + std::to_string(a) + " has negative length");
       len += arc.length;
       at = arc.to;
     }
-    if (at != tr.end) fail(ti + ": its arcs end at node " + std::to_string(at) + ", not at its end node " + std::to_string(tr.end));
+    if (at != tr.end) fail(W::trace, i, ti + ": its arcs end at node " + std::to_string(at) + ", not at its end node " + std::to_string(tr.end));
     if (len != tr.length)
-      fail(ti + ": length " + format_double(tr.length) + " is not the sum of its arcs' lengths " + format_double(len));
+      fail(W::trace, i, ti + ": length " + format_double(tr.length) + " is not the sum of its arcs' lengths " + format_double(len));
     // crossings: the nodes along the trace after its origin, in order.
     size_t k = 0;
     for (size_t j = 0; j < tr.arcs.size(); ++j) {
@@ -137,16 +149,16 @@ void check_tmesh(const TMesh& t) {
       if (last && (nk == NodeKind::cone || nk == NodeKind::corner || t.nodes[node].vertex >= 0 || tr.end == tr.origin))
         continue;
       if (k >= tr.crossings.size() || tr.crossings[k].node != node)
-        fail(ti + ": crossing record " + std::to_string(k) + " should be at node " + std::to_string(node));
+        fail(W::trace, i, ti + ": crossing record " + std::to_string(k) + " should be at node " + std::to_string(node));
       const TCrossing& c = tr.crossings[k];
-      if (c.other < 0 || c.other >= T) fail(ti + ": crossing with trace " + std::to_string(c.other) + " out of range");
-      if (c.side != 1 && c.side != -1) fail(ti + ": crossing side must be L or R");
+      if (c.other < 0 || c.other >= T) fail(W::trace, i, ti + ": crossing with trace " + std::to_string(c.other) + " out of range");
+      if (c.side != 1 && c.side != -1) fail(W::trace, i, ti + ": crossing side must be L or R");
       ++k;
     }
-    if (k != tr.crossings.size()) fail(ti + ": " + std::to_string(tr.crossings.size() - k) + " crossing records beyond its last node");
+    if (k != tr.crossings.size()) fail(W::trace, i, ti + ": " + std::to_string(tr.crossings.size() - k) + " crossing records beyond its last node");
   }
   for (int a = 0; a < A; ++a)
-    if (arc_owner[a] < 0) fail("arc " + std::to_string(a) + " belongs to no trace");
+    if (arc_owner[a] < 0) fail(W::arc, a, "arc " + std::to_string(a) + " belongs to no trace");
   // patches
   std::vector<char> used_fwd(A, 0), used_bwd(A, 0);
   for (size_t p = 0; p < t.patches.size(); ++p) {
@@ -154,33 +166,33 @@ void check_tmesh(const TMesh& t) {
     const std::string pi = "patch " + std::to_string(p);
     int first = -1, at = -1;
     for (int s = 0; s < 4; ++s) {
-      if (P.sides[s].empty()) fail(pi + ": side " + std::to_string(s) + " is empty");
+      if (P.sides[s].empty()) fail(W::patch, static_cast<long>(p), pi + ": side " + std::to_string(s) + " is empty");
       for (const HalfArc& h : P.sides[s]) {
-        if (h.arc < 0 || h.arc >= A) fail(pi + ": arc " + std::to_string(h.arc) + " out of range");
+        if (h.arc < 0 || h.arc >= A) fail(W::patch, static_cast<long>(p), pi + ": arc " + std::to_string(h.arc) + " out of range");
         char& used = h.forward ? used_fwd[h.arc] : used_bwd[h.arc];
-        if (used) fail(pi + ": half-arc " + std::string(h.forward ? "+" : "-") + std::to_string(h.arc) + " is used by two patches");
+        if (used) fail(W::patch, static_cast<long>(p), pi + ": half-arc " + std::string(h.forward ? "+" : "-") + std::to_string(h.arc) + " is used by two patches");
         used = 1;
         int from = half_arc_from(t, h);
         if (first < 0) first = from;
         else if (from != at)
-          fail(pi + ": its boundary is not connected at arc " + std::to_string(h.arc));
+          fail(W::patch, static_cast<long>(p), pi + ": its boundary is not connected at arc " + std::to_string(h.arc));
         at = half_arc_to(t, h);
       }
     }
-    if (at != first) fail(pi + ": its boundary does not close");
+    if (at != first) fail(W::patch, static_cast<long>(p), pi + ": its boundary does not close");
     double w0 = side_length(t, P.sides[0]), w2 = side_length(t, P.sides[2]);
     double h1 = side_length(t, P.sides[1]), h3 = side_length(t, P.sides[3]);
-    if (w0 != w2) fail(pi + ": opposite sides 0 and 2 differ in length (" + format_double(w0) + " vs " + format_double(w2) + ")");
-    if (h1 != h3) fail(pi + ": opposite sides 1 and 3 differ in length (" + format_double(h1) + " vs " + format_double(h3) + ")");
+    if (w0 != w2) fail(W::patch, static_cast<long>(p), pi + ": opposite sides 0 and 2 differ in length (" + format_double(w0) + " vs " + format_double(w2) + ")");
+    if (h1 != h3) fail(W::patch, static_cast<long>(p), pi + ": opposite sides 1 and 3 differ in length (" + format_double(h1) + " vs " + format_double(h3) + ")");
     if (P.width != w0 || P.height != h1)
-      fail(pi + ": W x H " + format_double(P.width) + " x " + format_double(P.height) + " does not match its sides (" +
+      fail(W::patch, static_cast<long>(p), pi + ": W x H " + format_double(P.width) + " x " + format_double(P.height) + " does not match its sides (" +
            format_double(w0) + " x " + format_double(h1) + ")");
   }
   bool any_q = false, all_q = true;
   for (const TArc& a : t.arcs) {
     if (a.q >= 0) any_q = true; else all_q = false;
   }
-  if (any_q && !all_q) fail("some arcs are quantized and others not");
+  if (any_q && !all_q) fail(W::none, -1, "some arcs are quantized and others not");
 }
 
 void write_tmesh(std::ostream& o, const TMesh& t) {
@@ -289,10 +301,12 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   t.alpha = r.real(1);
   if (!(t.alpha > 0 && t.alpha <= 45)) r.fail("alpha must be in (0, 45] degrees");
 
+  TMeshLines lines;
   long nn = read_count(r, "nodes");
   t.nodes.resize(nn);
   for (long i = 0; i < nn; ++i) {
     next_record(r, i, "nodes");
+    lines.node.push_back(r.line_number());
     r.expect_count(10);
     TNode& n = t.nodes[i];
     auto k = parse_kind(r.tokens()[1], {NodeKind::cone, NodeKind::corner, NodeKind::crossing, NodeKind::tjunction});
@@ -309,6 +323,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   t.traces.resize(nt);
   for (long i = 0; i < nt; ++i) {
     next_record(r, i, "traces");
+    lines.trace.push_back(r.line_number());
     r.expect_at_least(7);
     TTrace& tr = t.traces[i];
     auto k = parse_kind(r.tokens()[1], {TraceKind::motorcycle, TraceKind::boundary, TraceKind::feature});
@@ -351,6 +366,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   t.arcs.resize(na);
   for (long i = 0; i < na; ++i) {
     next_record(r, i, "arcs");
+    lines.arc.push_back(r.line_number());
     r.expect_at_least(12);
     TArc& a = t.arcs[i];
     a.trace = static_cast<int>(r.index(1, nt, "trace"));
@@ -377,6 +393,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   t.patches.resize(np);
   for (long i = 0; i < np; ++i) {
     next_record(r, i, "patches");
+    lines.patch.push_back(r.line_number());
     TPatch& p = t.patches[i];
     r.expect_at_least(3);
     p.width = r.real(1);
@@ -399,11 +416,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   if (!r.next()) r.fail("missing 'end' line");
   r.expect_keyword(0, "end");
   if (r.next()) r.fail("content after 'end'");
-  try {
-    check_tmesh(t);
-  } catch (const AlgorithmError& e) {
-    throw ParseError(e.what(), file_name);
-  }
+  check_tmesh(t, &lines, file_name);
   return t;
 }
 

@@ -123,8 +123,14 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name);
 void write_tmesh(std::ostream& out, const TMesh& t);
 
 // Structural check used by the reader and by the tracer before writing:
-// throws AlgorithmError (or ParseError via the reader) naming the element.
+// throws AlgorithmError naming the element.
 void check_tmesh(const TMesh& t);
+// The same, for the reader: throws ParseError with the line of the record of
+// the offending element (node, trace, arc or patch).
+struct TMeshLines {
+  std::vector<long> node, trace, arc, patch;
+};
+void check_tmesh(const TMesh& t, const TMeshLines* lines, const std::string& file_name);
 
 // Side s of patch p, as the list of nodes along it (corner, ..., next corner).
 std::vector<int> side_nodes(const TMesh& t, const TPatch& p, int s);

@@ -210,12 +210,16 @@ TEST(TraceInput, AlphaOutOfRangeIsAUsageError) {
 TEST(TMeshReader, RejectsBrokenHandEdits) {
   SeamlessMesh m = make_input(Family::cube, 2);
   std::string text = to_text(trace(m, 15));
-  auto expect_fail = [&](const std::string& edited, const std::string& needle) {
+  auto expect_fail = [&](const std::string& edited, const std::string& needle, long line = -1) {
     try {
       read_tmesh(edited, "edited.tmesh");
       FAIL() << "accepted an edit that should fail with: " << needle;
     } catch (const ParseError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_EQ(e.file(), "edited.tmesh");
+      if (line >= 0) {
+        EXPECT_EQ(e.line(), line) << e.what();
+      }
     }
   };
   // change the length of arc 0 (field 5 of its record)
@@ -224,9 +228,12 @@ TEST(TMeshReader, RejectsBrokenHandEdits) {
     std::ostringstream out;
     std::string line;
     bool in_arcs = false, done = false;
+    long line_no = 0, edited_line = 0;
     while (std::getline(in, line)) {
+      ++line_no;
       if (line.rfind("arcs ", 0) == 0) in_arcs = true;
       else if (in_arcs && !done && line.rfind("0 ", 0) == 0) {
+        edited_line = line_no;
         std::istringstream ls(line);
         std::vector<std::string> tok;
         for (std::string s; ls >> s;) tok.push_back(s);
@@ -237,7 +244,10 @@ TEST(TMeshReader, RejectsBrokenHandEdits) {
       }
       out << line << "\n";
     }
+    // the trace owning arc 0 no longer sums up; the arc's own record is fine,
+    // so the error names the trace's line (a line in the traces section)
     expect_fail(out.str(), "length");
+    EXPECT_GT(edited_line, 0);
   }
   expect_fail("tmesh 2\n", "version");
   expect_fail(text.substr(0, text.size() / 2), "");
