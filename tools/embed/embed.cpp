@@ -216,7 +216,7 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
       D = T.inverse().apply(pb) - pa;
       const double major = dot(D, e), minor = cross(e, D);
       ls.displacement = {major, minor};
-      if (!(major > 0) || !within_alpha(std::abs(minor), major, tan_alpha))
+      if ((!(major > 0) || !within_alpha(std::abs(minor), major, tan_alpha)))
         fail(sep_name(s) + " deviates " + format_double(std::atan2(std::abs(minor), major) * 180 / M_PI) +
              " degrees from the iso-lines, more than alpha = " + format_double(alpha) +
              " (parametric displacement " + format_double(major) + " along, " + format_double(minor) + " across)");
@@ -234,7 +234,10 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     const double ang = trace_angle_in_face[sf->second.trace] + signed_angle(direction_vector(sf->second.dir), st.direction);
     st.rotate = ang < 0 ? -1 : 1;
     st.target = target;
-    lines[s] = trace_line(M, st, sep_name(s));
+    lines[s] = trace_line(M, st,
+                          sep_name(s) + (sp.kind == SeparatrixKind::interior
+                                             ? " [d " + format_double(ls.d) + ", " + std::to_string(sp.halfedges.size()) + " edges]"
+                                             : std::string()));
   }
 
   // ---- meetings of the traced separatrices
@@ -357,8 +360,14 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     const auto& got = along[s];
     auto list = [&](auto get, size_t count) {
       std::string r;
-      for (size_t i = 0; i < count && i < 12; ++i) r += (i ? " " : "") + std::to_string(get(i));
-      return r + (count > 12 ? " ..." : "");
+      size_t from = 0;
+      while (from < got.size() && from < expect.size() &&
+             meetings[got[from].second.first].s[1 - got[from].second.second] == expect[from].second)
+        ++from;
+      from = from > 3 ? from - 3 : 0;
+      if (from > 0) r = "... ";
+      for (size_t i = from; i < count && i < from + 10; ++i) r += (i > from ? " " : "") + std::to_string(get(i));
+      return r + (count > from + 10 ? " ..." : "");
     };
     bool ok = expect.size() == got.size();
     for (size_t i = 0; ok && i < got.size(); ++i) {

@@ -11,6 +11,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/outputs.h"
+#include "tools/embed/quad_pipeline.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -23,14 +24,25 @@ int main(int argc, char** argv) {
       "  tmq-gen cube > cube.obj\n"
       "  tmq-trace --alpha 15 cube.obj | tmq-quantize solve - | tmq-embed - cube.obj -o cube.layout --curves-obj cube-curves.obj\n",
       "tmq-embed"};
-  std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix;
+  std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
+  long quads = 0;
+  double edge_length = 0;
   bool stats = false, no_weld = false;
   double alpha = 0;
   app.add_option("tmesh", tmesh_path, "quantized T-mesh (tmq-quantize solve), '-' for stdin")->required();
   app.add_option("mesh", mesh_path, "the seamless mesh it was traced from (OBJ)")->required();
   app.add_option("-o,--output", output, "layout file, '-' for stdout (default)");
   app.add_option("--curves-obj", curves_obj, "write the layout curves as OBJ polylines ('l')");
-  app.add_option("--prefix", prefix, "write PREFIX.layout and PREFIX-curves.obj (instead of -o / --curves-obj)");
+  app.add_option("--quads-obj", quads_obj, "write the layout-aligned quad mesh as OBJ (groups patch_<id>)");
+  app.add_option("--ply", ply, "write the mesh split along the layout as PLY, coloured per patch");
+  app.add_option("--prefix", prefix,
+                 "write PREFIX.layout, PREFIX-curves.obj, PREFIX-quads.obj and PREFIX-split.ply "
+                 "(each unless given explicitly)");
+  auto* oq = app.add_option("--quads", quads, "quad mesh density: about N quads (default: half the input's triangles)")
+                 ->check(CLI::PositiveNumber);
+  app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length")
+      ->check(CLI::PositiveNumber)
+      ->excludes(oq);
   app.add_option("--alpha", alpha, "bound for d_max in degrees (default: the T-mesh's alpha)")->check(CLI::Range(0.0, 45.0));
   app.add_flag("--stats", stats, "print counts and timings on stderr");
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");
@@ -44,8 +56,10 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   if (!prefix.empty()) {
-    output = prefix + ".layout";
+    if (output == "-") output = prefix + ".layout";
     if (curves_obj.empty()) curves_obj = prefix + "-curves.obj";
+    if (quads_obj.empty()) quads_obj = prefix + "-quads.obj";
+    if (ply.empty()) ply = prefix + "-split.ply";
   }
   return tmq::run_tool("tmq-embed", [&] {
     if (tmesh_path == "-" && mesh_path == "-") throw tmq::UsageError("the T-mesh and the mesh cannot both be stdin");
@@ -62,7 +76,23 @@ int main(int argc, char** argv) {
     tmq::embed::EmbedResult r = tmq::embed::embed_layout(t, mesh, opt, &st);
     r.layout.tmesh = tmesh_path;
     r.layout.input = mesh_path;
+    // the quad mesh first: an inverted quad is an error and nothing is written
+    tmq::embed::QuadStats qs;
+    tmq::embed::QuadOutputs qo;
+    const bool want_quads = !quads_obj.empty() || !ply.empty();
+    if (want_quads) {
+      tmq::embed::QuadOptions qopt;
+      qopt.target_quads = quads;
+      qopt.edge_length = edge_length;
+      qo = tmq::embed::make_quad_mesh(mesh, r, qopt, &qs);
+      if (qs.flipped_triangles > 0)
+        tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +
+                                   " triangles of the patch maps are flipped (the quads are checked and fine)");
+    }
     tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_layout(o, r.layout); });
+    if (!quads_obj.empty())
+      tmq::write_text_atomically(quads_obj, [&](std::ostream& o) { tmq::embed::write_quads_obj(o, qo.quads); });
+    if (!ply.empty()) tmq::write_text_atomically(ply, [&](std::ostream& o) { tmq::embed::write_split_ply(o, qo.split); });
     if (!curves_obj.empty())
       tmq::write_text_atomically(curves_obj, [&](std::ostream& o) { tmq::embed::write_curves_obj(o, r.layout); });
     if (stats) {
@@ -77,6 +107,17 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"
                 << "tmq-embed: stats: combinatorial_ms " << D(st.combinatorial_ms) << "\n"
                 << "tmq-embed: stats: embedding_ms " << D(st.embedding_ms) << "\n";
+      if (want_quads)
+        std::cerr << "tmq-embed: stats: quad_resolution " << qs.k << "\n"
+                  << "tmq-embed: stats: quads " << qs.quads << "\n"
+                  << "tmq-embed: stats: quad_vertices " << qs.vertices << "\n"
+                  << "tmq-embed: stats: split_faces " << qs.split_faces << "\n"
+                  << "tmq-embed: stats: msj_avg " << D(qs.msj_avg) << "\n"
+                  << "tmq-embed: stats: msj_min " << D(qs.msj_min) << "\n"
+                  << "tmq-embed: stats: flipped_map_triangles " << qs.flipped_triangles << "\n"
+                  << "tmq-embed: stats: split_ms " << D(qs.split_ms) << "\n"
+                  << "tmq-embed: stats: param_ms " << D(qs.param_ms) << "\n"
+                  << "tmq-embed: stats: sample_ms " << D(qs.sample_ms) << "\n";
     }
     return 0;
   });
