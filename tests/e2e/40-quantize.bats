@@ -123,6 +123,21 @@ stat_of() {
   cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
 }
 
+@test "quantize solve --solver cbc: the same T-mesh as lp_solve, nothing on stdout but the T-mesh" {
+  command -v cbc >/dev/null || skip "cbc not installed (Debian coinor-cbc)"
+  local f
+  for f in "$FIX"/*.tmesh; do
+    run_tool 0 tmq-quantize solve "$f" --solver cbc --stats
+    [[ "${lines[0]}" == "tmesh 1" && "${lines[-1]}" == "end" ]] || fail "stdout is not just a T-mesh for $f"
+    [[ "$(stat_of solver)" == cbc && "$(stat_of status)" == optimal ]]
+    echo "$output" >"$tmpdir/cbc.tmesh"
+    run_tool 0 tmq-quantize solve "$f" -o "$tmpdir/lps.tmesh"
+    cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
+  done
+  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver cbc --lp "$FIX/../../../README.md"
+  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver glpk
+}
+
 @test "quantize solve --lp: parse error of a hand-edited LP -> 4 with the line" {
   run_tool 0 tmq-quantize emit "$FIX/single-patch.tmesh" -o "$tmpdir/m.lp"
   local n

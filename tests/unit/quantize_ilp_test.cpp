@@ -264,6 +264,26 @@ TEST(QuantizeIlp, CubeLikeTMesh) {
   EXPECT_EQ(bad.report.n_collapsed_nodes, 8);
 }
 
+// In feature_pair, A's +u trace ends on the feature x = 1 before reaching
+// n_A* (the feature's origin (1,0) is 63 degrees off its direction), which the
+// tracer's stopping rule never does. At 35 degrees no row then separates A
+// from B in u, and the optimum puts them onto each other through the collapsed
+// middle patch: no chain of zero arcs joins them, the check still finds it.
+TEST(QuantizeIlp, FeaturePairNotATracerOutput) {
+  test::FeaturePair f = test::feature_pair(35);
+  IlpModel m = build_ilp(f.t, {}, "fp");
+  Solved s = solve_model(f.t, m);
+  EXPECT_TRUE(s.report.consistent());
+  ASSERT_FALSE(s.report.valid());
+  ASSERT_EQ(s.report.collapsed.size(), 1u);
+  EXPECT_EQ(s.report.collapsed[0].node_a, f.a);
+  EXPECT_EQ(s.report.collapsed[0].node_b, f.b);
+  EXPECT_TRUE(s.report.collapsed[0].through_patch());
+  // At 15 degrees A's and B's traces give layout rows (26.6 > 15): valid.
+  test::FeaturePair g = test::feature_pair(15);
+  EXPECT_TRUE(solve_model(g.t, build_ilp(g.t, {}, "fp")).report.ok());
+}
+
 TEST(QuantizeIlp, BaselineFeasibleOnEveryConfiguration) {
   expect_baseline_feasible(test::single_patch());
   expect_baseline_feasible(test::strip_2x1());

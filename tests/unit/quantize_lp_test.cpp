@@ -2,12 +2,15 @@
 // time limits) and the solution reader (lp_solve output, CBC, plain lists).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <sstream>
 
 #include "formats/errors.h"
 #include "tests/unit/quantize_configs.h"
+#include "tools/quantize/cbc_driver.h"
 #include "tools/quantize/ilp_builder.h"
 #include "tools/quantize/lp_solve_driver.h"
+#include "tools/quantize/apply.h"
 #include "tools/quantize/lp_writer.h"
 #include "tools/quantize/mps_writer.h"
 #include "tools/quantize/quantize.h"
@@ -222,6 +225,51 @@ TEST(QuantizeSolution, VariableValuesAreCheckedWithLines) {
     variable_values(m, read_solution("\nActual values of the variables:\nq_a0 1\nq_a1 1.23457e+07\n", "b").values, "b");
   });
   EXPECT_EQ(big.code(), ExitCode::parse);
+}
+
+bool have_cbc() { return std::system("command -v cbc >/dev/null 2>&1") == 0; }
+
+TEST(QuantizeCbc, SameQuantizationAsLpSolve) {
+  if (!have_cbc()) GTEST_SKIP() << "cbc not installed (Debian coinor-cbc)";
+  for (double alpha : {15.0, 35.0}) {
+    for (const TMesh& t0 : {test::two_cones(alpha).t, test::tjunction(alpha).t, test::feature_pair(alpha).t,
+                            test::cube_like(alpha)}) {
+      TMesh a = t0, b = t0;
+      QuantizeOptions lp, cbc;
+      cbc.solver = Solver::cbc;
+      QuantizeRun ra = run_quantize(a, "x", lp), rb = run_quantize(b, "x", cbc);
+      ASSERT_EQ(rb.result.status, SolveStatus::optimal) << rb.result.lp_status_text;
+      ASSERT_TRUE(rb.applied);
+      EXPECT_DOUBLE_EQ(ra.result.objective, rb.result.objective);
+      EXPECT_DOUBLE_EQ(objective_value(ra.model, values_of(a, ra.model)),
+                       objective_value(rb.model, values_of(b, rb.model)));
+      EXPECT_TRUE(violated_rows(rb.model, values_of(b, rb.model)).empty());
+      // (feature_pair at 35 degrees is no tracer output: see QuantizeIlp.FeaturePairNotATracerOutput)
+      EXPECT_EQ(ra.report.ok(), rb.report.ok()) << "alpha " << alpha;
+    }
+  }
+}
+
+TEST(QuantizeCbc, InfeasibleAndMissingProgram) {
+  const std::string mps =
+      "NAME t\nROWS\n N obj\n G c1\n L c2\nCOLUMNS\n    MARKER 'MARKER' 'INTORG'\n    x obj 1\n    x c1 1\n"
+      "    x c2 1\n    MARKER 'MARKER' 'INTEND'\nRHS\n    RHS c1 1\nBOUNDS\n PL BND x\nENDATA\n";
+  EXPECT_THROW(solve_mps_with_cbc(mps, {"x"}, {}, "/nonexistent/cbc"), IoError);
+  if (!have_cbc()) GTEST_SKIP() << "cbc not installed (Debian coinor-cbc)";
+  EXPECT_EQ(solve_mps_with_cbc(mps, {"x"}, {}).status, SolveStatus::infeasible);
+  std::string feasible = mps;
+  feasible.replace(feasible.find(" L c2"), 5, " G c2");
+  SolveResult r = solve_mps_with_cbc(feasible, {"x"}, {});
+  EXPECT_EQ(r.status, SolveStatus::optimal);
+  EXPECT_EQ(r.values, std::vector<double>{1});
+}
+
+TEST(QuantizeCbc, EditedLpIsForLpSolveOnly) {
+  TMesh t = test::single_patch();
+  QuantizeOptions o;
+  o.solver = Solver::cbc;
+  const std::string lp = "min: ;\n";
+  EXPECT_THROW(run_quantize(t, "x", o, &lp, "e.lp"), UsageError);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ const char* kDescription =
 const char* kFooter =
     "Subcommands:\n"
     "  emit  IN.tmesh [-o OUT.lp] [--mps OUT.mps]   write the ILP (LP text; MPS for CBC, GLPK, ...)\n"
-    "  solve IN.tmesh [-o OUT.tmesh] [--lp EDITED.lp] [--time-limit S]\n"
+    "  solve IN.tmesh [-o OUT.tmesh] [--lp EDITED.lp] [--time-limit S] [--solver lp_solve|cbc]\n"
     "                                               solve with the lp_solve library and write the\n"
     "                                               quantized T-mesh (q on every arc)\n"
     "  apply IN.tmesh SOLUTION [-o OUT.tmesh]       quantize with a solution computed elsewhere:\n"
@@ -144,6 +144,11 @@ int main(int argc, char** argv) {
                       "seconds (fractions allowed); on time-out the best solution is written (exit 9)")
         ->check(CLI::PositiveNumber);
     solve->add_option("--lp", lp_in, "solve this (hand-edited) LP file instead of the emitted one");
+    std::string solver = "lp_solve";
+    solve->add_option("--solver", solver,
+                      "lp_solve (library, default) or cbc (runs the CBC program on the MPS export; "
+                      "much faster on large T-meshes)")
+        ->check(CLI::IsMember({"lp_solve", "cbc"}));
     solve->add_option("--write-lp", lp_out, "also write the emitted LP text to this file");
     solve->add_flag("--stats", stats, "print sizes and timings on stderr");
 
@@ -221,6 +226,7 @@ int main(int argc, char** argv) {
     tmq::QuantizeOptions qo;
     qo.ilp = ilp;
     qo.solve.time_limit = time_limit;
+    qo.solver = solver == "cbc" ? tmq::Solver::cbc : tmq::Solver::lp_solve;
     std::string edited;
     if (!lp_in.empty()) edited = tmq::read_text_file(lp_in);
     tmq::QuantizeRun run = tmq::run_quantize(t, input, qo, lp_in.empty() ? nullptr : &edited, lp_in);
@@ -232,6 +238,7 @@ int main(int argc, char** argv) {
       stat("lp_write_ms", ms(run.write_ms));
       stat("lp_parse_ms", ms(run.result.parse_ms));
       stat("solve_ms", ms(run.result.solve_ms));
+      stat("solver", solver);
       stat("status", tmq::to_string(run.result.status));
       if (run.applied) stat("objective", tmq::format_double(tmq::objective_value(run.model, tmq::values_of(t, run.model))));
     }

@@ -6,7 +6,9 @@
 #include "formats/text_io.h"
 #include "tools/quantize/apply.h"
 #include "tools/quantize/baseline.h"
+#include "tools/quantize/cbc_driver.h"
 #include "tools/quantize/lp_writer.h"
+#include "tools/quantize/mps_writer.h"
 #include "tools/quantize/solution_reader.h"
 
 namespace tmq {
@@ -43,6 +45,9 @@ ExitCode exit_code(SolveStatus s) {
 QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
                          const std::string* edited_lp, const std::string& edited_name) {
   QuantizeRun run;
+  if (edited_lp && options.solver == Solver::cbc)
+    throw UsageError("--lp is solved with lp_solve only; for CBC convert it (lp_solve -S1 -parse_only FILE.lp "
+                     "-wfmps FILE.mps), run cbc FILE.mps solve solu FILE.sol and use tmq-quantize apply");
   auto t0 = Clock::now();
   run.model = build_ilp(t, options.ilp, source_name);
   run.build_ms = ms_since(t0);
@@ -74,7 +79,16 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       return p;
     };
   }
-  run.result = solve_lp_text(run.lp_text, run.lp_name, so);
+  if (options.solver == Solver::cbc) {
+    std::ostringstream mps;
+    write_mps_text(mps, run.model);
+    std::vector<std::string> columns;
+    for (const IlpVariable& v : run.model.vars) columns.push_back(v.name);
+    run.lp_name = "(MPS of " + (source_name.empty() ? std::string("-") : source_name) + ", solved by CBC)";
+    run.result = solve_mps_with_cbc(mps.str(), columns, so, options.cbc_program);
+  } else {
+    run.result = solve_lp_text(run.lp_text, run.lp_name, so);
+  }
   if (!run.result.has_values()) return run;
   std::vector<long> x = variable_values(run.model, named_values(run.result), run.lp_name, &run.unknown_columns);
   run.violated_model_rows = violated_rows(run.model, x);
@@ -93,7 +107,7 @@ std::string describe_outcome(const QuantizeRun& run, double time_limit) {
       return "time limit (" + limit + ") reached: the best solution found so far (objective " +
              format_double(r.objective) + ") is written but not proven optimal; allow more time with --time-limit";
     case SolveStatus::infeasible: {
-      std::string s = "the ILP is infeasible (lp_solve: " + r.lp_status_text + "). ";
+      std::string s = "the ILP is infeasible (solver: " + r.lp_status_text + "). ";
       if (run.edited)
         s += "The all-positive baseline of Section 5.1 satisfies every row emitted for a valid T-mesh, so a hand edit "
              "made it infeasible";
@@ -108,14 +122,15 @@ std::string describe_outcome(const QuantizeRun& run, double time_limit) {
       return s;
     }
     case SolveStatus::unbounded:
-      return "the ILP is unbounded (lp_solve: " + r.lp_status_text +
+      return "the ILP is unbounded (solver: " + r.lp_status_text +
              "): with non-negative costs it cannot be; was the objective sense (min:) or a cost sign edited?";
     case SolveStatus::no_solution:
-      return "no feasible solution was found within the time limit (" + limit + "; lp_solve: " + r.lp_status_text +
+      return "no feasible solution was found within the time limit (" + limit + "; solver: " + r.lp_status_text +
              "); the ILP always has one (Section 5.1): allow more time, or solve the MPS export with another solver";
     case SolveStatus::numerical:
-      return "lp_solve failed numerically (" + r.lp_status_text +
-             "); try another solver on the MPS export (tmq-quantize emit --mps FILE.mps) and apply its solution";
+      return "the solver failed numerically (" + r.lp_status_text +
+             "); try the other solver (--solver lp_solve|cbc), or any solver on the MPS export (tmq-quantize emit "
+             "--mps FILE.mps), and apply its solution";
   }
   return "?";
 }

@@ -15,9 +15,16 @@
 
 namespace tmq {
 
+enum class Solver : char {
+  lp_solve,  // the lp_solve library on the LP text (default)
+  cbc,       // the CBC program on the MPS text (cbc_driver.h)
+};
+
 struct QuantizeOptions {
   IlpOptions ilp;
   SolveOptions solve;
+  Solver solver = Solver::lp_solve;
+  std::string cbc_program = "cbc";
 };
 
 struct QuantizeRun {
@@ -35,7 +42,8 @@ struct QuantizeRun {
 
 // Quantizes t in place (t.arcs[].q) when the solver returns values (optimal or
 // suboptimal). `edited_lp`: if non-null, the LP text to solve instead of the
-// emitted one, named `edited_name` in messages. Throws ParseError for an LP
+// emitted one, named `edited_name` in messages (lp_solve only: UsageError
+// with Solver::cbc). With Solver::cbc the MPS text of the same model is solved. Throws ParseError for an LP
 // lp_solve cannot read and for values that are not a quantization (missing
 // variable, non-integral, negative).
 QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
