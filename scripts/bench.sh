@@ -61,6 +61,30 @@ trace_internal_times() {
   done | tee -a internal.txt
 }
 export -f trace_internal_times
+
+# The ILP of tmq-quantize on each T-mesh: its size (paper Section 5.2: #variables
+# ~ 1.3 x #traces) and the solve time measured inside the tool, with lp_solve
+# (library) and with CBC (--solver cbc, the same model as MPS), side by side.
+quantize_internal_times() {
+  local f s
+  for f in horse15.tmesh horse5.tmesh sphere3k-15.tmesh sphere15k-15.tmesh; do
+    [[ -e $f ]] || continue
+    for s in lp_solve cbc; do
+      if [[ $s == cbc ]] && ! command -v cbc >/dev/null; then
+        echo "t_ILP $f cbc: cbc not installed (Debian coinor-cbc)"
+        continue
+      fi
+      tmq-quantize solve --solver "$s" --stats "$f" -o /dev/null 2>q.stats
+      awk -v f="$f" -v s="$s" '$2 == "stats:" { v[$3] = $4 }
+        END { printf "t_ILP %s %-8s: %d traces, %d arcs -> %d variables (%.2f x traces), %d rows (%d consistency, %d validity, %d layout, %d end); build %.1f ms, solve %.1f ms, %s, objective %s\n",
+                     f, s, v["traces"], v["arcs"], v["variables"], v["variables"] / v["traces"], v["rows"],
+                     v["rows_consistency"], v["rows_validity"], v["rows_layout"], v["rows_end"],
+                     v["build_ms"], v["solve_ms"], v["status"], v["objective"] }' q.stats
+    done
+  done | tee -a internal.txt
+  rm -f q.stats
+}
+export -f quantize_internal_times
 export BENCH_RUNS
 
 STEPS=(
@@ -76,6 +100,16 @@ STEPS=(
   "trace 100k a5     | tmq-trace         | sphere100k.obj | measure 'tmq-trace --alpha 5 sphere100k' tmq-trace --alpha 5 sphere100k.obj -o sphere100k-5.tmesh"
   "trace large a15   | tmq-trace         | large.obj     | measure 'tmq-trace --alpha 15 large (192000 tri, 3002 cones)' tmq-trace --alpha 15 large.obj -o large-15.tmesh"
   "t_MCG (in-tool)   | tmq-trace         |               | trace_internal_times"
+  "gen sphere 3k tr  | tmq-gen           |               | measure 'tmq-gen sphere --n 5 --sub 2 (12000 tri, 752 cones)' tmq-gen sphere --n 5 --sub 2 --widths random -o sphere3k.obj"
+  "gen sphere 15k tr | tmq-gen           |               | measure 'tmq-gen sphere --n 11 (14520 tri, 3632 cones)' tmq-gen sphere --n 11 --widths random -o sphere15k.obj"
+  "trace 3k a15      | tmq-trace         | sphere3k.obj  | tmq-trace --alpha 15 sphere3k.obj -o sphere3k-15.tmesh"
+  "trace 15k a15     | tmq-trace         | sphere15k.obj | tmq-trace --alpha 15 sphere15k.obj -o sphere15k-15.tmesh"
+  "quantize horse a15 | tmq-quantize     | horse15.tmesh | measure 'tmq-quantize solve horse a15 (168 traces, lp_solve)' tmq-quantize solve horse15.tmesh -o horse15.q.tmesh"
+  "quantize horse a5 | tmq-quantize      | horse5.tmesh  | measure 'tmq-quantize solve horse a5 (lp_solve)' tmq-quantize solve horse5.tmesh -o horse5.q.tmesh"
+  "quantize 3k lps   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve sphere3k a15 (3000 traces, lp_solve)' tmq-quantize solve sphere3k-15.tmesh -o sphere3k-15.q.tmesh"
+  "quantize 3k cbc   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere3k a15' tmq-quantize solve --solver cbc sphere3k-15.tmesh -o sphere3k-15.cbc.tmesh"
+  "quantize 15k cbc  | tmq-quantize      | sphere15k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere15k a15 (14520 traces)' tmq-quantize solve --solver cbc sphere15k-15.tmesh -o sphere15k-15.cbc.tmesh"
+  "t_ILP (in-tool)   | tmq-quantize      |               | quantize_internal_times"
 )
 
 [[ -n "$OUT" && "$OUT" != / ]] || { echo "bench: refusing BENCH_OUT='$OUT'" >&2; exit 2; }
