@@ -170,6 +170,34 @@ TEST(Render, SceneHasRequestedSizeAndIsNotBlank) {
   EXPECT_THROW(render_scene(sc, ro), UsageError);
 }
 
+TEST(Render, RegionsCutByCurvesGetDifferentColours) {
+  // A flat 4 x 2 rectangle of 2 triangles, cut by a vertical curve at x = 1.3
+  // (inside both triangles: the cut is finer than the mesh).
+  Scene sc;
+  sc.positions = {{0, 0, 0}, {4, 0, 0}, {4, 2, 0}, {0, 2, 0}};
+  sc.triangles = {{0, 1, 2}, {0, 2, 3}};
+  sc.polylines.push_back({{{1.3, -0.1, 0}, {1.3, 2.1, 0}}, Rgb{0, 0, 0}, 3});
+  sc.colour_regions = true;
+  RenderOptions ro;
+  ro.view.width = 200;
+  ro.view.height = 100;
+  ro.view.view = {0, 0, 1};
+  ro.supersample = 1;
+  ro.show_text = false;
+  RenderStats st;
+  const Image img = render_scene(sc, ro, &st);
+  EXPECT_EQ(st.regions, 2);
+  // Sample left and right of the cut: both coloured (not white), different hues.
+  const Camera cam = frame_points(sc.positions, ro.view, 1);
+  const Vec3 l = cam.project({0.6, 1, 0}), r = cam.project({3, 1, 0});
+  const Rgb a = img.get(static_cast<int>(l.x), static_cast<int>(l.y)), b = img.get(static_cast<int>(r.x), static_cast<int>(r.y));
+  EXPECT_GT(std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b), 0.1);
+  // Without the curve: one region.
+  sc.polylines.clear();
+  render_scene(sc, ro, &st);
+  EXPECT_EQ(st.regions, 1);
+}
+
 TEST(Render, PaletteColouringSeparatesNeighbours) {
   std::vector<std::vector<int>> adj(30);
   for (int i = 0; i < 30; ++i)

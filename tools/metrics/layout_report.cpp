@@ -465,7 +465,7 @@ std::string valence_text(const std::map<int, int>& m) {
 
 void write_layout_report_text(std::ostream& o, const LayoutReport& r) {
   auto line = [&](const std::string& k, const std::string& v) {
-    o << k << std::string(k.size() < 34 ? 34 - k.size() : 1, ' ') << v << "\n";
+    o << k << std::string(k.size() < 40 ? 40 - k.size() : 1, ' ') << v << "\n";
   };
   auto opt_int = [](const auto& v) { return v ? std::to_string(*v) : std::string("-"); };
   auto ms = [](const std::optional<double>& v) { return v ? fmt("%.1f", *v) + " ms" : std::string("- (no --stats log)"); };

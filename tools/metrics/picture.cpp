@@ -1,5 +1,6 @@
 #include "tools/metrics/picture.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -76,7 +77,7 @@ Scene layout_scene(const Layout& L, const PolygonMesh* quads, const TriMesh* sur
   } else if (surface) {
     sc.positions = surface->positions;
     sc.triangles = surface->faces;
-    sc.triangle_colour.assign(surface->faces.size(), kGrey);
+    sc.colour_regions = true;  // patches may be smaller than triangles: cut per pixel
   }
   for (const LayoutArc& a : L.arcs) {
     ScenePolyline pl;

@@ -1,8 +1,10 @@
 // The pictures a person opens (issue 6): scenes for render.h.
 //  - layout_scene: the conforming layout on the surface (paper, Figure 5):
 //    the quad mesh's patches (`g patch_<id>` groups) in distinct colours
-//    (adjacent patches differ), or the input surface in grey without a quad
-//    mesh; the layout arcs (separatrices) as dark curves; cones and boundary
+//    (adjacent patches differ), or without a quad mesh the input surface
+//    coloured per pixel by the regions the layout's curves cut it into
+//    (Scene::colour_regions); the layout arcs (separatrices) as dark curves;
+//    cones and boundary
 //    corners as discs coloured by valence, with a legend.
 //  - tmesh_scene: the T-mesh over the input surface (paper, Figure 2): every
 //    arc as a curve (motorcycle arcs dark blue, boundary and feature arcs black;

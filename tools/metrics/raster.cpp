@@ -8,9 +8,11 @@
 namespace tmq {
 
 Canvas::Canvas(int w, int h, Rgb background)
-    : image_(w, h, background), depth_(static_cast<size_t>(w) * h, -std::numeric_limits<float>::infinity()) {}
+    : image_(w, h, background),
+      depth_(static_cast<size_t>(w) * h, -std::numeric_limits<float>::infinity()),
+      id_(static_cast<size_t>(w) * h, -1) {}
 
-long Canvas::triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
+long Canvas::triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, int id) {
   const double area = (b.p.x - a.p.x) * (c.p.y - a.p.y) - (b.p.y - a.p.y) * (c.p.x - a.p.x);
   if (!(std::abs(area) > 0) || !std::isfinite(area)) return 0;
   const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.p.x, b.p.x, c.p.x}))));
@@ -32,6 +34,7 @@ long Canvas::triangle(const ScreenVertex& a, const ScreenVertex& b, const Screen
       float& d = depth_at(x, y);
       if (z <= d) continue;
       d = static_cast<float>(z);
+      id_[static_cast<size_t>(y) * image_.width + x] = id;
       image_.set(x, y, wa * a.colour + wb * b.colour + wc * c.colour);
       ++written;
     }
@@ -39,14 +42,17 @@ long Canvas::triangle(const ScreenVertex& a, const ScreenVertex& b, const Screen
   return written;
 }
 
-void Canvas::line(Vec3 a, Vec3 b, Rgb colour, double radius, double bias) {
+namespace {
+// Calls paint(x, y) for the pixels of a thick depth-tested segment.
+template <class DepthAt, class Paint>
+void thick_segment(int width, int height, Vec3 a, Vec3 b, double radius, double bias, DepthAt depth_at, Paint paint) {
+  if (!std::isfinite(a.x + a.y + b.x + b.y)) return;
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
   const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x, b.x) - radius)));
-  const int x1 = std::min(width() - 1, static_cast<int>(std::ceil(std::max(a.x, b.x) + radius)));
+  const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max(a.x, b.x) + radius)));
   const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - radius)));
-  const int y1 = std::min(height() - 1, static_cast<int>(std::ceil(std::max(a.y, b.y) + radius)));
-  if (!std::isfinite(a.x + a.y + b.x + b.y)) return;
+  const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max(a.y, b.y) + radius)));
   const double r2 = radius * radius;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
@@ -57,8 +63,19 @@ void Canvas::line(Vec3 a, Vec3 b, Rgb colour, double radius, double bias) {
       if (ex * ex + ey * ey > r2) continue;
       const double z = a.z + t * (b.z - a.z);
       if (z + bias < depth_at(x, y)) continue;
-      image_.set(x, y, colour);
+      paint(x, y);
     }
+}
+}  // namespace
+
+void Canvas::mark_line(Vec3 a, Vec3 b, double radius, double bias, std::vector<char>& mask) const {
+  thick_segment(width(), height(), a, b, radius, bias, [&](int x, int y) { return depth_at(x, y); },
+                [&](int x, int y) { mask[static_cast<size_t>(y) * width() + x] = 1; });
+}
+
+void Canvas::line(Vec3 a, Vec3 b, Rgb colour, double radius, double bias) {
+  thick_segment(width(), height(), a, b, radius, bias, [&](int x, int y) { return depth_at(x, y); },
+                [&](int x, int y) { image_.set(x, y, colour); });
 }
 
 void Canvas::disc(Vec3 c, double radius, Rgb fill, Rgb outline_colour, double outline, double bias, bool on_top) {

@@ -25,7 +25,13 @@ class Canvas {
 
   // Fills the triangle (either orientation) where it is closer than what is
   // there; colour and depth interpolated linearly. Returns the pixels written.
-  long triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c);
+  long triangle(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, int id = -1);
+
+  // The id of the triangle that won the depth test at each pixel (-1: none).
+  int id_at(int x, int y) const { return id_[static_cast<size_t>(y) * image_.width + x]; }
+  // Sets mask[y * width + x] = 1 for the pixels line() would paint.
+  void mark_line(Vec3 a, Vec3 b, double radius, double bias, std::vector<char>& mask) const;
+  Image& mutable_image() { return image_; }
 
   // A line of the given radius (pixels): pixels within `radius` of the segment
   // whose depth plus `bias` is at least the stored depth are painted (and the
@@ -52,6 +58,8 @@ class Canvas {
  private:
   Image image_;
   std::vector<float> depth_;
+  std::vector<int> id_;
+  float depth_at(int x, int y) const { return depth_[static_cast<size_t>(y) * image_.width + x]; }
   float& depth_at(int x, int y) { return depth_[static_cast<size_t>(y) * image_.width + x]; }
 };
 

@@ -58,6 +58,87 @@ Rgb valence_colour(int valence, bool boundary) {
   }
 }
 
+namespace {
+
+// Per-pixel regions of the surface cut by the scene's polylines; recolours the
+// canvas (which holds the shading of a white surface). Returns the count.
+int colour_regions(Canvas& canvas, const Scene& sc, const Camera& cam, double bias, double width_scale) {
+  const int W = canvas.width(), H = canvas.height();
+  std::vector<char> curve(static_cast<size_t>(W) * H, 0);
+  for (const ScenePolyline& pl : sc.polylines) {
+    const double r = 0.5 * pl.width * width_scale;
+    for (size_t i = 0; i + 1 < pl.points.size(); ++i)
+      canvas.mark_line(cam.project(pl.points[i]), cam.project(pl.points[i + 1]), r, bias, curve);
+  }
+  auto adjacent_faces = [&](int f, int g) {
+    if (f == g) return true;
+    for (int a : sc.triangles[f])
+      for (int b : sc.triangles[g])
+        if (a == b) return true;
+    return false;
+  };
+  std::vector<int> label(static_cast<size_t>(W) * H, -1);
+  std::vector<int> stack;
+  int n = 0;
+  for (int start = 0; start < W * H; ++start) {
+    if (label[start] >= 0 || curve[start] || canvas.id_at(start % W, start / W) < 0) continue;
+    label[start] = n;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      const int x = p % W, y = p / W, f = canvas.id_at(x, y);
+      const int nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& q : nb) {
+        if (q[0] < 0 || q[1] < 0 || q[0] >= W || q[1] >= H) continue;
+        const int i = q[1] * W + q[0];
+        if (label[i] >= 0 || curve[i]) continue;
+        const int g = canvas.id_at(q[0], q[1]);
+        if (g < 0 || !adjacent_faces(f, g)) continue;
+        label[i] = n;
+        stack.push_back(i);
+      }
+    }
+    ++n;
+  }
+  // Regions facing each other across a curve (scan rows and columns).
+  std::vector<std::set<int>> adj(n);
+  const int max_gap = static_cast<int>(std::ceil(4 * width_scale)) + 4;
+  auto scan = [&](int count, int length, auto index) {
+    for (int c = 0; c < count; ++c) {
+      int last = -1, gap = 0;
+      for (int k = 0; k < length; ++k) {
+        const int i = index(c, k);
+        if (curve[i]) {
+          ++gap;
+          continue;
+        }
+        const int l = label[i];
+        if (l >= 0) {
+          if (last >= 0 && l != last && gap > 0 && gap <= max_gap) adj[l].insert(last), adj[last].insert(l);
+          last = l;
+        } else last = -1;
+        gap = 0;
+      }
+    }
+  };
+  scan(H, W, [&](int y, int x) { return y * W + x; });
+  scan(W, H, [&](int x, int y) { return y * W + x; });
+  std::vector<std::vector<int>> graph(n);
+  for (int r = 0; r < n; ++r) graph[r].assign(adj[r].begin(), adj[r].end());
+  const std::vector<int> colour = colour_graph(graph);
+  Image& img = canvas.mutable_image();
+  for (int i = 0; i < W * H; ++i) {
+    if (label[i] < 0) continue;
+    const Rgb c = palette_colour(colour[label[i]]);
+    const Rgb shade = img.get(i % W, i / W);
+    img.set(i % W, i / W, {c.r * shade.r, c.g * shade.g, c.b * shade.b});
+  }
+  return n;
+}
+
+}  // namespace
+
 Image render_scene(const Scene& sc, const RenderOptions& opt, RenderStats* stats) {
   const ViewOptions& vo = opt.view;
   if (vo.width < 16 || vo.height < 16 || vo.width > 16384 || vo.height > 16384)
@@ -96,7 +177,9 @@ Image render_scene(const Scene& sc, const RenderOptions& opt, RenderStats* stats
   const Vec3 light = unit(cam.back + 0.35 * cam.up + 0.25 * cam.right);
   for (size_t f = 0; f < nt; ++f) {
     const auto& t = sc.triangles[f];
-    const Rgb base = sc.triangle_colour.empty() ? Rgb{0.80, 0.80, 0.80} : sc.triangle_colour[f];
+    const Rgb base = sc.colour_regions           ? Rgb{1, 1, 1}
+                     : sc.triangle_colour.empty() ? Rgb{0.80, 0.80, 0.80}
+                                                  : sc.triangle_colour[f];
     ScreenVertex sv[3];
     for (int k = 0; k < 3; ++k) {
       Vec3 n{};
@@ -115,12 +198,13 @@ Image render_scene(const Scene& sc, const RenderOptions& opt, RenderStats* stats
       sv[k].p = cam.project(sc.positions[t[k]]);
       sv[k].colour = s * base + (0.12 * spec) * Rgb{1, 1, 1};
     }
-    st.surface_pixels += canvas.triangle(sv[0], sv[1], sv[2]);
+    st.surface_pixels += canvas.triangle(sv[0], sv[1], sv[2], static_cast<int>(f));
   }
   st.triangles = static_cast<int>(nt);
 
   // Curves and markers lie on the surface: depth-test them with a bias.
   const double bias = 0.006 * cam.diagonal;
+  if (sc.colour_regions) st.regions = colour_regions(canvas, sc, cam, bias, opt.line_scale * ss);
   for (const ScenePolyline& pl : sc.polylines) {
     const double r = 0.5 * pl.width * opt.line_scale * ss;
     for (size_t i = 0; i + 1 < pl.points.size(); ++i)

@@ -39,6 +39,11 @@ struct Scene {
   std::vector<SceneMarker> markers;
   std::vector<std::string> caption;     // lines of text, top left
   std::vector<LegendEntry> legend;      // bottom left
+  // Colour the visible surface by the regions the polylines cut it into (per
+  // pixel: connected pixels not covered by a curve, on the same or adjacent
+  // triangles), adjacent regions in different palette colours; triangle_colour
+  // is then ignored. For patches smaller than the mesh's triangles.
+  bool colour_regions = false;
 };
 
 struct RenderOptions {
@@ -54,6 +59,7 @@ struct RenderOptions {
 struct RenderStats {
   long surface_pixels = 0;  // supersampled pixels written by triangles
   int triangles = 0, polylines = 0, markers = 0;
+  int regions = 0;          // with colour_regions
 };
 
 // Throws UsageError for a size below 16 x 16 or above 16384 x 16384, or a

@@ -160,7 +160,8 @@ void write_table(std::ostream& o, const std::vector<TableRow>& rows, TableFormat
     cells.push_back({r.model, std::to_string(r.faces), std::to_string(r.cones), format_double(r.alpha) + deg,
                      opt(r.traces), opt(r.arcs), opt(r.variables), std::to_string(r.patches),
                      fixed(r.d_mean, 1) + deg, fixed(r.d_max, 1) + deg, optd(r.msj_avg, 3, ""),
-                     optd(r.t_mcg_ms, 0, " ms"), optd(r.t_ilp_ms, 0, " ms"), opt(r.quads), checks_text(r)});
+                     optd(r.t_mcg_ms, r.t_mcg_ms && *r.t_mcg_ms < 10 ? 1 : 0, " ms"),
+                     optd(r.t_ilp_ms, r.t_ilp_ms && *r.t_ilp_ms < 10 ? 1 : 0, " ms"), opt(r.quads), checks_text(r)});
   // Display width counts UTF-8 code points (the degree sign is two bytes).
   auto width = [](const std::string& s) {
     size_t n = 0;
