@@ -74,6 +74,27 @@ stat_of() {
   done
 }
 
+@test "quantize baseline: every fixture, every arc >= 1, consistent (Section 5.1)" {
+  local f
+  for f in "$FIX"/{single-patch,strip-2x1,two-cones,tjunction,cube-like}.tmesh; do
+    run_tool 0 tmq-quantize baseline "$f" -o "$tmpdir/b.tmesh" --stats
+    ! arc_q "$tmpdir/b.tmesh" | grep -qv '^[1-9][0-9]*$' || fail "an arc of $f has q < 1 in the baseline"
+  done
+  # the T-junction makes all-ones inconsistent: the baseline widens the wide patch
+  run_tool 0 tmq-quantize baseline "$FIX/tjunction.tmesh" -o "$tmpdir/b.tmesh"
+  arc_q "$tmpdir/b.tmesh" | grep -qx 2
+}
+
+@test "quantize baseline: a consistency cycle forces zero-length arcs to 0 (traced open box)" {
+  run_tool 0 tmq-quantize baseline "$FIX/box-spiral.tmesh" -o "$tmpdir/b.tmesh" --stats
+  [[ "$(stat_of baseline_forced_zero)" == 4 ]] || fail "$stderr"
+  # the 8 arcs of those 4 classes, all of length 0 (head-on traces)
+  awk '$1 == "arcs" {n = $2; getline; next} n > 0 && $1 !~ /^#/ {print $5, $7; n--}' "$tmpdir/b.tmesh" >"$tmpdir/lq"
+  [[ "$(awk '$2 == 0' "$tmpdir/lq" | wc -l)" == 8 ]]
+  [[ "$(awk '$2 == 0 && $1 != 0' "$tmpdir/lq" | wc -l)" == 0 ]]
+  run_tool 0 tmq-quantize solve "$FIX/box-spiral.tmesh" -o "$tmpdir/q.tmesh"
+}
+
 @test "quantize solve: known optima of the fixtures" {
   local f want
   for f in single-patch:3 strip-2x1:4 tjunction:14 two-cones:21 cube-like:12; do
@@ -225,6 +246,8 @@ trace_and_quantize() {
   run_tool 0 tmq-quantize emit "$tmpdir/$name.tmesh" -o "$tmpdir/$name.lp"
   run lp_solve -S1 -parse_only "$tmpdir/$name.lp"
   [[ "$status" -eq 0 ]] || fail "lp_solve -parse_only rejects the LP of $name: $output"
+  # the all-positive baseline of Section 5.1 satisfies every row and passes the checks
+  run_tool 0 tmq-quantize baseline "$tmpdir/$name.tmesh" -o "$tmpdir/$name.base.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/$name.tmesh" -o "$tmpdir/$name.q.tmesh" --stats
 }
 

@@ -87,7 +87,9 @@ IlpModel without_rows(IlpModel m, std::function<bool(const IlpRow&)> drop) {
 
 void expect_baseline_feasible(const TMesh& t) {
   IlpModel m = build_ilp(t, {}, "test");
-  std::vector<long> base = baseline_quantization(m);
+  std::vector<int> forced_zero;
+  std::vector<long> base = baseline_quantization(m, &forced_zero);
+  EXPECT_TRUE(forced_zero.empty());  // none of these T-meshes has a consistency cycle
   for (long q : base) EXPECT_GE(q, 1);
   EXPECT_TRUE(violated_rows(m, base).empty());
   TMesh q = t;

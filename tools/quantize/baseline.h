@@ -1,7 +1,16 @@
-// The baseline quantization of Section 5.1: consistent, with every arc >= 1.
-// It satisfies every validity/layout/end row (each is a sum of positive terms
-// >= 1), so the ILP is feasible on every valid T-mesh. Tests use it; it can
-// also serve as a starting point for a solver.
+// The baseline quantization of Section 5.1: consistent, with every arc >= 1,
+// except (see below) arcs that consistency itself forces to 0. It satisfies
+// every validity/layout/end row as long as each row has an arc that may be
+// positive, which shows the ILP feasible. Tests and `tmq-quantize baseline`
+// use it; the infeasibility report of `solve` tests the rows against it.
+//
+// The paper (after CBK15) says a consistent quantization with every arc >= 1
+// always exists. On T-meshes with zero-length arcs from the symbolic
+// perturbation that is not always so: e.g. around the walls of tmq-gen's open
+// box the consistency rows form a cycle a1 = a6 + a7, a7 = a13 + a16,
+// a16 = a2 + a12, a12 = a0 + a1, which forces a0 = a2 = a6 = a13 = 0. Such
+// classes (the complement of the support of the cone {q >= 0 : consistent})
+// get 0, every other class >= 1.
 #pragma once
 #include <vector>
 
@@ -10,9 +19,12 @@
 namespace tmq {
 
 // All ones when that satisfies the consistency rows (T-meshes without
-// T-junctions); otherwise the optimum of  min sum(q)  subject to the
-// consistency rows and q >= 1, solved with lp_solve. Throws AlgorithmError if
-// no consistent quantization with q >= 1 exists (a broken T-mesh).
-std::vector<long> baseline_quantization(const IlpModel& m);
+// T-junctions). Otherwise: (1) the classes that may be positive, from the LP
+// max sum(t) s.t. consistency, t_v <= q_v, t_v <= 1 (every class that can be
+// positive gets t_v = 1 at the optimum); (2) the optimum of min sum(q) s.t.
+// consistency, q_v >= 1 on those classes, q_v = 0 on the others (lp_solve).
+// `forced_zero` (if given) receives the classes consistency forces to 0.
+// Throws AlgorithmError if lp_solve fails on these auxiliary programs.
+std::vector<long> baseline_quantization(const IlpModel& m, std::vector<int>* forced_zero = nullptr);
 
 }  // namespace tmq

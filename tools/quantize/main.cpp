@@ -14,6 +14,7 @@
 #include "formats/text_io.h"
 #include "formats/tmesh.h"
 #include "tools/quantize/apply.h"
+#include "tools/quantize/baseline.h"
 #include "tools/quantize/ilp_builder.h"
 #include "tools/quantize/lp_writer.h"
 #include "tools/quantize/mps_writer.h"
@@ -40,6 +41,9 @@ const char* kFooter =
     "  apply IN.tmesh SOLUTION [-o OUT.tmesh]       quantize with a solution computed elsewhere:\n"
     "                                               `lp_solve -S3 FILE.lp` output, a CBC solution\n"
     "                                               file, or plain `name value` lines\n"
+    "  baseline IN.tmesh [-o OUT.tmesh]             the all-positive baseline of Section 5.1 (every\n"
+    "                                               arc >= 1, consistent): feasible for every row,\n"
+    "                                               a valid but dense layout (checked)\n"
     "\n"
     "Examples:\n"
     "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-quantize solve - -o cube.q.tmesh\n"
@@ -159,6 +163,11 @@ int main(int argc, char** argv) {
     apply->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
     apply->add_flag("--stats", stats, "print sizes on stderr");
 
+    auto* base = app.add_subcommand("baseline", "write the all-positive baseline quantization of Section 5.1");
+    base->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
+    base->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
+    base->add_flag("--stats", stats, "print sizes and timings on stderr");
+
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -188,6 +197,30 @@ int main(int argc, char** argv) {
         stat("read_ms", ms(read_ms));
         stat("build_ms", ms(build_ms));
         stat("write_ms", ms(write_ms));
+      }
+      return 0;
+    }
+
+    if (*base) {
+      tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
+      auto t1 = Clock::now();
+      std::vector<int> forced_zero;
+      std::vector<long> x = tmq::baseline_quantization(m, &forced_zero);
+      const double base_ms = ms_since(t1);
+      const std::vector<int> bad = tmq::violated_rows(m, x);
+      if (!bad.empty())
+        throw tmq::AlgorithmError("the baseline violates row " + m.rows[bad[0]].name + " (and " +
+                                  std::to_string(bad.size() - 1) + " more): a bug, please report");
+      tmq::apply_quantization(t, m, x);
+      tmq::QuantizationReport rep = tmq::check_quantization(t);
+      if (!report_check(t, rep))
+        throw tmq::AlgorithmError("the baseline quantization fails the check (see above): a bug, please report");
+      tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
+      if (stats) {
+        model_stats(m);
+        stat("baseline_ms", ms(base_ms));
+        stat("baseline_forced_zero", std::to_string(forced_zero.size()));
+        stat("objective", tmq::format_double(tmq::objective_value(m, x)));
       }
       return 0;
     }
