@@ -109,18 +109,27 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
            node_name(bc.vertex_node[sp.from]) + " to " + node_name(bc.vertex_node[sp.to]) + ")";
   };
 
-  // ---- start frames: which T-mesh trace every outgoing halfedge at a singular vertex continues
+  // ---- start frames: which T-mesh direction every outgoing halfedge at a singular vertex continues.
+  // Directions at a node: the arcs leaving it (start frame), and the feature/boundary arcs arriving
+  // at it (reversed, at the last mesh edge they run along).
+  struct Direction {
+    int face = -1, dir = 0;
+    double angle_in_face = 0;  // signed angle from the face's first edge at the vertex
+    int out_halfedge = -1;     // coarse halfedge of its first positive unit, leaving the node (or -1)
+  };
   std::map<int, StartFrame> start_frame;  // by outgoing coarse halfedge
-  std::map<int, double> trace_angle_in_face;  // trace -> signed angle of its start direction from its face's first edge
+  std::map<int, double> start_angle;      // by outgoing coarse halfedge: angle_in_face of its direction
   {
-    std::vector<std::vector<int>> traces_at(t.nodes.size());
-    for (size_t i = 0; i < t.traces.size(); ++i) traces_at[t.traces[i].origin].push_back(static_cast<int>(i));
+    std::vector<std::vector<int>> leaving(t.nodes.size()), arriving(t.nodes.size());
+    for (size_t a = 0; a < t.arcs.size(); ++a) {
+      leaving[t.arcs[a].from].push_back(static_cast<int>(a));
+      if (t.traces[t.arcs[a].trace].kind != TraceKind::motorcycle) arriving[t.arcs[a].to].push_back(static_cast<int>(a));
+    }
+    auto dir_of = [](Vec2 v) { return v.u > 0 ? 0 : v.v > 0 ? 1 : v.u < 0 ? 2 : 3; };
     for (int cv = 0; cv < cq.num_vertices; ++cv) {
       const int n = cq.vertex_singular[cv];
       if (n < 0) continue;
       const int mv = t.nodes[n].vertex;
-      // physical angles of the traces leaving the node, around its mesh vertex
-      std::vector<std::pair<double, int>> sorted;
       std::map<int, std::pair<double, Vec2>> face_angle;  // face -> (angle at its first edge, first edge)
       double total = 0;
       {
@@ -137,17 +146,43 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
         total = acc;
       }
       const bool open_fan = M.conn.vertex_on_boundary[mv];
-      for (int tr : traces_at[n]) {
-        const TArc& a = t.arcs[t.traces[tr].arcs[0]];
-        auto it = face_angle.find(a.face);
-        if (it == face_angle.end()) fail("trace " + std::to_string(tr) + " does not start in a face of its node's vertex");
+      std::vector<std::pair<double, Direction>> sorted;
+      auto add_direction = [&](int face, int dir, int out_h) {
+        auto it = face_angle.find(face);
+        if (it == face_angle.end()) fail("a T-mesh arc at node " + std::to_string(n) + " does not start in a face of its vertex");
         // the start face is next to the direction (symbolic perturbation), not always around it
-        double theta = it->second.first + signed_angle(it->second.second, direction_vector(a.dir));
+        Direction d{face, dir, signed_angle(it->second.second, direction_vector(dir)), out_h};
+        double theta = it->second.first + d.angle_in_face;
         if (!open_fan) theta = std::fmod(theta + 2 * total, total);
-        sorted.push_back({theta, tr});
-        trace_angle_in_face[tr] = signed_angle(it->second.second, direction_vector(a.dir));
+        sorted.push_back({theta, d});
+      };
+      auto leaving_unit = [&](int a, long k, bool toward_from) {  // coarse halfedge of unit k, leaving the node
+        int h = cq.unit_halfedge[a][k];
+        const bool along = cq.unit_forward[a][k];
+        return (along != toward_from) ? h : cq.twin[h];
+      };
+      for (int a : leaving[n]) {
+        const TTrace& tr = t.traces[t.arcs[a].trace];
+        int out_h = -1;
+        auto it = std::find(tr.arcs.begin(), tr.arcs.end(), a);
+        for (; it != tr.arcs.end(); ++it)
+          if (t.arcs[*it].q > 0) { out_h = leaving_unit(*it, 0, false); break; }
+        add_direction(t.arcs[a].face, t.arcs[a].dir, out_h);
       }
-      std::sort(sorted.begin(), sorted.end());
+      for (int a : arriving[n]) {
+        const TArc& arc = t.arcs[a];
+        if (arc.path.empty()) continue;
+        const int h = arc.path.back();  // the last mesh edge it runs along, ending at the node
+        const int f = h / 3;
+        if (M.mesh.faces[f][(h % 3 + 1) % 3] != mv) continue;
+        const TTrace& tr = t.traces[arc.trace];
+        int out_h = -1;
+        auto it = std::find(tr.arcs.rbegin(), tr.arcs.rend(), a);
+        for (; it != tr.arcs.rend(); ++it)
+          if (t.arcs[*it].q > 0) { out_h = leaving_unit(*it, t.arcs[*it].q - 1, true); break; }
+        add_direction(f, dir_of(M.uv(h) - M.uv(3 * f + (h % 3 + 1) % 3)), out_h);
+      }
+      std::stable_sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       std::vector<int> out;  // outgoing coarse halfedges ccw
       for (int c = 0, h = cq.vertex_halfedge[cv]; c < cq.valence[cv] && h >= 0; ++c, h = cq.rotate_ccw(h)) out.push_back(h);
       const int k = static_cast<int>(out.size());
@@ -155,17 +190,11 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
       int shift = 0;
       if (!corner) {
         if (static_cast<int>(sorted.size()) != k)
-          fail("cone node " + std::to_string(n) + " has " + std::to_string(sorted.size()) + " traces but " +
+          fail("cone node " + std::to_string(n) + " has " + std::to_string(sorted.size()) + " T-mesh directions but " +
                std::to_string(k) + " edges in the coarse quad mesh");
         int found = -1;
         for (int j = 0; j < k; ++j) {
-          const TTrace& tr = t.traces[sorted[j].second];
-          int a = -1;
-          for (int x : tr.arcs)
-            if (t.arcs[x].q > 0) { a = x; break; }
-          if (a < 0) continue;
-          int h = cq.unit_halfedge[a][0];
-          if (!cq.unit_forward[a][0]) h = cq.twin[h];
+          const int h = sorted[j].second.out_halfedge;
           auto pos = std::find(out.begin(), out.end(), h);
           if (h < 0 || pos == out.end()) continue;
           int sh = ((static_cast<int>(pos - out.begin()) - j) % k + k) % k;
@@ -185,8 +214,9 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
         } else {
           j = ((i - shift) % k + k) % k;
         }
-        const TArc& a = t.arcs[t.traces[sorted[j].second].arcs[0]];
-        start_frame[out[i]] = {sorted[j].second, a.face, a.dir};
+        const Direction& d = sorted[j].second;
+        start_frame[out[i]] = {-1, d.face, d.dir};
+        start_angle[out[i]] = d.angle_in_face;
       }
     }
   }
@@ -231,7 +261,7 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     st.halfedge = 3 * sf->second.face + corner_of(M, sf->second.face, st.vertex);
     st.direction = rotate(D, r);
     // which way round the start vertex the direction lies from the start face's first edge
-    const double ang = trace_angle_in_face[sf->second.trace] + signed_angle(direction_vector(sf->second.dir), st.direction);
+    const double ang = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), st.direction);
     st.rotate = ang < 0 ? -1 : 1;
     st.target = target;
     lines[s] = trace_line(M, st,

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "formats/cli.h"
+#include "formats/errors.h"
 #include "formats/layout.h"
 #include "formats/obj_io.h"
 #include "formats/seamless.h"
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
   return tmq::run_tool("tmq-embed", [&] {
     if (tmesh_path == "-" && mesh_path == "-") throw tmq::UsageError("the T-mesh and the mesh cannot both be stdin");
     tmq::TMesh t = tmq::read_tmesh(tmq::read_text_file(tmesh_path), tmesh_path);
+    if (!t.quantized())
+      throw tmq::ParseError("the T-mesh is not quantized (its arcs have no q): run tmq-quantize solve on it first", tmesh_path);
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;
     tmq::SeamlessMesh mesh = tmq::make_seamless_mesh(tmq::read_mesh_file(mesh_path, ro));
