@@ -41,7 +41,7 @@ help:
 	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
 	@echo "make demo       run the whole pipeline on the default model into out/demo/"
 	@echo "make bench      print timings and sizes of the pipeline's stages"
-	@echo "make install    install the tools into PREFIX/bin (PREFIX=$(PREFIX))"
+	@echo "make install    install the tools and scripts/tmq-run into PREFIX/bin (PREFIX=$(PREFIX))"
 	@echo "make clean      remove build/, bin/ and out/"
 
 deps:
@@ -98,6 +98,7 @@ bench: deps
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(BINS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 755 scripts/tmq-run $(DESTDIR)$(PREFIX)/bin/
 
 clean:
 	rm -rf $(BUILD) $(BINDIR) out
