@@ -228,6 +228,18 @@ hard_lp() {
   [[ -s "$tmpdir/zero.tmesh" ]]
 }
 
+@test "quantize: a T-mesh without arcs is written unchanged" {
+  printf 'tmesh 1\ninput -\nmesh 0 0\nalpha 15\nnodes 0\ntraces 0\ncrossings 0\narcs 0\npatches 0\nend\n' >"$tmpdir/e.tmesh"
+  run_tool 0 tmq-quantize emit "$tmpdir/e.tmesh" -o "$tmpdir/e.lp"
+  run lp_solve -S1 -parse_only "$tmpdir/e.lp"
+  [[ "$status" -eq 0 ]]
+  for sub in solve baseline; do
+    run_tool 0 tmq-quantize "$sub" "$tmpdir/e.tmesh" -o "$tmpdir/o.tmesh"
+    [[ "$stderr" == *"no arcs: nothing to quantize"* ]] || fail "$stderr"
+    run_tool 0 tmq-quantize emit "$tmpdir/o.tmesh" -o /dev/null
+  done
+}
+
 @test "quantize: usage errors exit 2" {
   run_tool 2 tmq-quantize
   run_tool 2 tmq-quantize emit

@@ -201,6 +201,13 @@ int main(int argc, char** argv) {
       return 0;
     }
 
+    if (t.arcs.empty()) {
+      // Nothing to quantize (no cones, no corners: no motorcycle graph).
+      tmq::warn(kTool, "the T-mesh has no arcs: nothing to quantize; it is written unchanged");
+      tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
+      return 0;
+    }
+
     if (*base) {
       tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
       auto t1 = Clock::now();
