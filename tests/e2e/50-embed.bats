@@ -1,0 +1,147 @@
+#!/usr/bin/env bats
+# tmq-embed end to end (paper Section 6):
+#  * the cube quantized by hand (q = arc length: an integer-grid map, a valid
+#    consistent quantization) is its 6 faces with d_max = 0 at every alpha;
+#  * trace | quantize solve | embed as a pipe on the tmq-gen families, every
+#    output written and well formed, byte-identical across runs;
+#  * the shared spherer at alpha 5/15/35: fewer patches for larger alpha;
+#  * the checks: a separatrix deviating more than alpha is exit 7 naming it;
+#    usage, I/O and parse errors.
+
+load helpers
+
+setup() {
+  require_tool tmq-embed
+  require_tool tmq-trace
+  require_tool tmq-gen
+}
+
+# q = arc length in the arcs section of a T-mesh (integer on integer-grid maps).
+quantize_by_length() {
+  awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = $5; n--} {print}'
+}
+
+# The value of a --stats line "tmq-embed: stats: KEY VALUE" in $stderr.
+stat_of() {
+  sed -n "s/^tmq-embed: stats: $1 //p" <<<"$stderr"
+}
+
+@test "embed: --help and --version" {
+  run_tool 0 tmq-embed --help
+  assert_output --partial "tmq-quantize solve - | tmq-embed - cube.obj"
+  run_tool 0 tmq-embed --version
+}
+
+@test "embed: the cube quantized by q = length is its 6 faces, d_max 0, at alpha 5, 15 and 35" {
+  tmq-gen cube --n 2 -o "$tmpdir/cube.obj"
+  local a
+  for a in 5 15 35; do
+    tmq-trace --alpha "$a" "$tmpdir/cube.obj" | quantize_by_length >"$tmpdir/cube-$a.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/cube-$a.tmesh" "$tmpdir/cube.obj" --prefix "$tmpdir/cube-$a" --stats
+    [[ "$(stat_of patches)" == 6 ]] || fail "alpha $a: $(stat_of patches) patches"
+    [[ "$(stat_of d_max)" == 0 ]] || fail "alpha $a: d_max $(stat_of d_max)"
+    [[ "$(stat_of nodes)" == 8 && "$(stat_of arcs)" == 12 ]]
+    (($(stat_of quads) > 0))
+  done
+  # the layout file: 8 cones of valence 3, 12 arcs, 6 patches
+  run grep -c '^[0-9]* cone 3 ' "$tmpdir/cube-15.layout"
+  [[ "$output" == 8 ]]
+  grep -q '^patches 6$' "$tmpdir/cube-15.layout"
+  grep -q '^arcs 12$' "$tmpdir/cube-15.layout"
+}
+
+@test "embed: trace | quantize solve | embed as a pipe on the tmq-gen families; every output well formed" {
+  require_tool tmq-quantize
+  local fam a
+  for fam in icosa box disk feature sphere; do
+    tmq-gen "$fam" -o "$tmpdir/$fam.obj"
+    for a in 5 35; do
+      run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/$fam.obj' | tmq-quantize solve - | tmq-embed - '$tmpdir/$fam.obj' --prefix '$tmpdir/$fam-$a' --stats"
+      local p
+      p=$(stat_of patches)
+      ((p > 0)) || fail "$fam alpha $a: no patches"
+      awk -v a="$a" '$1 == "#" && $2 == "d_max" { exit !($3 <= a) }' "$tmpdir/$fam-$a.layout" || fail "$fam alpha $a: d_max above alpha"
+      head -n 1 "$tmpdir/$fam-$a.layout" | grep -qx 'layout 1'
+      tail -n 1 "$tmpdir/$fam-$a.layout" | grep -qx 'end'
+      # quad OBJ: one group per patch, quads only
+      [[ "$(grep -c '^g patch_' "$tmpdir/$fam-$a-quads.obj")" == "$p" ]]
+      ! grep -q '^f [0-9]* [0-9]* [0-9]*$' "$tmpdir/$fam-$a-quads.obj"
+      # curves OBJ: one polyline per arc
+      [[ "$(grep -c '^l ' "$tmpdir/$fam-$a-curves.obj")" == "$(stat_of arcs)" ]]
+      # PLY: a colour and a patch per face
+      head -n 2 "$tmpdir/$fam-$a-split.ply" | grep -qx 'format ascii 1.0'
+      grep -q '^property uchar red$' "$tmpdir/$fam-$a-split.ply"
+      (($(stat_of msj_min | cut -d. -f1 | tr -d -) >= 0))
+    done
+  done
+}
+
+@test "embed: same input, same bytes (all four outputs)" {
+  require_tool tmq-quantize
+  tmq-gen icosa -o "$tmpdir/m.obj"
+  tmq-trace --alpha 15 "$tmpdir/m.obj" | tmq-quantize solve - -o "$tmpdir/m.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/m.tmesh" "$tmpdir/m.obj" --prefix "$tmpdir/a" --quads 2000
+  run_tool 0 tmq-embed "$tmpdir/m.tmesh" "$tmpdir/m.obj" --prefix "$tmpdir/b" --quads 2000
+  local x
+  for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/a$x" "$tmpdir/b$x"; done
+  # -o - writes the layout on stdout
+  run_tool 0 tmq-embed "$tmpdir/m.tmesh" "$tmpdir/m.obj"
+  [[ "$output" == "$(cat "$tmpdir/a.layout")" ]]
+}
+
+@test "embed: --quads and --edge-length set the density" {
+  tmq-gen disk --n 2 -o "$tmpdir/d.obj"
+  tmq-trace --alpha 15 "$tmpdir/d.obj" | quantize_by_length >"$tmpdir/d.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads-obj "$tmpdir/q1.obj" --quads 12 --stats -o /dev/null
+  local q1=$(stat_of quads)
+  run_tool 0 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads-obj "$tmpdir/q2.obj" --quads 1200 --stats -o /dev/null
+  local q2=$(stat_of quads)
+  ((q2 > 4 * q1)) || fail "quads: $q1 for --quads 12, $q2 for --quads 1200"
+  run_tool 0 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads-obj "$tmpdir/q3.obj" --edge-length 0.125 --stats -o /dev/null
+  local k1=$(stat_of quad_resolution)
+  run_tool 0 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads-obj "$tmpdir/q3.obj" --edge-length 0.0625 --stats -o /dev/null
+  local k2=$(stat_of quad_resolution)
+  ((k1 >= 2 && k2 == 2 * k1)) || fail "resolution $k1 for edge length 0.125, $k2 for 0.0625"
+  run_tool 2 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads 10 --edge-length 1
+}
+
+@test "embed: shared spherer, trace | quantize | embed at alpha 5, 15, 35: checks pass, fewer patches for larger alpha" {
+  require_tool tmq-quantize
+  require_shared_data seamless/spherer-param.obj
+  local m="$SHARED_DATA/seamless/spherer-param.obj" a prev=1000000000 p
+  for a in 5 15 35; do
+    run_tool 0 bash -c "tmq-trace --alpha $a '$m' | tmq-quantize solve - | tmq-embed - '$m' --prefix '$tmpdir/s$a' --quads 5000 --stats"
+    p=$(stat_of patches)
+    ((p < prev)) || fail "alpha $a: $p patches, not fewer than $prev"
+    awk -v a="$a" '$1 == "#" && $2 == "d_max" { exit !($3 <= a) }' "$tmpdir/s$a.layout" || fail "alpha $a: d_max above alpha"
+    prev=$p
+  done
+}
+
+@test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {
+  # Inflate the cube's zero-width strips (q = 1 on the length-0 arcs, 0 elsewhere):
+  # neighbouring cones end up diagonal, 45 degrees off the iso-lines.
+  tmq-gen cube --n 2 -o "$tmpdir/cube.obj"
+  tmq-trace --alpha 15 "$tmpdir/cube.obj" |
+    awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = ($5 == 0 ? 1 : 0); n--} {print}' >"$tmpdir/bad.tmesh"
+  run_tool 7 tmq-embed "$tmpdir/bad.tmesh" "$tmpdir/cube.obj" -o "$tmpdir/bad.layout"
+  [[ "$stderr" == *"separatrix "*"deviates 45 degrees from the iso-lines, more than alpha = 15"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/bad.layout" ]]
+}
+
+@test "embed: usage, I/O and parse errors" {
+  tmq-gen cube --n 2 -o "$tmpdir/cube.obj"
+  tmq-gen cube --n 3 -o "$tmpdir/cube3.obj"
+  tmq-trace --alpha 15 "$tmpdir/cube.obj" -o "$tmpdir/raw.tmesh"
+  quantize_by_length <"$tmpdir/raw.tmesh" >"$tmpdir/q.tmesh"
+  run_tool 4 tmq-embed "$tmpdir/raw.tmesh" "$tmpdir/cube.obj"
+  [[ "$stderr" == *"not quantized"*"tmq-quantize solve"* ]] || fail "$stderr"
+  run_tool 4 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/cube3.obj"
+  [[ "$stderr" == *"traced from a mesh with"* ]] || fail "$stderr"
+  run_tool 3 tmq-embed "$tmpdir/missing.tmesh" "$tmpdir/cube.obj"
+  run_tool 2 tmq-embed - - <"$tmpdir/q.tmesh"
+  run_tool 2 tmq-embed "$tmpdir/q.tmesh"
+  run_tool 2 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/cube.obj" --no-such-option
+  run_tool 2 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/cube.obj" --alpha 10
+  [[ "$stderr" == *"below the alpha"* ]] || fail "$stderr"
+}
