@@ -62,6 +62,18 @@ trace_internal_times() {
 }
 export -f trace_internal_times
 
+# embed_figures PREFIX MESH: the stage times measured inside tmq-embed (one more
+# run) and the sizes of the outputs of the measured run.
+embed_figures() {
+  local p=$1 m=$2 f
+  tmq-embed "$p.q.tmesh" "$m" -o /dev/null --quads-obj /dev/null --stats 2>&1 |
+    awk -v p="$p" '/stats: (patches|quads|d_max|msj_avg|combinatorial_ms|embedding_ms|split_ms|param_ms|sample_ms) / { printf "tmq-embed %s: %s %s\n", p, $3, $4 }' | tee -a internal.txt
+  for f in "$p.layout" "$p-curves.obj" "$p-quads.obj" "$p-split.ply"; do
+    printf 'tmq-embed %s: output %s %s bytes\n' "$p" "$f" "$(stat -c %s "$f")"
+  done | tee -a internal.txt
+}
+export -f embed_figures
+
 # The ILP of tmq-quantize on each T-mesh: its size (paper Section 5.2: #variables
 # ~ 1.3 x #traces) and the solve time measured inside the tool, with lp_solve
 # (library) and with CBC (--solver cbc, the same model as MPS), side by side.
@@ -110,6 +122,8 @@ STEPS=(
   "quantize 3k cbc   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere3k a15' tmq-quantize solve --solver cbc sphere3k-15.tmesh -o sphere3k-15.cbc.tmesh"
   "quantize 15k cbc  | tmq-quantize      | sphere15k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere15k a15 (14520 traces)' tmq-quantize solve --solver cbc sphere15k-15.tmesh -o sphere15k-15.cbc.tmesh"
   "t_ILP (in-tool)   | tmq-quantize      |               | quantize_internal_times"
+  "embed 100k a15    | tmq-embed         | sphere100k-15.tmesh | tmq-quantize solve sphere100k-15.tmesh -o sphere100k-15.q.tmesh && measure 'tmq-embed sphere100k a15 (layout, curves, quads, split PLY)' tmq-embed sphere100k-15.q.tmesh sphere100k.obj --prefix sphere100k-15 && embed_figures sphere100k-15 sphere100k.obj"
+  "embed horse a15   | tmq-embed         | horse15.q.tmesh | measure 'tmq-embed horse a15 (layout, curves, quads, split PLY)' tmq-embed horse15.q.tmesh horse.obj --prefix horse15 && embed_figures horse15 horse.obj"
 )
 
 [[ -n "$OUT" && "$OUT" != / ]] || { echo "bench: refusing BENCH_OUT='$OUT'" >&2; exit 2; }

@@ -40,6 +40,7 @@ STEPS=(
   "T-mesh report  | tmq-metrics tmesh     | model.tmesh     | tmq-metrics tmesh model.tmesh -o tmesh.txt && cat tmesh.txt"
   "quantize       | tmq-quantize solve    | model.tmesh     | tmq-quantize emit model.tmesh -o model.lp && tmq-quantize solve model.tmesh -o quantized.tmesh"
   "embed          | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj -o layout"
+  "embed outputs  | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj --prefix embedded --stats"
   "layout report  | tmq-metrics layout    | layout          | tmq-metrics layout layout -o layout.txt && cat layout.txt"
   "tmq-run        | tmq-embed             | model.obj       | TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run model.obj --alpha $ALPHA --model $MODEL_NAME -o run && cp run/layout.png layout.png && cp run/tmesh.png tmesh.png && cp run/metrics.txt metrics.txt"
   "alpha sweep    | tmq-embed             | model.obj       | TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run -q model.obj --sweep $SWEEP --model $MODEL_NAME --size 800x600 -o sweep && cp sweep/sweep.txt table.txt && cp sweep/sweep.md table.md && cp sweep/sweep.csv table.csv && cp sweep/sweep.png plot.png"
