@@ -202,50 +202,17 @@ void Tracer::collect_boundary_sides() {
     return g;
   };
   std::vector<char> seen(H, 0);
-  for (int v = 0; v < M_.num_vertices(); ++v) {
-    if (M_.vertex_kind[v] != VertexKind::boundary_corner) continue;
-    int h0 = C.vertex_halfedge[v];
+  // Walks boundary halfedges from h0 (interior on the left) until the next
+  // corner, or, for a loop without corners, back to h0.
+  auto walk = [&](int h0, bool closed) {
     BoundarySide side;
-    side.from_vertex = v;
-    Vec2 O = uv(h0);
-    int h = h0;
-    for (;;) {
-      Vec2 e = uv(next_halfedge(h)) - uv(h);
-      int d = dir_of_vector(e);
-      if (d < 0)
-        throw ParametrizationError("boundary edge " + std::to_string(M_.mesh.faces[face_of(h)][h % 3]) + "-" +
-                                   std::to_string(M_.mesh.faces[face_of(h)][(h + 1) % 3]) +
-                                   " is not an iso-line after sanitization");
-      he_side_[h] = static_cast<int>(sides_.size());
-      he_side_index_[h] = static_cast<int>(side.hes.size());
-      seen[h] = 1;
-      side.hes.push_back(h);
-      side.origin.push_back(O);
-      side.dir.push_back(d);
-      side.length += std::fabs(e.u + e.v);
-      int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
-      Vec2 Oe = O;
-      int hn = next_boundary(h, Oe);
-      if (M_.vertex_kind[w] == VertexKind::boundary_corner) {
-        side.to_vertex = w;
-        break;
-      }
-      O = Oe;
-      h = hn;
-      if (h == h0) break;
-    }
-    sides_.push_back(std::move(side));
-  }
-  // boundary loops without corners: closed traces whose nodes are the hits
-  for (int h0 = 0; h0 < H; ++h0) {
-    if (C.twin[h0] >= 0 || seen[h0]) continue;
-    BoundarySide side;
-    side.closed = true;
+    side.closed = closed;
+    side.from_vertex = closed ? -1 : M_.mesh.faces[face_of(h0)][h0 % 3];
     Vec2 O = uv(h0);
     int h = h0;
     do {
-      Vec2 e = uv(next_halfedge(h)) - uv(h);
-      int d = dir_of_vector(e);
+      const Vec2 e = uv(next_halfedge(h)) - uv(h);
+      const int d = dir_of_vector(e);
       if (d < 0)
         throw ParametrizationError("boundary edge " + std::to_string(M_.mesh.faces[face_of(h)][h % 3]) + "-" +
                                    std::to_string(M_.mesh.faces[face_of(h)][(h + 1) % 3]) +
@@ -257,10 +224,20 @@ void Tracer::collect_boundary_sides() {
       side.origin.push_back(O);
       side.dir.push_back(d);
       side.length += std::fabs(e.u + e.v);
+      const int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
       h = next_boundary(h, O);
+      if (!closed && M_.vertex_kind[w] == VertexKind::boundary_corner) {
+        side.to_vertex = w;
+        break;
+      }
     } while (h != h0);
     sides_.push_back(std::move(side));
-  }
+  };
+  for (int v = 0; v < M_.num_vertices(); ++v)
+    if (M_.vertex_kind[v] == VertexKind::boundary_corner) walk(C.vertex_halfedge[v], false);
+  // boundary loops without corners: closed traces whose nodes are the hits
+  for (int h0 = 0; h0 < H; ++h0)
+    if (C.twin[h0] < 0 && !seen[h0]) walk(h0, true);
 }
 
 // ---- motorcycles at cones and corners ------------------------------------------
