@@ -226,21 +226,63 @@ TEST(EmbedLayout, ReaderNamesTheLine) {
   }
 }
 
-TEST(EmbedLineTracer, RunsAlongEdgesAndThroughVertices) {
-  // On the integer-grid cube a cube edge from cone to cone runs along mesh edges.
+// The cone vertex at 3D position x (cube of tmq-gen: exact coordinates).
+int vertex_at(const SeamlessMesh& m, Vec3 x) {
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (norm(m.mesh.positions[v] - x) < 1e-12) return v;
+  return -1;
+}
+
+TEST(EmbedLineTracer, RunsAlongEdgesAndThroughVerticesToItsTarget) {
+  // Integer-grid cube, 2 x 2 quads per face: from a cone, twice an axis-aligned
+  // mesh edge reaches the next cone along mesh edges; twice a quad diagonal
+  // reaches the opposite cone of the face through the face's centre vertex.
+  SeamlessMesh m = make_input(Family::cube, 2);
+  int cone = -1;
+  for (int v = 0; v < m.num_vertices() && cone < 0; ++v)
+    if (m.vertex_kind[v] == VertexKind::cone) cone = v;
+  int tested_axis = 0, tested_diagonal = 0;
+  int h = m.conn.vertex_halfedge[cone];
+  for (int step = 0; step < 12; ++step, h = m.conn.twin[prev_halfedge(h)]) {
+    const int f = h / 3, c = h % 3;
+    const Vec2 e = m.uv(3 * f + (c + 1) % 3) - m.uv(h);
+    const Vec3 x0 = m.mesh.positions[cone];
+    const Vec3 x1 = m.mesh.positions[m.mesh.faces[f][(c + 1) % 3]];
+    const bool axis = e.u == 0 || e.v == 0;
+    embed::LineStart st;
+    st.vertex = cone;
+    st.halfedge = h;
+    st.direction = 2.0 * e;
+    st.rotate = 1;
+    st.target = vertex_at(m, x0 + 2.0 * (x1 - x0));
+    if (st.target < 0) continue;  // the diagonal on a cube face: the far corner is not at 2x in 3D
+    embed::TracedLine L = embed::trace_line(m, st, "test line");
+    ASSERT_EQ(L.points.size(), 3u);
+    EXPECT_EQ(L.points[0].vertex, cone);
+    EXPECT_EQ(L.points[1].kind, embed::CurvePoint::Kind::vertex);
+    EXPECT_EQ(L.points[2].vertex, st.target);
+    for (const auto& g : L.segments) EXPECT_TRUE(g.along_edge);
+    (axis ? tested_axis : tested_diagonal)++;
+  }
+  EXPECT_GT(tested_axis, 0);
+  EXPECT_GT(tested_diagonal, 0);
+}
+
+TEST(EmbedLineTracer, RefusesAWrongTarget) {
   SeamlessMesh m = make_input(Family::cube, 2);
   int cone = -1;
   for (int v = 0; v < m.num_vertices() && cone < 0; ++v)
     if (m.vertex_kind[v] == VertexKind::cone) cone = v;
   const int h = m.conn.vertex_halfedge[cone];
-  const Vec2 e = m.uv(3 * (h / 3) + (h % 3 + 1) % 3) - m.uv(h);  // along the first edge
+  const Vec2 e = m.uv(3 * (h / 3) + (h % 3 + 1) % 3) - m.uv(h);
   embed::LineStart st;
-  st.vertex = cone;
-  st.halfedge = h;
-  st.direction = {e.u * 2 / std::max(std::abs(e.u), std::abs(e.v)), e.v * 2 / std::max(std::abs(e.u), std::abs(e.v))};
-  st.rotate = 1;
-  st.target = -1;
-  // to the boundary is impossible on a closed surface: the line must end at a cone
+  st.vertex = cone, st.halfedge = h, st.rotate = 1;
+  st.direction = 1.5 * e;  // ends inside a face or on an edge, not at a vertex
+  st.target = cone;
+  EXPECT_THROW(embed::trace_line(m, st, "test line"), AlgorithmError);
+  st.direction = 2.0 * e;  // ends at a cone, but not the one asked for
+  EXPECT_THROW(embed::trace_line(m, st, "test line"), AlgorithmError);
+  st.target = -1;  // no boundary on a closed surface: it runs into a cone
   EXPECT_THROW(embed::trace_line(m, st, "test line"), AlgorithmError);
 }
 
