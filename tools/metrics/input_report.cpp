@@ -8,6 +8,7 @@
 #include "formats/obj_io.h"
 #include "formats/predicates.h"
 #include "formats/text_io.h"
+#include "tools/metrics/json_text.h"
 #include "formats/validate.h"
 
 namespace tmq {
@@ -90,19 +91,6 @@ std::string ids_text(const std::vector<int>& ids, size_t n) {
   return s;
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\', o += ch;
-    else if (ch == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(ch) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-      o += buf;
-    } else o += ch;
-  }
-  return o + "\"";
-}
 
 std::string json_histogram(const std::map<int, int>& h) {
   std::string s = "{";

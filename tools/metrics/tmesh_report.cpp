@@ -5,6 +5,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "tools/metrics/json_text.h"
 
 namespace tmq {
 
@@ -53,18 +54,6 @@ TMeshReport make_tmesh_report(const std::string& path) {
 
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else o += c;
-  }
-  return o + "\"";
-}
 
 template <class K>
 std::string hist_text(const std::map<K, int>& m) {
