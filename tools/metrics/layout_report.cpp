@@ -481,7 +481,7 @@ void write_layout_report_text(std::ostream& o, const LayoutReport& r) {
   line("#arcs", opt_int(r.arcs));
   line("#variables", opt_int(r.variables));
   line("#P", std::to_string(r.patches));
-  line("d_mean", fmt("%.2f", r.d_mean) + " deg (over " + std::to_string(r.interior_separatrices) + " separatrices between singularities)");
+  line("d_mean", fmt("%.2f", r.d_mean) + " deg (mean over the " + std::to_string(r.interior_separatrices) + " interior separatrices)");
   line("d_max", fmt("%.2f", r.d_max) + " deg" + (r.d_recomputed ? " (from the input parametrization)" : " (as stored in the layout)"));
   line("MSJ_avg", r.msj_avg ? fmt("%.3f", *r.msj_avg) + " (min " + fmt("%.3f", *r.msj_min) + ")" : std::string("- (no quad mesh)"));
   line("t_MCG", ms(r.t_mcg_ms));

@@ -222,7 +222,26 @@ Image render_scene(const Scene& sc, const RenderOptions& opt, RenderStats* stats
     const int scale = std::max(1, static_cast<int>(std::lround(std::min(vo.width, vo.height) / 420.0))) * ss;
     const int pad = 4 * scale;
     int y = pad;
+    // Caption lines wrap at blanks to fit the image width.
+    const int room = canvas.width() - 2 * pad;
+    std::vector<std::string> lines;
     for (const std::string& line : sc.caption) {
+      std::string cur;
+      size_t i = 0;
+      while (i <= line.size()) {
+        size_t j = line.find(' ', i);
+        if (j == std::string::npos) j = line.size();
+        const std::string word = line.substr(i, j - i);
+        const std::string trial = cur.empty() ? word : cur + " " + word;
+        if (!cur.empty() && Canvas::text_width(trial, scale) > room) {
+          lines.push_back(cur);
+          cur = word;
+        } else cur = trial;
+        i = j + 1;
+      }
+      if (!cur.empty()) lines.push_back(cur);
+    }
+    for (const std::string& line : lines) {
       canvas.text(pad, y, line, scale, Rgb{0.1, 0.1, 0.1});
       y += Canvas::text_height(scale) + 3 * scale;
     }
