@@ -12,6 +12,7 @@
 #include "formats/obj_io.h"
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
+#include "tools/metrics/json_text.h"
 
 namespace tmq {
 
@@ -435,18 +436,6 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
 
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else o += c;
-  }
-  return o + "\"";
-}
 
 template <class T>
 std::string json_opt(const std::optional<T>& v) {

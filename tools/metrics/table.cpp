@@ -7,6 +7,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "tools/metrics/json_text.h"
 
 namespace tmq {
 
@@ -55,18 +56,6 @@ std::string csv_field(const std::string& s) {
   return o + "\"";
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else o += c;
-  }
-  return o + "\"";
-}
 
 std::string checks_text(const TableRow& r) {
   if (r.checks_failed) return "FAIL " + std::to_string(r.checks_failed);
