@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
       "parametrization along its homotopy class, traced exactly through the triangles. Checks: every patch\n"
       "four-sided, no T-junction, arcs meet only at nodes, cones = irregular nodes, d_max <= alpha (exit 7).\n\n"
       "Example:\n"
-      "  tmq-gen cube > cube.obj\n"
-      "  tmq-trace --alpha 15 cube.obj | tmq-quantize solve - | tmq-embed - cube.obj -o cube.layout --curves-obj cube-curves.obj\n",
+      "  tmq-gen icosa > icosa.obj\n"
+      "  tmq-trace --alpha 15 icosa.obj | tmq-quantize solve - | tmq-embed - icosa.obj --prefix icosa --stats\n"
+      "  (writes icosa.layout, icosa-curves.obj, icosa-quads.obj, icosa-split.ply)\n",
       "tmq-embed"};
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
