@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -27,22 +28,28 @@ namespace {
 
 class StageClock {
  public:
-  explicit StageClock(ParamStats& s) : stats_(s), last_(std::chrono::steady_clock::now()) {}
+  explicit StageClock(ParamStats& s)
+      : stats_(s), last_(std::chrono::steady_clock::now()), last_cpu_(std::clock()) {}
   void lap(const std::string& name) {
     const auto now = std::chrono::steady_clock::now();
+    const std::clock_t cpu = std::clock();
     const double dt = std::chrono::duration<double>(now - last_).count();
+    const double dc = static_cast<double>(cpu - last_cpu_) / CLOCKS_PER_SEC;
     last_ = now;
-    for (auto& [n, t] : stats_.seconds)
-      if (n == name) {
-        t += dt;
+    last_cpu_ = cpu;
+    for (auto& st : stats_.seconds)
+      if (st.stage == name) {
+        st.wall += dt;
+        st.cpu += dc;
         return;
       }
-    stats_.seconds.push_back({name, dt});
+    stats_.seconds.push_back({name, dt, dc});
   }
 
  private:
   ParamStats& stats_;
   std::chrono::steady_clock::time_point last_;
+  std::clock_t last_cpu_;
 };
 
 struct Component {
@@ -362,16 +369,17 @@ std::string format_param_stats(const ParamStats& s) {
     << format_double(s.uv_extent) << ": "
     << format_double(s.uv_extent > 0 ? s.seam_residual / s.uv_extent : 0) << ")"
     << ", boundary/feature misalignment " << format_double(s.boundary_misalignment) << "\n";
-  o << "  time:";
-  double total = 0;
-  for (const auto& [n, t] : s.seconds) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %s %.3fs", n.c_str(), t);
+  o << "  time (wall / cpu seconds):";
+  double total = 0, total_cpu = 0;
+  for (const auto& st : s.seconds) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %s %.3f/%.3f", st.stage.c_str(), st.wall, st.cpu);
     o << buf;
-    total += t;
+    total += st.wall;
+    total_cpu += st.cpu;
   }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, ", total %.3fs\n", total);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, ", total %.3f/%.3f\n", total, total_cpu);
   o << buf;
   return o.str();
 }

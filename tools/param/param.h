@@ -5,7 +5,6 @@
 #pragma once
 #include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "formats/mesh.h"
@@ -48,7 +47,11 @@ struct ParamStats {
   double seam_residual = 0;             // max |rotate(e_f, r) - e_g| over interior edges
   double boundary_misalignment = 0;     // max |difference of the iso coordinate| on
                                         // boundary and feature edges
-  std::vector<std::pair<std::string, double>> seconds;  // wall time per stage
+  struct StageTime {
+    std::string stage;
+    double wall = 0, cpu = 0;  // seconds (cpu: this process)
+  };
+  std::vector<StageTime> seconds;       // per stage, in order
 };
 
 struct ParamResult {

@@ -55,7 +55,11 @@ class SeamlessSolver {
 
   // Minimizes the energy with per-face weights w_f (> 0) and scale h.
   // Output: per wedge its (u, v). Throws AlgorithmError if the factorization fails.
-  std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
+  // iterative: after a first solve, try preconditioned conjugate gradients
+  // (the last factorization as preconditioner, the last solution as start)
+  // before refactorizing.
+  std::vector<Vec2> solve(const std::vector<double>& face_weight, double h,
+                          bool iterative = false);
 
   // The free unknowns y of the last solve, and the wedge uvs Q y of any y.
   const Eigen::VectorXd& last_solution() const { return last_y_; }
