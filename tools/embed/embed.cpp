@@ -264,10 +264,55 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     const double ang = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), st.direction);
     st.rotate = ang < 0 ? -1 : 1;
     st.target = target;
-    lines[s] = trace_line(M, st,
-                          sep_name(s) + (sp.kind == SeparatrixKind::interior
-                                             ? " [d " + format_double(ls.d) + ", " + std::to_string(sp.halfedges.size()) + " edges]"
-                                             : std::string()));
+    try {
+      lines[s] = trace_line(M, st,
+                            sep_name(s) + (sp.kind == SeparatrixKind::interior
+                                               ? " [d " + format_double(ls.d) + ", " + std::to_string(sp.halfedges.size()) + " edges]"
+                                               : std::string()));
+    } catch (const AlgorithmError& e) {
+      if (sp.kind != SeparatrixKind::interior) throw;
+      // Diagnosis: cones of the patches along it that the straight segment passes on the
+      // other side than the layout has them (then no straight segment is in its homotopy class).
+      std::string wrong;
+      int count = 0;
+      const Vec2 pa = cq.singular_position[h1], pb = pa + D;
+      Transition T;
+      std::vector<int> seen;
+      for (size_t i = 0; i < sp.halfedges.size(); ++i) {
+        const int h = sp.halfedges[i];
+        for (int lr = 0; lr < 2; ++lr) {
+          const int hh = lr == 0 ? h : cq.twin[h];
+          if (hh < 0) continue;
+          const auto& cell = cq.cells[hh / 4];
+          const TPatch& P = t.patches[cell.patch];
+          const Transition Tc = lr == 0 ? T : T.then(cq.transition[h]);
+          const double ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+          const int k = hh % 4;
+          const Vec2 q0{cell.i + ci[k], cell.j + cj[k]}, q1{cell.i + ci[(k + 1) % 4], cell.j + cj[(k + 1) % 4]};
+          const double Wq = static_cast<double>(frames.wq[cell.patch]), Hq = static_cast<double>(frames.hq[cell.patch]);
+          const Vec2 gc[4] = {{0, 0}, {Wq, 0}, {Wq, Hq}, {0, Hq}};
+          for (int c = 0; c < 4; ++c) {
+            const int node = half_arc_from(t, P.sides[c][0]);
+            if (t.nodes[node].kind != NodeKind::cone || node == cq.vertex_singular[sp.from] ||
+                node == cq.vertex_singular[sp.to] || std::find(seen.begin(), seen.end(), node) != seen.end())
+              continue;
+            int side = orient2d(q0, q1, gc[c]);
+            if (lr == 1) side = -side;
+            const Vec2 pos = Tc.inverse().apply(patch_corner(P, c));
+            const double tt = dot(pos - pa, D) / dot(D, D);
+            if (side == 0 || !(tt > 0 && tt < 1) || orient2d(pa, pb, pos) == side) continue;
+            seen.push_back(node);
+            if (count++ < 5)
+              wrong += (wrong.empty() ? "" : ", ") + std::to_string(node) + " (" +
+                       format_double(std::abs(cross(D, pos - pa)) / norm(D)) + " across)";
+          }
+        }
+        if (i + 1 < sp.halfedges.size()) T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
+      }
+      if (wrong.empty()) throw;
+      throw AlgorithmError(std::string(e.what()) + "; its straight segment passes cone node(s) " + wrong +
+                           " on the other side than the layout has them, so no straight segment is in its homotopy class");
+    }
   }
 
   // ---- meetings of the traced separatrices
