@@ -1,0 +1,230 @@
+#!/usr/bin/env bats
+# tmq-param end to end: plain meshes in, seamless parametrizations out.
+#  * the shared plain meshes (../shared/data/plain, skipped when absent) and
+#    Debian's libcgal-demo meshes (elk, fandisk with features, eight of genus 2,
+#    lion with boundaries; skipped when the package is absent): exit 0, and the
+#    output passes ../shared/tools/check_seamless.py --weld and tmq-metrics input;
+#  * the pipeline tmq-param | tmq-trace | tmq-quantize solve (| tmq-embed);
+#  * determinism, stdin/stdout, options, refusals and the flip exit code.
+# The largest shared models (rocker-arm.obj, fertility.obj) are left to
+# `make bench` to keep this suite fast.
+
+load helpers
+
+CGAL_DATA=/usr/share/doc/libcgal-dev/data.tar.gz
+
+setup_file() {
+  # Extract the libcgal-demo meshes once for the whole file.
+  if [[ -f "$CGAL_DATA" ]]; then
+    mkdir -p "$BATS_FILE_TMPDIR/cgal"
+    tar -xzf "$CGAL_DATA" -C "$BATS_FILE_TMPDIR/cgal" \
+      data/meshes/elk.off data/meshes/fandisk.off data/meshes/eight.off data/meshes/lion.off \
+      data/meshes/triangle.off 2>/dev/null || true
+  fi
+}
+
+setup() {
+  require_tool tmq-param
+}
+
+# cgal_mesh NAME: path of a libcgal-demo mesh, or skip.
+cgal_mesh() {
+  local p="$BATS_FILE_TMPDIR/cgal/data/meshes/$1"
+  [[ -f "$p" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  echo "$p"
+}
+
+# check_param OUT.obj: the independent checker says seamless (residual <= 1e-9
+# of the UV extent), no flipped or degenerate triangle, Gauss-Bonnet holds,
+# boundary aligned; tmq-metrics input accepts it.
+check_param() {
+  local out=$1
+  require_check_seamless
+  python3 "$CHECK_SEAMLESS" --weld --json "$out" >"$out.json"
+  [[ "$(json_value "$out.json" 'd[0]["seamless"]')" == true ]] || fail "not seamless: $out"
+  [[ "$(json_value "$out.json" 'd[0]["seam_max_residual_rel_extent"] <= 1e-9')" == true ]] ||
+    fail "seam residual: $(json_value "$out.json" 'd[0]["seam_max_residual_rel_extent"]')"
+  [[ "$(json_value "$out.json" 'd[0]["n_flipped_or_degenerate_uv"]')" == 0 ]] ||
+    fail "flipped/degenerate: $(json_value "$out.json" 'd[0]["n_flipped_or_degenerate_uv"]')"
+  [[ "$(json_value "$out.json" 'd[0]["gauss_bonnet_sum_quarter_turns"] == d[0]["gauss_bonnet_expected"]')" == true ]] ||
+    fail "Gauss-Bonnet does not hold"
+  [[ "$(json_value "$out.json" 'd[0]["n_interior_v_holonomy_vs_anglesum_mismatch_mod4"]')" == 0 ]] ||
+    fail "holonomy and angle sums disagree"
+  [[ "$(json_value "$out.json" '(d[0]["boundary_max_misalignment"] or 0) <= 1e-9')" == true ]] ||
+    fail "boundary not aligned: $(json_value "$out.json" 'd[0]["boundary_max_misalignment"]')"
+  if [[ -x "$TMQ_BIN/tmq-metrics" ]]; then
+    run_tool 0 tmq-metrics input "$out"
+    assert_line --regexp '^verdict +ok'
+    assert_line --regexp '^seam residual before +0 '
+  fi
+}
+
+@test "param: --help names the options and an example pipeline; --version" {
+  run_tool 0 tmq-param --help
+  for o in --edge-length --scale --curvature-weight --feature-angle --stats -o; do
+    assert_output --partial -- "$o"
+  done
+  assert_output --partial "tmq-trace"
+  run_tool 0 tmq-param --version
+  assert_output --partial "tmq "
+}
+
+@test "param: usage errors exit 2" {
+  run_tool 2 tmq-param
+  run_tool 2 tmq-param --no-such-option x.obj
+  run_tool 2 tmq-param --edge-length 1 --scale 2 x.obj
+  run_tool 2 tmq-param --edge-length -1 x.obj
+  run_tool 2 tmq-param --feature-angle 200 x.obj
+}
+
+@test "param: shared rocker-arm2500 (genus 1), bunny (genus 0), block (genus 3, CAD)" {
+  require_shared_data plain/rocker-arm2500.obj
+  for m in rocker-arm2500.obj bunny.off block.off; do
+    run_tool 0 tmq-param --stats "$SHARED_DATA/plain/$m" -o "$tmpdir/$m.obj"
+    [[ "$stderr" == *"flipped faces 0"* ]] || fail "$m: $stderr"
+    [[ "$stderr" == *"seam residual 0 "* ]] || fail "$m: $stderr"
+    check_param "$tmpdir/$m.obj"
+  done
+  # genus from the checker
+  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/rocker-arm2500.obj.obj" >"$tmpdir/r.json"
+  [[ "$(json_value "$tmpdir/r.json" 'd[0]["genus"]')" == 1.0 ]]
+  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/block.off.obj" >"$tmpdir/b.json"
+  [[ "$(json_value "$tmpdir/b.json" 'd[0]["genus"]')" == 3.0 ]]
+}
+
+@test "param: libcgal-demo elk and eight (genus 2) are flip-free and seamless" {
+  for m in elk.off eight.off; do
+    local p
+    p=$(cgal_mesh "$m")
+    run_tool 0 tmq-param "$p" -o "$tmpdir/$m.obj"
+    check_param "$tmpdir/$m.obj"
+  done
+  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/eight.off.obj" >"$tmpdir/e.json"
+  [[ "$(json_value "$tmpdir/e.json" 'd[0]["genus"]')" == 2.0 ]]
+  [[ "$(json_value "$tmpdir/e.json" 'd[0]["gauss_bonnet_expected"]')" == -8 ]]
+}
+
+@test "param: fandisk with --feature-angle 40: feature edges written as l lines, on iso-lines" {
+  local p
+  p=$(cgal_mesh fandisk.off)
+  run_tool 0 tmq-param --feature-angle 40 --stats "$p" -o "$tmpdir/fandisk.obj"
+  local nl
+  nl=$(grep -c '^l ' "$tmpdir/fandisk.obj")
+  ((nl > 500)) || fail "only $nl feature lines"
+  [[ "$stderr" == *"boundary/feature misalignment 0"* ]] || fail "$stderr"
+  check_param "$tmpdir/fandisk.obj"
+  # every `l` edge has one coordinate exactly constant in every face it borders
+  python3 - "$tmpdir/fandisk.obj" <<'EOF'
+import sys
+V, T, F, L = [], [], [], []
+for line in open(sys.argv[1]):
+    p = line.split()
+    if not p: continue
+    if p[0] == 'vt': T.append((float(p[1]), float(p[2])))
+    elif p[0] == 'f': F.append([tuple(int(x) - 1 for x in c.split('/')) for c in p[1:]])
+    elif p[0] == 'l': L.append((int(p[1]) - 1, int(p[2]) - 1))
+feat = set((min(a, b), max(a, b)) for a, b in L)
+bad = 0
+for f in F:
+    for j in range(3):
+        a, b = f[j], f[(j + 1) % 3]
+        if (min(a[0], b[0]), max(a[0], b[0])) in feat:
+            ua, ub = T[a[1]], T[b[1]]
+            if ua[0] != ub[0] and ua[1] != ub[1]: bad += 1
+sys.exit(1 if bad else 0)
+EOF
+}
+
+@test "param: libcgal-demo lion (boundary loops): boundary exactly on iso-lines, corners reported" {
+  local p
+  p=$(cgal_mesh lion.off)
+  run_tool 0 tmq-param --stats "$p" -o "$tmpdir/lion.obj"
+  [[ "$stderr" == *"boundary corners"* ]]
+  check_param "$tmpdir/lion.obj"
+  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/lion.obj" >"$tmpdir/l.json"
+  [[ "$(json_value "$tmpdir/l.json" 'd[0]["boundary_max_misalignment"]')" == 0.0 ]]
+}
+
+@test "param: same input, same bytes; stdin to stdout" {
+  require_shared_data plain/rocker-arm2500.obj
+  run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm2500.obj" -o "$tmpdir/a.obj"
+  run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm2500.obj" -o "$tmpdir/b.obj"
+  cmp "$tmpdir/a.obj" "$tmpdir/b.obj"
+  tmq-param - <"$SHARED_DATA/plain/rocker-arm2500.obj" >"$tmpdir/c.obj"
+  # the comment names the input; the data are the same
+  cmp <(grep -v '^#' "$tmpdir/a.obj") <(grep -v '^#' "$tmpdir/c.obj")
+  # one vt per cut-mesh vertex: shared among the corners of a wedge
+  nvt=$(grep -c '^vt ' "$tmpdir/a.obj")
+  nf=$(grep -c '^f ' "$tmpdir/a.obj")
+  ((nvt < 3 * nf / 2)) || fail "$nvt vt lines for $nf faces"
+}
+
+@test "param: --edge-length and --scale set the UV scale" {
+  require_shared_data plain/bunny.off
+  run_tool 0 tmq-param --stats --edge-length 0.01 "$SHARED_DATA/plain/bunny.off" -o "$tmpdir/a.obj"
+  [[ "$stderr" == *"(h = 100)"* ]] || fail "$stderr"
+  run_tool 0 tmq-param --stats --scale 50 "$SHARED_DATA/plain/bunny.off" -o "$tmpdir/b.obj"
+  [[ "$stderr" == *"(h = 50)"* ]] || fail "$stderr"
+  require_check_seamless
+  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/a.obj" >"$tmpdir/a.json"
+  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/b.obj" >"$tmpdir/b.json"
+  # twice the scale, about twice the mean UV edge length
+  python3 -c 'import json,sys; a=json.load(open(sys.argv[1]))[0]["mean_uv_edge_len"]; b=json.load(open(sys.argv[2]))[0]["mean_uv_edge_len"]; sys.exit(0 if 1.8 < a / b < 2.2 else 1)' \
+    "$tmpdir/a.json" "$tmpdir/b.json"
+}
+
+@test "param: the pipeline tmq-param | tmq-trace | tmq-quantize solve (| tmq-embed)" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  local inputs=()
+  [[ -f "$SHARED_DATA/plain/rocker-arm2500.obj" ]] && inputs+=("$SHARED_DATA/plain/rocker-arm2500.obj")
+  [[ -f "$BATS_FILE_TMPDIR/cgal/data/meshes/eight.off" ]] && inputs+=("$BATS_FILE_TMPDIR/cgal/data/meshes/eight.off")
+  ((${#inputs[@]})) || skip "no input mesh (shared data and libcgal-demo absent)"
+  for m in "${inputs[@]}"; do
+    local n
+    n=$(basename "$m")
+    tmq-param "$m" | tmq-trace --alpha 15 - | tmq-quantize solve - -o "$tmpdir/$n.q.tmesh"
+    [[ -s "$tmpdir/$n.q.tmesh" ]]
+    head -1 "$tmpdir/$n.q.tmesh" | grep -qx 'tmesh 1'
+    if [[ -x "$TMQ_BIN/tmq-embed" ]]; then
+      run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" -o "$tmpdir/$n.layout"
+    fi
+  done
+}
+
+@test "param: the fandisk features go through tmq-trace as feature traces" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  local p
+  p=$(cgal_mesh fandisk.off)
+  run_tool 0 tmq-param --feature-angle 40 "$p" -o "$tmpdir/fandisk.obj"
+  run_tool 0 tmq-trace --alpha 15 --stats "$tmpdir/fandisk.obj" -o "$tmpdir/fandisk.tmesh"
+  [[ "$stderr" =~ [1-9][0-9]*\ feature ]] || fail "no feature traces: $stderr"
+  run_tool 0 tmq-quantize solve "$tmpdir/fandisk.tmesh" -o "$tmpdir/fandisk.q.tmesh"
+}
+
+@test "param: refuses non-manifold, non-orientable, degenerate input and bad l lines" {
+  local FIX="$REPO/tests/fixtures/mesh"
+  run_tool 5 tmq-param "$FIX/non-manifold-edge.obj" -o "$tmpdir/x.obj"
+  [[ "$stderr" == "tmq-param: error: "*"non-manifold edge"* ]] || fail "$stderr"
+  run_tool 5 tmq-param "$FIX/inconsistent-orientation.obj" -o "$tmpdir/x.obj"
+  [[ "$stderr" == *"orient"* ]] || fail "$stderr"
+  run_tool 5 tmq-param "$FIX/quad.obj" -o "$tmpdir/x.obj"
+  [[ ! -e "$tmpdir/x.obj" ]]
+  printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 2 1 4\n' >"$tmpdir/degenerate.obj"
+  run_tool 5 tmq-param "$tmpdir/degenerate.obj" -o "$tmpdir/x.obj"
+  [[ "$stderr" == *"degenerate triangle: face 0 (line 5"* ]] || fail "$stderr"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4\nf 1 4 3\nl 2 3\n' >"$tmpdir/bad-l.obj"
+  run_tool 4 tmq-param "$tmpdir/bad-l.obj" -o "$tmpdir/x.obj"
+  [[ "$stderr" == *"bad-l.obj:7: feature edge 1-2"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/x.obj" ]]
+}
+
+@test "param: remaining flips: output written, count and faces on stderr, exit 8" {
+  # A lone triangle cannot have all three boundary edges on iso-lines.
+  local p
+  p=$(cgal_mesh triangle.off)
+  run_tool 8 tmq-param "$p" -o "$tmpdir/t.obj"
+  [[ -s "$tmpdir/t.obj" ]]
+  [[ "$stderr" == *"1 parametric triangle(s) flipped or degenerate"*"faces 0"* ]] || fail "$stderr"
+}
