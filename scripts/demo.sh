@@ -42,12 +42,25 @@ STEPS=(
   "embed          | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj -o layout"
   "embed outputs  | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj --prefix embedded --stats"
   "layout report  | tmq-metrics layout    | layout          | tmq-metrics layout layout -o layout.txt && cat layout.txt"
-  "tmq-run        | tmq-embed             | model.obj       | TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run model.obj --alpha $ALPHA --model $MODEL_NAME -o run && cp run/layout.png layout.png && cp run/tmesh.png tmesh.png && cp run/metrics.txt metrics.txt"
-  "alpha sweep    | tmq-embed             | model.obj       | TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run -q model.obj --sweep $SWEEP --model $MODEL_NAME --size 800x600 -o sweep && cp sweep/sweep.txt table.txt && cp sweep/sweep.md table.md && cp sweep/sweep.csv table.csv && cp sweep/sweep.png plot.png"
-  "sphere sweep   | tmq-embed             | sphere.obj      | TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run -q sphere.obj --sweep $SWEEP --model spherer --size 800x600 -o sphere-sweep && cp sphere-sweep/sweep.txt sphere-table.txt && cp sphere-sweep/sweep.png sphere-plot.png && cp sphere-sweep/alpha-5/layout.png sphere-layout-5.png && cp sphere-sweep/alpha-35/layout.png sphere-layout-35.png"
+  "tmq-run        | tmq-embed             | model.obj       | rc=0; TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run model.obj --alpha $ALPHA --model $MODEL_NAME -o run || rc=\$?; copy_out run layout.png tmesh.png quads.png metrics.txt; exit \$rc"
+  "alpha sweep    | tmq-embed             | model.obj       | rc=0; TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run -q model.obj --sweep $SWEEP --model $MODEL_NAME --size 800x600 -o sweep || rc=\$?; copy_out sweep sweep.txt=table.txt sweep.md=table.md sweep.csv=table.csv sweep.png=plot.png; exit \$rc"
+  "sphere sweep   | tmq-embed             | sphere.obj      | rc=0; TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run -q sphere.obj --sweep $SWEEP --model spherer --size 800x600 -o sphere-sweep || rc=\$?; copy_out sphere-sweep sweep.txt=sphere-table.txt sweep.png=sphere-plot.png alpha-5/layout.png=sphere-layout-5.png alpha-35/layout.png=sphere-layout-35.png; exit \$rc"
   "param plain    | tmq-param             | plain.obj       | tmq-param --stats plain.obj -o plain-param.obj"
   "param report   | tmq-metrics input     | plain-param.obj | tmq-metrics input plain-param.obj -o plain-param.txt"
 )
+
+# copy_out DIR FILE[=NAME]...: copies DIR/FILE to NAME (default: FILE's base name)
+# in the work directory, for each that exists (a failed run may have made some).
+copy_out() {
+  local dir=$1 f
+  shift
+  for f in "$@"; do
+    local src=${f%%=*} dst=${f#*=}
+    [[ $f == *=* ]] || dst=$(basename "$src")
+    [[ ! -f "$dir/$src" ]] || cp "$dir/$src" "$dst"
+  done
+}
+export -f copy_out
 
 [[ -n "$OUT" && "$OUT" != / ]] || { echo "demo: refusing DEMO_OUT='$OUT'" >&2; exit 2; }
 rm -rf "$OUT"
