@@ -86,11 +86,14 @@ int main(int argc, char** argv) {
     const tmq::ParamResult res = tmq::parametrize(mesh, opt);
     tmq::ObjWriteOptions wo;
     wo.share_identical_uvs = true;
+    const std::string base = input.substr(input.find_last_of('/') + 1);
     wo.comment = "tmq-param: seamless parametrization of " +
-                 (input == "-" ? std::string("stdin") : input);
+                 (input == "-" ? std::string("stdin") : base) + " (" + tmq::version_string() + ")";
     tmq::write_text_atomically(output,
                                [&](std::ostream& out) { tmq::write_obj(out, res.mesh, wo); });
-    if (stats) std::cerr << "tmq-param: statistics\n" << tmq::format_param_stats(res.stats);
+    if (stats)
+      std::cerr << "tmq-param: statistics\n"
+                << tmq::format_param_stats(res.stats) << tmq::format_param_stats_lines(res.stats);
     if (!res.flipped.empty()) {
       std::ostringstream msg;
       msg << res.flipped.size() << " parametric triangle(s) flipped or degenerate (output written to "

@@ -320,6 +320,51 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   return result;
 }
 
+std::string format_param_stats_lines(const ParamStats& s) {
+  std::ostringstream o;
+  auto line = [&](const std::string& key, const std::string& value) {
+    o << "tmq-param: stats: " << key << " " << value << "\n";
+  };
+  auto count = [](const std::map<int, int>& m) {
+    int n = 0;
+    for (auto [k, c] : m) n += c;
+    return n;
+  };
+  line("faces", std::to_string(s.faces));
+  line("vertices", std::to_string(s.vertices));
+  line("components", std::to_string(s.components));
+  line("cones", std::to_string(count(s.cones)));
+  for (auto [k, c] : s.cones) line("cones_valence_" + std::to_string(k), std::to_string(c));
+  line("boundary_corners", std::to_string(count(s.boundary_corners)));
+  line("feature_edges", std::to_string(s.feature_edges));
+  line("released_features", std::to_string(s.released_features));
+  line("cut_edges", std::to_string(s.cut_edges));
+  line("edge_length", format_double(s.edge_length));
+  int solves = 0;
+  for (const auto& r : s.flips_per_round) solves = std::max(solves, static_cast<int>(r.size()));
+  line("solves", std::to_string(solves));
+  line("flips", std::to_string(s.flips));
+  line("seam_residual", format_double(s.seam_residual));
+  line("uv_extent", format_double(s.uv_extent));
+  double total = 0, total_cpu = 0;
+  for (const auto& st : s.seconds) {
+    std::string key = st.stage;
+    for (char& c : key)
+      if (c == ' ' || c == '-') c = '_';
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", 1000 * st.wall);
+    line("time_" + key + "_ms", buf);
+    total += st.wall;
+    total_cpu += st.cpu;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", 1000 * total);
+  line("time_total_ms", buf);
+  std::snprintf(buf, sizeof buf, "%.3f", 1000 * total_cpu);
+  line("cpu_total_ms", buf);
+  return o.str();
+}
+
 std::string format_param_stats(const ParamStats& s) {
   std::ostringstream o;
   auto hist = [](const std::map<int, int>& m) {

@@ -70,4 +70,11 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options = {});
 // Human-readable statistics (several lines, each starting with "  ").
 std::string format_param_stats(const ParamStats& stats);
 
+// The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
+// "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
+// boundary_corners, feature_edges, released_features, cut_edges, edge_length,
+// solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,
+// cpu_total_ms.
+std::string format_param_stats_lines(const ParamStats& stats);
+
 }  // namespace tmq
