@@ -497,6 +497,23 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     }
   for (int n = 0; n < NN; ++n)
     if (!placed[n]) fail(node_name(n) + " has no position on the surface (no embedded separatrix reaches it)");
+  // every cone and corner of the input is a node of its valence, and no other node is irregular
+  {
+    std::vector<int> node_at(M.num_vertices(), -1);
+    for (int n = 0; n < NN; ++n)
+      if (L.nodes[n].vertex >= 0) node_at[L.nodes[n].vertex] = n;
+    for (int v = 0; v < M.num_vertices(); ++v) {
+      const VertexKind k = M.vertex_kind[v];
+      const bool singular = k == VertexKind::cone || k == VertexKind::boundary_corner;
+      const int n = node_at[v];
+      if (singular && n < 0)
+        fail(std::string(k == VertexKind::cone ? "cone" : "boundary corner") + " at mesh vertex " + std::to_string(v) +
+             " (valence " + std::to_string(M.vertex_valence[v]) + ") is not a node of the layout");
+      if (n >= 0 && (!singular || L.nodes[n].valence != M.vertex_valence[v]))
+        fail(node_name(n) + " at mesh vertex " + std::to_string(v) + " has valence " + std::to_string(L.nodes[n].valence) +
+             " in the layout, but the input has valence " + std::to_string(M.vertex_valence[v]) + " there");
+    }
+  }
 
   // ---- arc curves of the traced separatrices, cut at their nodes
   EmbedResult res;
