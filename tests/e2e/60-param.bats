@@ -173,12 +173,13 @@ EOF
     "$tmpdir/a.json" "$tmpdir/b.json"
 }
 
-@test "param: the pipeline tmq-param | tmq-trace | tmq-quantize solve (| tmq-embed)" {
+@test "param: the pipeline tmq-param | tmq-trace | tmq-quantize solve" {
   require_tool tmq-trace
   require_tool tmq-quantize
   local inputs=()
   [[ -f "$SHARED_DATA/plain/rocker-arm2500.obj" ]] && inputs+=("$SHARED_DATA/plain/rocker-arm2500.obj")
-  [[ -f "$BATS_FILE_TMPDIR/cgal/data/meshes/eight.off" ]] && inputs+=("$BATS_FILE_TMPDIR/cgal/data/meshes/eight.off")
+  [[ -f "$SHARED_DATA/plain/bunny.off" ]] && inputs+=("$SHARED_DATA/plain/bunny.off")
+  [[ -f "$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off" ]] && inputs+=("$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off")
   ((${#inputs[@]})) || skip "no input mesh (shared data and libcgal-demo absent)"
   for m in "${inputs[@]}"; do
     local n
@@ -186,9 +187,23 @@ EOF
     tmq-param "$m" | tmq-trace --alpha 15 - | tmq-quantize solve - -o "$tmpdir/$n.q.tmesh"
     [[ -s "$tmpdir/$n.q.tmesh" ]]
     head -1 "$tmpdir/$n.q.tmesh" | grep -qx 'tmesh 1'
-    if [[ -x "$TMQ_BIN/tmq-embed" ]]; then
-      run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" -o "$tmpdir/$n.layout"
-    fi
+  done
+}
+
+@test "param: eight (genus 2) and fandisk (features) through tmq-embed: a conforming layout" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  local p
+  for spec in "eight.off" "fandisk.off --feature-angle 40"; do
+    set -- $spec
+    p=$(cgal_mesh "$1")
+    shift
+    run_tool 0 tmq-param "$@" "$p" -o "$tmpdir/p.obj"
+    run_tool 0 tmq-trace --alpha 15 "$tmpdir/p.obj" -o "$tmpdir/p.tmesh"
+    run_tool 0 tmq-quantize solve "$tmpdir/p.tmesh" -o "$tmpdir/p.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/p.obj" -o "$tmpdir/p.layout" --stats
+    [[ "$stderr" == *"tmq-embed: stats: patches "* ]] || fail "$stderr"
   done
 }
 
