@@ -85,10 +85,11 @@ stat_of() {
   arc_q "$tmpdir/b.tmesh" | grep -qx 2
 }
 
-@test "quantize baseline: a consistency cycle forces zero-length arcs to 0 (traced open box)" {
+@test "quantize baseline: zero-length arcs are fixed to 0, the rest of the baseline is >= 1 (traced open box)" {
   run_tool 0 tmq-quantize baseline "$FIX/box-spiral.tmesh" -o "$tmpdir/b.tmesh" --stats
-  [[ "$(stat_of baseline_forced_zero)" == 4 ]] || fail "$stderr"
-  # the 8 arcs of those 4 classes, all of length 0 (head-on traces)
+  # arcs of parametric length 0 are no variables (q = 0), so nothing else needs forcing
+  [[ "$(stat_of baseline_forced_zero)" == 0 ]] || fail "$stderr"
+  # the 8 arcs of length 0 (head-on traces) are exactly the arcs with q = 0
   awk '$1 == "arcs" {n = $2; getline; next} n > 0 && $1 !~ /^#/ {print $5, $7; n--}' "$tmpdir/b.tmesh" >"$tmpdir/lq"
   [[ "$(awk '$2 == 0' "$tmpdir/lq" | wc -l)" == 8 ]]
   [[ "$(awk '$2 == 0 && $1 != 0' "$tmpdir/lq" | wc -l)" == 0 ]]

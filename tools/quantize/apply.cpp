@@ -9,7 +9,7 @@ void apply_quantization(TMesh& t, const IlpModel& m, const std::vector<long>& x)
     throw AlgorithmError("the solution does not match the T-mesh (" + std::to_string(x.size()) + " values for " +
                          std::to_string(m.vars.size()) + " variables)");
   for (size_t a = 0; a < t.arcs.size(); ++a) {
-    const long q = x[m.var_of_arc[a]];
+    const long q = m.var_of_arc[a] < 0 ? 0 : x[m.var_of_arc[a]];  // length-0 arcs: q = 0
     if (q < 0) throw AlgorithmError("negative quantization for arc " + std::to_string(a));
     t.arcs[a].q = q;
   }

@@ -76,6 +76,16 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
   m.var_of_arc.assign(A, -1);
   std::vector<int> var_of_root(A, -1);
   for (int a = 0; a < A; ++a) {
+    // An arc of parametric length 0 (between traces on the same iso-line: the
+    // symbolic perturbation's zero-width strips) carries no distance and is
+    // quantized to 0; giving it q > 0 would separate singularities in a
+    // direction the parametrization does not, beyond the alpha analysis. Its
+    // class is all of length 0 (opposite sides of a patch have equal length),
+    // so the whole class is fixed: no variable.
+    if (t.arcs[a].length == 0) {
+      ++m.n_zero_length_arcs;
+      continue;
+    }
     int r = uf.find(a);
     if (var_of_root[r] < 0) {
       var_of_root[r] = static_cast<int>(m.vars.size());
@@ -96,8 +106,10 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
     for (int k = 0; k < 2; ++k) {
       if (P.sides[k].size() == 1 && P.sides[k + 2].size() == 1) continue;
       std::map<int, long> coefs;
-      for (const HalfArc& h : P.sides[k]) coefs[m.var_of_arc[h.arc]] += 1;
-      for (const HalfArc& h : P.sides[k + 2]) coefs[m.var_of_arc[h.arc]] -= 1;
+      for (const HalfArc& h : P.sides[k])
+        if (m.var_of_arc[h.arc] >= 0) coefs[m.var_of_arc[h.arc]] += 1;
+      for (const HalfArc& h : P.sides[k + 2])
+        if (m.var_of_arc[h.arc] >= 0) coefs[m.var_of_arc[h.arc]] -= 1;
       IlpRow row;
       row.kind = RowKind::consistency;
       row.terms = to_terms(coefs);
@@ -152,8 +164,12 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
       continue;
     }
     std::map<int, long> coefs;
-    for (int k = 0; k < row.prefix_arcs; ++k) coefs[m.var_of_arc[tr.arcs[k]]] += 1;
+    for (int k = 0; k < row.prefix_arcs; ++k)
+      if (m.var_of_arc[tr.arcs[k]] >= 0) coefs[m.var_of_arc[tr.arcs[k]]] += 1;
     row.terms = to_terms(coefs);
+    if (row.terms.empty())
+      throw AlgorithmError("trace " + std::to_string(j) + ": its " + to_string(row.kind) +
+                           " prefix has parametric length 0, so no quantization can separate its nodes");
     row.name = "T" + std::to_string(j) + "_" +
                (row.kind == RowKind::validity ? "valid" : row.kind == RowKind::layout ? "layout" : "end");
     row.equality = false;

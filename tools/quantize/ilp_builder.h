@@ -66,7 +66,8 @@ struct IlpModel {
   double alpha = 0;            // the alpha used for motorcycle traces
   int n_arcs = 0, n_traces = 0, n_patches = 0;
   std::vector<IlpVariable> vars;     // ordered by representative
-  std::vector<int> var_of_arc;       // arc -> variable
+  std::vector<int> var_of_arc;       // arc -> variable, -1 for arcs of length 0 (q = 0)
+  long n_zero_length_arcs = 0;       // arcs of parametric length 0: fixed q = 0, no variable
   std::vector<IlpRow> rows;          // consistency rows (by patch), then trace rows (by trace)
   long dropped_consistency = 0;      // multi-arc side pairs whose row cancelled to 0 = 0
   long traces_without_row = 0;

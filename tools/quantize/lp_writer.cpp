@@ -87,7 +87,8 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
     << ")\n"
     << "   alpha: " << format_double(m.alpha) << " degrees for motorcycle traces, 0 for boundary and feature traces\n"
     << "   T-mesh: " << m.n_arcs << " arcs, " << m.n_traces << " traces, " << m.n_patches << " patches\n"
-    << "   variables: " << m.vars.size() << " integer, one per class of arcs that consistency forces equal\n"
+    << "   variables: " << m.vars.size() << " integer, one per class of arcs that consistency forces equal;\n"
+    << "     the " << m.n_zero_length_arcs << " arc(s) of parametric length 0 are no variables: their q is 0\n"
     << "   rows: " << m.count(RowKind::consistency) << " consistency (P<patch>_u, P<patch>_v), "
     << m.count(RowKind::validity) << " validity (T<trace>_valid),\n"
     << "         " << m.count(RowKind::layout) << " layout (T<trace>_layout), " << m.count(RowKind::end)
