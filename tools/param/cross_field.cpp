@@ -7,6 +7,9 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 
 #include "formats/errors.h"
 #include "tools/param/curvature.h"
@@ -117,8 +120,14 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
   }
   Eigen::SparseMatrix<Complex> A(n, n);
   A.setFromTriplets(trip.begin(), trip.end());
+  // (The face graph has degree 3: small fronts, where Eigen's simplicial
+  // factorization is faster than the multifrontal one of the Poisson system.)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>> solver;
+  const std::clock_t c0 = std::clock();
   solver.compute(A);
+  if (std::getenv("TMQ_PARAM_DEBUG"))
+    std::fprintf(stderr, "debug: field factorization %.3fs cpu, n %d\n",
+                 double(std::clock() - c0) / CLOCKS_PER_SEC, n);
   if (solver.info() != Eigen::Success)
     throw AlgorithmError("cross field: factorization of the power-field matrix failed (" +
                              std::to_string(n) + " unknowns)",
@@ -142,10 +151,13 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
       const double change = mnorm(y - x);
       x = y;
       out.iterations = it + 1;
-      if (change < 1e-8) break;
+      if (change < 1e-6) break;
     }
   }
-  if (solver.info() != Eigen::Success || !x.allFinite())
+  if (std::getenv("TMQ_PARAM_DEBUG"))
+    std::fprintf(stderr, "debug: field solve done %.3fs cpu, %d iterations\n",
+                 double(std::clock() - c0) / CLOCKS_PER_SEC, out.iterations);
+  if (!x.allFinite())
     throw AlgorithmError("cross field: the power-field solve failed", mesh.source);
   for (int f = 0; f < nf; ++f)
     if (index[f] >= 0) out.angle[f] = std::arg(x[index[f]]) / 4;

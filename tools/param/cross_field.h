@@ -21,7 +21,8 @@ namespace tmq {
 
 struct CrossFieldOptions {
   double curvature_weight = 0;  // c above; 0 = pure smoothness
-  int max_iterations = 50;      // inverse power iterations (eigen case)
+  int max_iterations = 50;      // inverse power iterations (eigen case); they stop
+                                // earlier when the M-norm change is below 1e-6
 };
 
 struct CrossField {

@@ -46,7 +46,7 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
   std::vector<double> weight(nf, 1.0);
   StiffeningResult best;
   for (int round = 0; round <= options.max_rounds; ++round) {
-    std::vector<Vec2> uv = solver.solve(weight, h, round > 0);
+    std::vector<Vec2> uv = solver.solve(weight, h);
     std::vector<int> flipped = flipped_faces(mesh, wedges, uv);
     best.flips_per_round.push_back(static_cast<int>(flipped.size()));
     if (round == 0 || flipped.size() < best.flipped.size()) {

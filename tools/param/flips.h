@@ -28,7 +28,7 @@ double face_distortion(const FaceFrames& frames, const Wedges& wedges,
 
 struct StiffeningOptions {
   int max_rounds = 10;    // solves after the first one
-  double strength = 3.0;  // w_f *= 1 + strength * min(distortion, 10) each round
+  double strength = 10.0;  // w_f *= 1 + strength * min(distortion, 10) each round
 };
 
 struct StiffeningResult {

@@ -1,6 +1,7 @@
 #include "tools/param/seamless_solve.h"
 
 #include "tools/param/eigen_config.h"  // before Eigen
+#include "tools/param/multifrontal.h"
 
 #include <algorithm>
 #include <chrono>
@@ -269,11 +270,10 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     }
     dyadic_shift_ = std::max(dyadic_shift_, shift);
   }
-  ldlt_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+  ldlt_ = std::make_unique<MultifrontalCholesky<double>>();
 }
 
-std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, double h,
-                                        bool iterative) {
+std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, double h) {
   const int nf = mesh_.num_faces(), nw = wedges_.count();
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(18 * static_cast<size_t>(nf));
@@ -313,44 +313,15 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, 
   Eigen::SparseMatrix<double> K = Eigen::SparseMatrix<double>(q_.transpose()) * L * q_;
   const Eigen::VectorXd rhs = q_.transpose() * b;
   lap("assemble");
-  // Re-solves (new weights): conjugate gradients preconditioned by the last
-  // factorization, from the last solution; refactorize only when that does
-  // not converge quickly. (Any y gives an exactly seamless map; the solve only
-  // decides how good it is.)
-  if (iterative && analyzed_ && last_y_.size() == rhs.size()) {
-    Eigen::VectorXd y = last_y_;
-    Eigen::VectorXd r = rhs - K * y;
-    const double target = 1e-9 * rhs.norm();
-    Eigen::VectorXd z = ldlt_->solve(r), p = z;
-    double rz = r.dot(z);
-    int it = 0;
-    for (; it < 60 && r.norm() > target; ++it) {
-      const Eigen::VectorXd kp = K * p;
-      const double alpha = rz / p.dot(kp);
-      y += alpha * p;
-      r -= alpha * kp;
-      z = ldlt_->solve(r);
-      const double rz_new = r.dot(z);
-      p = z + (rz_new / rz) * p;
-      rz = rz_new;
-    }
-    lap("pcg");
-    if (std::getenv("TMQ_PARAM_DEBUG"))
-      std::fprintf(stderr, "debug: pcg %d iterations, residual %g of %g\n", it, r.norm(), rhs.norm());
-    if (r.norm() <= target && y.allFinite()) {
-      last_y_ = std::move(y);
-      return uv_of(last_y_);
-    }
-  }
   if (!analyzed_) {
-    ldlt_->analyzePattern(K);
+    ldlt_->analyze(K);
     analyzed_ = true;
   }
   lap("analyze");
-  ldlt_->factorize(K);
+  const bool ok = ldlt_->factorize(K);
   lap("factorize");
-  if (std::getenv("TMQ_PARAM_DEBUG")) std::fprintf(stderr, "debug: K %d nnz %ld, Q nnz %ld, L nnz %ld\n", (int)K.rows(), (long)K.nonZeros(), (long)q_.nonZeros(), (long)ldlt_->matrixL().nestedExpression().nonZeros());
-  if (ldlt_->info() != Eigen::Success)
+  if (std::getenv("TMQ_PARAM_DEBUG")) std::fprintf(stderr, "debug: K %d nnz %ld, Q nnz %ld, L nnz %ld\n", (int)K.rows(), (long)K.nonZeros(), (long)q_.nonZeros(), ldlt_->factor_nonzeros());
+  if (!ok)
     throw AlgorithmError("seamless solve: factorization failed (" + std::to_string(K.rows()) +
                              " unknowns)",
                          mesh_.source);

@@ -17,7 +17,7 @@
 // reduced by sparse Gauss-Jordan elimination on the scalar unknowns; rows that
 // reduce to zero are the dependent ones and are dropped. The result is
 // uv = Q y with y free, and the energy is minimized over y with a sparse
-// Cholesky (LDLT) factorization whose symbolic analysis is reused.
+// Cholesky factorization (multifrontal.h) whose symbolic analysis is reused.
 #pragma once
 #include "tools/param/eigen_config.h"  // before Eigen
 
@@ -31,6 +31,7 @@
 #include "tools/param/cut_graph.h"
 #include "tools/param/frames.h"
 #include "tools/param/iso_lines.h"
+#include "tools/param/multifrontal.h"
 
 namespace tmq {
 
@@ -55,11 +56,7 @@ class SeamlessSolver {
 
   // Minimizes the energy with per-face weights w_f (> 0) and scale h.
   // Output: per wedge its (u, v). Throws AlgorithmError if the factorization fails.
-  // iterative: after a first solve, try preconditioned conjugate gradients
-  // (the last factorization as preconditioner, the last solution as start)
-  // before refactorizing.
-  std::vector<Vec2> solve(const std::vector<double>& face_weight, double h,
-                          bool iterative = false);
+  std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
 
   // The free unknowns y of the last solve, and the wedge uvs Q y of any y.
   const Eigen::VectorXd& last_solution() const { return last_y_; }
@@ -82,7 +79,7 @@ class SeamlessSolver {
   const Wedges& wedges_;
   SeamlessStats stats_;
   Eigen::SparseMatrix<double> q_;  // (2 #wedges) x #free
-  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
+  std::unique_ptr<MultifrontalCholesky<double>> ldlt_;
   bool analyzed_ = false;
   Eigen::VectorXd last_y_;
   int dyadic_shift_ = -1;
