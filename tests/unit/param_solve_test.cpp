@@ -158,6 +158,26 @@ TEST(ParamSolve, SeveralComponents) {
   EXPECT_EQ(r.boundary_valence, (std::map<int, int>{{1, 4}}));
 }
 
+TEST(ParamSolve, ExactDyadicOutput) {
+  // Seam residual and boundary misalignment exactly 0; every coordinate on the grid.
+  TriMesh m = test::subdivided_cube(4);
+  test::append(m, test::annulus(24, 3));
+  test::append(m, test::torus(16, 6));
+  const ParamResult res = parametrize(m);
+  EXPECT_EQ(res.stats.exact_components, res.stats.components);
+  EXPECT_EQ(res.stats.seam_residual, 0.0);
+  EXPECT_EQ(res.stats.boundary_misalignment, 0.0);
+  const UvReport r = check_uv(res.mesh);
+  EXPECT_EQ(r.seam_residual, 0.0);
+  EXPECT_EQ(r.boundary_misalignment, 0.0);
+  EXPECT_EQ(r.flipped, 0);
+  ASSERT_GT(res.stats.grid, 0);
+  for (const Vec2& p : res.mesh.uvs) {
+    EXPECT_EQ(std::fmod(p.u, res.stats.grid), 0.0);
+    EXPECT_EQ(std::fmod(p.v, res.stats.grid), 0.0);
+  }
+}
+
 TEST(ParamSolve, SameInputSameOutput) {
   TriMesh m = test::torus(20, 7);
   const ParamResult a = parametrize(m), b = parametrize(m);

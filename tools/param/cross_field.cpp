@@ -7,9 +7,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
 
 #include "formats/errors.h"
 #include "tools/param/curvature.h"
@@ -123,11 +120,7 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
   // (The face graph has degree 3: small fronts, where Eigen's simplicial
   // factorization is faster than the multifrontal one of the Poisson system.)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>> solver;
-  const std::clock_t c0 = std::clock();
   solver.compute(A);
-  if (std::getenv("TMQ_PARAM_DEBUG"))
-    std::fprintf(stderr, "debug: field factorization %.3fs cpu, n %d\n",
-                 double(std::clock() - c0) / CLOCKS_PER_SEC, n);
   if (solver.info() != Eigen::Success)
     throw AlgorithmError("cross field: factorization of the power-field matrix failed (" +
                              std::to_string(n) + " unknowns)",
@@ -154,9 +147,6 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
       if (change < 1e-6) break;
     }
   }
-  if (std::getenv("TMQ_PARAM_DEBUG"))
-    std::fprintf(stderr, "debug: field solve done %.3fs cpu, %d iterations\n",
-                 double(std::clock() - c0) / CLOCKS_PER_SEC, out.iterations);
   if (!x.allFinite())
     throw AlgorithmError("cross field: the power-field solve failed", mesh.source);
   for (int f = 0; f < nf; ++f)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <cmath>
 #include <memory>
@@ -98,12 +97,6 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
   stats.field_iterations = std::max(stats.field_iterations, field.iterations);
   clock.lap("cross field");
   const ConeSet cones = compute_cones(mesh, conn, frames, field.angle);
-  if (std::getenv("TMQ_PARAM_DEBUG")) {
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      if (cones.is_cone[v] || (conn.vertex_on_boundary[v] && cones.valence[v] != 2))
-        std::fprintf(stderr, "debug: cone vertex %d valence %d%s\n", comp.vertex_id[v],
-                     cones.valence[v], conn.vertex_on_boundary[v] ? " (boundary)" : "");
-  }
   clock.lap("cones");
   const IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, field.angle, constraints, feature);
   stats.released_features += static_cast<int>(relaxed.released.size());
@@ -159,8 +152,6 @@ ComponentResult finish_component(ComponentState& st, double grid, ParamStats& st
   const IsoLines& iso = st.iso;
   std::vector<Vec2> uv = st.best.uv;
   std::vector<int> flipped = st.best.flipped;
-  if (std::getenv("TMQ_PARAM_DEBUG"))
-    std::fprintf(stderr, "debug: dyadic shift %d\n", st.solver->dyadic_shift());
   if (grid > 0 && st.solver->dyadic_shift() >= 0) {
     std::vector<Vec2> exact = st.solver->uv_of(st.solver->round_to_grid(st.best.y, grid));
     std::vector<int> f2 = flipped_faces(mesh, wedges, exact);

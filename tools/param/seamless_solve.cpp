@@ -4,10 +4,7 @@
 #include "tools/param/multifrontal.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -152,7 +149,6 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
   std::vector<int> step(nvars, -1);
   std::vector<Expr> expr(nvars);
   std::vector<int> order;  // eliminated variables in elimination order
-  const std::vector<Row> original_rows = std::getenv("TMQ_PARAM_DEBUG") ? rows : std::vector<Row>{};
   for (Row& row : rows) {
     // Substitute eliminated variables, earliest eliminated first.
     while (true) {
@@ -211,24 +207,6 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     expr[*it].assign(full.begin(), full.end());
   }
 
-  if (!original_rows.empty()) {
-    int bad = 0;
-    double worst = 0;
-    for (const Row& row : original_rows) {
-      Row full;
-      for (auto [var, c] : row) {
-        if (step[var] >= 0)
-          for (auto [fv, d] : expr[var]) add_to(full, fv, c * d);
-        else
-          add_to(full, var, c);
-      }
-      double m = 0;
-      for (auto [var, c] : full) m = std::max(m, std::fabs(c));
-      if (m > 1e-9) ++bad;
-      worst = std::max(worst, m);
-    }
-    std::fprintf(stderr, "debug: elimination check: %d of %zu rows violated (worst %g)\n", bad, original_rows.size(), worst);
-  }
   // 3. Q: wedge coordinates in the free variables.
   std::vector<Row> qrows(2 * nw);
   for (int w = 0; w < nw; ++w)
@@ -264,7 +242,6 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     int shift = 0;
     while (shift <= 20 && std::ldexp(c, shift) != std::nearbyint(std::ldexp(c, shift))) ++shift;
     if (shift > 20) {
-      if (std::getenv("TMQ_PARAM_DEBUG")) std::fprintf(stderr, "debug: non-dyadic Q entry %.17g\n", c);
       dyadic_shift_ = -1;
       break;
     }
@@ -301,26 +278,15 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, 
       b[2 * wi + 1] += s * h * dot(grad[i], Y);
     }
   }
-  auto t0 = std::chrono::steady_clock::now();
-  auto lap = [&](const char* what) {
-    if (!std::getenv("TMQ_PARAM_DEBUG")) return;
-    auto t1 = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "debug: solve %s %.3fs\n", what, std::chrono::duration<double>(t1 - t0).count());
-    t0 = t1;
-  };
   Eigen::SparseMatrix<double> L(2 * nw, 2 * nw);
   L.setFromTriplets(trip.begin(), trip.end());
   Eigen::SparseMatrix<double> K = Eigen::SparseMatrix<double>(q_.transpose()) * L * q_;
   const Eigen::VectorXd rhs = q_.transpose() * b;
-  lap("assemble");
   if (!analyzed_) {
     ldlt_->analyze(K);
     analyzed_ = true;
   }
-  lap("analyze");
   const bool ok = ldlt_->factorize(K);
-  lap("factorize");
-  if (std::getenv("TMQ_PARAM_DEBUG")) std::fprintf(stderr, "debug: K %d nnz %ld, Q nnz %ld, L nnz %ld\n", (int)K.rows(), (long)K.nonZeros(), (long)q_.nonZeros(), ldlt_->factor_nonzeros());
   if (!ok)
     throw AlgorithmError("seamless solve: factorization failed (" + std::to_string(K.rows()) +
                              " unknowns)",
