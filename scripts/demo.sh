@@ -29,7 +29,11 @@ SPHERE="${DEMO_SPHERE:-$SHARED_DATA/seamless/spherer-param.obj}"
 MODEL="${DEMO_MODEL:-icosa --n 3 --widths random --seed 1}"
 MODEL_NAME="${MODEL%% *}"
 # The alpha sweep of the table and the plot (tmq-run --sweep; DEMO_SWEEP).
-SWEEP="${DEMO_SWEEP:-5,10,15,20,25,30,35,40,45}"
+# Up to 30 degrees: at 35-45 degrees tmq-embed's straight separatrices can meet at
+# about 180 degrees in the parametrization on these curved models, and the quad mesh
+# check then refuses inverted quads (a known limit of the straight-separatrix
+# embedding, see tmq-embed --help); the layouts themselves are fine.
+SWEEP="${DEMO_SWEEP:-5,10,15,20,25,30}"
 # shellcheck source=scripts/steps.bash
 source "$REPO/scripts/steps.bash"
 
