@@ -32,7 +32,8 @@ const char* kFooter =
     "Examples:\n"
     "  tmq-param bunny.off -o bunny.obj --stats\n"
     "  tmq-param fandisk.off --feature-angle 40 -o fandisk.obj\n"
-    "  tmq-param rocker-arm.obj | tmq-trace - | tmq-quantize solve - | tmq-embed - ...\n"
+    "  tmq-param rocker-arm.obj -o rocker.obj && tmq-trace --alpha 15 rocker.obj |\n"
+    "    tmq-quantize solve - | tmq-embed - rocker.obj --prefix rocker --stats\n"
     "\n"
     "Exit codes: 0 ok, 2 usage error, 3 file cannot be read/written, 4 malformed\n"
     "input, 5 non-manifold / non-orientable / degenerate mesh, 7 internal check\n"
@@ -94,6 +95,9 @@ int main(int argc, char** argv) {
     if (stats)
       std::cerr << "tmq-param: statistics\n"
                 << tmq::format_param_stats(res.stats) << tmq::format_param_stats_lines(res.stats);
+    if (res.stats.cusps > 0)
+      tmq::warn("tmq-param", std::to_string(res.stats.cusps) +
+                                 " boundary sector(s) of <= 0 quarter turns left (cusps): they fold");
     if (!res.flipped.empty()) {
       std::ostringstream msg;
       msg << res.flipped.size() << " parametric triangle(s) flipped or degenerate (output written to "
