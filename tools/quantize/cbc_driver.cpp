@@ -80,6 +80,9 @@ SolveResult solve_mps_with_cbc(const std::string& mps_text, const std::vector<st
   write_text_atomically(mps, [&](std::ostream& o) { o << mps_text; });
   std::vector<std::string> args{cbc, mps};
   if (options.time_limit > 0) {
+    // Wall-clock seconds (CBC's default "sec" is CPU time).
+    args.push_back("timeMode");
+    args.push_back("elapsed");
     args.push_back("sec");
     args.push_back(format_double(options.time_limit));
   }

@@ -1,6 +1,7 @@
 // Solves an MPS text with the CBC command-line solver (Debian coinor-cbc), the
 // second solver behind the same interface as lp_solve_driver.h: the model goes
-// to a private temporary directory, `cbc model.mps [sec S] solve solu model.sol`
+// to a private temporary directory, `cbc model.mps [timeMode elapsed sec S] solve
+// solu model.sol`
 // runs with its output in a log file there (nothing reaches our stdout), and
 // the solution file is read back (solution_reader.h, CBC format).
 #pragma once
