@@ -5,12 +5,14 @@
 // use it; the infeasibility report of `solve` tests the rows against it.
 //
 // The paper (after CBK15) says a consistent quantization with every arc >= 1
-// always exists. On T-meshes with zero-length arcs from the symbolic
-// perturbation that is not always so: e.g. around the walls of tmq-gen's open
-// box the consistency rows form a cycle a1 = a6 + a7, a7 = a13 + a16,
-// a16 = a2 + a12, a12 = a0 + a1, which forces a0 = a2 = a6 = a13 = 0. Such
-// classes (the complement of the support of the cone {q >= 0 : consistent})
-// get 0, every other class >= 1.
+// always exists. With arcs of parametric length 0 as variables that was not so
+// (around the walls of tmq-gen's open box the consistency rows formed a cycle
+// a1 = a6 + a7, a7 = a13 + a16, a16 = a2 + a12, a12 = a0 + a1 that forces the
+// length-0 arcs a0 = a2 = a6 = a13 = 0). build_ilp now fixes length-0 arcs to
+// 0, and the exact parametric lengths are a consistent, positive assignment
+// of every other class, so no class can be forced to 0 any more; the general
+// step below (classes outside the support of the cone {q >= 0 : consistent}
+// get 0) stays as a guard for hand-edited T-meshes.
 #pragma once
 #include <vector>
 
