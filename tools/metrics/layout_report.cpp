@@ -50,7 +50,9 @@ int count_arc_classes(const TMesh& t) {
         if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
   int n = 0;
-  for (size_t i = 0; i < parent.size(); ++i) n += find(static_cast<int>(i)) == static_cast<int>(i);
+  // classes of parametric length 0 are no variables of the ILP (their q is 0)
+  for (size_t i = 0; i < parent.size(); ++i)
+    n += find(static_cast<int>(i)) == static_cast<int>(i) && t.arcs[i].length > 0;
   return n;
 }
 

@@ -92,7 +92,8 @@ Vec2 developed_displacement(const SeamlessMesh& mesh, const std::vector<SurfaceP
 // atan(|minor| / |major|) in degrees; 0 for the zero vector.
 double deviation_degrees(Vec2 displacement);
 
-// #variables of the reduced ILP (Section 5.2): arc classes under consistency.
+// #variables of the reduced ILP (Section 5.2): arc classes under consistency,
+// without the classes of parametric length 0 (tmq-quantize fixes their q to 0).
 int count_arc_classes(const TMesh& t);
 
 void write_layout_report_text(std::ostream& out, const LayoutReport& r);
