@@ -53,29 +53,8 @@ void write_point(std::ostream& o, const SurfacePoint& p) {
     << D(p.x.y) << " " << D(p.x.z);
 }
 
-template <class T>
-std::optional<T> parse_kind(std::string_view s, std::initializer_list<T> all) {
-  for (T k : all)
-    if (s == to_string(k)) return k;
-  return std::nullopt;
-}
 
-long read_count(LineReader& r, std::string_view keyword) {
-  if (!r.next()) r.fail("unexpected end of file, expected '" + std::string(keyword) + " <count>'");
-  r.expect_keyword(0, keyword);
-  r.expect_count(2);
-  long long n = r.integer(1);
-  if (n < 0) r.fail("negative count");
-  return static_cast<long>(n);
-}
 
-void next_record(LineReader& r, long index, std::string_view section) {
-  if (!r.next()) r.fail("unexpected end of file in section '" + std::string(section) + "'");
-  long long id = r.integer(0);
-  if (id != index)
-    r.fail("record index " + std::to_string(id) + " where " + std::to_string(index) + " was expected in section '" +
-           std::string(section) + "'");
-}
 
 SurfacePoint read_point(const LineReader& r, size_t k, int faces) {
   SurfacePoint p;
@@ -224,7 +203,7 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
   if (!(l.alpha > 0 && l.alpha <= 45)) r.fail("alpha must be in (0, 45] degrees");
   const int F = l.mesh_faces;
 
-  long nn = read_count(r, "nodes");
+  long nn = read_section_count(r, "nodes");
   l.nodes.resize(nn);
   for (long i = 0; i < nn; ++i) {
     next_record(r, i, "nodes");
@@ -239,7 +218,7 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
     if (n.vertex < -1 || (l.mesh_vertices > 0 && n.vertex >= l.mesh_vertices)) r.fail("vertex out of range");
     n.at = read_point(r, 4, F);
   }
-  long ns = read_count(r, "separatrices");
+  long ns = read_section_count(r, "separatrices");
   l.separatrices.resize(ns);
   for (long i = 0; i < ns; ++i) {
     next_record(r, i, "separatrices");
@@ -257,7 +236,7 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
     r.expect_count(8 + na);
     for (long long j = 0; j < na; ++j) s.arcs.push_back(static_cast<int>(r.integer(8 + j)));
   }
-  long na = read_count(r, "arcs");
+  long na = read_section_count(r, "arcs");
   l.arcs.resize(na);
   for (long i = 0; i < na; ++i) {
     next_record(r, i, "arcs");
@@ -272,7 +251,7 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
     r.expect_count(6 + 7 * np);
     for (long long j = 0; j < np; ++j) a.polyline.push_back(read_point(r, 6 + 7 * j, F));
   }
-  long np = read_count(r, "patches");
+  long np = read_section_count(r, "patches");
   l.patches.resize(np);
   for (long i = 0; i < np; ++i) {
     next_record(r, i, "patches");

@@ -157,4 +157,21 @@ void LineReader::expect_keyword(size_t i, std::string_view kw) const {
          (i < tokens_.size() ? ", found '" + std::string(tokens_[i]) + "'" : std::string()));
 }
 
+long read_section_count(LineReader& r, std::string_view keyword) {
+  if (!r.next()) r.fail("unexpected end of file, expected '" + std::string(keyword) + " <count>'");
+  r.expect_keyword(0, keyword);
+  r.expect_count(2);
+  long long n = r.integer(1);
+  if (n < 0) r.fail("negative count");
+  return static_cast<long>(n);
+}
+
+void next_record(LineReader& r, long index, std::string_view section) {
+  if (!r.next()) r.fail("unexpected end of file in section '" + std::string(section) + "'");
+  long long id = r.integer(0);
+  if (id != index)
+    r.fail("record index " + std::to_string(id) + " where " + std::to_string(index) + " was expected in section '" +
+           std::string(section) + "'");
+}
+
 }  // namespace tmq

@@ -4,6 +4,8 @@
 // keeps line numbers for messages, and shortest round-trip number printing.
 #pragma once
 #include <functional>
+#include <initializer_list>
+#include <optional>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -56,5 +58,18 @@ class LineReader {
   std::string_view line_;
   std::vector<std::string_view> tokens_;
 };
+
+// Helpers shared by the sectioned formats (T-mesh, layout):
+// reads the line "<keyword> <count>" and returns the count (>= 0);
+long read_section_count(LineReader& r, std::string_view keyword);
+// advances to the next record of `section` and checks that it starts with `index`.
+void next_record(LineReader& r, long index, std::string_view section);
+// the enumerator of `all` whose to_string() is `s`, if any.
+template <class T>
+std::optional<T> parse_kind(std::string_view s, std::initializer_list<T> all) {
+  for (T k : all)
+    if (s == to_string(k)) return k;
+  return std::nullopt;
+}
 
 }  // namespace tmq

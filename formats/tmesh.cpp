@@ -76,12 +76,6 @@ std::vector<int> side_nodes(const TMesh& t, const TPatch& p, int s) {
 
 namespace {
 
-template <class T>
-std::optional<T> parse_kind(std::string_view s, std::initializer_list<T> all) {
-  for (T k : all)
-    if (s == to_string(k)) return k;
-  return std::nullopt;
-}
 
 double side_length(const TMesh& t, const std::vector<HalfArc>& side) {
   double s = 0;
@@ -255,26 +249,7 @@ void write_tmesh(std::ostream& o, const TMesh& t) {
 
 namespace {
 
-struct Section {
-  long count = 0;
-};
 
-long read_count(LineReader& r, std::string_view keyword) {
-  if (!r.next()) r.fail("unexpected end of file, expected '" + std::string(keyword) + " <count>'");
-  r.expect_keyword(0, keyword);
-  r.expect_count(2);
-  long long n = r.integer(1);
-  if (n < 0) r.fail("negative count");
-  return static_cast<long>(n);
-}
-
-void next_record(LineReader& r, long index, std::string_view section) {
-  if (!r.next()) r.fail("unexpected end of file in section '" + std::string(section) + "'");
-  long long id = r.integer(0);
-  if (id != index)
-    r.fail("record index " + std::to_string(id) + " where " + std::to_string(index) + " was expected in section '" +
-           std::string(section) + "'");
-}
 
 }  // namespace
 
@@ -302,7 +277,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   if (!(t.alpha > 0 && t.alpha <= 45)) r.fail("alpha must be in (0, 45] degrees");
 
   TMeshLines lines;
-  long nn = read_count(r, "nodes");
+  long nn = read_section_count(r, "nodes");
   t.nodes.resize(nn);
   for (long i = 0; i < nn; ++i) {
     next_record(r, i, "nodes");
@@ -319,7 +294,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     n.uv = {r.real(5), r.real(6)};
     n.bary = {r.real(7), r.real(8), r.real(9)};
   }
-  long nt = read_count(r, "traces");
+  long nt = read_section_count(r, "traces");
   t.traces.resize(nt);
   for (long i = 0; i < nt; ++i) {
     next_record(r, i, "traces");
@@ -342,7 +317,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     r.expect_count(7 + na);
     for (long long j = 0; j < na; ++j) tr.arcs.push_back(static_cast<int>(r.integer(7 + j)));
   }
-  long nc = read_count(r, "crossings");
+  long nc = read_section_count(r, "crossings");
   for (long i = 0; i < nc; ++i) {
     next_record(r, i, "crossings");
     r.expect_count(9);
@@ -362,7 +337,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     else if (r.tokens()[8] != "-") r.fail("field 9 must be -, self or other");
     t.traces[tr].crossings.push_back(c);
   }
-  long na = read_count(r, "arcs");
+  long na = read_section_count(r, "arcs");
   t.arcs.resize(na);
   for (long i = 0; i < na; ++i) {
     next_record(r, i, "arcs");
@@ -389,7 +364,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     for (long long j = 0; j < np; ++j)
       a.path.push_back(static_cast<int>(r.index(12 + j, t.mesh_faces > 0 ? 3LL * t.mesh_faces : (1LL << 40), "halfedge")));
   }
-  long np = read_count(r, "patches");
+  long np = read_section_count(r, "patches");
   t.patches.resize(np);
   for (long i = 0; i < np; ++i) {
     next_record(r, i, "patches");
