@@ -145,7 +145,7 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
   // (through collapsed patches), with the transition chart(p0) -> chart(patch of the cell).
   // Returns -1 (and the last arc in *last_arc) when the chain reaches the boundary.
   const long limit = 4L * (n + 1);
-  auto resolve = [&](int p, int s, long pos, Transition& T, int* last_arc) -> int {
+  auto resolve = [&](int p, int s, long pos, Transition& T, int* last_arc, std::vector<int>* chain) -> int {
     for (long steps = 0; steps < limit; ++steps) {
       if (!f.degenerate(p)) return cell_halfedge(p, s, pos);
       const int s2 = (s + 2) % 4;
@@ -155,6 +155,7 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
       if (last_arc) *last_arc = u.arc;
       if (other.patch < 0) return -1;
       T = T.then(f.across(u.arc, u.forward));
+      if (chain) chain->push_back(2 * u.arc + (u.forward ? 1 : 0));
       const long q = t.arcs[u.arc].q;
       pos = u.forward ? other.qoffset + (q - 1 - u.k) : other.qoffset + u.k;
       p = other.patch, s = other.side;
@@ -166,12 +167,16 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
   m.twin.assign(4 * C, -1);
   m.transition.assign(4 * C, {});
   m.boundary_arc.assign(4 * C, -1);
+  m.crossed_start.assign(4 * C + 1, 0);
+  std::vector<int> chain;
   for (int c = 0; c < C; ++c) {
     const auto& cell = m.cells[c];
     const int p = cell.patch;
     const long W = f.wq[p], H = f.hq[p], i = cell.i, j = cell.j;
     for (int k = 0; k < 4; ++k) {
       const int h = 4 * c + k;
+      m.crossed_start[h] = static_cast<int>(m.crossed.size());
+      m.crossed_start[h + 1] = m.crossed_start[h];
       int s = -1;
       long pos = 0;
       if (k == 0) { if (j == 0) s = 0, pos = i; else m.twin[h] = 4 * cell_of(p, i, j - 1) + 2; }
@@ -186,16 +191,19 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
         continue;
       }
       Transition T = f.across(u.arc, u.forward);
+      chain.assign(1, 2 * u.arc + (u.forward ? 1 : 0));
       const long q = t.arcs[u.arc].q;
       long opos = u.forward ? other.qoffset + (q - 1 - u.k) : other.qoffset + u.k;
       int last = u.arc;
-      int h2 = resolve(other.patch, other.side, opos, T, &last);
+      int h2 = resolve(other.patch, other.side, opos, T, &last, &chain);
       if (h2 < 0) {
         m.boundary_arc[h] = last;
         continue;
       }
       m.twin[h] = h2;
       m.transition[h] = T;
+      m.crossed.insert(m.crossed.end(), chain.begin(), chain.end());
+      m.crossed_start[h + 1] = static_cast<int>(m.crossed.size());
     }
   }
   for (int h = 0; h < 4 * C; ++h) {
@@ -281,7 +289,7 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
         if (as.patch < 0) continue;
         Transition T;
         long pos = lr == 0 ? as.qoffset + k : as.qoffset + q - 1 - k;
-        int h = resolve(as.patch, as.side, pos, T, nullptr);
+        int h = resolve(as.patch, as.side, pos, T, nullptr, nullptr);
         if (h < 0) continue;
         m.unit_halfedge[a][k] = h;
         m.unit_forward[a][k] = lr == 0;
@@ -292,49 +300,96 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
     }
   }
 
-  // --- exact positions of the singularities in the charts of their cells' patches
+  // --- exact positions of the singularities in the charts of their cells' patches.
+  // A search over the grid points of the singularity's class, patch by patch:
+  // from a grid point on a patch side, across every arc through that point to
+  // the same point in the neighbouring patch. Crossing only at points of the
+  // class keeps every chart the development along a path inside the class
+  // (which holds no other singularity), so each cell corner at the vertex gets
+  // the singularity's position on its own sheet.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   m.singular_position.assign(4 * C, Vec2{nan, nan});
-  std::map<int, std::vector<int>> class_arcs;  // singular vertex -> arcs with a point in it
-  for (int a = 0; a < A; ++a)
-    for (long k = 0; k <= t.arcs[a].q; ++k) {
-      int v = id[arc_base[a] + k];
-      if (m.vertex_singular[v] >= 0 && (class_arcs[v].empty() || class_arcs[v].back() != a)) class_arcs[v].push_back(a);
+  std::vector<std::vector<int>> node_arcs(N);
+  for (int a = 0; a < A; ++a) {
+    node_arcs[t.arcs[a].from].push_back(a);
+    if (t.arcs[a].to != t.arcs[a].from) node_arcs[t.arcs[a].to].push_back(a);
+  }
+  auto patch_of = [&](long g) {
+    // patch_base is increasing: binary search
+    int lo = 0, hi = P - 1;
+    while (lo < hi) {
+      int mid = (lo + hi + 1) / 2;
+      if (patch_base[mid] <= g) lo = mid; else hi = mid - 1;
     }
-  for (auto& [v, arcs] : class_arcs) {
+    return lo;
+  };
+  for (int v = 0; v < V; ++v) {
     const int node = m.vertex_singular[v];
-    std::map<int, Vec2> pos;
-    std::deque<int> queue;
-    for (int a : arcs) {
+    if (node < 0 || m.vertex_halfedge[v] < 0) continue;
+    std::map<long, Vec2> pos;                // grid point -> position of the singularity in its patch's chart
+    std::map<long, std::vector<int>> how;    // grid point -> chain (see singular_chain)
+    std::deque<long> queue;
+    for (int a : node_arcs[node]) {
       const TArc& arc = t.arcs[a];
-      if (arc.from != node && arc.to != node) continue;
-      Vec2 at = arc.from == node ? arc.uv : arc.uv + arc.length * direction_vector(arc.dir);
+      const bool at_from = arc.from == node;
+      const Vec2 at = at_from ? arc.uv : arc.uv + arc.length * direction_vector(arc.dir);
       for (int lr = 0; lr < 2; ++lr) {
         const ArcSide& as = lr == 0 ? f.left[a] : f.right[a];
-        if (as.patch < 0 || pos.count(as.patch)) continue;
-        pos[as.patch] = (lr == 0 ? f.face_to_left[a] : f.face_to_right[a]).apply(at);
-        queue.push_back(as.patch);
+        if (as.patch < 0) continue;
+        const long sp = (lr == 0) == at_from ? as.qoffset : as.qoffset + arc.q;
+        const long g = side_point(as.patch, as.side, sp);
+        if (pos.count(g)) continue;
+        pos[g] = (lr == 0 ? f.face_to_left[a] : f.face_to_right[a]).apply(at);
+        how[g] = {2 * a + (lr == 0 ? 1 : 0)};
+        queue.push_back(g);
       }
     }
     while (!queue.empty()) {
-      int p = queue.front();
+      const long g = queue.front();
       queue.pop_front();
-      for (int a : arcs)
-        for (int lr = 0; lr < 2; ++lr) {
-          const ArcSide& here = lr == 0 ? f.left[a] : f.right[a];
-          const ArcSide& there = lr == 0 ? f.right[a] : f.left[a];
-          if (here.patch != p || there.patch < 0 || pos.count(there.patch)) continue;
-          pos[there.patch] = f.across(a, lr == 0).apply(pos[p]);
-          queue.push_back(there.patch);
+      const int p = patch_of(g);
+      const long W = f.wq[p], H = f.hq[p];
+      const long i = (g - patch_base[p]) / (H + 1), j = (g - patch_base[p]) % (H + 1);
+      for (int s = 0; s < 4; ++s) {
+        long sp = -1;
+        if (s == 0 && j == 0) sp = i;
+        if (s == 1 && i == W) sp = j;
+        if (s == 2 && j == H) sp = W - i;
+        if (s == 3 && i == 0) sp = H - j;
+        if (sp < 0) continue;
+        long o = 0;
+        for (const HalfArc& h : t.patches[p].sides[s]) {
+          const long q = t.arcs[h.arc].q;
+          if (o > sp) break;
+          if (sp <= o + q) {
+            const long k = h.forward ? sp - o : o + q - sp;  // point index from the arc's `from`
+            const ArcSide& other = h.forward ? f.right[h.arc] : f.left[h.arc];
+            if (other.patch >= 0) {
+              const long osp = h.forward ? other.qoffset + q - k : other.qoffset + k;
+              const long g2 = side_point(other.patch, other.side, osp);
+              if (!pos.count(g2)) {
+                pos[g2] = f.across(h.arc, h.forward).apply(pos[g]);
+                how[g2] = how[g];
+                how[g2].push_back(2 * h.arc + (h.forward ? 1 : 0));
+                queue.push_back(g2);
+              }
+            }
+          }
+          o += q;
         }
+      }
     }
     int h = m.vertex_halfedge[v];
     for (int c = 0; c < m.valence[v]; ++c, h = m.rotate_ccw(h)) {
-      auto it = pos.find(m.cells[h / 4].patch);
+      const auto& cell = m.cells[h / 4];
+      const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+      const long g = grid(cell.patch, cell.i + ci[h % 4], cell.j + cj[h % 4]);
+      auto it = pos.find(g);
       if (it == pos.end())
         fail("cannot locate the " + std::string(to_string(t.nodes[node].kind)) + " node " + std::to_string(node) +
-             " in the chart of patch " + std::to_string(m.cells[h / 4].patch));
+             " in the chart of patch " + std::to_string(cell.patch) + " (cell " + std::to_string(h / 4) + ")");
       m.singular_position[h] = it->second;
+      m.singular_chain[h] = how[g];
     }
   }
   return m;

@@ -9,6 +9,7 @@
 // parametric development.
 #pragma once
 #include <array>
+#include <map>
 #include <vector>
 
 #include "formats/geometry.h"
@@ -28,6 +29,9 @@ struct CoarseQuadMesh {
   // direction k (0 +u, 1 +v, 2 -u, 3 -v) of the patch chart; the cell is on its left.
   std::vector<int> twin;               // -1 on the boundary
   std::vector<Transition> transition;  // chart of patch(cell(h)) -> chart of patch(cell(twin h))
+  // The T-mesh arcs that transition[h] crosses, in order, as codes 2 * arc + from_left
+  // (PatchFrames::across): entries crossed[crossed_start[h]] .. crossed[crossed_start[h + 1] - 1].
+  std::vector<int> crossed_start, crossed;
   std::vector<int> boundary_arc;       // boundary halfedges: the T-mesh boundary arc it lies on, else -1
   int num_vertices = 0;
   std::vector<int> vertex_node;        // per vertex: smallest T-mesh node in it, or -1
@@ -40,6 +44,10 @@ struct CoarseQuadMesh {
   // singularity in the chart of that cell's patch (indexed by halfedge 4c+k
   // leaving the vertex). Other entries are unset (NaN).
   std::vector<Vec2> singular_position;
+  // How each of those positions was found: the code 2 * arc + left of an arc
+  // the singularity is an end of (its position in that side's patch chart),
+  // then the codes of the arcs crossed to reach the cell's patch.
+  std::map<int, std::vector<int>> singular_chain;
   // Per arc and unit k (0..q-1, counted from the arc's `from`): a halfedge on
   // that unit segment and whether it runs along the arc (+) or against it.
   std::vector<std::vector<int>> unit_halfedge;

@@ -41,9 +41,10 @@ PatchFrames build_patch_frames(const TMesh& t) {
       double off = 0;
       const Vec2 c = patch_corner(patch, s);
       const Vec2 e = direction_vector(s);
-      for (const HalfArc& h : patch.sides[s]) {
+      for (size_t i = 0; i < patch.sides[s].size(); ++i) {
+        const HalfArc& h = patch.sides[s][i];
         const TArc& a = t.arcs[h.arc];
-        ArcSide as{p, s, q, off};
+        ArcSide as{p, s, q, off, static_cast<int>(i)};
         Transition tr;
         if (h.forward) {
           tr.r = ((s - a.dir) % 4 + 4) % 4;

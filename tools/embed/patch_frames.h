@@ -20,6 +20,7 @@ struct ArcSide {
   int side = -1;      // 0..3
   long qoffset = 0;   // quantized offset of the half-arc's start along the side
   double poffset = 0; // exact parametric offset of the half-arc's start along the side
+  int index = -1;     // position of the half-arc in the side's list
 };
 
 struct PatchFrames {
