@@ -60,6 +60,7 @@ $(FORMATS_LIB): $(FORMATS_OBJ)
 # (other tools' algorithms it calls), and formats.
 USES_metrics  ?=
 USES_embed    ?=
+USES_quantize ?= embed
 uses = $(foreach u,$(USES_$(1)),$(BUILD)/libtmq_$(u).a)
 
 define TOOL_RULES

@@ -15,6 +15,7 @@ const char* to_string(RowKind k) {
     case RowKind::validity: return "validity";
     case RowKind::layout: return "layout";
     case RowKind::end: return "end";
+    case RowKind::separation: return "separation";
   }
   return "?";
 }

@@ -30,6 +30,8 @@ enum class RowKind : char {
   validity,     // T<trace>_valid: prefix up to n_j* (the other trace was first)
   layout,       // T<trace>_layout: prefix up to a crossing with l_self/l_other > tan alpha
   end,          // T<trace>_end: whole trace, it ends at a singular node without earlier candidate
+  separation,   // S<from>_<to>: added by `solve` (tools/quantize/separation.h): the quantized
+                // across-displacement of a separatrix that deviated more than alpha is >= 1
 };
 const char* to_string(RowKind k);
 
@@ -51,6 +53,11 @@ struct IlpRow {
   int crossing = -1;           // index into the trace's crossings (-1 for `end` rows)
   int prefix_arcs = 0;         // trace rows: number of arcs of the prefix
   int node = -1;               // trace rows: the node where the prefix ends
+  // separation rows: the separatrix's singular nodes, its exact (along, across)
+  // displacement, and the round of `solve` that added it (1, 2, ...)
+  int from_node = -1, to_node = -1;
+  double along = 0, across = 0;
+  int round = 0;
 };
 
 struct IlpVariable {

@@ -93,7 +93,11 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
     << m.count(RowKind::validity) << " validity (T<trace>_valid),\n"
     << "         " << m.count(RowKind::layout) << " layout (T<trace>_layout), " << m.count(RowKind::end)
     << " end (T<trace>_end); " << m.traces_without_row << " trace(s) need no row, " << m.dropped_consistency
-    << " consistency row(s) cancelled to 0 = 0\n"
+    << " consistency row(s) cancelled to 0 = 0\n";
+  if (m.count(RowKind::separation) > 0)
+    o << "         " << m.count(RowKind::separation)
+      << " separation (S<k>_n<from>_n<to>), added by tmq-quantize solve for separatrices deviating more than alpha\n";
+  o
     << "   bounds: none written; lp_solve's default lower bound 0 is constraint (1), q >= 0.\n"
     << "   Solve: lp_solve -S4 FILE.lp > FILE.sol; tmq-quantize apply IN.tmesh FILE.sol -o OUT.tmesh */\n\n";
 
@@ -123,11 +127,29 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
   }
   header = false;
   for (const IlpRow& r : m.rows) {
-    if (r.kind == RowKind::consistency) continue;
+    if (r.kind == RowKind::consistency || r.kind == RowKind::separation) continue;
     if (!header)
       o << "\n/* Validity (3) and layout (4): one row per trace, its shortest candidate prefix must be >= 1 */\n";
     header = true;
     o << "/* " << trace_comment(r, t, m) << " */\n";
+    o << r.name << ": ";
+    std::vector<std::string> terms;
+    for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));
+    write_terms(o, terms);
+    o << " >= " << r.rhs << ";\n";
+  }
+
+  header = false;
+  for (const IlpRow& r : m.rows) {
+    if (r.kind != RowKind::separation) continue;
+    if (!header)
+      o << "\n/* Separation (tmq, formats/FORMATS.md): a separatrix of an earlier solution's layout joined two\n"
+        << "   singularities deviating more than alpha; its quantized displacement across (a sum of arc\n"
+        << "   quantizations along its homotopy class) must be >= 1 in the direction of the exact one */\n";
+    header = true;
+    o << "/* round " << r.round << ": separatrix from node " << r.from_node << " to node " << r.to_node << ", exact "
+      << "displacement " << format_double(r.along) << " along, " << format_double(r.across) << " across ("
+      << degrees(std::abs(r.across), r.along) << " deg) */\n";
     o << r.name << ": ";
     std::vector<std::string> terms;
     for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));

@@ -88,6 +88,7 @@ void model_stats(const tmq::IlpModel& m) {
   stat("rows_validity", std::to_string(m.count(RowKind::validity)));
   stat("rows_layout", std::to_string(m.count(RowKind::layout)));
   stat("rows_end", std::to_string(m.count(RowKind::end)));
+  stat("rows_separation", std::to_string(m.count(RowKind::separation)));
   stat("traces_without_row", std::to_string(m.traces_without_row));
   stat("consistency_cancelled", std::to_string(m.dropped_consistency));
 }
@@ -277,7 +278,11 @@ int main(int argc, char** argv) {
       stat("build_ms", ms(run.build_ms));
       stat("lp_write_ms", ms(run.write_ms));
       stat("lp_parse_ms", ms(run.result.parse_ms));
-      stat("solve_ms", ms(run.result.solve_ms));
+      stat("solve_ms", ms(run.total_solve_ms));
+      stat("separation_rounds", std::to_string(run.rounds));
+      stat("separation_rows", std::to_string(run.separation_rows));
+      if (run.d_max >= 0) stat("separatrix_d_max", tmq::format_double(run.d_max));
+      stat("separation_ms", ms(run.separation_ms));
       stat("solver", solver);
       stat("status", tmq::to_string(run.result.status));
       if (run.applied) stat("objective", tmq::format_double(tmq::objective_value(run.model, tmq::values_of(t, run.model))));
@@ -286,6 +291,9 @@ int main(int argc, char** argv) {
     if (!run.applied) throw tmq::Error(code, tmq::describe_outcome(run, time_limit), run.lp_name);
     warn_unknown(run.unknown_columns, run.lp_name);
     if (run.edited) warn_violated(run.model, run.violated_model_rows);
+    if (!run.layout_problem.empty())
+      tmq::warn(kTool, "separation rounds stopped: the layout of the quantization cannot be built (" +
+                           run.layout_problem + "); tmq-embed will refuse this T-mesh");
     const bool ok = report_check(t, run.report);
     if (!ok && !run.edited)
       throw tmq::AlgorithmError("the solution of the emitted ILP fails the quantization check (see above): "

@@ -9,6 +9,7 @@
 #include "tools/quantize/cbc_driver.h"
 #include "tools/quantize/lp_writer.h"
 #include "tools/quantize/mps_writer.h"
+#include "tools/quantize/separation.h"
 #include "tools/quantize/solution_reader.h"
 
 namespace tmq {
@@ -79,22 +80,56 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       return p;
     };
   }
-  if (options.solver == Solver::cbc) {
-    std::ostringstream mps;
-    write_mps_text(mps, run.model);
-    std::vector<std::string> columns;
-    for (const IlpVariable& v : run.model.vars) columns.push_back(v.name);
-    run.lp_name = "(MPS of " + (source_name.empty() ? std::string("-") : source_name) + ", solved by CBC)";
-    run.result = solve_mps_with_cbc(mps.str(), columns, so, options.cbc_program);
-  } else {
-    run.result = solve_lp_text(run.lp_text, run.lp_name, so);
+  auto solve_once = [&]() {
+    if (options.solver == Solver::cbc) {
+      std::ostringstream mps;
+      write_mps_text(mps, run.model);
+      std::vector<std::string> columns;
+      for (const IlpVariable& v : run.model.vars) columns.push_back(v.name);
+      run.lp_name = "(MPS of " + (source_name.empty() ? std::string("-") : source_name) + ", solved by CBC)";
+      run.result = solve_mps_with_cbc(mps.str(), columns, so, options.cbc_program);
+    } else {
+      run.result = solve_lp_text(run.lp_text, run.lp_name, so);
+    }
+    run.total_solve_ms += run.result.solve_ms;
+    if (!run.result.has_values()) return false;
+    std::vector<long> x = variable_values(run.model, named_values(run.result), run.lp_name, &run.unknown_columns);
+    run.violated_model_rows = violated_rows(run.model, x);
+    apply_quantization(t, run.model, x);
+    run.applied = true;
+    run.report = check_quantization(t);
+    return true;
+  };
+  if (!solve_once()) return run;
+  if (run.edited || !options.separation) return run;
+  while (run.result.status == SolveStatus::optimal && run.report.ok()) {
+    auto t2 = Clock::now();
+    SeparationCheck c;
+    try {
+      c = separation_rows(t, run.model, run.model.alpha, run.rounds + 1, static_cast<int>(run.separation_rows));
+    } catch (const AlgorithmError& e) {
+      run.separation_ms += ms_since(t2);
+      run.layout_problem = e.what();
+      break;
+    }
+    run.separation_ms += ms_since(t2);
+    run.d_max = c.d_max;
+    if (c.rows.empty()) break;
+    if (run.rounds >= options.max_rounds)
+      throw AlgorithmError("after " + std::to_string(run.rounds) + " separation rounds (" +
+                           std::to_string(run.separation_rows) + " rows) a separatrix still deviates more than alpha = " +
+                           format_double(run.model.alpha) + " (" + c.rows[0].name + " would be the next row); "
+                           "no output written");
+    ++run.rounds;
+    run.separation_rows += static_cast<long>(c.rows.size());
+    for (IlpRow& r : c.rows) run.model.rows.push_back(std::move(r));
+    auto t3 = Clock::now();
+    std::ostringstream lp;
+    write_lp_text(lp, run.model, t);
+    run.lp_text = lp.str();
+    run.write_ms += ms_since(t3);
+    if (!solve_once()) return run;
   }
-  if (!run.result.has_values()) return run;
-  std::vector<long> x = variable_values(run.model, named_values(run.result), run.lp_name, &run.unknown_columns);
-  run.violated_model_rows = violated_rows(run.model, x);
-  apply_quantization(t, run.model, x);
-  run.applied = true;
-  run.report = check_quantization(t);
   return run;
 }
 

@@ -25,6 +25,11 @@ struct QuantizeOptions {
   SolveOptions solve;
   Solver solver = Solver::lp_solve;
   std::string cbc_program = "cbc";
+  // Separation rounds (tools/quantize/separation.h): after a solve, rows for the
+  // separatrices deviating more than alpha are added and the ILP solved again,
+  // at most max_rounds times. Not for a hand-edited LP.
+  bool separation = true;
+  int max_rounds = 20;
 };
 
 struct QuantizeRun {
@@ -38,10 +43,22 @@ struct QuantizeRun {
   std::vector<int> violated_model_rows;      // rows of the emitted model the solution violates
   QuantizationReport report;  // valid when applied
   double build_ms = 0, write_ms = 0;
+  // Separation rounds: solves after the first one, rows they added, the
+  // largest separatrix deviation after the last solve (degrees, -1: not checked).
+  int rounds = 0;
+  long separation_rows = 0;
+  double d_max = -1;
+  double separation_ms = 0, total_solve_ms = 0;
+  // Set when the layout of the quantization could not be built for the
+  // separation check (the rounds stop; tmq-embed will refuse it for the same reason).
+  std::string layout_problem;
 };
 
 // Quantizes t in place (t.arcs[].q) when the solver returns values (optimal or
-// suboptimal). `edited_lp`: if non-null, the LP text to solve instead of the
+// suboptimal). Unless the LP is hand-edited or options.separation is off, the
+// separation rounds run after an optimal solve; run.model and run.lp_text are
+// then the final model with its separation rows. AlgorithmError when they do
+// not converge within options.max_rounds. `edited_lp`: if non-null, the LP text to solve instead of the
 // emitted one, named `edited_name` in messages (lp_solve only: UsageError
 // with Solver::cbc). With Solver::cbc the MPS text of the same model is solved. Throws ParseError for an LP
 // lp_solve cannot read and for values that are not a quantization (missing

@@ -1,0 +1,156 @@
+// Unit tests of the length forms (tools/embed/length_form.h), the separatrix
+// displacements (tools/embed/separatrix_displacement.h) and the separation
+// rows of tmq-quantize (tools/quantize/separation.h), on tmq-gen inputs traced
+// and quantized by the ILP.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/unit/param_meshes.h"
+
+#include "formats/errors.h"
+#include "formats/seamless.h"
+#include "formats/tmesh.h"
+#include "tools/embed/base_complex.h"
+#include "tools/embed/coarse_quad_mesh.h"
+#include "tools/embed/length_form.h"
+#include "tools/embed/patch_frames.h"
+#include "tools/embed/separatrix_displacement.h"
+#include "tools/gen/generate.h"
+#include "tools/param/param.h"
+#include "tools/quantize/quantize.h"
+#include "tools/quantize/separation.h"
+#include "tools/trace/motorcycle_graph.h"
+
+namespace tmq {
+namespace {
+
+using namespace tmq::embed;
+
+TMesh quantized(Family family, WidthMode widths, double alpha, bool separation = true) {
+  GenerateOptions o;
+  o.family = family;
+  o.widths = widths;
+  o.params.n = 2;
+  TriMesh m = generate(o).mesh;
+  m.source = "test";
+  SeamlessMesh s = make_seamless_mesh(std::move(m));
+  trace::TraceOptions to;
+  to.alpha = alpha;
+  TMesh t = trace::build_tmesh(s, to);
+  QuantizeOptions qo;
+  qo.separation = separation;
+  QuantizeRun run = run_quantize(t, "test", qo);
+  EXPECT_TRUE(run.applied && run.report.ok());
+  return t;
+}
+
+TEST(EmbedLengthForm, Arithmetic) {
+  LengthForm a;
+  a.add(3, 1, 0);
+  a.add(5, 0, 2);
+  a.add(3, -1, 0);  // cancels
+  EXPECT_EQ(a.terms.size(), 1u);
+  const LengthForm r = a.rotated(1);  // (0, 2) -> (-2, 0)
+  EXPECT_EQ((r.terms.at(5)), (std::array<long, 2>{-2, 0}));
+  std::vector<long> q(6, 0);
+  q[5] = 3;
+  EXPECT_EQ(r.eval(q), (std::array<long, 2>{-6, 0}));
+  FormTransition T;
+  T.r = 1;
+  T.t.add(0, 1, 1);
+  const FormTransition I = T.then(T.inverse());
+  EXPECT_EQ(I.r, 0);
+  EXPECT_TRUE(I.t.terms.empty());
+}
+
+// The form of every across-transition evaluates, at the parametric lengths,
+// to the exact transition the patch frames compute from the mesh charts.
+TEST(EmbedLengthForm, AcrossFormsMatchTheExactTransitions) {
+  for (Family fam : {Family::cube, Family::genus2, Family::disk, Family::sphere}) {
+    for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+      const TMesh t = quantized(fam, w, 15);
+      const PatchFrames f = build_patch_frames(t);
+      const std::vector<double> len = parametric_lengths(t);
+      int checked = 0;
+      for (size_t a = 0; a < t.arcs.size(); ++a) {
+        if (f.left[a].patch < 0 || f.right[a].patch < 0) continue;
+        for (bool from_left : {true, false}) {
+          const Transition T = f.across(static_cast<int>(a), from_left);
+          const FormTransition F = across_form(t, f, static_cast<int>(a), from_left);
+          ASSERT_EQ(F.r, T.r) << "arc " << a;
+          const Vec2 x = F.t.eval(len);
+          EXPECT_NEAR(x.u, T.t.u, 1e-9) << "arc " << a;
+          EXPECT_NEAR(x.v, T.t.v, 1e-9) << "arc " << a;
+          ++checked;
+        }
+      }
+      EXPECT_GT(checked, 0);
+    }
+  }
+}
+
+// Every separatrix between two singularities: the form agrees with the exact
+// development and, at q, with its length along and 0 across (checked inside,
+// it throws otherwise); its deviation is within alpha after the separation rounds.
+TEST(EmbedSeparatrixDisplacement, FormsAgreeOnEveryFamily) {
+  for (Family fam : {Family::cube, Family::icosa, Family::genus2, Family::box, Family::disk, Family::sphere}) {
+    for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+      for (double alpha : {5.0, 35.0}) {
+        const TMesh t = quantized(fam, w, alpha);
+        const PatchFrames f = build_patch_frames(t);
+        const CoarseQuadMesh cq = build_coarse_quad_mesh(t, f);
+        const BaseComplex bc = build_base_complex(cq);
+        for (const BaseSeparatrix& s : bc.separatrices) {
+          if (s.kind != SeparatrixKind::interior) continue;
+          SeparatrixDisplacement d;
+          ASSERT_NO_THROW(d = separatrix_displacement(t, f, cq, s, true));
+          EXPECT_LE(d.degrees(), alpha + 1e-9);
+          const auto q = d.form.eval(quantized_lengths(t));
+          EXPECT_EQ(q[0], static_cast<long>(s.halfedges.size()));
+          EXPECT_EQ(q[1], 0);
+        }
+      }
+    }
+  }
+}
+
+// With a smaller bound than the ILP was solved for, separatrices deviate more
+// than it; each gets a row that the current solution violates (its quantized
+// across is 0) and whose value at the exact lengths is |across| > 0.
+TEST(QuantizeSeparation, RowsForSeparatricesBeyondTheBound) {
+  // A cube blown up to a sphere, parametrized by tmq-param: its cones are not
+  // on common iso-lines, so the layout's separatrices deviate.
+  TriMesh cube = test::subdivided_cube(6);
+  for (Vec3& p : cube.positions) p = (1 / norm(p)) * p;
+  ParamResult pr = parametrize(cube);
+  ASSERT_EQ(pr.flipped.size(), 0u);
+  pr.mesh.source = "test";
+  SeamlessMesh s = make_seamless_mesh(std::move(pr.mesh));
+  trace::TraceOptions to;
+  to.alpha = 35;
+  TMesh t = trace::build_tmesh(s, to);
+  QuantizeOptions qo;
+  qo.separation = false;
+  ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+  const IlpModel m = build_ilp(t, {}, "test");
+  const SeparationCheck none = separation_rows(t, m, 45, 1, 0);
+  EXPECT_TRUE(none.rows.empty());
+  EXPECT_GT(none.separatrices, 0);
+  const double tight = none.d_max / 2;
+  ASSERT_GT(tight, 0) << "no separatrix deviates: the test needs a curved layout";
+  const SeparationCheck c = separation_rows(t, m, tight, 1, 7);
+  ASSERT_FALSE(c.rows.empty());
+  EXPECT_EQ(c.rows[0].name.rfind("S7_n", 0), 0u) << c.rows[0].name;
+  std::vector<long> x(m.vars.size(), 0);
+  for (size_t v = 0; v < m.vars.size(); ++v) x[v] = t.arcs[m.vars[v].arcs[0]].q;
+  for (const IlpRow& r : c.rows) {
+    EXPECT_EQ(r.kind, RowKind::separation);
+    EXPECT_FALSE(row_satisfied(r, x)) << r.name;
+    EXPECT_EQ(row_activity(r, x), 0) << r.name;
+    EXPECT_GT(std::atan2(std::abs(r.across), r.along) * 180 / M_PI, tight) << r.name;
+  }
+}
+
+}  // namespace
+}  // namespace tmq
