@@ -86,12 +86,15 @@ quantize_internal_times() {
         echo "t_ILP $f cbc: cbc not installed (Debian coinor-cbc)"
         continue
       fi
-      tmq-quantize solve --solver "$s" --stats "$f" -o /dev/null 2>q.stats
+      local mesh=()
+      [[ $f == horse* ]] && mesh=(--mesh horse.obj)
+      tmq-quantize solve --solver "$s" --stats "${mesh[@]}" "$f" -o /dev/null 2>q.stats
       awk -v f="$f" -v s="$s" '$2 == "stats:" { v[$3] = $4 }
-        END { printf "t_ILP %s %-8s: %d traces, %d arcs -> %d variables (%.2f x traces), %d rows (%d consistency, %d validity, %d layout, %d end); build %.1f ms, solve %.1f ms, %s, objective %s\n",
+        END { printf "t_ILP %s %-8s: %d traces, %d arcs -> %d variables (%.2f x traces), %d rows (%d consistency, %d validity, %d layout, %d end); build %.1f ms, solve %.1f ms (all rounds), %s, objective %s; separation: %d rounds, %d rows (%d for the embedding), %.1f ms\n",
                      f, s, v["traces"], v["arcs"], v["variables"], v["variables"] / v["traces"], v["rows"],
                      v["rows_consistency"], v["rows_validity"], v["rows_layout"], v["rows_end"],
-                     v["build_ms"], v["solve_ms"], v["status"], v["objective"] }' q.stats
+                     v["build_ms"], v["solve_ms"], v["status"], v["objective"],
+                     v["separation_rounds"], v["separation_rows"], v["separation_rows_embedding"], v["separation_ms"] }' q.stats
     done
   done | tee -a internal.txt
   rm -f q.stats
@@ -116,8 +119,9 @@ STEPS=(
   "gen sphere 15k tr | tmq-gen           |               | measure 'tmq-gen sphere --n 11 (14520 tri, 3632 cones)' tmq-gen sphere --n 11 --widths random -o sphere15k.obj"
   "trace 3k a15      | tmq-trace         | sphere3k.obj  | tmq-trace --alpha 15 sphere3k.obj -o sphere3k-15.tmesh"
   "trace 15k a15     | tmq-trace         | sphere15k.obj | tmq-trace --alpha 15 sphere15k.obj -o sphere15k-15.tmesh"
-  "quantize horse a15 | tmq-quantize     | horse15.tmesh | measure 'tmq-quantize solve horse a15 (168 traces, lp_solve)' tmq-quantize solve horse15.tmesh -o horse15.q.tmesh"
-  "quantize horse a5 | tmq-quantize      | horse5.tmesh  | measure 'tmq-quantize solve horse a5 (lp_solve)' tmq-quantize solve horse5.tmesh -o horse5.q.tmesh"
+  "quantize horse a15 | tmq-quantize     | horse15.tmesh | measure 'tmq-quantize solve horse a15 (168 traces, lp_solve, no --mesh)' tmq-quantize solve horse15.tmesh -o horse15.nomesh.q.tmesh"
+  "quantize horse a15 mesh | tmq-quantize | horse15.tmesh | measure 'tmq-quantize solve --mesh horse a15 (separation rounds with embedding)' tmq-quantize solve horse15.tmesh --mesh horse.obj -o horse15.q.tmesh"
+  "quantize horse a5 | tmq-quantize      | horse5.tmesh  | measure 'tmq-quantize solve --mesh horse a5 (lp_solve)' tmq-quantize solve horse5.tmesh --mesh horse.obj -o horse5.q.tmesh"
   "quantize 3k lps   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve sphere3k a15 (3000 traces, lp_solve)' tmq-quantize solve sphere3k-15.tmesh -o sphere3k-15.q.tmesh"
   "quantize 3k cbc   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere3k a15' tmq-quantize solve --solver cbc sphere3k-15.tmesh -o sphere3k-15.cbc.tmesh"
   "quantize 15k cbc  | tmq-quantize      | sphere15k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere15k a15 (14520 traces)' tmq-quantize solve --solver cbc sphere15k-15.tmesh -o sphere15k-15.cbc.tmesh"

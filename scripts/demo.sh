@@ -42,7 +42,7 @@ STEPS=(
   "input report   | tmq-metrics input     | model.obj       | tmq-metrics input model.obj -o input.txt && tmq-metrics input --json model.obj -o input.json && cat input.txt"
   "trace          | tmq-trace             | model.obj       | tmq-trace --alpha $ALPHA --stats model.obj -o model.tmesh"
   "T-mesh report  | tmq-metrics tmesh     | model.tmesh     | tmq-metrics tmesh model.tmesh -o tmesh.txt && cat tmesh.txt"
-  "quantize       | tmq-quantize solve    | model.tmesh     | tmq-quantize emit model.tmesh -o model.lp && tmq-quantize solve model.tmesh -o quantized.tmesh"
+  "quantize       | tmq-quantize solve    | model.tmesh     | tmq-quantize emit model.tmesh -o model.lp && tmq-quantize solve model.tmesh --mesh model.obj --write-lp solved.lp -o quantized.tmesh"
   "embed          | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj -o layout"
   "embed outputs  | tmq-embed             | quantized.tmesh | tmq-embed quantized.tmesh model.obj --prefix embedded --stats"
   "layout report  | tmq-metrics layout    | layout          | tmq-metrics layout layout -o layout.txt && cat layout.txt"

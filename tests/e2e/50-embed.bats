@@ -118,6 +118,33 @@ stat_of() {
   done
 }
 
+@test "embed: shared horse, trace | quantize solve --mesh | embed at alpha 5, 15, 35: separation rows, layout checks pass" {
+  require_tool tmq-quantize
+  require_shared_data seamless/horsers-param-rot-seamless_2018.obj
+  local m="$SHARED_DATA/seamless/horsers-param-rot-seamless_2018.obj" a prev=1000000000 p
+  for a in 5 15 35; do
+    tmq-trace --alpha $a "$m" -o "$tmpdir/h$a.tmesh"
+    run_tool 0 tmq-quantize solve "$tmpdir/h$a.tmesh" --mesh "$m" --write-lp "$tmpdir/h$a.lp" --stats -o "$tmpdir/h$a.q.tmesh"
+    [[ "$stderr" == *"stats: separation_rounds "* ]] || fail "$stderr"
+    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" -o "$tmpdir/h$a.layout" --stats
+    p=$(stat_of patches)
+    ((p < prev)) || fail "alpha $a: $p patches, not fewer than $prev"
+    awk -v a="$a" '$1 == "#" && $2 == "d_max" { exit !($3 <= a) }' "$tmpdir/h$a.layout" || fail "alpha $a: d_max above alpha"
+    prev=$p
+  done
+  # At 15 degrees the paper's ILP alone has a separatrix passing a cone on the wrong
+  # side of its straight segment: tmq-embed refuses it and points at --mesh.
+  tmq-quantize solve "$tmpdir/h15.tmesh" -o "$tmpdir/plain15.q.tmesh"
+  run_tool 7 tmq-embed "$tmpdir/plain15.q.tmesh" "$m" -o "$tmpdir/plain15.layout"
+  [[ "$stderr" == *"homotopy class"*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/plain15.layout" ]]
+  # the written LP has the separation rows and solving it again gives the same T-mesh
+  grep -q '^S0_n[0-9]*_n[0-9]*: ' "$tmpdir/h15.lp" || fail "no separation row in the LP"
+  grep -q 'no straight segment in its homotopy class' "$tmpdir/h15.lp" || fail "no provenance comment"
+  run_tool 0 tmq-quantize solve "$tmpdir/h15.tmesh" --lp "$tmpdir/h15.lp" -o "$tmpdir/again15.q.tmesh"
+  cmp "$tmpdir/h15.q.tmesh" "$tmpdir/again15.q.tmesh" || fail "re-solving the written LP gives another quantization"
+}
+
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {
   # Inflate the cube's zero-width strips (q = 1 on the length-0 arcs, 0 elsewhere):
   # neighbouring cones end up diagonal, 45 degrees off the iso-lines.

@@ -247,9 +247,11 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
       const double major = dot(D, e), minor = cross(e, D);
       ls.displacement = {major, minor};
       if ((!(major > 0) || !within_alpha(std::abs(minor), major, tan_alpha)))
-        fail(sep_name(s) + " deviates " + format_double(std::atan2(std::abs(minor), major) * 180 / M_PI) +
-             " degrees from the iso-lines, more than alpha = " + format_double(alpha) +
-             " (parametric displacement " + format_double(major) + " along, " + format_double(minor) + " across)");
+        throw SeparatrixError(sep_name(s) + " deviates " + format_double(std::atan2(std::abs(minor), major) * 180 / M_PI) +
+                                  " degrees from the iso-lines, more than alpha = " + format_double(alpha) +
+                                  " (parametric displacement " + format_double(major) + " along, " +
+                                  format_double(minor) + " across)",
+                              s);
       ls.d = std::atan2(std::abs(minor), major) * 180 / M_PI;
       target = t.nodes[cq.vertex_singular[sp.to]].vertex;
     } else {
@@ -309,9 +311,14 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
         }
         if (i + 1 < sp.halfedges.size()) T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
       }
-      if (wrong.empty()) throw;
-      throw AlgorithmError(std::string(e.what()) + "; its straight segment passes cone node(s) " + wrong +
-                           " on the other side than the layout has them, so no straight segment is in its homotopy class");
+      const std::string hint =
+          "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again";
+      if (wrong.empty())
+        throw SeparatrixError(std::string(e.what()) + ": its straight segment is not in its homotopy class" + hint, s);
+      throw SeparatrixError(std::string(e.what()) + "; its straight segment passes cone node(s) " + wrong +
+                                " on the other side than the layout has them, so no straight segment is in its "
+                                "homotopy class" + hint,
+                            s);
     }
   }
 

@@ -38,7 +38,16 @@ struct EmbedResult {
   std::vector<ArcCurve> arc_curves;    // per layout arc
 };
 
-// Throws AlgorithmError naming the element when a check fails: the coarse quad
+// A separatrix between two singularities that has no straight segment in its
+// homotopy class (or deviates more than alpha): `separatrix` indexes the
+// separatrices of build_base_complex on the same T-mesh. tmq-quantize solve
+// --mesh separates its ends and solves again (tools/quantize/separation.h).
+struct SeparatrixError : AlgorithmError {
+  int separatrix = -1;
+  SeparatrixError(const std::string& what, int s) : AlgorithmError(what), separatrix(s) {}
+};
+
+// Throws SeparatrixError for such a separatrix, AlgorithmError naming the element when another check fails: the coarse quad
 // mesh is not a valid quad mesh whose irregular vertices are exactly the cones
 // and corners, a patch is not four-sided, a separatrix deviates more than alpha
 // or cannot be embedded straight, or the embedded separatrices meet elsewhere

@@ -58,6 +58,7 @@ struct IlpRow {
   int from_node = -1, to_node = -1;
   double along = 0, across = 0;
   int round = 0;
+  bool embedding = false;  // added because tmq-embed had no straight segment for it (else: deviation)
 };
 
 struct IlpVariable {

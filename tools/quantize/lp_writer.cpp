@@ -144,12 +144,14 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
     if (r.kind != RowKind::separation) continue;
     if (!header)
       o << "\n/* Separation (tmq, formats/FORMATS.md): a separatrix of an earlier solution's layout joined two\n"
-        << "   singularities deviating more than alpha; its quantized displacement across (a sum of arc\n"
+        << "   singularities deviating more than alpha (or, with --mesh, without a straight segment in its\n"
+        << "   homotopy class); its quantized displacement across (a sum of arc\n"
         << "   quantizations along its homotopy class) must be >= 1 in the direction of the exact one */\n";
     header = true;
     o << "/* round " << r.round << ": separatrix from node " << r.from_node << " to node " << r.to_node << ", exact "
       << "displacement " << format_double(r.along) << " along, " << format_double(r.across) << " across ("
-      << degrees(std::abs(r.across), r.along) << " deg) */\n";
+      << degrees(std::abs(r.across), r.along) << " deg"
+      << (r.embedding ? "; no straight segment in its homotopy class on the mesh" : "") << ") */\n";
     o << r.name << ": ";
     std::vector<std::string> terms;
     for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));

@@ -10,6 +10,8 @@
 
 #include "formats/cli.h"
 #include "formats/errors.h"
+#include "formats/obj_io.h"
+#include "formats/seamless.h"
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
 #include "formats/tmesh.h"
@@ -35,9 +37,14 @@ const char* kDescription =
 const char* kFooter =
     "Subcommands:\n"
     "  emit  IN.tmesh [-o OUT.lp] [--mps OUT.mps]   write the ILP (LP text; MPS for CBC, GLPK, ...)\n"
-    "  solve IN.tmesh [-o OUT.tmesh] [--lp EDITED.lp] [--time-limit S] [--solver lp_solve|cbc]\n"
+    "  solve IN.tmesh [-o OUT.tmesh] [--mesh MESH.obj] [--lp EDITED.lp] [--time-limit S]\n"
+    "        [--solver lp_solve|cbc] [--write-lp SOLVED.lp]\n"
     "                                               solve with the lp_solve library and write the\n"
-    "                                               quantized T-mesh (q on every arc)\n"
+    "                                               quantized T-mesh (q on every arc); then build\n"
+    "                                               the solution's layout and, while a separatrix\n"
+    "                                               deviates more than alpha (with --mesh: or has no\n"
+    "                                               straight segment in its homotopy class), add a\n"
+    "                                               separation row S<k>_n<from>_n<to> and solve again\n"
     "  apply IN.tmesh SOLUTION [-o OUT.tmesh]       quantize with a solution computed elsewhere:\n"
     "                                               `lp_solve -S3 FILE.lp` output, a CBC solution\n"
     "                                               file, or plain `name value` lines\n"
@@ -46,7 +53,8 @@ const char* kFooter =
     "                                               a valid but dense layout (checked)\n"
     "\n"
     "Examples:\n"
-    "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-quantize solve - -o cube.q.tmesh\n"
+    "  tmq-gen cube > cube.obj\n"
+    "  tmq-trace --alpha 15 cube.obj | tmq-quantize solve - --mesh cube.obj -o cube.q.tmesh\n"
     "  tmq-quantize emit cube.tmesh -o cube.lp        # edit cube.lp by hand, then:\n"
     "  lp_solve -S3 cube.lp > cube.sol && tmq-quantize apply cube.tmesh cube.sol -o cube.q.tmesh\n"
     "  tmq-quantize emit cube.tmesh --mps cube.mps -o /dev/null\n"
@@ -154,7 +162,14 @@ int main(int argc, char** argv) {
                       "lp_solve (library, default) or cbc (runs the CBC program on the MPS export; "
                       "much faster on large T-meshes)")
         ->check(CLI::IsMember({"lp_solve", "cbc"}));
-    solve->add_option("--write-lp", lp_out, "also write the emitted LP text to this file");
+    solve->add_option("--write-lp", lp_out, "also write the solved LP text (with its separation rows) to this file");
+    std::string mesh_path;
+    solve->add_option("--mesh", mesh_path,
+                      "the seamless mesh the T-mesh was traced from: also separate the ends of separatrices that "
+                      "tmq-embed cannot embed as a straight segment in their homotopy class");
+    int max_rounds = 50;
+    solve->add_option("--max-rounds", max_rounds, "at most this many separation rounds (default 50; 0: none)")
+        ->check(CLI::NonNegativeNumber);
     solve->add_flag("--stats", stats, "print sizes and timings on stderr");
 
     auto* apply = app.add_subcommand("apply", "write the T-mesh quantized by a solution computed elsewhere");
@@ -268,6 +283,13 @@ int main(int argc, char** argv) {
     qo.ilp = ilp;
     qo.solve.time_limit = time_limit;
     qo.solver = solver == "cbc" ? tmq::Solver::cbc : tmq::Solver::lp_solve;
+    qo.max_rounds = max_rounds;
+    std::optional<tmq::SeamlessMesh> mesh;
+    if (!mesh_path.empty()) {
+      if (mesh_path == "-" && input == "-") throw tmq::UsageError("IN and --mesh cannot both be stdin");
+      mesh.emplace(tmq::make_seamless_mesh(tmq::read_mesh_file(mesh_path)));
+      qo.mesh = &*mesh;
+    }
     std::string edited;
     if (!lp_in.empty()) edited = tmq::read_text_file(lp_in);
     tmq::QuantizeRun run = tmq::run_quantize(t, input, qo, lp_in.empty() ? nullptr : &edited, lp_in);
@@ -281,6 +303,7 @@ int main(int argc, char** argv) {
       stat("solve_ms", ms(run.total_solve_ms));
       stat("separation_rounds", std::to_string(run.rounds));
       stat("separation_rows", std::to_string(run.separation_rows));
+      stat("separation_rows_embedding", std::to_string(run.embedding_rows));
       if (run.d_max >= 0) stat("separatrix_d_max", tmq::format_double(run.d_max));
       stat("separation_ms", ms(run.separation_ms));
       stat("solver", solver);

@@ -10,6 +10,7 @@
 #include "tools/quantize/lp_writer.h"
 #include "tools/quantize/mps_writer.h"
 #include "tools/quantize/separation.h"
+#include "tools/embed/embed.h"
 #include "tools/quantize/solution_reader.h"
 
 namespace tmq {
@@ -112,14 +113,26 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       run.layout_problem = e.what();
       break;
     }
-    run.separation_ms += ms_since(t2);
     run.d_max = c.d_max;
+    if (c.rows.empty() && options.mesh) {
+      try {
+        embed::EmbedOptions eo;
+        eo.alpha = run.model.alpha;
+        embed::embed_layout(t, *options.mesh, eo);
+      } catch (const embed::SeparatrixError& e) {
+        c.rows.push_back(embedding_row(t, run.model, e.separatrix, run.rounds + 1, static_cast<int>(run.separation_rows)));
+        ++run.embedding_rows;
+      } catch (const AlgorithmError& e) {
+        run.layout_problem = e.what();
+      }
+    }
+    run.separation_ms += ms_since(t2);
     if (c.rows.empty()) break;
     if (run.rounds >= options.max_rounds)
       throw AlgorithmError("after " + std::to_string(run.rounds) + " separation rounds (" +
-                           std::to_string(run.separation_rows) + " rows) a separatrix still deviates more than alpha = " +
-                           format_double(run.model.alpha) + " (" + c.rows[0].name + " would be the next row); "
-                           "no output written");
+                           std::to_string(run.separation_rows) + " rows) a separatrix still needs one (" +
+                           c.rows[0].name + " would be the next row; alpha = " + format_double(run.model.alpha) +
+                           "); allow more with --max-rounds; no output written");
     ++run.rounds;
     run.separation_rows += static_cast<long>(c.rows.size());
     for (IlpRow& r : c.rows) run.model.rows.push_back(std::move(r));

@@ -9,6 +9,7 @@
 
 #include "formats/errors.h"
 #include "formats/quantization_check.h"
+#include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/quantize/ilp_builder.h"
 #include "tools/quantize/lp_solve_driver.h"
@@ -29,7 +30,11 @@ struct QuantizeOptions {
   // separatrices deviating more than alpha are added and the ILP solved again,
   // at most max_rounds times. Not for a hand-edited LP.
   bool separation = true;
-  int max_rounds = 20;
+  int max_rounds = 50;
+  // With the seamless mesh: after the deviation rounds, tmq-embed's layout
+  // embedding is tried, and a separatrix without a straight segment in its
+  // homotopy class gets a separation row as well (tools/quantize/separation.h).
+  const SeamlessMesh* mesh = nullptr;
 };
 
 struct QuantizeRun {
@@ -47,6 +52,7 @@ struct QuantizeRun {
   // largest separatrix deviation after the last solve (degrees, -1: not checked).
   int rounds = 0;
   long separation_rows = 0;
+  long embedding_rows = 0;   // of which for separatrices tmq-embed could not embed straight
   double d_max = -1;
   double separation_ms = 0, total_solve_ms = 0;
   // Set when the layout of the quantization could not be built for the

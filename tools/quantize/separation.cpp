@@ -15,6 +15,48 @@
 
 namespace tmq {
 
+namespace {
+
+// The row for separatrix s (by index), or a row with no terms when an equal
+// one was made before (`seen`). Throws when no variable can separate its ends.
+IlpRow make_row(const TMesh& t, const IlpModel& m, const embed::PatchFrames& frames, const embed::CoarseQuadMesh& cq,
+                const embed::BaseSeparatrix& s, const std::string& reason,
+                std::set<std::vector<std::pair<int, long>>>& seen) {
+  using namespace tmq::embed;
+  const SeparatrixDisplacement d = separatrix_displacement(t, frames, cq, s, true);
+  const long sign = d.exact.v > 0 ? 1 : -1;
+  std::map<int, long> coefs;
+  for (const auto& [arc, c] : d.form.terms) {
+    const int v = m.var_of_arc[arc];
+    if (v >= 0 && c[1] != 0) coefs[v] += sign * c[1];
+  }
+  IlpRow row;
+  row.kind = RowKind::separation;
+  for (const auto& [v, c] : coefs)
+    if (c != 0) row.terms.push_back({v, c});
+  const std::string what = "the separatrix from node " + std::to_string(d.from_node) + " to node " +
+                           std::to_string(d.to_node) + " (" + reason + ")";
+  if (!(d.exact.v != 0) || row.terms.empty())
+    throw AlgorithmError(what + ": its displacement across depends on no variable of the ILP, "
+                         "no quantization can separate its ends across");
+  std::vector<std::pair<int, long>> key;
+  for (const IlpTerm& x : row.terms) key.push_back({x.var, x.coef});
+  if (!seen.insert(key).second) row.terms.clear();
+  row.equality = false;
+  row.rhs = 1;
+  row.from_node = d.from_node;
+  row.to_node = d.to_node;
+  row.along = d.exact.u;
+  row.across = d.exact.v;
+  return row;
+}
+
+std::string row_name(int index, const IlpRow& r) {
+  return "S" + std::to_string(index) + "_n" + std::to_string(r.from_node) + "_n" + std::to_string(r.to_node);
+}
+
+}  // namespace
+
 SeparationCheck separation_rows(const TMesh& t, const IlpModel& m, double alpha, int round, int first_index) {
   using namespace tmq::embed;
   const PatchFrames frames = build_patch_frames(t);
@@ -26,41 +68,35 @@ SeparationCheck separation_rows(const TMesh& t, const IlpModel& m, double alpha,
   for (const BaseSeparatrix& s : bc.separatrices) {
     if (s.kind != SeparatrixKind::interior) continue;
     ++out.separatrices;
-    SeparatrixDisplacement d = separatrix_displacement(t, frames, cq, s, false);
+    const SeparatrixDisplacement d = separatrix_displacement(t, frames, cq, s, false);
     out.d_max = std::max(out.d_max, d.degrees());
     if (d.exact.u > 0 && within_alpha(std::abs(d.exact.v), d.exact.u, tan_alpha)) continue;
-    d = separatrix_displacement(t, frames, cq, s, true);
-    const long sign = d.exact.v > 0 ? 1 : -1;
-    std::map<int, long> coefs;
-    for (const auto& [arc, c] : d.form.terms) {
-      const int v = m.var_of_arc[arc];
-      if (v >= 0 && c[1] != 0) coefs[v] += sign * c[1];
-    }
-    IlpRow row;
-    row.kind = RowKind::separation;
-    for (const auto& [v, c] : coefs)
-      if (c != 0) row.terms.push_back({v, c});
-    const std::string what = "the separatrix from node " + std::to_string(d.from_node) + " to node " +
-                             std::to_string(d.to_node) + " deviates " + format_double(d.degrees()) +
-                             " degrees (more than alpha = " + format_double(alpha) + ")";
-    if (!(d.exact.v != 0) || row.terms.empty())
-      throw AlgorithmError(what + ", and its displacement across depends on no variable of the ILP: "
-                           "no quantization can separate its ends across");
-    std::vector<std::pair<int, long>> key;
-    for (const IlpTerm& x : row.terms) key.push_back({x.var, x.coef});
-    if (!seen.insert(key).second) continue;
-    row.name = "S" + std::to_string(first_index + static_cast<int>(out.rows.size())) + "_n" +
-               std::to_string(d.from_node) + "_n" + std::to_string(d.to_node);
-    row.equality = false;
-    row.rhs = 1;
-    row.from_node = d.from_node;
-    row.to_node = d.to_node;
-    row.along = d.exact.u;
-    row.across = d.exact.v;
+    IlpRow row = make_row(t, m, frames, cq, s,
+                          "deviates " + format_double(d.degrees()) + " degrees, more than alpha = " + format_double(alpha),
+                          seen);
+    if (row.terms.empty()) continue;
+    row.name = row_name(first_index + static_cast<int>(out.rows.size()), row);
     row.round = round;
     out.rows.push_back(std::move(row));
   }
   return out;
+}
+
+IlpRow embedding_row(const TMesh& t, const IlpModel& m, int separatrix, int round, int index) {
+  using namespace tmq::embed;
+  const PatchFrames frames = build_patch_frames(t);
+  const CoarseQuadMesh cq = build_coarse_quad_mesh(t, frames);
+  const BaseComplex bc = build_base_complex(cq);
+  if (separatrix < 0 || separatrix >= static_cast<int>(bc.separatrices.size()) ||
+      bc.separatrices[separatrix].kind != SeparatrixKind::interior)
+    throw AlgorithmError("tmq-embed named separatrix " + std::to_string(separatrix) +
+                         ", which is no separatrix between two singularities of this layout: a bug, please report");
+  std::set<std::vector<std::pair<int, long>>> seen;
+  IlpRow row = make_row(t, m, frames, cq, bc.separatrices[separatrix], "no straight segment in its homotopy class", seen);
+  row.name = row_name(index, row);
+  row.round = round;
+  row.embedding = true;
+  return row;
 }
 
 }  // namespace tmq

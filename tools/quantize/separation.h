@@ -34,4 +34,9 @@ struct SeparationCheck {
 // separatrix's across-displacement does not depend on any variable.
 SeparationCheck separation_rows(const TMesh& quantized, const IlpModel& m, double alpha, int round, int first_index);
 
+// The same kind of row for one separatrix (index into build_base_complex's
+// separatrices) that tmq-embed could not embed as a straight segment in its
+// homotopy class (embed::SeparatrixError); named S<index>_n<from>_n<to>.
+IlpRow embedding_row(const TMesh& quantized, const IlpModel& m, int separatrix, int round, int index);
+
 }  // namespace tmq
