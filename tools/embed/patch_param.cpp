@@ -18,7 +18,61 @@ namespace {
 
 }  // namespace
 
-PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
+SplitCharts split_charts(const SeamlessMesh& M, const SplitMesh& S) {
+  SplitCharts c;
+  const size_t SF = S.mesh.faces.size();
+  c.face_uv.resize(SF);
+  for (size_t f = 0; f < SF; ++f) {
+    const int g = S.face_origin[f];
+    const auto& gv = M.mesh.faces[g];
+    const Vec3 p0 = M.mesh.positions[gv[0]];
+    const Vec3 e1 = M.mesh.positions[gv[1]] - p0, e2 = M.mesh.positions[gv[2]] - p0;
+    const Vec2 u0 = M.uv(3 * g), d1 = M.uv(3 * g + 1) - u0, d2 = M.uv(3 * g + 2) - u0;
+    const double a = dot(e1, e1), b = dot(e1, e2), cc = dot(e2, e2), det = a * cc - b * b;
+    for (int k = 0; k < 3; ++k) {
+      const int v = S.mesh.faces[f][k];
+      int corner = -1;
+      for (int j = 0; j < 3; ++j)
+        if (gv[j] == v) corner = j;
+      if (corner >= 0) {
+        c.face_uv[f][k] = M.uv(3 * g + corner);
+      } else if (det > 1e-14 * a * cc && det > 0) {
+        // barycentric coordinates of the 3D position in the input face's plane
+        const Vec3 d = S.mesh.positions[v] - p0;
+        const double r1 = dot(d, e1), r2 = dot(d, e2);
+        const double l1 = (cc * r1 - b * r2) / det, l2 = (a * r2 - b * r1) / det;
+        c.face_uv[f][k] = u0 + l1 * d1 + l2 * d2;
+      } else {
+        c.face_uv[f][k] = u0 + (1.0 / 3) * (d1 + d2);  // a degenerate input face: its centroid
+      }
+    }
+  }
+  // parametric length of every arc edge, measured in the lowest split face that has it
+  std::map<std::pair<int, int>, double> edge_length;
+  for (const auto& vs : S.arc_vertices)
+    for (size_t i = 1; i < vs.size(); ++i) edge_length.emplace(std::minmax(vs[i - 1], vs[i]), -1.0);
+  for (size_t f = 0; f < SF; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int u = S.mesh.faces[f][k], w = S.mesh.faces[f][(k + 1) % 3];
+      auto it = edge_length.find(std::minmax(u, w));
+      if (it != edge_length.end() && it->second < 0) it->second = norm(c.face_uv[f][(k + 1) % 3] - c.face_uv[f][k]);
+    }
+  for (size_t a = 0; a < S.arc_vertices.size(); ++a) {
+    const auto& vs = S.arc_vertices[a];
+    std::vector<double> acc{0};
+    for (size_t i = 1; i < vs.size(); ++i) {
+      const double l = vs[i] == vs[i - 1] ? 0 : edge_length.at(std::minmax(vs[i - 1], vs[i]));
+      if (l < 0) throw AlgorithmError("the split mesh has no face along arc " + std::to_string(a));
+      acc.push_back(acc.back() + l);
+    }
+    if (!(acc.back() > 0))
+      for (size_t i = 0; i < acc.size(); ++i) acc[i] = static_cast<double>(i);
+    c.arc_length.push_back(std::move(acc));
+  }
+  return c;
+}
+
+PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch) {
   PatchParam out;
   const LayoutPatch& P = L.patches[patch];
   std::map<int, int> local;
@@ -36,6 +90,7 @@ PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
     const auto& fv = S.mesh.faces[f];
     out.tris.push_back({loc(fv[0]), loc(fv[1]), loc(fv[2])});
     out.tri_origin.push_back(S.face_origin[f]);
+    out.tri_chart.push_back(C.face_uv[f]);
   }
   const int n0 = static_cast<int>(out.pos.size());
   // ---- boundary on the rectangle
@@ -47,16 +102,14 @@ PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
     const Vec2 e = direction_vector(s);
     double off = 0;
     for (const LayoutHalfArc& h : P.sides[s]) {
-      std::vector<int> vs = S.arc_vertices[h.arc];
-      if (!h.forward) std::reverse(vs.begin(), vs.end());
-      std::vector<double> acc{0};
-      for (size_t i = 1; i < vs.size(); ++i) acc.push_back(acc.back() + norm(S.mesh.positions[vs[i]] - S.mesh.positions[vs[i - 1]]));
+      const std::vector<int>& vs = S.arc_vertices[h.arc];
+      const std::vector<double>& acc = C.arc_length[h.arc];
       const double len = static_cast<double>(L.arcs[h.arc].length);
       for (size_t i = 0; i < vs.size(); ++i) {
         auto it = local.find(vs[i]);
         if (it == local.end()) fail(patch, "arc " + std::to_string(h.arc) + " on its side is not on its triangles");
-        double t = acc.back() > 0 ? acc[i] / acc.back() : static_cast<double>(i) / static_cast<double>(vs.size() - 1);
-        if (i + 1 == vs.size()) t = 1;
+        const double r = acc[i] / acc.back();  // exact 0 and 1 at the ends
+        const double t = h.forward ? r : 1 - r;
         out.uv[it->second] = corner[s] + (off + t * len) * e;
         fixed[it->second] = 1;
       }
@@ -72,6 +125,12 @@ PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
     std::vector<char> dead(out.tris.size(), 0);
     std::vector<std::array<int, 3>> add;
     std::vector<int> add_origin;
+    std::vector<std::array<Vec2, 3>> add_chart;
+    auto chart = [&](int tt, int v) {
+      for (int k = 0; k < 3; ++k)
+        if (out.tris[tt][k] == v) return out.tri_chart[tt][k];
+      return Vec2{0, 0};
+    };
     for (auto& [e, t] : tri_of) {
       const int a = e.first, b = e.second;
       if (a > b || a >= static_cast<int>(fixed.size()) || b >= static_cast<int>(fixed.size()) || !fixed[a] || !fixed[b]) continue;
@@ -90,22 +149,26 @@ PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
       out.uv.push_back({0, 0});
       fixed.push_back(0);
       dead[t] = dead[t2] = 1;
-      add.push_back({a, m, c}), add_origin.push_back(out.tri_origin[t]);
-      add.push_back({m, b, c}), add_origin.push_back(out.tri_origin[t]);
-      add.push_back({b, m, d}), add_origin.push_back(out.tri_origin[t2]);
-      add.push_back({m, a, d}), add_origin.push_back(out.tri_origin[t2]);
+      const Vec2 ua = chart(t, a), ub = chart(t, b), uc = chart(t, c), um = 0.5 * (ua + ub);
+      const Vec2 va = chart(t2, a), vb = chart(t2, b), vd = chart(t2, d), vm = 0.5 * (va + vb);
+      add.push_back({a, m, c}), add_origin.push_back(out.tri_origin[t]), add_chart.push_back({ua, um, uc});
+      add.push_back({m, b, c}), add_origin.push_back(out.tri_origin[t]), add_chart.push_back({um, ub, uc});
+      add.push_back({b, m, d}), add_origin.push_back(out.tri_origin[t2]), add_chart.push_back({vb, vm, vd});
+      add.push_back({m, a, d}), add_origin.push_back(out.tri_origin[t2]), add_chart.push_back({vm, va, vd});
       any = true;
     }
     if (!any) break;
     std::vector<std::array<int, 3>> tris;
     std::vector<int> origin;
+    std::vector<std::array<Vec2, 3>> charts;
     for (size_t t = 0; t < out.tris.size(); ++t)
-      if (!dead[t]) tris.push_back(out.tris[t]), origin.push_back(out.tri_origin[t]);
-    for (size_t i = 0; i < add.size(); ++i) tris.push_back(add[i]), origin.push_back(add_origin[i]);
+      if (!dead[t]) tris.push_back(out.tris[t]), origin.push_back(out.tri_origin[t]), charts.push_back(out.tri_chart[t]);
+    for (size_t i = 0; i < add.size(); ++i) tris.push_back(add[i]), origin.push_back(add_origin[i]), charts.push_back(add_chart[i]);
     out.tris = tris;
     out.tri_origin = origin;
+    out.tri_chart = charts;
   }
-  // ---- mean-value weights, solve
+  // ---- mean-value weights in the charts, solve
   const int n = static_cast<int>(out.pos.size());
   std::vector<int> unknown(n, -1);
   int nu = 0;
@@ -113,15 +176,17 @@ PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
     if (!fixed[v]) unknown[v] = nu++;
   if (nu > 0) {
     double scale = 0;
-    for (const auto& t : out.tris) scale = std::max(scale, norm(out.pos[t[1]] - out.pos[t[0]]));
+    for (const auto& c : out.tri_chart) scale = std::max(scale, norm(c[1] - c[0]));
     const double tiny = 1e-12 * (scale > 0 ? scale : 1);
     std::map<std::pair<int, int>, double> w;
-    for (const auto& t : out.tris)
+    for (size_t tt = 0; tt < out.tris.size(); ++tt)
       for (int k = 0; k < 3; ++k) {
+        const auto& t = out.tris[tt];
+        const auto& c = out.tri_chart[tt];
         const int i = t[k], j = t[(k + 1) % 3], l = t[(k + 2) % 3];
-        const Vec3 a = out.pos[j] - out.pos[i], b = out.pos[l] - out.pos[i];
+        const Vec2 a = c[(k + 1) % 3] - c[k], b = c[(k + 2) % 3] - c[k];
         const double la = std::max(norm(a), tiny), lb = std::max(norm(b), tiny);
-        const double ang = std::atan2(norm(cross(a, b)), dot(a, b));
+        const double ang = std::atan2(std::fabs(cross(a, b)), dot(a, b));
         const double tn = std::tan(0.5 * std::clamp(ang, 1e-9, M_PI - 1e-9));
         w[{i, j}] += tn / la;
         w[{i, l}] += tn / lb;
@@ -148,6 +213,23 @@ PatchParam parametrize_patch(const SplitMesh& S, const Layout& L, int patch) {
   }
   for (const auto& t : out.tris)
     if (cross(out.uv[t[1]] - out.uv[t[0]], out.uv[t[2]] - out.uv[t[0]]) <= 0) ++out.flipped;
+  return out;
+}
+
+std::array<CornerAngle, 4> patch_corner_angles(const PatchParam& pp, const SplitMesh& S, const LayoutPatch& P) {
+  std::array<CornerAngle, 4> out{};
+  for (int c = 0; c < 4; ++c) {
+    const int g = S.node_vertex[P.corners[c]];
+    for (size_t t = 0; t < pp.tris.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const auto& T = pp.tris[t];
+        if (pp.global[T[k]] != g) continue;
+        const Vec3 a = pp.pos[T[(k + 1) % 3]] - pp.pos[T[k]], b = pp.pos[T[(k + 2) % 3]] - pp.pos[T[k]];
+        const Vec2 x = pp.tri_chart[t][(k + 1) % 3] - pp.tri_chart[t][k], y = pp.tri_chart[t][(k + 2) % 3] - pp.tri_chart[t][k];
+        out[c].surface += std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / M_PI;
+        out[c].chart += std::atan2(std::fabs(cross(x, y)), dot(x, y)) * 180 / M_PI;
+      }
+  }
   return out;
 }
 

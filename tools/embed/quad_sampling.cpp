@@ -19,7 +19,7 @@ Vec3 face_normal(const SeamlessMesh& M, int f) {
   return l > 0 ? (1 / l) * n : n;
 }
 
-// Point at fraction t of the 3D length of a polyline.
+// Point at fraction t of a polyline's length, acc: cumulative length per point.
 Vec3 along(const std::vector<Vec3>& pts, const std::vector<double>& acc, double t) {
   const double s = t * acc.back();
   size_t i = std::upper_bound(acc.begin(), acc.end(), s) - acc.begin();
@@ -50,8 +50,8 @@ int resolution_for_edge_length(const Layout& L, double h) {
   return std::max(1, static_cast<int>(std::lround(len / static_cast<double>(units) / h)));
 }
 
-QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S, const std::vector<PatchParam>& params,
-                      int k) {
+QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S, const SplitCharts& C,
+                      const std::vector<PatchParam>& params, int k) {
   QuadMesh q;
   // shared samples: nodes, then arc-interior samples
   const int NN = static_cast<int>(L.nodes.size());
@@ -60,11 +60,8 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
   for (size_t a = 0; a < L.arcs.size(); ++a) {
     const auto& vs = S.arc_vertices[a];
     std::vector<Vec3> pts;
-    std::vector<double> acc{0};
-    for (size_t i = 0; i < vs.size(); ++i) {
-      pts.push_back(S.mesh.positions[vs[i]]);
-      if (i) acc.push_back(acc.back() + norm(pts[i] - pts[i - 1]));
-    }
+    for (int v : vs) pts.push_back(S.mesh.positions[v]);
+    const std::vector<double>& acc = C.arc_length[a];
     arc_first[a] = static_cast<long>(q.positions.size());
     const long m = L.arcs[a].length * k;
     for (long j = 1; j < m; ++j) q.positions.push_back(along(pts, acc, static_cast<double>(j) / static_cast<double>(m)));
@@ -134,14 +131,21 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
       for (long j = 0; j < HK; ++j) {
         const long s[4] = {i * (HK + 1) + j, (i + 1) * (HK + 1) + j, (i + 1) * (HK + 1) + j + 1, i * (HK + 1) + j + 1};
         std::array<int, 4> quad;
-        double msj = 2;
         for (int c = 0; c < 4; ++c) quad[c] = static_cast<int>(id[s[c]]);
-        for (int c = 0; c < 4; ++c) {
-          const Vec3 x = q.positions[quad[c]];
-          const Vec3 e1 = q.positions[quad[(c + 1) % 4]] - x, e2 = q.positions[quad[(c + 3) % 4]] - x;
-          const double d = norm(e1) * norm(e2);
-          const double sj = d > 0 ? dot(cross(e1, e2), normal[s[c]]) / d : 0;
-          msj = std::min(msj, sj);
+        // the quad's normal (of its diagonals), oriented as the surface under its corners
+        Vec3 n = cross(q.positions[quad[2]] - q.positions[quad[0]], q.positions[quad[3]] - q.positions[quad[1]]);
+        const Vec3 below = normal[s[0]] + normal[s[1]] + normal[s[2]] + normal[s[3]];
+        const double ln = norm(n);
+        double msj = ln > 0 ? 2 : 0;
+        if (ln > 0) {
+          n = (dot(n, below) < 0 ? -1 / ln : 1 / ln) * n;
+          for (int c = 0; c < 4; ++c) {
+            const Vec3 x = q.positions[quad[c]];
+            const Vec3 e1 = q.positions[quad[(c + 1) % 4]] - x, e2 = q.positions[quad[(c + 3) % 4]] - x;
+            const double d = norm(e1) * norm(e2);
+            const double sj = d > 0 ? dot(cross(e1, e2), n) / d : 0;
+            msj = std::min(msj, sj);
+          }
         }
         q.quads.push_back(quad);
         q.quad_patch.push_back(static_cast<int>(p));

@@ -1,9 +1,17 @@
 // The layout-aligned quad mesh: a regular grid of k x k quads per unit of the
 // quantization in every patch (W*k x H*k quads), sampled through the patch's
 // map onto its rectangle. Samples on arcs are taken on the arc's polyline by
-// 3D arc length, so neighbouring patches share them exactly; nodes are shared.
-// Also the quality figures: scaled Jacobian per quad corner in 3D (against the
-// surface normal of the triangle the sample lies in).
+// parametric (UV) arc length, the parametrization the patch maps fix the arc
+// by (so they are exactly on the maps' boundaries), and neighbouring patches
+// share them exactly; nodes are shared.
+// Also the quality figures: scaled Jacobian per quad corner in 3D,
+// SJ = ((e1 x e2) . n) / (|e1| |e2|), with n the quad's own normal
+// unit((q2 - q0) x (q3 - q1)) (as tmq-metrics layout measures MSJ) oriented as
+// the surface under the quad (the sum of the normals of the input triangles
+// its four corner samples lie in): <= 0 at some corner for a non-convex or
+// degenerate quad, at every corner for one turned against the surface. (The
+// normal of the triangle a single corner lies in is not the quad's: a flat
+// quad next to a sharp crease would count as inverted.)
 #pragma once
 #include <array>
 #include <vector>
@@ -18,7 +26,7 @@ struct QuadMesh {
   std::vector<Vec3> positions;
   std::vector<std::array<int, 4>> quads;  // ccw seen from outside
   std::vector<int> quad_patch;
-  std::vector<double> min_scaled_jacobian;  // per quad: min over its 4 corners
+  std::vector<double> min_scaled_jacobian;  // per quad: min over its 4 corners (see above)
 };
 
 // k: samples per unit of the quantization (>= 1).
@@ -26,7 +34,7 @@ int resolution_for_quads(const Layout& layout, long target_quads);
 int resolution_for_edge_length(const Layout& layout, double edge_length);
 
 // Throws AlgorithmError naming the patch when a sample falls outside its map.
-QuadMesh sample_quads(const SeamlessMesh& mesh, const Layout& layout, const SplitMesh& split,
+QuadMesh sample_quads(const SeamlessMesh& mesh, const Layout& layout, const SplitMesh& split, const SplitCharts& charts,
                       const std::vector<PatchParam>& params, int k);
 
 }  // namespace tmq::embed
