@@ -1,0 +1,143 @@
+// Unit tests of tmq-embed's patch maps and quad check (patch_param,
+// quad_sampling, quad_pipeline) on hand-made one-patch disks: a rectangle of
+// the parametrization embedded in 3D by a curved, non-isometric map, and one
+// folded along a sharp crease.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "formats/errors.h"
+#include "formats/seamless.h"
+#include "formats/tmesh.h"
+#include "tools/embed/embed.h"
+#include "tools/embed/patch_param.h"
+#include "tools/embed/quad_pipeline.h"
+#include "tools/trace/motorcycle_graph.h"
+
+namespace tmq {
+namespace {
+
+// The UV rectangle [0, W] x [0, H] on a grid of step 1/n (squares split along
+// alternating diagonals; parity 1: the square at the origin along (0,0)-(1,1)),
+// each vertex placed in 3D at f(u, v).
+SeamlessMesh rectangle(int W, int H, int n, const std::function<Vec3(double, double)>& f, int parity = 0) {
+  TriMesh m;
+  m.source = "test";
+  const int nu = W * n + 1, nv = H * n + 1;
+  auto id = [&](int i, int j) { return i * nv + j; };
+  std::vector<Vec2> uv;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const Vec2 p{static_cast<double>(i) / n, static_cast<double>(j) / n};
+      uv.push_back(p);
+      m.positions.push_back(f(p.u, p.v));
+    }
+  auto tri = [&](int a, int b, int c) {
+    m.faces.push_back({a, b, c});
+    for (int v : {a, b, c}) m.uvs.push_back(uv[v]);
+  };
+  for (int i = 0; i + 1 < nu; ++i)
+    for (int j = 0; j + 1 < nv; ++j) {
+      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if ((i + j + parity) % 2) tri(a, b, c), tri(a, c, d);
+      else tri(a, b, d), tri(b, c, d);
+    }
+  return make_seamless_mesh(std::move(m));
+}
+
+embed::EmbedResult one_patch_layout(const SeamlessMesh& m) {
+  trace::TraceOptions o;
+  o.alpha = 15;
+  TMesh t = trace::build_tmesh(m, o);
+  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  embed::EmbedResult r = embed::embed_layout(t, m, {});
+  EXPECT_EQ(r.layout.patches.size(), 1u);
+  return r;
+}
+
+TEST(EmbedPatchParam, AChartRectangleMapsAffinelyHoweverCurvedItsEmbedding) {
+  // strongly non-isometric (stretch 1..4 along u, 1..2.5 along v) and curved
+  SeamlessMesh m = rectangle(3, 1, 4, [](double u, double v) {
+    return Vec3{u + 0.5 * u * u, v * (1 + 0.5 * u), 0.6 * std::sin(2 * u) * (1 + v)};
+  });
+  embed::EmbedResult r = one_patch_layout(m);
+  ASSERT_EQ(r.layout.patches.size(), 1u);
+  const auto& P = r.layout.patches[0];
+  ASSERT_EQ(P.width * P.height, 3);
+  // 4 samples per unit: every sample of the map that is the chart's affine map
+  // is a mesh vertex (a map by 3D lengths and angles puts them elsewhere)
+  embed::QuadOptions qo;
+  qo.target_quads = 48;
+  embed::QuadStats st;
+  embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &st);
+  ASSERT_EQ(st.k, 4);
+  double worst = 0;
+  for (const Vec3& x : q.quads.positions) {
+    double best = 1e300;
+    for (const Vec3& y : m.mesh.positions) best = std::min(best, norm(x - y));
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(st.msj_min, 0);
+  EXPECT_EQ(st.flipped_triangles, 0);
+  // and directly: the patch map is the chart's position (up to the translation
+  // putting the patch's first corner at the origin)
+  embed::SplitCharts charts = embed::split_charts(m, q.split);
+  embed::PatchParam pp = embed::parametrize_patch(q.split, charts, r.layout, 0);
+  Vec2 o{1e300, 1e300};
+  for (const auto& c : pp.tri_chart)
+    for (const Vec2& x : c) o = {std::min(o.u, x.u), std::min(o.v, x.v)};
+  for (size_t t = 0; t < pp.tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 d = pp.uv[pp.tris[t][k]] - (pp.tri_chart[t][k] - o);
+      EXPECT_LT(std::hypot(d.u, d.v), 1e-9) << "triangle " << t << " corner " << k;
+    }
+}
+
+TEST(EmbedPatchParam, AFlatQuadNextToASharpCreaseIsNotInverted) {
+  // folded by 120 degrees along u = 1.5 (a 60 degree wedge), quad samples on the crease
+  const double th = 2 * M_PI / 3;
+  SeamlessMesh m = rectangle(3, 1, 2, [&](double u, double v) {
+    if (u <= 1.5) return Vec3{u, v, 0};
+    return Vec3{1.5 + (u - 1.5) * std::cos(th), v, (u - 1.5) * std::sin(th)};
+  });
+  embed::EmbedResult r = one_patch_layout(m);
+  for (long target : {12L, 48L}) {
+    embed::QuadOptions qo;
+    qo.target_quads = target;
+    embed::QuadStats st;
+    try {
+      embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &st);
+      // every quad is a planar rectangle on one side of the crease
+      EXPECT_NEAR(st.msj_min, 1, 1e-9) << "k " << st.k;
+      EXPECT_NEAR(st.msj_avg, 1, 1e-9) << "k " << st.k;
+    } catch (const AlgorithmError& e) {
+      ADD_FAILURE() << "target " << target << ": " << e.what();
+    }
+  }
+}
+
+TEST(EmbedPatchParam, AReflexCornerIsRefusedNamingItsAngle) {
+  // a corner of 270 degrees on the surface: a cone-free disk whose corner at
+  // the origin is opened up to 3/2 pi (the chart's angles times 3; two
+  // triangles of 135 degrees there)
+  SeamlessMesh m = rectangle(2, 2, 4, [](double u, double v) {
+    const double r = std::hypot(u, v), a = std::atan2(v, u) * 3;
+    return Vec3{r * std::cos(a), r * std::sin(a), 0};
+  }, 1);
+  embed::EmbedResult r = one_patch_layout(m);
+  try {
+    embed::make_quad_mesh(m, r, {});
+    FAIL() << "accepted";
+  } catch (const AlgorithmError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("is inverted"), std::string::npos) << w;
+    EXPECT_NE(w.find("node 0 (corner, valence 1) spans 270 degrees on the surface (90 in the parametrization)"),
+              std::string::npos) << w;
+    EXPECT_NE(w.find("the parametrization's distortion"), std::string::npos) << w;
+  }
+}
+
+}  // namespace
+}  // namespace tmq
