@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <deque>
 #include <map>
-#include <numeric>
+
+#include "formats/union_find.h"
 
 namespace tmq {
 
@@ -12,19 +13,6 @@ bool CollapsedPair::through_patch() const {
 }
 
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 bool is_singular(const TNode& n) { return n.kind == NodeKind::cone || n.kind == NodeKind::corner; }
 
@@ -133,7 +121,7 @@ QuantizationReport check_quantization(const TMesh& t, size_t max_reports) {
     }
     r.n_collapsed_patches += collapsed;
   }
-  UnionFind uf(N);
+  UnionFind<int> uf(N);
   std::vector<std::vector<int>> adj(N);
   for (size_t i = 0; i < links.size(); ++i) {
     uf.unite(links[i].from, links[i].to);

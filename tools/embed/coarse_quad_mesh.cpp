@@ -4,27 +4,13 @@
 #include <deque>
 #include <limits>
 #include <map>
-#include <numeric>
 #include <string>
 
 #include "formats/errors.h"
+#include "formats/union_find.h"
 
 namespace tmq::embed {
 namespace {
-
-struct UnionFind {
-  std::vector<long> parent;
-  explicit UnionFind(long n) : parent(n) { std::iota(parent.begin(), parent.end(), 0L); }
-  long find(long x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(long a, long b) {
-    a = find(a), b = find(b);
-    if (a == b) return;
-    if (a < b) parent[b] = a; else parent[a] = b;  // smallest element is the root
-  }
-};
 
 // A unit segment on a patch side: arc, unit index from the arc's `from`, and
 // whether the patch uses the arc forward (+a) on that side.
@@ -65,7 +51,7 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
       default: return grid(p, 0, H - pos);
     }
   };
-  UnionFind uf(n);
+  UnionFind<long> uf(n);
   for (int a = 0; a < A; ++a) {
     const TArc& arc = t.arcs[a];
     uf.unite(arc_base[a], arc.from);

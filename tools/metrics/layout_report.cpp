@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numeric>
 #include <ostream>
 #include <set>
 
@@ -12,6 +11,7 @@
 #include "formats/obj_io.h"
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
+#include "formats/union_find.h"
 #include "tools/metrics/json_text.h"
 
 namespace tmq {
@@ -37,22 +37,14 @@ double deviation_degrees(Vec2 d) {
 }
 
 int count_arc_classes(const TMesh& t) {
-  std::vector<int> parent(t.arcs.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind<int> uf(static_cast<int>(t.arcs.size()));
   for (const TPatch& p : t.patches)
     for (int s = 0; s < 2; ++s)
-      if (p.sides[s].size() == 1 && p.sides[s + 2].size() == 1) {
-        const int a = find(p.sides[s][0].arc), b = find(p.sides[s + 2][0].arc);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-      }
+      if (p.sides[s].size() == 1 && p.sides[s + 2].size() == 1) uf.unite(p.sides[s][0].arc, p.sides[s + 2][0].arc);
   int n = 0;
   // classes of parametric length 0 are no variables of the ILP (their q is 0)
-  for (size_t i = 0; i < parent.size(); ++i)
-    n += find(static_cast<int>(i)) == static_cast<int>(i) && t.arcs[i].length > 0;
+  for (size_t i = 0; i < t.arcs.size(); ++i)
+    n += uf.find(static_cast<int>(i)) == static_cast<int>(i) && t.arcs[i].length > 0;
   return n;
 }
 

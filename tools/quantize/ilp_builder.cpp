@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "formats/union_find.h"
 
 namespace tmq {
 
@@ -25,19 +25,6 @@ long IlpModel::count(RowKind k) const {
 }
 
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // root = smallest arc id
-  }
-};
 
 std::vector<IlpTerm> to_terms(const std::map<int, long>& coefs) {
   std::vector<IlpTerm> out;
@@ -70,7 +57,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
   m.n_patches = static_cast<int>(t.patches.size());
 
   // Classes of arcs forced equal: patches whose opposite sides are single arcs.
-  UnionFind uf(A);
+  UnionFind<int> uf(A);
   for (const TPatch& p : t.patches)
     for (int k = 0; k < 2; ++k)
       if (p.sides[k].size() == 1 && p.sides[k + 2].size() == 1) uf.unite(p.sides[k][0].arc, p.sides[k + 2][0].arc);
