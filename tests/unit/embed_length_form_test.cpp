@@ -15,6 +15,7 @@
 #include "tools/embed/coarse_quad_mesh.h"
 #include "tools/embed/length_form.h"
 #include "tools/embed/patch_frames.h"
+#include "tools/embed/quantized_layout.h"
 #include "tools/embed/separatrix_displacement.h"
 #include "tools/gen/generate.h"
 #include "tools/param/param.h"
@@ -98,13 +99,11 @@ TEST(EmbedSeparatrixDisplacement, FormsAgreeOnEveryFamily) {
     for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
       for (double alpha : {5.0, 35.0}) {
         const TMesh t = quantized(fam, w, alpha);
-        const PatchFrames f = build_patch_frames(t);
-        const CoarseQuadMesh cq = build_coarse_quad_mesh(t, f);
-        const BaseComplex bc = build_base_complex(cq);
-        for (const BaseSeparatrix& s : bc.separatrices) {
+        const QuantizedLayout l = build_quantized_layout(t);
+        for (const BaseSeparatrix& s : l.bc.separatrices) {
           if (s.kind != SeparatrixKind::interior) continue;
           SeparatrixDisplacement d;
-          ASSERT_NO_THROW(d = separatrix_displacement(t, f, cq, s, true));
+          ASSERT_NO_THROW(d = separatrix_displacement(t, l.frames, l.cq, s, true));
           EXPECT_LE(d.degrees(), alpha + 1e-9);
           const auto q = d.form.eval(quantized_lengths(t));
           EXPECT_EQ(q[0], static_cast<long>(s.halfedges.size()));
@@ -134,12 +133,13 @@ TEST(QuantizeSeparation, RowsForSeparatricesBeyondTheBound) {
   qo.separation = false;
   ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
   const IlpModel m = build_ilp(t, {}, "test");
-  const SeparationCheck none = separation_rows(t, m, 45, 1, 0);
+  const QuantizedLayout layout = build_quantized_layout(t);
+  const SeparationCheck none = separation_rows(t, layout, m, 45, 1, 0);
   EXPECT_TRUE(none.rows.empty());
   EXPECT_GT(none.separatrices, 0);
   const double tight = none.d_max / 2;
   ASSERT_GT(tight, 0) << "no separatrix deviates: the test needs a curved layout";
-  const SeparationCheck c = separation_rows(t, m, tight, 1, 7);
+  const SeparationCheck c = separation_rows(t, layout, m, tight, 1, 7);
   ASSERT_FALSE(c.rows.empty());
   EXPECT_EQ(c.rows[0].name.rfind("S7_n", 0), 0u) << c.rows[0].name;
   std::vector<long> x(m.vars.size(), 0);

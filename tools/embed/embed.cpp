@@ -14,6 +14,7 @@
 #include "tools/embed/base_complex.h"
 #include "tools/embed/coarse_quad_mesh.h"
 #include "tools/embed/patch_frames.h"
+#include "tools/embed/separatrix_displacement.h"
 
 namespace tmq::embed {
 namespace {
@@ -86,6 +87,15 @@ int corner_of(const SeamlessMesh& M, int f, int v) {
 
 EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptions& opt, EmbedStats* stats) {
   const auto t0 = Clock::now();
+  const QuantizedLayout layout = build_quantized_layout(t);
+  const double comb_ms = ms_since(t0);
+  EmbedResult r = embed_layout(t, layout, M, opt, stats);
+  if (stats) stats->combinatorial_ms = comb_ms;
+  return r;
+}
+
+EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& M, const EmbedOptions& opt,
+                         EmbedStats* stats) {
   if (t.mesh_faces != M.num_faces() || t.mesh_vertices != M.num_vertices())
     throw ParseError("the T-mesh was traced from a mesh with " + std::to_string(t.mesh_vertices) + " vertices and " +
                          std::to_string(t.mesh_faces) + " faces, not this one (" + std::to_string(M.num_vertices()) +
@@ -93,10 +103,9 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
                      M.mesh.source);
   const double alpha = opt.alpha > 0 ? opt.alpha : t.alpha;
   const double tan_alpha = tan_degrees(alpha);
-  const PatchFrames frames = build_patch_frames(t);
-  const CoarseQuadMesh cq = build_coarse_quad_mesh(t, frames);
-  const BaseComplex bc = build_base_complex(cq);
-  const double comb_ms = ms_since(t0);
+  const PatchFrames& frames = layout.frames;
+  const CoarseQuadMesh& cq = layout.cq;
+  const BaseComplex& bc = layout.bc;
   const auto t1 = Clock::now();
 
   const int S = static_cast<int>(bc.separatrices.size());
@@ -232,27 +241,24 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     ls.to = bc.vertex_node[sp.to];
     ls.arcs = bc.separatrix_arcs[s];
     if (sp.kind == SeparatrixKind::boundary) continue;
-    const int h1 = sp.halfedges.front(), hm = sp.halfedges.back();
+    const int h1 = sp.halfedges.front();
     auto sf = start_frame.find(h1);
     if (sf == start_frame.end()) fail(sep_name(s) + ": no T-mesh trace leaves its start in its direction");
     const Vec2 e = direction_vector(h1 % 4);
     Vec2 D = e;
     int target = -1;
     if (sp.kind == SeparatrixKind::interior) {
-      Transition T;
-      for (size_t i = 0; i + 1 < sp.halfedges.size(); ++i) T = T.then(cq.transition[CoarseQuadMesh::next(sp.halfedges[i])]);
-      const Vec2 pa = cq.singular_position[h1];
-      const Vec2 pb = cq.singular_position[CoarseQuadMesh::next(hm)];
-      D = T.inverse().apply(pb) - pa;
-      const double major = dot(D, e), minor = cross(e, D);
+      const SeparatrixDisplacement sd = separatrix_displacement(t, frames, cq, sp, false);
+      const double major = sd.exact.u, minor = sd.exact.v;
+      D = rotate(sd.exact, h1 % 4);
       ls.displacement = {major, minor};
       if ((!(major > 0) || !within_alpha(std::abs(minor), major, tan_alpha)))
-        throw SeparatrixError(sep_name(s) + " deviates " + format_double(std::atan2(std::abs(minor), major) * 180 / M_PI) +
+        throw SeparatrixError(sep_name(s) + " deviates " + format_double(sd.degrees()) +
                                   " degrees from the iso-lines, more than alpha = " + format_double(alpha) +
                                   " (parametric displacement " + format_double(major) + " along, " +
                                   format_double(minor) + " across)",
                               s);
-      ls.d = std::atan2(std::abs(minor), major) * 180 / M_PI;
+      ls.d = sd.degrees();
       target = t.nodes[cq.vertex_singular[sp.to]].vertex;
     } else {
       ls.displacement = {1, 0};
@@ -720,7 +726,6 @@ EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptio
     stats->crossings = crossings;
     stats->d_max = res.layout.d_max();
     stats->d_mean = res.layout.d_mean();
-    stats->combinatorial_ms = comb_ms;
     stats->embedding_ms = ms_since(t1);
   }
   return res;

@@ -12,6 +12,7 @@
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/embed/line_tracer.h"
+#include "tools/embed/quantized_layout.h"
 
 namespace tmq::embed {
 
@@ -54,5 +55,9 @@ struct SeparatrixError : AlgorithmError {
 // than at the layout's nodes.
 EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                          EmbedStats* stats = nullptr);
+// The same on a layout already built from t (build_quantized_layout); it does
+// not set stats->combinatorial_ms.
+EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh,
+                         const EmbedOptions& options, EmbedStats* stats = nullptr);
 
 }  // namespace tmq::embed

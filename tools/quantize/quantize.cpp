@@ -105,22 +105,25 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
   if (run.edited || !options.separation) return run;
   while (run.result.status == SolveStatus::optimal && run.report.ok()) {
     auto t2 = Clock::now();
-    SeparationCheck c;
+    embed::QuantizedLayout layout;
     try {
-      c = separation_rows(t, run.model, run.model.alpha, run.rounds + 1, static_cast<int>(run.separation_rows));
+      layout = embed::build_quantized_layout(t);
     } catch (const AlgorithmError& e) {
       run.separation_ms += ms_since(t2);
       run.layout_problem = e.what();
       break;
     }
+    SeparationCheck c =
+        separation_rows(t, layout, run.model, run.model.alpha, run.rounds + 1, static_cast<int>(run.separation_rows));
     run.d_max = c.d_max;
     if (c.rows.empty() && options.mesh) {
       try {
         embed::EmbedOptions eo;
         eo.alpha = run.model.alpha;
-        embed::embed_layout(t, *options.mesh, eo);
+        embed::embed_layout(t, layout, *options.mesh, eo);
       } catch (const embed::SeparatrixError& e) {
-        c.rows.push_back(embedding_row(t, run.model, e.separatrix, run.rounds + 1, static_cast<int>(run.separation_rows)));
+        c.rows.push_back(
+            embedding_row(t, layout, run.model, e.separatrix, run.rounds + 1, static_cast<int>(run.separation_rows)));
         ++run.embedding_rows;
       } catch (const AlgorithmError& e) {
         run.layout_problem = e.what();

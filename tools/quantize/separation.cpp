@@ -8,9 +8,6 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
-#include "tools/embed/base_complex.h"
-#include "tools/embed/coarse_quad_mesh.h"
-#include "tools/embed/patch_frames.h"
 #include "tools/embed/separatrix_displacement.h"
 
 namespace tmq {
@@ -57,11 +54,12 @@ std::string row_name(int index, const IlpRow& r) {
 
 }  // namespace
 
-SeparationCheck separation_rows(const TMesh& t, const IlpModel& m, double alpha, int round, int first_index) {
+SeparationCheck separation_rows(const TMesh& t, const embed::QuantizedLayout& layout, const IlpModel& m, double alpha,
+                                int round, int first_index) {
   using namespace tmq::embed;
-  const PatchFrames frames = build_patch_frames(t);
-  const CoarseQuadMesh cq = build_coarse_quad_mesh(t, frames);
-  const BaseComplex bc = build_base_complex(cq);
+  const PatchFrames& frames = layout.frames;
+  const CoarseQuadMesh& cq = layout.cq;
+  const BaseComplex& bc = layout.bc;
   const double tan_alpha = tan_degrees(alpha);
   SeparationCheck out;
   std::set<std::vector<std::pair<int, long>>> seen;
@@ -82,17 +80,17 @@ SeparationCheck separation_rows(const TMesh& t, const IlpModel& m, double alpha,
   return out;
 }
 
-IlpRow embedding_row(const TMesh& t, const IlpModel& m, int separatrix, int round, int index) {
+IlpRow embedding_row(const TMesh& t, const embed::QuantizedLayout& layout, const IlpModel& m, int separatrix, int round,
+                     int index) {
   using namespace tmq::embed;
-  const PatchFrames frames = build_patch_frames(t);
-  const CoarseQuadMesh cq = build_coarse_quad_mesh(t, frames);
-  const BaseComplex bc = build_base_complex(cq);
+  const BaseComplex& bc = layout.bc;
   if (separatrix < 0 || separatrix >= static_cast<int>(bc.separatrices.size()) ||
       bc.separatrices[separatrix].kind != SeparatrixKind::interior)
     throw AlgorithmError("tmq-embed named separatrix " + std::to_string(separatrix) +
                          ", which is no separatrix between two singularities of this layout: a bug, please report");
   std::set<std::vector<std::pair<int, long>>> seen;
-  IlpRow row = make_row(t, m, frames, cq, bc.separatrices[separatrix], "no straight segment in its homotopy class", seen);
+  IlpRow row = make_row(t, m, layout.frames, layout.cq, bc.separatrices[separatrix],
+                        "no straight segment in its homotopy class", seen);
   row.name = row_name(index, row);
   row.round = round;
   row.embedding = true;

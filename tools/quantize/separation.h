@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "formats/tmesh.h"
+#include "tools/embed/quantized_layout.h"
 #include "tools/quantize/ilp_builder.h"
 
 namespace tmq {
@@ -29,14 +30,16 @@ struct SeparationCheck {
 };
 
 // `quantized`: the T-mesh with the model's solution applied (consistent and
-// valid). Row names are S<k>_n<from>_n<to>, k counting on from `first_index`.
-// Throws AlgorithmError when the layout cannot be built or an offending
+// valid), `layout` built from it (embed::build_quantized_layout). Row names are S<k>_n<from>_n<to>, k counting on from `first_index`.
+// Throws AlgorithmError when an offending
 // separatrix's across-displacement does not depend on any variable.
-SeparationCheck separation_rows(const TMesh& quantized, const IlpModel& m, double alpha, int round, int first_index);
+SeparationCheck separation_rows(const TMesh& quantized, const embed::QuantizedLayout& layout, const IlpModel& m,
+                                double alpha, int round, int first_index);
 
 // The same kind of row for one separatrix (index into build_base_complex's
 // separatrices) that tmq-embed could not embed as a straight segment in its
 // homotopy class (embed::SeparatrixError); named S<index>_n<from>_n<to>.
-IlpRow embedding_row(const TMesh& quantized, const IlpModel& m, int separatrix, int round, int index);
+IlpRow embedding_row(const TMesh& quantized, const embed::QuantizedLayout& layout, const IlpModel& m, int separatrix,
+                     int round, int index);
 
 }  // namespace tmq
