@@ -110,54 +110,45 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
   }
   o << ";\n";
 
-  bool header = false;
-  for (const IlpRow& r : m.rows) {
-    if (r.kind != RowKind::consistency) continue;
-    if (!header) o << "\n/* Consistency (2): opposite patch sides where a side has more than one arc */\n";
-    header = true;
-    const TPatch& p = t.patches[r.patch];
-    const int k = r.pair;
-    o << "/* patch " << r.patch << " (W " << format_double(p.width) << " x H " << format_double(p.height) << "), sides "
-      << k << " (" << half_arcs(p.sides[k]) << ") and " << k + 2 << " (" << half_arcs(p.sides[k + 2]) << ") */\n";
-    o << r.name << ": ";
-    std::vector<std::string> terms;
-    for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));
-    write_terms(o, terms);
-    o << " = " << r.rhs << ";\n";
-  }
-  header = false;
-  for (const IlpRow& r : m.rows) {
-    if (r.kind == RowKind::consistency || r.kind == RowKind::separation) continue;
-    if (!header)
-      o << "\n/* Validity (3) and layout (4): one row per trace, its shortest candidate prefix must be >= 1 */\n";
-    header = true;
-    o << "/* " << trace_comment(r, t, m) << " */\n";
-    o << r.name << ": ";
-    std::vector<std::string> terms;
-    for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));
-    write_terms(o, terms);
-    o << " >= " << r.rhs << ";\n";
-  }
-
-  header = false;
-  for (const IlpRow& r : m.rows) {
-    if (r.kind != RowKind::separation) continue;
-    if (!header)
-      o << "\n/* Separation (tmq, formats/FORMATS.md): a separatrix of an earlier solution's layout joined two\n"
-        << "   singularities deviating more than alpha (or, with --mesh, without a straight segment in its\n"
-        << "   homotopy class); its quantized displacement across (a sum of arc\n"
-        << "   quantizations along its homotopy class) must be >= 1 in the direction of the exact one */\n";
-    header = true;
-    o << "/* round " << r.round << ": separatrix from node " << r.from_node << " to node " << r.to_node << ", exact "
-      << "displacement " << format_double(r.along) << " along, " << format_double(r.across) << " across ("
-      << degrees(std::abs(r.across), r.along) << " deg"
-      << (r.embedding ? "; no straight segment in its homotopy class on the mesh" : "") << ") */\n";
-    o << r.name << ": ";
-    std::vector<std::string> terms;
-    for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));
-    write_terms(o, terms);
-    o << " >= " << r.rhs << ";\n";
-  }
+  // One section per group of rows: a header comment once, then per row its
+  // provenance comment and "name: terms (= | >=) rhs;".
+  auto section = [&](auto in_section, const char* header, auto comment) {
+    bool first = true;
+    for (const IlpRow& r : m.rows) {
+      if (!in_section(r.kind)) continue;
+      if (first) o << header;
+      first = false;
+      o << "/* " << comment(r) << " */\n";
+      o << r.name << ": ";
+      std::vector<std::string> terms;
+      for (const IlpTerm& x : r.terms) terms.push_back(term(x.coef, m.vars[x.var].name));
+      write_terms(o, terms);
+      o << (r.equality ? " = " : " >= ") << r.rhs << ";\n";
+    }
+  };
+  section([](RowKind k) { return k == RowKind::consistency; },
+          "\n/* Consistency (2): opposite patch sides where a side has more than one arc */\n",
+          [&](const IlpRow& r) {
+            const TPatch& p = t.patches[r.patch];
+            const int k = r.pair;
+            return "patch " + std::to_string(r.patch) + " (W " + format_double(p.width) + " x H " +
+                   format_double(p.height) + "), sides " + std::to_string(k) + " (" + half_arcs(p.sides[k]) +
+                   ") and " + std::to_string(k + 2) + " (" + half_arcs(p.sides[k + 2]) + ")";
+          });
+  section([](RowKind k) { return k != RowKind::consistency && k != RowKind::separation; },
+          "\n/* Validity (3) and layout (4): one row per trace, its shortest candidate prefix must be >= 1 */\n",
+          [&](const IlpRow& r) { return trace_comment(r, t, m); });
+  section([](RowKind k) { return k == RowKind::separation; },
+          "\n/* Separation (tmq, formats/FORMATS.md): a separatrix of an earlier solution's layout joined two\n"
+          "   singularities deviating more than alpha (or, with --mesh, without a straight segment in its\n"
+          "   homotopy class); its quantized displacement across (a sum of arc\n"
+          "   quantizations along its homotopy class) must be >= 1 in the direction of the exact one */\n",
+          [&](const IlpRow& r) {
+            return "round " + std::to_string(r.round) + ": separatrix from node " + std::to_string(r.from_node) +
+                   " to node " + std::to_string(r.to_node) + ", exact displacement " + format_double(r.along) +
+                   " along, " + format_double(r.across) + " across (" + degrees(std::abs(r.across), r.along) + " deg" +
+                   (r.embedding ? "; no straight segment in its homotopy class on the mesh" : "") + ")";
+          });
 
   if (!m.vars.empty()) {
     o << "\n/* Variables: q_a<r> is the quantization of every arc of its class (r = its smallest arc id) */\n";
