@@ -230,6 +230,7 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
     for (const auto& side : L.patches[p].sides)
       for (const LayoutHalfArc& h : side) (h.forward ? left_patch : right_patch)[h.arc] = static_cast<int>(p);
   out.face_patch.assign(SF, -1);
+  out.patch_faces.assign(L.patches.size(), {});
   std::vector<int> region_of_patch(L.patches.size(), -1);
   int regions = 0;
   for (int f0 = 0; f0 < SF; ++f0) {
@@ -263,6 +264,8 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
     if (region_of_patch[patch] >= 0) fail("patch " + std::to_string(patch) + " falls apart into several regions on the surface");
     region_of_patch[patch] = regions++;
     for (int f : faces) out.face_patch[f] = patch;
+    std::sort(faces.begin(), faces.end());
+    out.patch_faces[patch] = std::move(faces);
   }
   for (size_t p = 0; p < L.patches.size(); ++p)
     if (region_of_patch[p] < 0) fail("patch " + std::to_string(p) + " has no region on the surface");

@@ -18,6 +18,7 @@ struct SplitMesh {
   TriMesh mesh;                        // positions (input vertices first, same ids) and faces, ccw
   std::vector<int> face_origin;        // per face: the input face it lies in
   std::vector<int> face_patch;         // per face: the layout patch
+  std::vector<std::vector<int>> patch_faces;   // per layout patch: its faces, ascending
   std::vector<std::vector<int>> arc_vertices;  // per layout arc: its vertices from `from` to `to`
   std::vector<int> node_vertex;        // per layout node: its vertex
 };

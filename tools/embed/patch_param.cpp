@@ -85,8 +85,7 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
     out.global.push_back(g);
     return id;
   };
-  for (size_t f = 0; f < S.mesh.faces.size(); ++f) {
-    if (S.face_patch[f] != patch) continue;
+  for (const int f : S.patch_faces[patch]) {
     const auto& fv = S.mesh.faces[f];
     out.tris.push_back({loc(fv[0]), loc(fv[1]), loc(fv[2])});
     out.tri_origin.push_back(S.face_origin[f]);
