@@ -134,7 +134,8 @@ stat_of() {
   done
   # At 15 degrees the paper's ILP alone has a separatrix passing a cone on the wrong
   # side of its straight segment: tmq-embed refuses it and points at --mesh.
-  tmq-quantize solve "$tmpdir/h15.tmesh" -o "$tmpdir/plain15.q.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/h15.tmesh" --max-rounds 0 --stats -o "$tmpdir/plain15.q.tmesh"
+  [[ "$stderr" == *"stats: separation_rounds 0"* && "$stderr" != *"separatrix_d_max"* ]] || fail "$stderr"
   run_tool 7 tmq-embed "$tmpdir/plain15.q.tmesh" "$m" -o "$tmpdir/plain15.layout"
   [[ "$stderr" == *"homotopy class"*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
   [[ ! -e "$tmpdir/plain15.layout" ]]

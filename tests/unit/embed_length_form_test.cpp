@@ -40,7 +40,7 @@ TMesh quantized(Family family, WidthMode widths, double alpha, bool separation =
   to.alpha = alpha;
   TMesh t = trace::build_tmesh(s, to);
   QuantizeOptions qo;
-  qo.separation = separation;
+  if (!separation) qo.max_rounds = 0;
   QuantizeRun run = run_quantize(t, "test", qo);
   EXPECT_TRUE(run.applied && run.report.ok());
   return t;
@@ -130,7 +130,7 @@ TEST(QuantizeSeparation, RowsForSeparatricesBeyondTheBound) {
   to.alpha = 35;
   TMesh t = trace::build_tmesh(s, to);
   QuantizeOptions qo;
-  qo.separation = false;
+  qo.max_rounds = 0;
   ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
   const IlpModel m = build_ilp(t, {}, "test");
   const QuantizedLayout layout = build_quantized_layout(t);

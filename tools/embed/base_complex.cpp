@@ -28,7 +28,7 @@ BaseComplex build_base_complex(const CoarseQuadMesh& m) {
   for (int v = 0; v < V; ++v) {
     if (!singular(v) || m.vertex_halfedge[v] < 0) continue;
     int h0 = m.vertex_halfedge[v];
-    for (int c = 0, h = h0; c < m.valence[v] + (m.on_boundary[v] ? 0 : 0) && h >= 0; ++c, h = m.rotate_ccw(h)) {
+    for (int c = 0, h = h0; c < m.valence[v] && h >= 0; ++c, h = m.rotate_ccw(h)) {
       if (b.halfedge_separatrix[h] >= 0) continue;
       BaseSeparatrix s;
       s.from = v;

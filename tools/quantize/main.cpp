@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
                       "the seamless mesh the T-mesh was traced from: also separate the ends of separatrices that "
                       "tmq-embed cannot embed as a straight segment in their homotopy class");
     int max_rounds = 50;
-    solve->add_option("--max-rounds", max_rounds, "at most this many separation rounds (default 50; 0: none)")
+    solve->add_option("--max-rounds", max_rounds, "at most this many separation rounds (default 50; 0: solve the paper's ILP only, the layout is not checked)")
         ->check(CLI::NonNegativeNumber);
     solve->add_flag("--stats", stats, "print sizes and timings on stderr");
 

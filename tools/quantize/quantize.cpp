@@ -102,7 +102,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
     return true;
   };
   if (!solve_once()) return run;
-  if (run.edited || !options.separation) return run;
+  if (run.edited || options.max_rounds == 0) return run;
   while (run.result.status == SolveStatus::optimal && run.report.ok()) {
     auto t2 = Clock::now();
     embed::QuantizedLayout layout;

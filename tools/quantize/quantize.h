@@ -28,8 +28,8 @@ struct QuantizeOptions {
   std::string cbc_program = "cbc";
   // Separation rounds (tools/quantize/separation.h): after a solve, rows for the
   // separatrices deviating more than alpha are added and the ILP solved again,
-  // at most max_rounds times. Not for a hand-edited LP.
-  bool separation = true;
+  // at most max_rounds times (0: the layout is not checked at all). Not for a
+  // hand-edited LP.
   int max_rounds = 50;
   // With the seamless mesh: after the deviation rounds, tmq-embed's layout
   // embedding is tried, and a separatrix without a straight segment in its
@@ -61,7 +61,7 @@ struct QuantizeRun {
 };
 
 // Quantizes t in place (t.arcs[].q) when the solver returns values (optimal or
-// suboptimal). Unless the LP is hand-edited or options.separation is off, the
+// suboptimal). Unless the LP is hand-edited or options.max_rounds is 0, the
 // separation rounds run after an optimal solve; run.model and run.lp_text are
 // then the final model with its separation rows. AlgorithmError when they do
 // not converge within options.max_rounds. `edited_lp`: if non-null, the LP text to solve instead of the
