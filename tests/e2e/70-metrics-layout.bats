@@ -150,7 +150,7 @@ close_to() {  # close_to A B TOL
   run_tool 0 tmq-gen icosa --n 3 --widths random --seed 1 -o m.obj
   tmq-trace --alpha 40 --stats m.obj -o m.tmesh 2> trace.stats
   tmq-quantize solve --stats m.tmesh -o q.tmesh 2> quantize.stats
-  tmq-embed --stats q.tmesh m.obj -o m.layout 2> embed.stats || skip "tmq-embed failed on the icosa: $(cat embed.stats)"
+  tmq-embed --stats q.tmesh m.obj -o m.layout 2> embed.stats || fail "tmq-embed failed on the icosa: $(cat embed.stats)"
   run_tool 0 tmq-metrics layout --json m.layout --stats trace.stats --stats quantize.stats -o r.json
   [[ $(json_value r.json 'd["all_pass"]') == true ]]
   [[ $(json_value r.json 'd["model"]') == m ]]
