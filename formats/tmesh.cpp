@@ -8,6 +8,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "formats/union_find.h"
 
 namespace tmq {
 
@@ -63,6 +64,17 @@ int half_arc_from(const TMesh& t, HalfArc h) {
 int half_arc_to(const TMesh& t, HalfArc h) {
   const TArc& a = t.arcs[h.arc];
   return h.forward ? a.to : a.from;
+}
+
+std::vector<int> arc_classes(const TMesh& t) {
+  const int A = static_cast<int>(t.arcs.size());
+  UnionFind<int> uf(A);
+  for (const TPatch& p : t.patches)
+    for (int k = 0; k < 2; ++k)
+      if (p.sides[k].size() == 1 && p.sides[k + 2].size() == 1) uf.unite(p.sides[k][0].arc, p.sides[k + 2][0].arc);
+  std::vector<int> root(A);
+  for (int a = 0; a < A; ++a) root[a] = uf.find(a);
+  return root;
 }
 
 std::vector<int> side_nodes(const TMesh& t, const TPatch& p, int s) {

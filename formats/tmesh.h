@@ -137,6 +137,12 @@ std::vector<int> side_nodes(const TMesh& t, const TPatch& p, int s);
 int half_arc_from(const TMesh& t, HalfArc h);
 int half_arc_to(const TMesh& t, HalfArc h);
 
+// The classes of arcs that consistency forces equal: arcs a and b are in one
+// class when a patch has a as the only arc of a side and b as the only arc of
+// the opposite side (transitively). Returns, per arc, the root of its class:
+// the smallest arc id in it (the ILP names its variable q_a<root>).
+std::vector<int> arc_classes(const TMesh& t);
+
 // tan(alpha) for alpha in degrees, exactly 1 for 45.
 double tan_degrees(double alpha);
 // The paper's angle test for a crossing with legs l_short (the trace that was

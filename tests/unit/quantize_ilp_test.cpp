@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "formats/errors.h"
@@ -134,6 +135,30 @@ TEST(QuantizeIlp, Strip2x1) {
   EXPECT_EQ(s.x, (std::vector<long>{1, 1, 1}));
   EXPECT_DOUBLE_EQ(s.result.objective, brute_force_optimum(m, 3));
   expect_baseline_feasible(t);
+}
+
+// arc_classes: opposite single-arc sides share a class, rooted at its smallest
+// arc; the ILP has one variable q_a<root> per class of non-zero length.
+TEST(QuantizeIlp, ArcClassesRootedAtSmallestArc) {
+  for (const TMesh& t : {test::strip_2x1(), test::cube_like(), test::tjunction(35).t}) {
+    const std::vector<int> c = arc_classes(t);
+    ASSERT_EQ(c.size(), t.arcs.size());
+    std::set<int> roots;
+    for (size_t a = 0; a < c.size(); ++a) {
+      EXPECT_LE(c[a], static_cast<int>(a));
+      EXPECT_EQ(c[c[a]], c[a]) << "arc " << a;
+      if (t.arcs[a].length > 0) roots.insert(c[a]);
+    }
+    for (const TPatch& p : t.patches)
+      for (int k = 0; k < 2; ++k)
+        if (p.sides[k].size() == 1 && p.sides[k + 2].size() == 1) {
+          EXPECT_EQ(c[p.sides[k][0].arc], c[p.sides[k + 2][0].arc]);
+        }
+    IlpModel m = build_ilp(t, {}, "classes");
+    ASSERT_EQ(m.vars.size(), roots.size());
+    size_t v = 0;
+    for (int r : roots) EXPECT_EQ(m.vars[v++].name, "q_a" + std::to_string(r));
+  }
 }
 
 TEST(QuantizeIlp, TwoConesRowsAt15Degrees) {

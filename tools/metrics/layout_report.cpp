@@ -11,7 +11,6 @@
 #include "formats/obj_io.h"
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
-#include "formats/union_find.h"
 #include "tools/metrics/json_text.h"
 
 namespace tmq {
@@ -37,14 +36,10 @@ double deviation_degrees(Vec2 d) {
 }
 
 int count_arc_classes(const TMesh& t) {
-  UnionFind<int> uf(static_cast<int>(t.arcs.size()));
-  for (const TPatch& p : t.patches)
-    for (int s = 0; s < 2; ++s)
-      if (p.sides[s].size() == 1 && p.sides[s + 2].size() == 1) uf.unite(p.sides[s][0].arc, p.sides[s + 2][0].arc);
+  const std::vector<int> class_of = arc_classes(t);
   int n = 0;
   // classes of parametric length 0 are no variables of the ILP (their q is 0)
-  for (size_t i = 0; i < t.arcs.size(); ++i)
-    n += uf.find(static_cast<int>(i)) == static_cast<int>(i) && t.arcs[i].length > 0;
+  for (size_t i = 0; i < t.arcs.size(); ++i) n += class_of[i] == static_cast<int>(i) && t.arcs[i].length > 0;
   return n;
 }
 

@@ -5,7 +5,6 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
-#include "formats/union_find.h"
 
 namespace tmq {
 
@@ -57,10 +56,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
   m.n_patches = static_cast<int>(t.patches.size());
 
   // Classes of arcs forced equal: patches whose opposite sides are single arcs.
-  UnionFind<int> uf(A);
-  for (const TPatch& p : t.patches)
-    for (int k = 0; k < 2; ++k)
-      if (p.sides[k].size() == 1 && p.sides[k + 2].size() == 1) uf.unite(p.sides[k][0].arc, p.sides[k + 2][0].arc);
+  const std::vector<int> class_of = arc_classes(t);
   m.var_of_arc.assign(A, -1);
   std::vector<int> var_of_root(A, -1);
   for (int a = 0; a < A; ++a) {
@@ -74,7 +70,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
       ++m.n_zero_length_arcs;
       continue;
     }
-    int r = uf.find(a);
+    const int r = class_of[a];
     if (var_of_root[r] < 0) {
       var_of_root[r] = static_cast<int>(m.vars.size());
       IlpVariable v;
