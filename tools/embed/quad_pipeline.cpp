@@ -2,19 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 #include <string>
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "formats/timing.h"
 #include "tools/embed/patch_param.h"
 
 namespace tmq::embed {
-namespace {
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-}  // namespace
-
 QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const QuadOptions& opt, QuadStats* stats) {
   QuadOutputs out;
   const Layout& L = E.layout;

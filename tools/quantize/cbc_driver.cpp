@@ -15,6 +15,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "formats/timing.h"
 #include "tools/quantize/solution_reader.h"
 
 extern char** environ;
@@ -22,8 +23,6 @@ extern char** environ;
 namespace tmq {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // A private temporary directory, removed with everything in it.
 struct TempDir {
@@ -90,7 +89,7 @@ SolveResult solve_mps_with_cbc(const std::string& mps_text, const std::vector<st
   args.push_back(sol);
   auto t0 = Clock::now();
   const int rc = run_program(args, log);
-  r.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  r.solve_ms = ms_since(t0);
   if (rc < 0)
     throw IoError("cannot run the CBC solver '" + cbc + "' (install Debian's coinor-cbc, or use --solver lp_solve)", cbc);
   if (rc != 0 || !std::filesystem::exists(sol))

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "formats/errors.h"
+#include "formats/timing.h"
 
 namespace tmq {
 
@@ -25,12 +26,6 @@ const char* to_string(SolveStatus s) {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 struct LpDeleter {
   void operator()(lprec* lp) const { delete_lp(lp); }
