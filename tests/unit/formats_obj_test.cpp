@@ -7,20 +7,12 @@
 #include "formats/obj_io.h"
 #include "formats/off_io.h"
 #include "formats/ply_io.h"
+#include "tests/unit/test_util.h"
 
 namespace tmq {
 namespace {
 
-template <class F>
-Error catch_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no tmq::Error thrown";
-  return Error(ExitCode::ok, "none");
-}
+using test::catch_error;
 
 TEST(ObjRead, CornerVariantsAndNegativeIndices) {
   const char* text =

@@ -7,6 +7,7 @@
 
 #include "formats/errors.h"
 #include "tests/unit/quantize_configs.h"
+#include "tests/unit/test_util.h"
 #include "tools/quantize/cbc_driver.h"
 #include "tools/quantize/ilp_builder.h"
 #include "tools/quantize/lp_solve_driver.h"
@@ -19,16 +20,7 @@
 namespace tmq {
 namespace {
 
-template <class F>
-Error catch_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no tmq::Error thrown";
-  return Error(ExitCode::ok, "none");
-}
+using test::catch_error;
 
 std::string lp_of(const TMesh& t, const IlpModel& m) {
   std::ostringstream o;
