@@ -85,6 +85,30 @@ bool parse_int(std::string_view t, long long& out) {
   return r.ec == std::errc() && r.ptr == e;
 }
 
+std::string_view trim_blanks(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+void split_fields(std::string_view s, std::string_view blanks, std::vector<std::string_view>& out) {
+  out.clear();
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && blanks.find(s[i]) != std::string_view::npos) ++i;
+    size_t j = i;
+    while (j < s.size() && blanks.find(s[j]) == std::string_view::npos) ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+}
+
+std::vector<std::string_view> split_fields(std::string_view s, std::string_view blanks) {
+  std::vector<std::string_view> out;
+  split_fields(s, blanks, out);
+  return out;
+}
+
 LineReader::LineReader(std::string text, std::string file_name)
     : text_(std::move(text)), file_(std::move(file_name)) {}
 
@@ -98,15 +122,7 @@ bool LineReader::next() {
     pos_ = end + 1;
     std::string_view body = line_;
     if (size_t h = body.find('#'); h != std::string_view::npos) body = body.substr(0, h);
-    tokens_.clear();
-    size_t i = 0;
-    while (i < body.size()) {
-      while (i < body.size() && (body[i] == ' ' || body[i] == '\t')) ++i;
-      size_t j = i;
-      while (j < body.size() && body[j] != ' ' && body[j] != '\t') ++j;
-      if (j > i) tokens_.push_back(body.substr(i, j - i));
-      i = j;
-    }
+    split_fields(body, " \t", tokens_);
     if (!tokens_.empty()) return true;
   }
   tokens_.clear();

@@ -30,6 +30,13 @@ std::string format_double(double x);
 bool parse_double(std::string_view token, double& out);
 bool parse_int(std::string_view token, long long& out);
 
+// `s` without leading and trailing blanks (space, tab, carriage return).
+std::string_view trim_blanks(std::string_view s);
+// The maximal runs of characters of `s` that are not in `blanks`, in order;
+// the second form reuses `out` (cleared first).
+std::vector<std::string_view> split_fields(std::string_view s, std::string_view blanks = " \t\r");
+void split_fields(std::string_view s, std::string_view blanks, std::vector<std::string_view>& out);
+
 // A line-oriented tokenizer: splits on blanks, strips '#' comments,
 // remembers the 1-based line number of the current line.
 class LineReader {

@@ -20,27 +20,6 @@ const char* to_string(SolutionFormat f) {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
-
-std::vector<std::string_view> split(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
-    size_t j = i;
-    while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\r') ++j;
-    if (j > i) out.push_back(s.substr(i, j - i));
-    i = j;
-  }
-  return out;
-}
-
 std::vector<std::string_view> lines_of(const std::string& text) {
   std::vector<std::string_view> out;
   size_t pos = 0;
@@ -76,7 +55,7 @@ void lp_solve_status(std::string_view line, const std::string& file, long no, So
     outcome(ExitCode::no_solution, "stopped before any feasible solution was found; allow more time");
   if (line == "Numerical failure encountered" || line == "The B&B routine failed" || line == "Out of memory")
     outcome(ExitCode::numerical, "no usable solution");
-  if (line == "Suboptimal solution" || starts_with(line, "The model is sub-optimal")) {
+  if (line == "Suboptimal solution" || line.starts_with("The model is sub-optimal")) {
     s.suboptimal = true;
     s.status = std::string(line);
   }
@@ -87,19 +66,19 @@ SolutionFile read_lp_solve(const std::vector<std::string_view>& lines, const std
   s.format = SolutionFormat::lp_solve;
   long last_block = -1;
   for (size_t i = 0; i < lines.size(); ++i) {
-    std::string_view l = trim(lines[i]);
+    std::string_view l = trim_blanks(lines[i]);
     if (l == "Actual values of the variables:") last_block = static_cast<long>(i);
   }
   // Status lines before the final block (or anywhere, when there is no block).
   for (size_t i = 0; i < lines.size(); ++i) {
     if (last_block >= 0 && static_cast<long>(i) > last_block) break;
-    lp_solve_status(trim(lines[i]), file, static_cast<long>(i) + 1, s);
+    lp_solve_status(trim_blanks(lines[i]), file, static_cast<long>(i) + 1, s);
   }
   for (size_t i = static_cast<size_t>(last_block) + 1; i < lines.size(); ++i) {
-    std::string_view l = trim(lines[i]);
-    if (l.empty() || starts_with(l, "Actual values of the constraints") || starts_with(l, "Dual value")) break;
+    std::string_view l = trim_blanks(lines[i]);
+    if (l.empty() || l.starts_with("Actual values of the constraints") || l.starts_with("Dual value")) break;
     const long no = static_cast<long>(i) + 1;
-    auto tok = split(l);
+    auto tok = split_fields(l);
     if (tok.size() != 2) fail(file, no, "expected 'name value' in lp_solve's variables block, found '" + std::string(l) + "'");
     NamedValue v{std::string(tok[0]), number(tok[1], file, no), no, false};
     // lp_solve prints values with %g: 6 significant digits, so an exponent
@@ -112,33 +91,33 @@ SolutionFile read_lp_solve(const std::vector<std::string_view>& lines, const std
 
 bool is_cbc_status(std::string_view l) {
   for (std::string_view p : {"Optimal", "Stopped", "Infeasible", "Integer infeasible", "Unbounded", "Timed out"})
-    if (starts_with(l, p) && l.find("objective value") != std::string_view::npos) return true;
-  return starts_with(l, "Infeasible") || starts_with(l, "Integer infeasible") || starts_with(l, "Unbounded");
+    if (l.starts_with(p) && l.find("objective value") != std::string_view::npos) return true;
+  return l.starts_with("Infeasible") || l.starts_with("Integer infeasible") || l.starts_with("Unbounded");
 }
 
 SolutionFile read_cbc(const std::vector<std::string_view>& lines, size_t first, const std::string& file) {
   SolutionFile s;
   s.format = SolutionFormat::cbc;
-  std::string_view status = trim(lines[first]);
+  std::string_view status = trim_blanks(lines[first]);
   s.status = std::string(status);
   const long no = static_cast<long>(first) + 1;
   auto outcome = [&](ExitCode code, const std::string& what) {
     throw Error(code, "CBC reports: \"" + s.status + "\" (line " + std::to_string(no) + "): " + what, file);
   };
-  if (starts_with(status, "Infeasible") || starts_with(status, "Integer infeasible"))
+  if (status.starts_with("Infeasible") || status.starts_with("Integer infeasible"))
     outcome(ExitCode::infeasible, "no quantization satisfies the rows; for an LP emitted from a valid T-mesh this "
                                   "cannot happen: check the hand-edited rows");
-  if (starts_with(status, "Unbounded")) outcome(ExitCode::unbounded, "the objective has no minimum");
-  if (!starts_with(status, "Optimal")) {
+  if (status.starts_with("Unbounded")) outcome(ExitCode::unbounded, "the objective has no minimum");
+  if (!status.starts_with("Optimal")) {
     if (status.find("objective value") == std::string_view::npos)
       outcome(ExitCode::no_solution, "stopped before any feasible solution was found");
     s.suboptimal = true;
   }
   for (size_t i = first + 1; i < lines.size(); ++i) {
-    std::string_view l = trim(lines[i]);
+    std::string_view l = trim_blanks(lines[i]);
     if (l.empty()) continue;
     const long n = static_cast<long>(i) + 1;
-    auto tok = split(l);
+    auto tok = split_fields(l);
     if (!tok.empty() && tok[0] == "**") tok.erase(tok.begin());  // CBC marks infeasible values
     long long idx;
     if (tok.size() != 4 || !parse_int(tok[0], idx))
@@ -168,10 +147,10 @@ SolutionFile read_solution(const std::string& text, const std::string& file) {
   auto lines = lines_of(text);
   bool lp_solve_like = false;
   for (std::string_view l : lines) {
-    std::string_view t = trim(l);
+    std::string_view t = trim_blanks(l);
     if (t == "Actual values of the variables:" || t == "This problem is infeasible" || t == "This problem is unbounded" ||
         t == "Timeout" || t == "Numerical failure encountered" || t == "The B&B routine failed" ||
-        starts_with(t, "Value of objective function:")) {
+        t.starts_with("Value of objective function:")) {
       lp_solve_like = true;
       break;
     }
@@ -182,7 +161,7 @@ SolutionFile read_solution(const std::string& text, const std::string& file) {
     return s;
   }
   for (size_t i = 0; i < lines.size(); ++i) {
-    std::string_view t = trim(lines[i]);
+    std::string_view t = trim_blanks(lines[i]);
     if (t.empty()) continue;
     if (is_cbc_status(t)) return read_cbc(lines, i, file);
     break;
