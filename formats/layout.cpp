@@ -1,7 +1,6 @@
 #include "formats/layout.h"
 
 #include <cmath>
-#include <optional>
 #include <ostream>
 
 #include "formats/errors.h"
@@ -52,9 +51,6 @@ void write_point(std::ostream& o, const SurfacePoint& p) {
   o << p.face << " " << D(p.bary[0]) << " " << D(p.bary[1]) << " " << D(p.bary[2]) << " " << D(p.x.x) << " "
     << D(p.x.y) << " " << D(p.x.z);
 }
-
-
-
 
 SurfacePoint read_point(const LineReader& r, size_t k, int faces) {
   SurfacePoint p;
@@ -182,23 +178,15 @@ void write_layout(std::ostream& o, const Layout& l) {
 Layout read_layout(const std::string& text, const std::string& file_name) {
   LineReader r(text, file_name);
   Layout l;
-  if (!r.next()) r.fail("empty file: not a layout");
-  if (r.tokens()[0] != "layout") r.fail("not a layout file (first line must be 'layout 1')");
-  r.expect_count(2);
-  if (r.integer(1) != 1) r.fail("unsupported layout version " + std::string(r.tokens()[1]) + " (this tmq reads version 1)");
-  auto header = [&](const char* kw, size_t n) {
-    if (!r.next()) r.fail("unexpected end of file, expected '" + std::string(kw) + "'");
-    r.expect_keyword(0, kw);
-    r.expect_count(n);
-  };
-  header("tmesh", 2);
+  read_magic_line(r, "layout", "layout");
+  next_keyword_line(r, "tmesh", 2);
   l.tmesh = std::string(r.tokens()[1]);
-  header("input", 2);
+  next_keyword_line(r, "input", 2);
   l.input = std::string(r.tokens()[1]);
-  header("mesh", 3);
+  next_keyword_line(r, "mesh", 3);
   l.mesh_vertices = static_cast<int>(r.integer(1));
   l.mesh_faces = static_cast<int>(r.integer(2));
-  header("alpha", 2);
+  next_keyword_line(r, "alpha", 2);
   l.alpha = r.real(1);
   if (!(l.alpha > 0 && l.alpha <= 45)) r.fail("alpha must be in (0, 45] degrees");
   const int F = l.mesh_faces;
@@ -209,10 +197,8 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
     next_record(r, i, "nodes");
     r.expect_count(11);
     LayoutNode& n = l.nodes[i];
-    auto k = parse_kind(r.tokens()[1], {LayoutNodeKind::cone, LayoutNodeKind::corner, LayoutNodeKind::crossing,
-                                        LayoutNodeKind::boundary});
-    if (!k) r.fail("unknown node kind '" + std::string(r.tokens()[1]) + "' (cone, corner, crossing, boundary)");
-    n.kind = *k;
+    n.kind = read_kind(r, 1, {LayoutNodeKind::cone, LayoutNodeKind::corner, LayoutNodeKind::crossing, LayoutNodeKind::boundary},
+                       "node kind");
     n.valence = static_cast<int>(r.integer(2));
     n.vertex = static_cast<int>(r.integer(3));
     if (n.vertex < -1 || (l.mesh_vertices > 0 && n.vertex >= l.mesh_vertices)) r.fail("vertex out of range");
@@ -224,9 +210,8 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
     next_record(r, i, "separatrices");
     r.expect_at_least(8);
     LayoutSeparatrix& s = l.separatrices[i];
-    auto k = parse_kind(r.tokens()[1], {SeparatrixKind::interior, SeparatrixKind::to_boundary, SeparatrixKind::boundary});
-    if (!k) r.fail("unknown separatrix kind '" + std::string(r.tokens()[1]) + "' (interior, to_boundary, boundary)");
-    s.kind = *k;
+    s.kind = read_kind(r, 1, {SeparatrixKind::interior, SeparatrixKind::to_boundary, SeparatrixKind::boundary},
+                       "separatrix kind");
     s.from = static_cast<int>(r.index(2, nn, "node"));
     s.to = static_cast<int>(r.index(3, nn, "node"));
     s.d = r.real(4);
@@ -276,9 +261,7 @@ Layout read_layout(const std::string& text, const std::string& file_name) {
     }
     if (k != r.tokens().size()) r.fail("extra fields after the fourth side");
   }
-  if (!r.next()) r.fail("missing 'end' line");
-  r.expect_keyword(0, "end");
-  if (r.next()) r.fail("content after 'end'");
+  read_end_line(r);
   try {
     check_layout(l);
   } catch (const AlgorithmError& e) {

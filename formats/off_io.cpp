@@ -45,12 +45,14 @@ TriMesh read_off(const std::string& text, const std::string& file_name) {
   if (in.tokens().size() < first + 2) in.fail("expected the counts \"#V #F #E\"");
   long long nv = in.integer(first), nf = in.integer(first + 1);
   if (nv < 0 || nf < 0) in.fail("negative element count");
+  // Advances to the record of element i of n; the file must not end before.
+  auto next_element = [&](long long i, long long n, const char* what) {
+    if (!in.next())
+      throw ParseError("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " " + what, file_name);
+  };
   m.positions.reserve(nv);
   for (long long i = 0; i < nv; ++i) {
-    if (!in.next())
-      throw ParseError("file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
-                           " vertices",
-                       file_name);
+    next_element(i, nv, "vertices");
     in.expect_at_least(3);
     m.positions.push_back({in.real(0), in.real(1), in.real(2)});
     for (size_t k = 3; k < in.tokens().size(); ++k) in.real(k);
@@ -58,10 +60,7 @@ TriMesh read_off(const std::string& text, const std::string& file_name) {
   m.faces.reserve(nf);
   m.face_line.reserve(nf);
   for (long long f = 0; f < nf; ++f) {
-    if (!in.next())
-      throw ParseError("file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
-                           " faces",
-                       file_name);
+    next_element(f, nf, "faces");
     long long n = in.integer(0);
     if (n != 3)
       throw TopologyError("not a triangle mesh: face " + std::to_string(f) + " has " +

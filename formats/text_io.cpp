@@ -173,10 +173,25 @@ void LineReader::expect_keyword(size_t i, std::string_view kw) const {
          (i < tokens_.size() ? ", found '" + std::string(tokens_[i]) + "'" : std::string()));
 }
 
-long read_section_count(LineReader& r, std::string_view keyword) {
-  if (!r.next()) r.fail("unexpected end of file, expected '" + std::string(keyword) + " <count>'");
-  r.expect_keyword(0, keyword);
+void read_magic_line(LineReader& r, std::string_view keyword, std::string_view what) {
+  const std::string kw(keyword), name(what);
+  if (!r.next()) r.fail("empty file: not a " + name);
+  if (r.tokens()[0] != keyword) r.fail("not a " + name + " file (first line must be '" + kw + " 1')");
   r.expect_count(2);
+  if (r.integer(1) != 1)
+    r.fail("unsupported " + name + " version " + std::string(r.tokens()[1]) + " (this tmq reads version 1)");
+}
+
+void next_keyword_line(LineReader& r, std::string_view keyword, size_t n_tokens, std::string_view eof_message) {
+  if (!r.next())
+    r.fail(eof_message.empty() ? "unexpected end of file, expected '" + std::string(keyword) + "'"
+                               : std::string(eof_message));
+  r.expect_keyword(0, keyword);
+  r.expect_count(n_tokens);
+}
+
+long read_section_count(LineReader& r, std::string_view keyword) {
+  next_keyword_line(r, keyword, 2, "unexpected end of file, expected '" + std::string(keyword) + " <count>'");
   long long n = r.integer(1);
   if (n < 0) r.fail("negative count");
   return static_cast<long>(n);
@@ -188,6 +203,12 @@ void next_record(LineReader& r, long index, std::string_view section) {
   if (id != index)
     r.fail("record index " + std::to_string(id) + " where " + std::to_string(index) + " was expected in section '" +
            std::string(section) + "'");
+}
+
+void read_end_line(LineReader& r) {
+  if (!r.next()) r.fail("missing 'end' line");
+  r.expect_keyword(0, "end");
+  if (r.next()) r.fail("content after 'end'");
 }
 
 }  // namespace tmq

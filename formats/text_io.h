@@ -67,16 +67,35 @@ class LineReader {
 };
 
 // Helpers shared by the sectioned formats (T-mesh, layout):
+// reads the first line "<keyword> 1" of a file of kind `what` (e.g. "tmesh",
+// "T-mesh"): fails on an empty file, another keyword or another version;
+void read_magic_line(LineReader& r, std::string_view keyword, std::string_view what);
+// advances to the line "<keyword> ..." of exactly n_tokens fields; at the end
+// of the file fails with eof_message (empty: "unexpected end of file, expected
+// '<keyword>'");
+void next_keyword_line(LineReader& r, std::string_view keyword, size_t n_tokens, std::string_view eof_message = {});
 // reads the line "<keyword> <count>" and returns the count (>= 0);
 long read_section_count(LineReader& r, std::string_view keyword);
-// advances to the next record of `section` and checks that it starts with `index`.
+// advances to the next record of `section` and checks that it starts with `index`;
 void next_record(LineReader& r, long index, std::string_view section);
-// the enumerator of `all` whose to_string() is `s`, if any.
+// reads the last line "end" and checks that nothing follows it;
+void read_end_line(LineReader& r);
+// the enumerator of `all` whose to_string() is `s`, if any;
 template <class T>
 std::optional<T> parse_kind(std::string_view s, std::initializer_list<T> all) {
   for (T k : all)
     if (s == to_string(k)) return k;
   return std::nullopt;
+}
+// the enumerator of `all` named by field i, else fails with "unknown <what>
+// '<field>' (<the names of all>)".
+template <class T>
+T read_kind(const LineReader& r, size_t i, std::initializer_list<T> all, std::string_view what) {
+  if (i >= r.tokens().size()) r.fail("expected a " + std::string(what) + " in field " + std::to_string(i + 1));
+  if (auto k = parse_kind(r.tokens()[i], all)) return *k;
+  std::string names;
+  for (T k : all) names += (names.empty() ? "" : ", ") + std::string(to_string(k));
+  r.fail("unknown " + std::string(what) + " '" + std::string(r.tokens()[i]) + "' (" + names + ")");
 }
 
 }  // namespace tmq

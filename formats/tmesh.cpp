@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <map>
-#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -259,32 +258,18 @@ void write_tmesh(std::ostream& o, const TMesh& t) {
   o << "end\n";
 }
 
-namespace {
-
-
-
-}  // namespace
-
 TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   LineReader r(text, file_name);
   TMesh t;
-  if (!r.next()) r.fail("empty file: not a T-mesh");
-  if (r.tokens()[0] != "tmesh") r.fail("not a T-mesh file (first line must be 'tmesh 1')");
-  r.expect_count(2);
-  if (r.integer(1) != 1) r.fail("unsupported T-mesh version " + std::string(r.tokens()[1]) + " (this tmq reads version 1)");
+  read_magic_line(r, "tmesh", "T-mesh");
   // header lines
-  if (!r.next()) r.fail("unexpected end of file");
-  r.expect_keyword(0, "input");
-  r.expect_count(2);
+  const char* eof = "unexpected end of file";
+  next_keyword_line(r, "input", 2, eof);
   t.input = std::string(r.tokens()[1]);
-  if (!r.next()) r.fail("unexpected end of file");
-  r.expect_keyword(0, "mesh");
-  r.expect_count(3);
+  next_keyword_line(r, "mesh", 3, eof);
   t.mesh_vertices = static_cast<int>(r.integer(1));
   t.mesh_faces = static_cast<int>(r.integer(2));
-  if (!r.next()) r.fail("unexpected end of file");
-  r.expect_keyword(0, "alpha");
-  r.expect_count(2);
+  next_keyword_line(r, "alpha", 2, eof);
   t.alpha = r.real(1);
   if (!(t.alpha > 0 && t.alpha <= 45)) r.fail("alpha must be in (0, 45] degrees");
 
@@ -296,9 +281,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     lines.node.push_back(r.line_number());
     r.expect_count(10);
     TNode& n = t.nodes[i];
-    auto k = parse_kind(r.tokens()[1], {NodeKind::cone, NodeKind::corner, NodeKind::crossing, NodeKind::tjunction});
-    if (!k) r.fail("unknown node kind '" + std::string(r.tokens()[1]) + "' (cone, corner, crossing, tjunction)");
-    n.kind = *k;
+    n.kind = read_kind(r, 1, {NodeKind::cone, NodeKind::corner, NodeKind::crossing, NodeKind::tjunction}, "node kind");
     n.valence = static_cast<int>(r.integer(2));
     n.vertex = static_cast<int>(r.integer(3));
     if (t.mesh_vertices > 0 && (n.vertex < -1 || n.vertex >= t.mesh_vertices)) r.fail("vertex out of range");
@@ -313,16 +296,12 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     lines.trace.push_back(r.line_number());
     r.expect_at_least(7);
     TTrace& tr = t.traces[i];
-    auto k = parse_kind(r.tokens()[1], {TraceKind::motorcycle, TraceKind::boundary, TraceKind::feature});
-    if (!k) r.fail("unknown trace kind '" + std::string(r.tokens()[1]) + "' (motorcycle, boundary, feature)");
-    tr.kind = *k;
+    tr.kind = read_kind(r, 1, {TraceKind::motorcycle, TraceKind::boundary, TraceKind::feature}, "trace kind");
     tr.origin = static_cast<int>(r.index(2, nn, "node"));
     tr.end = static_cast<int>(r.index(3, nn, "node"));
-    auto s = parse_kind(r.tokens()[4], {StopReason::criterion, StopReason::boundary, StopReason::singularity,
-                                             StopReason::cap, StopReason::extent});
-    if (!s)
-      r.fail("unknown stop reason '" + std::string(r.tokens()[4]) + "' (criterion, boundary, singularity, cap, extent)");
-    tr.stop = *s;
+    tr.stop = read_kind(r, 4, {StopReason::criterion, StopReason::boundary, StopReason::singularity, StopReason::cap,
+                               StopReason::extent},
+                        "stop reason");
     tr.length = r.real(5);
     long long na = r.integer(6);
     if (na < 1) r.fail("a trace has at least one arc");
@@ -400,9 +379,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     }
     if (k != r.tokens().size()) r.fail("extra fields after the fourth side");
   }
-  if (!r.next()) r.fail("missing 'end' line");
-  r.expect_keyword(0, "end");
-  if (r.next()) r.fail("content after 'end'");
+  read_end_line(r);
   check_tmesh(t, &lines, file_name);
   return t;
 }
