@@ -47,8 +47,7 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
   int f = start.halfedge / 3, c = start.halfedge % 3;
   Vec2 p0 = M.uv(3 * f + c);
   Vec2 p1 = p0 + start.direction;
-  const Vec2 dir = start.direction;  // rotated along with the charts below
-  Vec2 d = dir;
+  Vec2 d = start.direction;  // rotated along with the charts below
   auto move = [&](int h) {  // into the chart of face(twin h)
     const Transition& T = M.transition[h];
     p0 = T.apply(p0), p1 = T.apply(p1), d = T.apply_vector(d);
@@ -56,11 +55,13 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
   auto uvk = [&](int k) { return M.uv(3 * f + (k % 3)); };
   auto vert = [&](int k) { return M.mesh.faces[f][k % 3]; };
 
-  CurvePoint first;
-  first.kind = CurvePoint::Kind::vertex;
-  first.vertex = start.vertex;
-  first.at = corner_point(M, f, c);
-  out.points.push_back(first);
+  auto push_vertex_point = [&]() {  // the line is at corner c of face f
+    CurvePoint q;
+    q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
+    out.points.push_back(q);
+  };
+
+  push_vertex_point();
 
   enum { AT_VERTEX, FROM_VERTEX, FROM_EDGE } state = AT_VERTEX;
   int rotate = start.rotate;
@@ -91,24 +92,12 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
         const Vec2 e1 = uvk(c + 1) - uvk(c), e2 = uvk(c + 2) - uvk(c);
         const int o1 = sgn_cross(e1, d), o2 = sgn_cross(d, e2);
         const int h = 3 * f + c;
-        if (o1 == 0 && dot(e1, d) > 0) {  // along edge c -> c+1
-          CurveSegment s{f, true, c, (c + 1) % 3, p0, p1};
-          out.segments.push_back(s);
-          c = (c + 1) % 3;
-          CurvePoint q;
-          q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
-          out.points.push_back(q);
-          found = true;
-          state = AT_VERTEX;
-          break;
-        }
-        if (o2 == 0 && dot(e2, d) > 0 && twin[3 * f + (c + 2) % 3] < 0) {  // along a boundary edge c -> c+2
-          CurveSegment s{f, true, c, (c + 2) % 3, p0, p1};
-          out.segments.push_back(s);
-          c = (c + 2) % 3;
-          CurvePoint q;
-          q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
-          out.points.push_back(q);
+        const bool along_next = o1 == 0 && dot(e1, d) > 0;  // along edge c -> c+1
+        if (along_next || (o2 == 0 && dot(e2, d) > 0 && twin[3 * f + (c + 2) % 3] < 0)) {  // or boundary edge c -> c+2
+          const int to = (c + (along_next ? 1 : 2)) % 3;
+          out.segments.push_back(CurveSegment{f, true, c, to, p0, p1});
+          c = to;
+          push_vertex_point();
           found = true;
           state = AT_VERTEX;
           break;
@@ -170,9 +159,7 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
       out.segments.push_back(s);
       if (exit_vertex_corner >= 0) {
         c = exit_vertex_corner;
-        CurvePoint q;
-        q.kind = CurvePoint::Kind::vertex, q.vertex = vert(c), q.at = corner_point(M, f, c);
-        out.points.push_back(q);
+        push_vertex_point();
         state = AT_VERTEX;
         continue;
       }
