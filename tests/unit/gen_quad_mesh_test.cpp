@@ -84,6 +84,20 @@ TEST(GenQuadMesh, SubdivideTrianglesCounts) {
   EXPECT_EQ(t.euler_characteristic(), 1);
 }
 
+
+// A feature edge that is no edge of the mesh is refused by every split (the
+// triangle split used to give it made-up vertex indices instead).
+TEST(GenQuadMesh, SplitsRefuseAFeatureEdgeThatIsNoEdge) {
+  PolyMesh p;
+  p.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  p.faces = {{0, 1, 2}, {1, 3, 2}};
+  p.feature_edges = {{0, 3}};  // the other diagonal
+  EXPECT_THROW(subdivide_triangles(p, 3), AlgorithmError);
+  EXPECT_THROW(catmull_clark_split(p), AlgorithmError);
+  QuadMesh q = unit_square();
+  q.feature_edges = {{0, 2}};
+  EXPECT_THROW(subdivide_quads(q, 2), AlgorithmError);
+}
 TEST(GenQuadMesh, TopologyRefusesInconsistentOrientation) {
   QuadMesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}};

@@ -35,11 +35,35 @@ class EdgeVertices {
     auto it = id_.find(edge_key(std::min(a, b), std::max(a, b)));
     return it == id_.end() ? -1 : it->second;
   }
-  const std::vector<std::array<int, 2>>& ends() const { return ends_; }
+
+  // Splits every edge into n: appends its n-1 interior vertices (in edge
+  // order, i/n from its smaller end, i = 1..n-1) to `positions`, which holds
+  // the edges' end points.
+  void split(std::vector<Vec3>& positions, int n) {
+    n_ = n;
+    first_ = static_cast<int>(positions.size());
+    for (const auto& e : ends_)
+      for (int i = 1; i < n; ++i)
+        positions.push_back(lerp(positions[e[0]], positions[e[1]], static_cast<double>(i) / n));
+  }
+  // After split(): the vertex i steps (0..n) from a towards b on edge (a,b).
+  int point(int a, int b, int i) const {
+    if (i == 0) return a;
+    if (i == n_) return b;
+    const int s = a < b ? i : n_ - i;
+    return first_ + find(a, b) * (n_ - 1) + (s - 1);
+  }
+  // Throws AlgorithmError for a feature edge that is not one of the edges.
+  void check_features(const std::vector<std::array<int, 2>>& feature_edges) const {
+    for (const auto& fe : feature_edges)
+      if (find(fe[0], fe[1]) < 0)
+        throw AlgorithmError("feature edge " + edge_name(fe[0], fe[1]) + " is not a mesh edge");
+  }
 
  private:
   std::unordered_map<std::uint64_t, int> id_;
   std::vector<std::array<int, 2>> ends_;  // (min, max)
+  int n_ = 1, first_ = 0;
 };
 
 }  // namespace
@@ -151,20 +175,7 @@ QuadMesh subdivide_quads(const QuadMesh& mesh, int n) {
   EdgeVertices edges;
   for (const auto& q : mesh.quads)
     for (int k = 0; k < 4; ++k) edges.add(q[k], q[(k + 1) % 4]);
-  // edge e's interior vertices: first_edge_vertex + e*(n-1) + (i-1), i = 1..n-1
-  // steps from its smaller endpoint.
-  const int first_edge_vertex = mesh.num_vertices();
-  for (const auto& e : edges.ends())
-    for (int i = 1; i < n; ++i)
-      out.positions.push_back(lerp(mesh.positions[e[0]], mesh.positions[e[1]],
-                                   static_cast<double>(i) / n));
-  auto edge_point = [&](int a, int b, int i) {  // i steps from a towards b
-    if (i == 0) return a;
-    if (i == n) return b;
-    const int e = edges.find(a, b);
-    const int s = a < b ? i : n - i;
-    return first_edge_vertex + e * (n - 1) + (s - 1);
-  };
+  edges.split(out.positions, n);
   std::vector<int> grid((n + 1) * (n + 1));
   for (const auto& q : mesh.quads) {
     const int base = out.num_vertices();
@@ -177,10 +188,10 @@ QuadMesh subdivide_quads(const QuadMesh& mesh, int n) {
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i) {
         int v;
-        if (j == 0) v = edge_point(q[0], q[1], i);
-        else if (j == n) v = edge_point(q[3], q[2], i);
-        else if (i == 0) v = edge_point(q[0], q[3], j);
-        else if (i == n) v = edge_point(q[1], q[2], j);
+        if (j == 0) v = edges.point(q[0], q[1], i);
+        else if (j == n) v = edges.point(q[3], q[2], i);
+        else if (i == 0) v = edges.point(q[0], q[3], j);
+        else if (i == n) v = edges.point(q[1], q[2], j);
         else v = base + (j - 1) * (n - 1) + (i - 1);
         grid[j * (n + 1) + i] = v;
       }
@@ -189,12 +200,10 @@ QuadMesh subdivide_quads(const QuadMesh& mesh, int n) {
         out.quads.push_back({grid[j * (n + 1) + i], grid[j * (n + 1) + i + 1],
                              grid[(j + 1) * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i]});
   }
-  for (const auto& fe : mesh.feature_edges) {
-    if (edges.find(fe[0], fe[1]) < 0)
-      throw AlgorithmError("feature edge " + edge_name(fe[0], fe[1]) + " is not a mesh edge");
+  edges.check_features(mesh.feature_edges);
+  for (const auto& fe : mesh.feature_edges)
     for (int i = 0; i < n; ++i)
-      out.feature_edges.push_back({edge_point(fe[0], fe[1], i), edge_point(fe[0], fe[1], i + 1)});
-  }
+      out.feature_edges.push_back({edges.point(fe[0], fe[1], i), edges.point(fe[0], fe[1], i + 1)});
   return out;
 }
 
@@ -209,30 +218,27 @@ QuadMesh catmull_clark_split(const PolyMesh& mesh) {
                            std::to_string(p.size()) + " vertices");
     for (size_t k = 0; k < p.size(); ++k) edges.add(p[k], p[(k + 1) % p.size()]);
   }
-  const int first_edge_vertex = static_cast<int>(mesh.positions.size());
-  for (const auto& e : edges.ends())
-    out.positions.push_back(lerp(mesh.positions[e[0]], mesh.positions[e[1]], 0.5));
+  edges.split(out.positions, 2);  // the edge midpoints
+  const int first_face_vertex = static_cast<int>(out.positions.size());
   for (const auto& p : mesh.faces) {
     Vec3 c{};
     for (int v : p) c = c + mesh.positions[v];
     out.positions.push_back((1.0 / static_cast<double>(p.size())) * c);
   }
-  const int first_face_vertex = first_edge_vertex + static_cast<int>(edges.ends().size());
   for (size_t f = 0; f < mesh.faces.size(); ++f) {
     const auto& p = mesh.faces[f];
     const size_t k = p.size();
     for (size_t i = 0; i < k; ++i) {
-      const int next_mid = first_edge_vertex + edges.find(p[i], p[(i + 1) % k]);
-      const int prev_mid = first_edge_vertex + edges.find(p[(i + k - 1) % k], p[i]);
+      const int next_mid = edges.point(p[i], p[(i + 1) % k], 1);
+      const int prev_mid = edges.point(p[(i + k - 1) % k], p[i], 1);
       out.quads.push_back({p[i], next_mid, first_face_vertex + static_cast<int>(f), prev_mid});
     }
   }
+  edges.check_features(mesh.feature_edges);
   for (const auto& fe : mesh.feature_edges) {
-    const int e = edges.find(fe[0], fe[1]);
-    if (e < 0)
-      throw AlgorithmError("feature edge " + edge_name(fe[0], fe[1]) + " is not a mesh edge");
-    out.feature_edges.push_back({fe[0], first_edge_vertex + e});
-    out.feature_edges.push_back({first_edge_vertex + e, fe[1]});
+    const int mid = edges.point(fe[0], fe[1], 1);
+    out.feature_edges.push_back({fe[0], mid});
+    out.feature_edges.push_back({mid, fe[1]});
   }
   return out;
 }
@@ -248,18 +254,8 @@ PolyMesh subdivide_triangles(const PolyMesh& mesh, int f) {
   EdgeVertices edges;
   for (const auto& t : mesh.faces)
     for (int k = 0; k < 3; ++k) edges.add(t[k], t[(k + 1) % 3]);
-  const int first_edge_vertex = static_cast<int>(mesh.positions.size());
-  for (const auto& e : edges.ends())
-    for (int i = 1; i < f; ++i)
-      out.positions.push_back(lerp(mesh.positions[e[0]], mesh.positions[e[1]],
-                                   static_cast<double>(i) / f));
-  auto edge_point = [&](int a, int b, int i) {
-    if (i == 0) return a;
-    if (i == f) return b;
-    const int e = edges.find(a, b);
-    const int s = a < b ? i : f - i;
-    return first_edge_vertex + e * (f - 1) + (s - 1);
-  };
+  edges.check_features(mesh.feature_edges);
+  edges.split(out.positions, f);
   // Lattice point (i, j), i + j <= f: a + i/f (b - a) + j/f (c - a).
   std::vector<int> grid((f + 1) * (f + 1), -1);
   for (const auto& t : mesh.faces) {
@@ -267,9 +263,9 @@ PolyMesh subdivide_triangles(const PolyMesh& mesh, int f) {
     for (int j = 0; j <= f; ++j)
       for (int i = 0; i + j <= f; ++i) {
         int v;
-        if (j == 0) v = edge_point(t[0], t[1], i);
-        else if (i == 0) v = edge_point(t[0], t[2], j);
-        else if (i + j == f) v = edge_point(t[1], t[2], j);
+        if (j == 0) v = edges.point(t[0], t[1], i);
+        else if (i == 0) v = edges.point(t[0], t[2], j);
+        else if (i + j == f) v = edges.point(t[1], t[2], j);
         else {
           v = static_cast<int>(out.positions.size());
           const double s = static_cast<double>(i) / f, r = static_cast<double>(j) / f;
@@ -288,7 +284,7 @@ PolyMesh subdivide_triangles(const PolyMesh& mesh, int f) {
   }
   for (const auto& fe : mesh.feature_edges)
     for (int i = 0; i < f; ++i)
-      out.feature_edges.push_back({edge_point(fe[0], fe[1], i), edge_point(fe[0], fe[1], i + 1)});
+      out.feature_edges.push_back({edges.point(fe[0], fe[1], i), edges.point(fe[0], fe[1], i + 1)});
   return out;
 }
 
