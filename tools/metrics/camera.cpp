@@ -10,12 +10,10 @@
 
 namespace tmq {
 
-namespace {
 Vec3 normalized(Vec3 v) {
   const double n = norm(v);
   return n > 0 ? (1.0 / n) * v : v;
 }
-}  // namespace
 
 Vec3 parse_vector3(const std::string& text, const std::string& option) {
   double c[3];

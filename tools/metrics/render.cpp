@@ -9,13 +9,6 @@
 
 namespace tmq {
 
-namespace {
-Vec3 unit(Vec3 v) {
-  const double n = norm(v);
-  return n > 0 ? (1.0 / n) * v : v;
-}
-}  // namespace
-
 Rgb palette_colour(int i) {
   // Twelve light, well separated colours (patches), then variations of them.
   static const Rgb base[12] = {
@@ -168,13 +161,14 @@ Image render_scene(const Scene& sc, const RenderOptions& opt, RenderStats* stats
   std::vector<Vec3> fn(nt);
   for (size_t f = 0; f < nt; ++f) {
     const auto& t = sc.triangles[f];
-    fn[f] = unit(cross(sc.positions[t[1]] - sc.positions[t[0]], sc.positions[t[2]] - sc.positions[t[0]]));
+    fn[f] = normalized(cross(sc.positions[t[1]] - sc.positions[t[0]], sc.positions[t[2]] - sc.positions[t[0]]));
   }
   std::vector<std::vector<int>> vf(sc.positions.size());
   for (size_t f = 0; f < nt; ++f)
     for (int v : sc.triangles[f]) vf[v].push_back(static_cast<int>(f));
   const double cos_crease = std::cos(opt.crease_angle * M_PI / 180);
-  const Vec3 light = unit(cam.back + 0.35 * cam.up + 0.25 * cam.right);
+  const Vec3 light = normalized(cam.back + 0.35 * cam.up + 0.25 * cam.right);
+  const Vec3 half_way = normalized(light + cam.back);  // of the specular highlight
   for (size_t f = 0; f < nt; ++f) {
     const auto& t = sc.triangles[f];
     const Rgb base = sc.colour_regions           ? Rgb{1, 1, 1}
@@ -188,12 +182,11 @@ Image render_scene(const Scene& sc, const RenderOptions& opt, RenderStats* stats
         const double c = dot(fn[g], fn[f]);
         if (std::abs(c) >= cos_crease) n = n + (c >= 0 ? 1.0 : -1.0) * fn[g];
       }
-      n = unit(n);
+      n = normalized(n);
       if (norm(n) == 0) n = fn[f];
       const double diffuse = std::abs(dot(n, light));
       // Two-sided Lambert with a little ambient light; a faint specular highlight.
-      const Vec3 h = unit(light + cam.back);
-      const double spec = std::pow(std::abs(dot(n, h)), 40.0);
+      const double spec = std::pow(std::abs(dot(n, half_way)), 40.0);
       const double s = 0.32 + 0.68 * diffuse;
       sv[k].p = cam.project(sc.positions[t[k]]);
       sv[k].colour = s * base + (0.12 * spec) * Rgb{1, 1, 1};
