@@ -128,6 +128,15 @@ tmq::RenderOptions render_options(const ViewCli& v) {
   return ro;
 }
 
+// The mesh a layout or T-mesh names (`named`, as written by the tool that made
+// it): as given if it is a file, else next to `beside` if there is one there.
+std::string named_mesh_file(const std::string& named, const std::string& beside) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(named, ec)) return named;
+  const std::filesystem::path alt = std::filesystem::path(beside).parent_path() / named;
+  return std::filesystem::is_regular_file(alt, ec) ? alt.string() : named;
+}
+
 std::string base_name(const std::string& p) {
   const size_t s = p.find_last_of('/');
   return s == std::string::npos ? p : p.substr(s + 1);
@@ -310,12 +319,7 @@ int main(int argc, char** argv) {
       std::unique_ptr<tmq::TriMesh> surface;
       if (!rl_quads.empty()) quads = std::make_unique<tmq::PolygonMesh>(tmq::read_polygon_obj(tmq::read_text_file(rl_quads), rl_quads));
       else {
-        std::string in = rl_input.empty() ? layout.input : rl_input;
-        std::error_code ec;
-        if (rl_input.empty() && !std::filesystem::is_regular_file(in, ec)) {
-          const std::filesystem::path alt = std::filesystem::path(rl_path).parent_path() / in;
-          if (std::filesystem::is_regular_file(alt, ec)) in = alt.string();
-        }
+        const std::string in = rl_input.empty() ? named_mesh_file(layout.input, rl_path) : rl_input;
         tmq::MeshReadOptions mo;
         mo.weld = !rl_no_weld;
         surface = std::make_unique<tmq::TriMesh>(tmq::read_mesh_file(in, mo));
@@ -330,12 +334,7 @@ int main(int argc, char** argv) {
     if (rt->parsed()) {
       const tmq::RenderOptions ro = render_options(rt_view);
       const tmq::TMesh t = tmq::read_tmesh(tmq::read_text_file(rt_path), rt_path);
-      std::string in = rt_mesh.empty() ? t.input : rt_mesh;
-      std::error_code ec;
-      if (rt_mesh.empty() && !std::filesystem::is_regular_file(in, ec)) {
-        const std::filesystem::path alt = std::filesystem::path(rt_path).parent_path() / in;
-        if (std::filesystem::is_regular_file(alt, ec)) in = alt.string();
-      }
+      const std::string in = rt_mesh.empty() ? named_mesh_file(t.input, rt_path) : rt_mesh;
       if (in.empty() || in == "-")
         throw tmq::UsageError("the T-mesh was traced from stdin: give the seamless mesh as the second argument");
       tmq::MeshReadOptions mo;
