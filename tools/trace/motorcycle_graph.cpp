@@ -510,6 +510,21 @@ void Tracer::advance(int t) {
     double along = p[al] + lam * (q[al] - p[al]);
     m.traced = std::max(m.traced, along_sign(m.dir) * (along - m.origin[al]));
   }
+  // Where the trace meets its exit edge when that edge lies on the iso-line of a
+  // feature or boundary trace (direction d, origin O in this face's chart): the
+  // exact point, the distance along this trace and the one along the other.
+  struct EdgeMeet {
+    Vec2 x;
+    Sym l_self, l_other;
+  };
+  auto meet_exit_edge = [&](int d, Vec2 O) {
+    EdgeMeet r;
+    r.x[ca] = c;
+    r.x[const_axis(d)] = uv(exit)[const_axis(d)];
+    r.l_self = Sym{along_sign(m.dir) * (r.x[along_axis(m.dir)] - m.origin[along_axis(m.dir)])};
+    r.l_other = Sym{along_sign(d) * (r.x[along_axis(d)] - O[along_axis(d)]), t, along_sign(d) * ps};
+    return r;
+  };
   Segment s{t, f, m.origin, m.dir, exit, static_cast<int>(m.segs.size())};
   const int sid = static_cast<int>(segs_.size());
   segs_.push_back(s);
@@ -525,14 +540,10 @@ void Tracer::advance(int t) {
     fc.feature = fe_trace_[exit];
     fc.index = fe_index_[exit];
     fc.face = f;
-    const int df = fe_dir_[exit];
-    const Vec2 Of = fe_origin_[exit];
-    Vec2 x;
-    x[ca] = c;
-    x[const_axis(df)] = uv(exit)[const_axis(df)];
-    fc.x = x;
-    fc.lm = Sym{along_sign(m.dir) * (x[along_axis(m.dir)] - m.origin[along_axis(m.dir)])};
-    fc.lf = Sym{along_sign(df) * (x[along_axis(df)] - Of[along_axis(df)]), t, along_sign(df) * ps};
+    const EdgeMeet em = meet_exit_edge(fe_dir_[exit], fe_origin_[exit]);
+    fc.x = em.x;
+    fc.lm = em.l_self;
+    fc.lf = em.l_other;
     const int fid = static_cast<int>(fcross_.size());
     fcross_.push_back(fc);
     events_.push(Event{fc.lm, t, 2, fid});
@@ -548,15 +559,11 @@ void Tracer::advance(int t) {
     hit.side_index = he_side_index_[exit];
     hit.face = f;
     const BoundarySide& bs = sides_[hit.side];
-    const Vec2 Ob = bs.origin[hit.side_index];
-    const int db = bs.dir[hit.side_index];
     // the boundary edge is an iso-line perpendicular to the trace
-    Vec2 x;
-    x[ca] = c;
-    x[const_axis(db)] = uv(exit)[const_axis(db)];
-    hit.x = x;
-    hit.lm = Sym{along_sign(m.dir) * (x[along_axis(m.dir)] - m.origin[along_axis(m.dir)])};
-    hit.lb = Sym{along_sign(db) * (x[along_axis(db)] - Ob[along_axis(db)]), t, along_sign(db) * ps};
+    const EdgeMeet em = meet_exit_edge(bs.dir[hit.side_index], bs.origin[hit.side_index]);
+    hit.x = em.x;
+    hit.lm = em.l_self;
+    hit.lb = em.l_other;
     const int hid = static_cast<int>(hits_.size());
     hits_.push_back(hit);
     events_.push(Event{hit.lm, t, 1, hid});
@@ -935,18 +942,12 @@ TMesh Tracer::build(TraceStats* stats) {
       const int id = static_cast<int>(T.arcs.size());
       T.arcs.push_back(a);
       tr.arcs.push_back(id);
-      tr.length += a.length;
+      tr.length += a.length;  // in order: the exact sum check_tmesh recomputes
       slots[a.from].push_back({L[k].out_pos, {id, true}});
       slots[a.to].push_back({L[k + 1].in_pos, {id, false}});
     }
     for (size_t k = 1; k < L.size(); ++k)
       if (L[k].has_rec) tr.crossings.push_back(L[k].rec);
-  }
-  // the length check of check_tmesh requires the exact sum; recompute in order
-  for (auto& tr : T.traces) {
-    double s = 0;
-    for (int a : tr.arcs) s += T.arcs[a].length;
-    tr.length = s;
   }
   // rotation systems
   std::vector<int> total(T.nodes.size(), 4);
