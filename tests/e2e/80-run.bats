@@ -84,9 +84,13 @@ print(*struct.unpack(">II", d[16:24]))' "$1"
 
 @test "tmq-run: a stage that fails stops the run with its exit code" {
   cp "$REPO/tests/fixtures/mesh/folded-uv.obj" "$tmpdir/"
+  # files of an earlier run in the folder do not survive (they would pass for this run's)
+  mkdir -p "$tmpdir/f"
+  for f in model.tmesh model.lp solved.lp quantized.tmesh model.layout metrics.json; do echo stale >"$tmpdir/f/$f"; done
   run_tool 6 "$RUN" "$tmpdir/folded-uv.obj" -o "$tmpdir/f"
   [[ "$stderr" == *"input report"*"FAILED (exit 6)"* ]]
-  [[ -s "$tmpdir/f/log.txt" && ! -e "$tmpdir/f/model.tmesh" ]]
+  [[ -s "$tmpdir/f/log.txt" ]]
+  for f in model.tmesh model.lp solved.lp quantized.tmesh model.layout metrics.json; do [[ ! -e "$tmpdir/f/$f" ]]; done
 }
 
 @test "tmq-run: a plain mesh is parametrized with tmq-param first" {
