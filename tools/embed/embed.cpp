@@ -3,7 +3,6 @@
 #include <gmpxx.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <string>
@@ -11,6 +10,7 @@
 #include "formats/errors.h"
 #include "formats/predicates.h"
 #include "formats/text_io.h"
+#include "formats/timing.h"
 #include "tools/embed/base_complex.h"
 #include "tools/embed/coarse_quad_mesh.h"
 #include "tools/embed/patch_frames.h"
@@ -18,11 +18,6 @@
 
 namespace tmq::embed {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 [[noreturn]] void fail(const std::string& m) { throw AlgorithmError(m); }
 

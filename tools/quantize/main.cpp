@@ -2,7 +2,6 @@
 // emit it as an LP file, solve it with lp_solve, or apply a solution.
 #include <CLI/CLI.hpp>
 
-#include <chrono>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include "formats/seamless.h"
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
+#include "formats/timing.h"
 #include "formats/tmesh.h"
 #include "tools/quantize/apply.h"
 #include "tools/quantize/baseline.h"
@@ -69,10 +69,8 @@ const char* kFooter =
     "10 infeasible, 11 unbounded, 12 time limit hit without any solution, 13 numerical\n"
     "failure (see formats/FORMATS.md).";
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using tmq::Clock;
+using tmq::ms_since;
 
 std::string ms(double x) {
   char buf[32];

@@ -1,9 +1,9 @@
 #include "tools/quantize/quantize.h"
 
-#include <chrono>
 #include <sstream>
 
 #include "formats/text_io.h"
+#include "formats/timing.h"
 #include "tools/quantize/apply.h"
 #include "tools/quantize/baseline.h"
 #include "tools/quantize/cbc_driver.h"
@@ -16,12 +16,6 @@
 namespace tmq {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::string name_list(const std::vector<std::string>& names, size_t limit) {
   std::string s;
