@@ -121,7 +121,7 @@ print(*struct.unpack(">II", d[16:24]))' "$1"
     'for a in "$@"; do [[ $a == --quads-obj ]] && { echo "tmq-embed: error: quad 1 of patch 0 is inverted" >&2; exit 7; }; done' \
     "exec \"$TMQ_BIN/tmq-embed\" \"\$@\"" > "$tmpdir/bin/tmq-embed"
   chmod +x "$tmpdir/bin/tmq-embed"
-  "$tmpdir/bin/tmq-embed" --help | grep -q -- --quads-obj || skip "this tmq-embed writes no quad mesh"
+  "$tmpdir/bin/tmq-embed" --help | grep -q -- --quads-obj || fail "tmq-embed --help names no --quads-obj"
   tmq-gen icosa --n 3 --widths random --seed 1 -o "$tmpdir/icosa.obj"
   TMQ_BIN="$tmpdir/bin" run_tool 7 "$RUN" "$tmpdir/icosa.obj" --size 200x150 -o "$tmpdir/r"
   [[ "$stderr" == *"retrying tmq-embed without the quad mesh"* ]]
