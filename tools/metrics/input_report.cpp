@@ -92,12 +92,6 @@ std::string ids_text(const std::vector<int>& ids, size_t n) {
 }
 
 
-std::string json_histogram(const std::map<int, int>& h) {
-  std::string s = "{";
-  for (const auto& [k, n] : h) s += (s.size() > 1 ? ", " : "") + json_string(std::to_string(k)) + ": " + std::to_string(n);
-  return s + "}";
-}
-
 std::string json_ids(const std::vector<int>& ids) {
   std::string s = "[";
   for (size_t i = 0; i < ids.size(); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);

@@ -66,19 +66,6 @@ std::string hist_text(const std::map<K, int>& m) {
   return s.empty() ? "none" : s;
 }
 
-template <class K>
-std::string hist_json(const std::map<K, int>& m) {
-  std::string s = "{";
-  bool first = true;
-  for (const auto& [k, v] : m) {
-    if (!first) s += ", ";
-    first = false;
-    if constexpr (std::is_same_v<K, int>) s += "\"" + std::to_string(k) + "\": " + std::to_string(v);
-    else s += json_string(k) + ": " + std::to_string(v);
-  }
-  return s + "}";
-}
-
 }  // namespace
 
 void write_tmesh_report_text(std::ostream& o, const TMeshReport& r) {
@@ -121,11 +108,11 @@ void write_tmesh_report_json(std::ostream& o, const TMeshReport& r) {
   o << "  \"mesh_faces\": " << r.mesh_faces << ",\n";
   o << "  \"alpha\": " << format_double(r.alpha) << ",\n";
   o << "  \"nodes\": " << r.nodes << ",\n";
-  o << "  \"nodes_by_kind\": " << hist_json(r.nodes_by_kind) << ",\n";
-  o << "  \"cones_by_valence\": " << hist_json(r.cones_by_valence) << ",\n";
+  o << "  \"nodes_by_kind\": " << json_histogram(r.nodes_by_kind) << ",\n";
+  o << "  \"cones_by_valence\": " << json_histogram(r.cones_by_valence) << ",\n";
   o << "  \"traces\": " << r.traces << ",\n";
-  o << "  \"traces_by_kind\": " << hist_json(r.traces_by_kind) << ",\n";
-  o << "  \"motorcycle_stops\": " << hist_json(r.stops) << ",\n";
+  o << "  \"traces_by_kind\": " << json_histogram(r.traces_by_kind) << ",\n";
+  o << "  \"motorcycle_stops\": " << json_histogram(r.stops) << ",\n";
   o << "  \"crossing_records\": " << r.crossings << ",\n";
   o << "  \"arcs\": " << r.arcs << ",\n";
   o << "  \"zero_length_arcs\": " << r.zero_length_arcs << ",\n";
