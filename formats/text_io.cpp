@@ -92,12 +92,18 @@ std::string_view trim_blanks(std::string_view s) {
 }
 
 void split_fields(std::string_view s, std::string_view blanks, std::vector<std::string_view>& out) {
+  // a plain loop, not blanks.find: this is the inner loop of every reader
+  auto is_blank = [blanks](char c) {
+    for (char b : blanks)
+      if (c == b) return true;
+    return false;
+  };
   out.clear();
   size_t i = 0;
   while (i < s.size()) {
-    while (i < s.size() && blanks.find(s[i]) != std::string_view::npos) ++i;
+    while (i < s.size() && is_blank(s[i])) ++i;
     size_t j = i;
-    while (j < s.size() && blanks.find(s[j]) == std::string_view::npos) ++j;
+    while (j < s.size() && !is_blank(s[j])) ++j;
     if (j > i) out.push_back(s.substr(i, j - i));
     i = j;
   }
