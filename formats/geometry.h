@@ -30,6 +30,13 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+// v scaled to length 1 (v itself if it is zero).
+inline Vec3 normalized(Vec3 v) {
+  const double n = norm(v);
+  return n > 0 ? (1.0 / n) * v : v;
+}
+// The point at t on the segment a b: (1 - t) a + t b.
+inline Vec3 lerp(Vec3 a, Vec3 b, double t) { return (1.0 - t) * a + t * b; }
 inline double dot(Vec2 a, Vec2 b) { return a.u * b.u + a.v * b.v; }
 inline double cross(Vec2 a, Vec2 b) { return a.u * b.v - a.v * b.u; }
 inline double norm(Vec2 a) { return std::hypot(a.u, a.v); }

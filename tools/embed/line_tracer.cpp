@@ -14,8 +14,6 @@ constexpr Vec2 kOrigin{0, 0};
 int sgn_cross(Vec2 a, Vec2 b) { return orient2d(kOrigin, a, b); }
 double approx_side(Vec2 p0, Vec2 p1, Vec2 x) { return cross(p1 - p0, x - p0); }
 
-Vec3 lerp(Vec3 a, Vec3 b, double t) { return (1 - t) * a + t * b; }
-
 }  // namespace
 
 SurfacePoint corner_point(const SeamlessMesh& M, int f, int k) {

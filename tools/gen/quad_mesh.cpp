@@ -18,8 +18,6 @@ std::uint64_t edge_key(int a, int b) {
 
 std::string edge_name(int a, int b) { return std::to_string(a) + "-" + std::to_string(b); }
 
-Vec3 lerp(Vec3 a, Vec3 b, double t) { return (1.0 - t) * a + t * b; }
-
 // Undirected edges of a polygon list, numbered by first appearance; the n-1
 // (or 1) new vertices of each edge are allocated in that order.
 class EdgeVertices {

@@ -10,11 +10,6 @@
 
 namespace tmq {
 
-Vec3 normalized(Vec3 v) {
-  const double n = norm(v);
-  return n > 0 ? (1.0 / n) * v : v;
-}
-
 Vec3 parse_vector3(const std::string& text, const std::string& option) {
   double c[3];
   size_t start = 0;

@@ -23,9 +23,6 @@ struct ViewOptions {
 // two; each axis is signed to face the default view (0.55, 0.45, 1).
 Vec3 auto_view_direction(const std::vector<Vec3>& points);
 
-// v scaled to length 1 (v itself if it is zero).
-Vec3 normalized(Vec3 v);
-
 // "X,Y,Z" -> vector; throws UsageError (for --view / --up) if not three finite
 // numbers or all zero.
 Vec3 parse_vector3(const std::string& text, const std::string& option);
