@@ -266,3 +266,33 @@ TEST(QuantizeCbc, EditedLpIsForLpSolveOnly) {
 
 }  // namespace
 }  // namespace tmq
+
+namespace tmq {
+namespace {
+
+// `baseline` and `apply` as library calls: the baseline satisfies every row
+// and the check; applying its values as a plain solution file gives the same
+// quantization, and a file naming no variable is refused.
+TEST(QuantizeRuns, BaselineThenApplyItsValues) {
+  for (const TMesh& t0 : {test::two_cones(15).t, test::tjunction(15).t, test::cube_like(15)}) {
+    TMesh a = t0;
+    const BaselineRun b = run_baseline(a, "x", {});
+    EXPECT_TRUE(violated_rows(b.model, b.x).empty());
+    EXPECT_TRUE(check_quantization(a).ok());
+    std::string text;
+    for (size_t v = 0; v < b.model.vars.size(); ++v) text += b.model.vars[v].name + " " + std::to_string(b.x[v]) + "\n";
+    TMesh c = t0;
+    const ApplyRun r = run_apply(c, "x", {}, text, "base.sol");
+    EXPECT_EQ(r.solution.format, SolutionFormat::plain);
+    EXPECT_EQ(r.x, b.x);
+    EXPECT_TRUE(r.unknown.empty());
+    EXPECT_TRUE(r.violated_rows.empty());
+    EXPECT_TRUE(r.report.ok());
+    for (size_t i = 0; i < a.arcs.size(); ++i) EXPECT_EQ(a.arcs[i].q, c.arcs[i].q) << "arc " << i;
+    TMesh d = t0;
+    EXPECT_EQ(test::catch_error([&] { run_apply(d, "x", {}, "nothing 1\n", "bad.sol"); }).code(), ExitCode::parse);
+  }
+}
+
+}  // namespace
+}  // namespace tmq

@@ -16,12 +16,10 @@
 #include "formats/timing.h"
 #include "formats/tmesh.h"
 #include "tools/quantize/apply.h"
-#include "tools/quantize/baseline.h"
 #include "tools/quantize/ilp_builder.h"
 #include "tools/quantize/lp_writer.h"
 #include "tools/quantize/mps_writer.h"
 #include "tools/quantize/quantize.h"
-#include "tools/quantize/solution_reader.h"
 
 namespace {
 
@@ -223,45 +221,28 @@ int main(int argc, char** argv) {
     }
 
     if (*base) {
-      tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
-      auto t1 = Clock::now();
-      std::vector<int> forced_zero;
-      std::vector<long> x = tmq::baseline_quantization(m, &forced_zero);
-      const double base_ms = ms_since(t1);
-      const std::vector<int> bad = tmq::violated_rows(m, x);
-      if (!bad.empty())
-        throw tmq::AlgorithmError("the baseline violates row " + m.rows[bad[0]].name + " (and " +
-                                  std::to_string(bad.size() - 1) + " more): a bug, please report");
-      tmq::apply_quantization(t, m, x);
-      tmq::QuantizationReport rep = tmq::check_quantization(t);
-      if (!report_check(t, rep))
-        throw tmq::AlgorithmError("the baseline quantization fails the check (see above): a bug, please report");
+      const tmq::BaselineRun run = tmq::run_baseline(t, input, ilp);
       tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
       if (stats) {
-        model_stats(m);
-        stat("baseline_ms", ms(base_ms));
-        stat("baseline_forced_zero", std::to_string(forced_zero.size()));
-        stat("objective", tmq::format_double(tmq::objective_value(m, x)));
+        model_stats(run.model);
+        stat("baseline_ms", ms(run.baseline_ms));
+        stat("baseline_forced_zero", std::to_string(run.forced_zero.size()));
+        stat("objective", tmq::format_double(tmq::objective_value(run.model, run.x)));
       }
       return 0;
     }
 
     if (*apply) {
-      tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
-      const std::string text = tmq::read_text_file(solution);
-      tmq::SolutionFile sol = tmq::read_solution(text, solution);
-      std::vector<std::string> unknown;
-      std::vector<long> x = tmq::variable_values(m, sol.values, solution, &unknown, sol.omits_zeros);
-      warn_unknown(unknown, solution);
-      warn_violated(m, tmq::violated_rows(m, x));
-      tmq::apply_quantization(t, m, x);
-      tmq::QuantizationReport rep = tmq::check_quantization(t);
+      const tmq::ApplyRun run = tmq::run_apply(t, input, ilp, tmq::read_text_file(solution), solution);
+      warn_unknown(run.unknown, solution);
+      warn_violated(run.model, run.violated_rows);
+      const tmq::QuantizationReport& rep = run.report;
       const bool ok = report_check(t, rep);
       tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
       if (stats) {
-        model_stats(m);
-        stat("solution_format", tmq::to_string(sol.format));
-        stat("objective", tmq::format_double(tmq::objective_value(m, x)));
+        model_stats(run.model);
+        stat("solution_format", tmq::to_string(run.solution.format));
+        stat("objective", tmq::format_double(tmq::objective_value(run.model, run.x)));
       }
       if (!ok) {
         tmq::warn(kTool, "the quantization is " + std::string(rep.consistent() ? "" : "inconsistent") +
@@ -269,8 +250,9 @@ int main(int argc, char** argv) {
                              "; output written anyway (exit 8)");
         return static_cast<int>(tmq::ExitCode::flawed_output);
       }
-      if (sol.suboptimal) {
-        tmq::warn(kTool, "the solver reports a sub-optimal solution (\"" + sol.status + "\"); output written (exit 9)");
+      if (run.solution.suboptimal) {
+        tmq::warn(kTool, "the solver reports a sub-optimal solution (\"" + run.solution.status +
+                             "\"); output written (exit 9)");
         return static_cast<int>(tmq::ExitCode::suboptimal);
       }
       return 0;

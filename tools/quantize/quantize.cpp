@@ -143,6 +143,38 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
   return run;
 }
 
+ApplyRun run_apply(TMesh& t, const std::string& source_name, const IlpOptions& options,
+                   const std::string& solution_text, const std::string& solution_name) {
+  ApplyRun run;
+  run.model = build_ilp(t, options, source_name);
+  run.solution = read_solution(solution_text, solution_name);
+  run.x = variable_values(run.model, run.solution.values, solution_name, &run.unknown, run.solution.omits_zeros);
+  run.violated_rows = violated_rows(run.model, run.x);
+  apply_quantization(t, run.model, run.x);
+  run.report = check_quantization(t);
+  return run;
+}
+
+BaselineRun run_baseline(TMesh& t, const std::string& source_name, const IlpOptions& options) {
+  BaselineRun run;
+  run.model = build_ilp(t, options, source_name);
+  const auto t0 = Clock::now();
+  run.x = baseline_quantization(run.model, &run.forced_zero);
+  run.baseline_ms = ms_since(t0);
+  const std::vector<int> bad = violated_rows(run.model, run.x);
+  if (!bad.empty())
+    throw AlgorithmError("the baseline violates row " + run.model.rows[bad[0]].name + " (and " +
+                         std::to_string(bad.size() - 1) + " more): a bug, please report");
+  apply_quantization(t, run.model, run.x);
+  const QuantizationReport rep = check_quantization(t);
+  if (!rep.ok()) {
+    std::string defects;
+    for (const std::string& d : describe_defects(t, rep)) defects += "; " + d;
+    throw AlgorithmError("the baseline quantization fails the check" + defects + ": a bug, please report");
+  }
+  return run;
+}
+
 std::string describe_outcome(const QuantizeRun& run, double time_limit) {
   const SolveResult& r = run.result;
   const std::string limit = time_limit > 0 ? format_double(time_limit) + " s" : "no limit";

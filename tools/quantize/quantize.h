@@ -13,6 +13,7 @@
 #include "formats/tmesh.h"
 #include "tools/quantize/ilp_builder.h"
 #include "tools/quantize/lp_solve_driver.h"
+#include "tools/quantize/solution_reader.h"
 
 namespace tmq {
 
@@ -71,6 +72,31 @@ struct QuantizeRun {
 // variable, non-integral, negative).
 QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
                          const std::string* edited_lp = nullptr, const std::string& edited_name = {});
+
+// `apply`: the values of a solution computed elsewhere (lp_solve -S3/-S4
+// output, a CBC solution file or `name value` lines), applied to t in place.
+// ParseError for a file that is no solution of this model; a solution that
+// violates rows or gives a flawed quantization is applied anyway (see the fields).
+struct ApplyRun {
+  IlpModel model;
+  SolutionFile solution;
+  std::vector<long> x;                   // per variable
+  std::vector<std::string> unknown;      // names that are no variable of the model
+  std::vector<int> violated_rows;        // rows of the model x violates
+  QuantizationReport report;
+};
+ApplyRun run_apply(TMesh& t, const std::string& source_name, const IlpOptions& options,
+                   const std::string& solution_text, const std::string& solution_name);
+
+// `baseline`: the all-positive quantization of Section 5.1, applied to t in
+// place. AlgorithmError (a bug) when it violates a row or fails the check.
+struct BaselineRun {
+  IlpModel model;
+  std::vector<long> x;
+  std::vector<int> forced_zero;          // classes consistency forces to 0
+  double baseline_ms = 0;
+};
+BaselineRun run_baseline(TMesh& t, const std::string& source_name, const IlpOptions& options);
 
 // The exit code of a solver outcome (ok for optimal).
 ExitCode exit_code(SolveStatus s);
