@@ -146,6 +146,26 @@ stat_of() {
   cmp "$tmpdir/h15.q.tmesh" "$tmpdir/again15.q.tmesh" || fail "re-solving the written LP gives another quantization"
 }
 
+@test "embed: shared spherer at alpha 40: a patch corner made reflex by deviating separatrices is refused; solve --mesh separates them" {
+  require_tool tmq-quantize
+  require_shared_data seamless/spherer-param.obj
+  local m="$SHARED_DATA/seamless/spherer-param.obj"
+  tmq-trace --alpha 40 "$m" -o "$tmpdir/s40.tmesh"
+  # without --mesh the quantization keeps two separatrices that open a valence-3
+  # cone's patch corner to about 210 degrees on the surface (about 100 along the iso-lines)
+  run_tool 0 tmq-quantize solve "$tmpdir/s40.tmesh" -o "$tmpdir/plain40.q.tmesh"
+  run_tool 7 tmq-embed "$tmpdir/plain40.q.tmesh" "$m" -o "$tmpdir/plain40.layout"
+  [[ "$stderr" == *"the patch corner at cone node "*" degrees on the surface ("*" with both along their iso-lines): no convex quad fits there; separatrix "*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/plain40.layout" ]]
+  run_tool 0 tmq-quantize solve "$tmpdir/s40.tmesh" --mesh "$m" --write-lp "$tmpdir/s40.lp" --stats -o "$tmpdir/s40.q.tmesh"
+  local rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
+  ((rows >= 1)) || fail "$stderr"
+  grep -q 'it makes a patch corner reflex on the mesh' "$tmpdir/s40.lp" || fail "no provenance comment"
+  run_tool 0 tmq-embed "$tmpdir/s40.q.tmesh" "$m" -o "$tmpdir/s40.layout" --quads-obj "$tmpdir/s40-quads.obj" --stats
+  awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "an inverted quad: $stderr"
+  awk '$1 == "#" && $2 == "d_max" { exit !($3 <= 40) }' "$tmpdir/s40.layout" || fail "d_max above alpha"
+}
+
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {
   # Inflate the cube's zero-width strips (q = 1 on the length-0 arcs, 0 elsewhere):
   # neighbouring cones end up diagonal, 45 degrees off the iso-lines.

@@ -15,6 +15,7 @@
 #include "tools/embed/coarse_quad_mesh.h"
 #include "tools/embed/patch_frames.h"
 #include "tools/embed/separatrix_displacement.h"
+#include "tools/embed/vertex_wedges.h"
 
 namespace tmq::embed {
 namespace {
@@ -252,7 +253,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
                                   " degrees from the iso-lines, more than alpha = " + format_double(alpha) +
                                   " (parametric displacement " + format_double(major) + " along, " +
                                   format_double(minor) + " across)",
-                              s);
+                              {s}, "deviates more than alpha");
       ls.d = sd.degrees();
       target = t.nodes[cq.vertex_singular[sp.to]].vertex;
     } else {
@@ -312,15 +313,71 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
         }
         if (i + 1 < sp.halfedges.size()) T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
       }
-      const std::string hint =
-          "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again";
-      if (wrong.empty())
-        throw SeparatrixError(std::string(e.what()) + ": its straight segment is not in its homotopy class" + hint, s);
-      throw SeparatrixError(std::string(e.what()) + "; its straight segment passes cone node(s) " + wrong +
-                                " on the other side than the layout has them, so no straight segment is in its "
-                                "homotopy class" + hint,
-                            s);
+      const std::string why = wrong.empty() ? ": its straight segment is not in its homotopy class"
+                                            : "; its straight segment passes cone node(s) " + wrong +
+                                                  " on the other side than the layout has them, so no straight segment "
+                                                  "is in its homotopy class";
+      // One per call: separating its ends changes the quantization enough that others often
+      // embed then (rows for all of them at once made tmq-quantize's rounds diverge on the horse).
+      throw SeparatrixError(std::string(e.what()) + why +
+                                "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again",
+                            {s}, "no straight segment in its homotopy class on the mesh");
     }
+  }
+
+  // ---- convex patch corners at the cones and boundary corners: a wedge between two consecutive
+  // separatrices wider than 180 degrees on the surface fits no convex quad. When it would be narrower
+  // with the two along their iso-lines, the one whose deviation opens it more is to blame (the
+  // quantization can separate its ends); a reflex corner between iso-lines is the
+  // parametrization's own (the quad check reports it).
+  {
+    std::map<int, std::vector<CurveEnd>> ends;  // by singular mesh vertex
+    std::map<int, double> turn_of;               // separatrix -> turn from its direction to its iso-line
+    auto corner_uv = [&](int f, int k) { return M.uv(3 * f + k); };
+    for (int s = 0; s < S; ++s) {
+      const TracedLine& Lt = lines[s];
+      const SeparatrixKind kind = bc.separatrices[s].kind;
+      if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
+      const double turn = kind == SeparatrixKind::interior ? -std::atan2(lseps[s].displacement.v, lseps[s].displacement.u) : 0;
+      turn_of[s] = turn;
+      const CurveSegment& g0 = Lt.segments.front();
+      ends[Lt.points.front().vertex].push_back(
+          {s, g0.face, g0.along_edge ? corner_uv(g0.face, g0.to_corner) - corner_uv(g0.face, g0.from_corner) : g0.p1 - g0.p0,
+           turn});
+      if (kind != SeparatrixKind::interior) continue;
+      const CurveSegment& g1 = Lt.segments.back();
+      ends[Lt.points.back().vertex].push_back(
+          {s, g1.face, g1.along_edge ? corner_uv(g1.face, g1.from_corner) - corner_uv(g1.face, g1.to_corner) : g1.p0 - g1.p1,
+           turn});
+    }
+    std::vector<int> blamed;
+    std::string first;
+    int reflex = 0;
+    for (const auto& [v, e] : ends) {
+      for (const VertexWedge& w : vertex_wedges(M, v, e)) {
+        if (w.surface < 180 || !(w.turned_surface < 180)) continue;
+        // how much each end's deviation opens the wedge
+        const double open_from = w.from >= 0 ? turn_of[w.from] : 0, open_to = w.to >= 0 ? -turn_of[w.to] : 0;
+        const int pick = open_from >= open_to ? w.from : w.to;
+        if (pick < 0 || std::max(open_from, open_to) <= 0) continue;
+        ++reflex;
+        if (std::find(blamed.begin(), blamed.end(), pick) == blamed.end()) blamed.push_back(pick);
+        if (first.empty()) {
+          auto side = [&](int id) { return id < 0 ? std::string("the boundary") : "separatrix " + std::to_string(id); };
+          auto deg1 = [](double x) { return format_double(std::round(x * 10) / 10); };
+          const int n = t.nodes[cq.vertex_singular[bc.separatrices[pick].from]].vertex == v ? lseps[pick].from : lseps[pick].to;
+          first = "the patch corner at " + node_name(n) + " (mesh vertex " + std::to_string(v) + ") between " +
+                  side(w.from) + " and " + side(w.to) + " spans " + deg1(w.surface) + " degrees on the surface (" +
+                  deg1(w.chart) + " in the parametrization; " + deg1(w.turned_surface) +
+                  " with both along their iso-lines): no convex quad fits there; " + sep_name(pick) + " deviates " +
+                  format_double(lseps[pick].d) + " degrees";
+        }
+      }
+    }
+    if (!blamed.empty())
+      throw SeparatrixError(first + (reflex > 1 ? " (and " + std::to_string(reflex - 1) + " more such corners)" : std::string()) +
+                                "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again",
+                            blamed, "it makes a patch corner reflex on the mesh");
   }
 
   // ---- meetings of the traced separatrices

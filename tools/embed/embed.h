@@ -6,6 +6,7 @@
 // checked against the combinatorial layout -> the Layout (formats/layout.h).
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "formats/layout.h"
@@ -39,20 +40,27 @@ struct EmbedResult {
   std::vector<ArcCurve> arc_curves;    // per layout arc
 };
 
-// A separatrix between two singularities that has no straight segment in its
-// homotopy class (or deviates more than alpha): `separatrix` indexes the
-// separatrices of build_base_complex on the same T-mesh. tmq-quantize solve
-// --mesh separates its ends and solves again (tools/quantize/separation.h).
+// Separatrices between two singularities that tmq-embed cannot embed: one
+// that has no straight segment in its homotopy class, or those that make a
+// patch corner at a cone or boundary corner reflex on the surface (wider than
+// 180 degrees: no convex quad fits there), each time the one of the corner's
+// two separatrices that deviates more. `separatrices` index the separatrices
+// of build_base_complex on the same T-mesh; `reason` says which case, in a
+// few words. tmq-quantize solve --mesh separates their ends and solves again
+// (tools/quantize/separation.h).
 struct SeparatrixError : AlgorithmError {
-  int separatrix = -1;
-  SeparatrixError(const std::string& what, int s) : AlgorithmError(what), separatrix(s) {}
+  std::vector<int> separatrices;
+  std::string reason;
+  SeparatrixError(const std::string& what, std::vector<int> s, std::string why)
+      : AlgorithmError(what), separatrices(std::move(s)), reason(std::move(why)) {}
 };
 
-// Throws SeparatrixError for such a separatrix, AlgorithmError naming the element when another check fails: the coarse quad
-// mesh is not a valid quad mesh whose irregular vertices are exactly the cones
-// and corners, a patch is not four-sided, a separatrix deviates more than alpha
-// or cannot be embedded straight, or the embedded separatrices meet elsewhere
-// than at the layout's nodes.
+// Throws SeparatrixError for such separatrices, AlgorithmError naming the
+// element when another check fails: the coarse quad mesh is not a valid quad
+// mesh whose irregular vertices are exactly the cones and corners, a patch is
+// not four-sided, a separatrix deviates more than alpha or cannot be embedded
+// straight, or the embedded separatrices meet elsewhere than at the layout's
+// nodes.
 EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                          EmbedStats* stats = nullptr);
 // The same on a layout already built from t (build_quantized_layout); it does

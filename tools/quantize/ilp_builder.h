@@ -58,7 +58,8 @@ struct IlpRow {
   int from_node = -1, to_node = -1;
   double along = 0, across = 0;
   int round = 0;
-  bool embedding = false;  // added because tmq-embed had no straight segment for it (else: deviation)
+  bool embedding = false;  // added because tmq-embed could not embed it (else: deviation)
+  std::string note;        // embedding rows: why (embed::SeparatrixError::reason), for the LP comment
 };
 
 struct IlpVariable {

@@ -140,14 +140,15 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
           [&](const IlpRow& r) { return trace_comment(r, t, m); });
   section([](RowKind k) { return k == RowKind::separation; },
           "\n/* Separation (tmq, formats/FORMATS.md): a separatrix of an earlier solution's layout joined two\n"
-          "   singularities deviating more than alpha (or, with --mesh, without a straight segment in its\n"
-          "   homotopy class); its quantized displacement across (a sum of arc\n"
-          "   quantizations along its homotopy class) must be >= 1 in the direction of the exact one */\n",
+          "   singularities deviating more than alpha (or, with --mesh, that could not be embedded: without a\n"
+          "   straight segment in its homotopy class, or making a patch corner reflex on the mesh); its\n"
+          "   quantized displacement across (a sum of arc quantizations along its homotopy class) must be\n"
+          "   >= 1 in the direction of the exact one */\n",
           [&](const IlpRow& r) {
             return "round " + std::to_string(r.round) + ": separatrix from node " + std::to_string(r.from_node) +
                    " to node " + std::to_string(r.to_node) + ", exact displacement " + format_double(r.along) +
                    " along, " + format_double(r.across) + " across (" + degrees(std::abs(r.across), r.along) + " deg" +
-                   (r.embedding ? "; no straight segment in its homotopy class on the mesh" : "") + ")";
+                   (r.embedding ? "; " + r.note : std::string()) + ")";
           });
 
   if (!m.vars.empty()) {

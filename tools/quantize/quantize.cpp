@@ -116,9 +116,10 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
         eo.alpha = run.model.alpha;
         embed::embed_layout(t, layout, *options.mesh, eo);
       } catch (const embed::SeparatrixError& e) {
-        c.rows.push_back(
-            embedding_row(t, layout, run.model, e.separatrix, run.rounds + 1, static_cast<int>(run.separation_rows)));
-        ++run.embedding_rows;
+        c.rows = embedding_rows(t, layout, run.model, e.separatrices, e.reason, run.rounds + 1,
+                                static_cast<int>(run.separation_rows));
+        run.embedding_rows += static_cast<long>(c.rows.size());
+        if (c.rows.empty()) run.layout_problem = e.what();
       } catch (const AlgorithmError& e) {
         run.layout_problem = e.what();
       }

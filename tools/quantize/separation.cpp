@@ -80,21 +80,27 @@ SeparationCheck separation_rows(const TMesh& t, const embed::QuantizedLayout& la
   return out;
 }
 
-IlpRow embedding_row(const TMesh& t, const embed::QuantizedLayout& layout, const IlpModel& m, int separatrix, int round,
-                     int index) {
+std::vector<IlpRow> embedding_rows(const TMesh& t, const embed::QuantizedLayout& layout, const IlpModel& m,
+                                   const std::vector<int>& separatrices, const std::string& reason, int round,
+                                   int first_index) {
   using namespace tmq::embed;
   const BaseComplex& bc = layout.bc;
-  if (separatrix < 0 || separatrix >= static_cast<int>(bc.separatrices.size()) ||
-      bc.separatrices[separatrix].kind != SeparatrixKind::interior)
-    throw AlgorithmError("tmq-embed named separatrix " + std::to_string(separatrix) +
-                         ", which is no separatrix between two singularities of this layout: a bug, please report");
   std::set<std::vector<std::pair<int, long>>> seen;
-  IlpRow row = make_row(t, m, layout.frames, layout.cq, bc.separatrices[separatrix],
-                        "no straight segment in its homotopy class", seen);
-  row.name = row_name(index, row);
-  row.round = round;
-  row.embedding = true;
-  return row;
+  std::vector<IlpRow> out;
+  for (int separatrix : separatrices) {
+    if (separatrix < 0 || separatrix >= static_cast<int>(bc.separatrices.size()) ||
+        bc.separatrices[separatrix].kind != SeparatrixKind::interior)
+      throw AlgorithmError("tmq-embed named separatrix " + std::to_string(separatrix) +
+                           ", which is no separatrix between two singularities of this layout: a bug, please report");
+    IlpRow row = make_row(t, m, layout.frames, layout.cq, bc.separatrices[separatrix], reason, seen);
+    if (row.terms.empty()) continue;
+    row.name = row_name(first_index + static_cast<int>(out.size()), row);
+    row.round = round;
+    row.embedding = true;
+    row.note = reason;
+    out.push_back(std::move(row));
+  }
+  return out;
 }
 
 }  // namespace tmq

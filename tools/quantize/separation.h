@@ -15,6 +15,7 @@
 // so that separatrix cannot form again. Solving again with the added rows is
 // repeated until none deviates (QuantizeOptions::max_rounds).
 #pragma once
+#include <string>
 #include <vector>
 
 #include "formats/tmesh.h"
@@ -36,10 +37,13 @@ struct SeparationCheck {
 SeparationCheck separation_rows(const TMesh& quantized, const embed::QuantizedLayout& layout, const IlpModel& m,
                                 double alpha, int round, int first_index);
 
-// The same kind of row for one separatrix (index into build_base_complex's
-// separatrices) that tmq-embed could not embed as a straight segment in its
-// homotopy class (embed::SeparatrixError); named S<index>_n<from>_n<to>.
-IlpRow embedding_row(const TMesh& quantized, const embed::QuantizedLayout& layout, const IlpModel& m, int separatrix,
-                     int round, int index);
+// The same kind of rows for separatrices (indices into build_base_complex's
+// separatrices) that tmq-embed could not embed (embed::SeparatrixError: no
+// straight segment in the homotopy class, or a reflex patch corner on the
+// mesh); `reason` goes into the rows' comments. Named S<k>_n<from>_n<to>, k
+// counting on from `first_index`; rows with equal terms once.
+std::vector<IlpRow> embedding_rows(const TMesh& quantized, const embed::QuantizedLayout& layout, const IlpModel& m,
+                                   const std::vector<int>& separatrices, const std::string& reason, int round,
+                                   int first_index);
 
 }  // namespace tmq

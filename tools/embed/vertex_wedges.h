@@ -1,0 +1,44 @@
+// The angles of the patch corners at a singular vertex of the layout: the
+// wedges between consecutive curves leaving a mesh vertex, measured on the
+// surface (3D, through each triangle's linear map) and in the parametrization
+// (the charts). A patch corner wider than 180 degrees on the surface is
+// reflex: no convex quad fits there, whatever map the patch gets.
+#pragma once
+#include <vector>
+
+#include "formats/geometry.h"
+#include "formats/seamless.h"
+
+namespace tmq::embed {
+
+// A curve leaving the vertex: into `face` (a face at the vertex) along
+// `direction` (in that face's chart, inside the face's corner or along one of
+// its two edges there). `turn` (radians, counter-clockwise in the charts) is
+// a second direction for the same curve, measured from this one around the
+// vertex: for a separatrix, minus its deviation gives its iso-line. `id` is
+// the caller's name for the curve.
+struct CurveEnd {
+  int id = -1;
+  int face = -1;
+  Vec2 direction;
+  double turn = 0;
+};
+
+// The wedge from curve end `from` counter-clockwise to `to` (ids of CurveEnd,
+// -1 for the mesh boundary at a boundary vertex), in degrees: between the
+// directions, and between the turned directions (`turned_*`).
+struct VertexWedge {
+  int from = -1, to = -1;
+  double surface = 0, chart = 0;
+  double turned_surface = 0, turned_chart = 0;
+};
+
+// All wedges around vertex v between the given ends (ordered by their
+// directions), counter-clockwise: at an interior vertex one per end
+// (cyclically), at a boundary vertex also from the boundary to the first end
+// and from the last end to the boundary, unless that wedge is empty (an end
+// along the boundary). Turned directions are clamped to the fan of a boundary
+// vertex. Throws AlgorithmError when an end's face is not at v.
+std::vector<VertexWedge> vertex_wedges(const SeamlessMesh& mesh, int v, const std::vector<CurveEnd>& ends);
+
+}  // namespace tmq::embed
