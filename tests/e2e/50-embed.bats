@@ -126,8 +126,9 @@ stat_of() {
     tmq-trace --alpha $a "$m" -o "$tmpdir/h$a.tmesh"
     run_tool 0 tmq-quantize solve "$tmpdir/h$a.tmesh" --mesh "$m" --write-lp "$tmpdir/h$a.lp" --stats -o "$tmpdir/h$a.q.tmesh"
     [[ "$stderr" == *"stats: separation_rounds "* ]] || fail "$stderr"
-    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" -o "$tmpdir/h$a.layout" --stats
+    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" -o "$tmpdir/h$a.layout" --quads-obj "$tmpdir/h$a-quads.obj" --stats
     p=$(stat_of patches)
+    awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "alpha $a: an inverted quad"
     ((p < prev)) || fail "alpha $a: $p patches, not fewer than $prev"
     awk -v a="$a" '$1 == "#" && $2 == "d_max" { exit !($3 <= a) }' "$tmpdir/h$a.layout" || fail "alpha $a: d_max above alpha"
     prev=$p

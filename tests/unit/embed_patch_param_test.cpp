@@ -118,6 +118,34 @@ TEST(EmbedPatchParam, AFlatQuadNextToASharpCreaseIsNotInverted) {
   }
 }
 
+TEST(EmbedPatchParam, AnInvertedCoarseQuadRaisesTheResolution) {
+  // a unit square rolled into 300 degrees of a cylinder: its one quad at one
+  // sample per unit is the chord rectangle, facing against the surface under
+  // its corners; at two per unit each quad spans 150 degrees and is fine
+  const double phi = 300 * M_PI / 180, R = 1 / phi;
+  SeamlessMesh m = rectangle(1, 1, 12, [&](double u, double v) {
+    return Vec3{R * std::sin(phi * u), v, R * (1 - std::cos(phi * u))};
+  });
+  embed::EmbedResult r = one_patch_layout(m);
+  ASSERT_EQ(r.layout.patches[0].width * r.layout.patches[0].height, 1);
+  embed::QuadOptions qo;
+  qo.target_quads = 1;
+  embed::QuadStats st;
+  embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &st);
+  EXPECT_EQ(st.k_asked, 1);
+  EXPECT_EQ(st.k, 2);
+  EXPECT_EQ(q.quads.quads.size(), 4u);
+  EXPECT_GT(st.msj_min, 0);
+  EXPECT_NE(st.raised_because.find("quad 0 of patch 0 (cell (0, 0) of its 1 x 1 grid) is inverted"), std::string::npos)
+      << st.raised_because;
+  // asked for directly, no raise
+  qo.target_quads = 4;
+  embed::make_quad_mesh(m, r, qo, &st);
+  EXPECT_EQ(st.k_asked, 2);
+  EXPECT_EQ(st.k, 2);
+  EXPECT_TRUE(st.raised_because.empty());
+}
+
 TEST(EmbedPatchParam, AReflexCornerIsRefusedNamingItsAngle) {
   // a corner of 270 degrees on the surface: a cone-free disk whose corner at
   // the origin is opened up to 3/2 pi (the chart's angles times 3; two

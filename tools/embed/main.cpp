@@ -92,6 +92,10 @@ int main(int argc, char** argv) {
       if (qs.flipped_triangles > 0)
         tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +
                                    " triangles of the patch maps are flipped (the quads are checked and fine)");
+      if (qs.k > qs.k_asked)
+        tmq::warn("tmq-embed", "quad resolution raised from " + std::to_string(qs.k_asked) + " to " +
+                                   std::to_string(qs.k) + " per unit: at " + std::to_string(qs.k_asked) + ", " +
+                                   qs.raised_because);
     }
     tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_layout(o, r.layout); });
     if (!quads_obj.empty())
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: embedding_ms " << D(st.embedding_ms) << "\n";
       if (want_quads)
         std::cerr << "tmq-embed: stats: quad_resolution " << qs.k << "\n"
+                  << "tmq-embed: stats: quad_resolution_asked " << qs.k_asked << "\n"
                   << "tmq-embed: stats: quads " << qs.quads << "\n"
                   << "tmq-embed: stats: quad_vertices " << qs.vertices << "\n"
                   << "tmq-embed: stats: split_faces " << qs.split_faces << "\n"

@@ -26,38 +26,75 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   }
   const double param_ms = ms_since(t0);
   t0 = Clock::now();
-  int k;
-  if (opt.edge_length > 0) k = resolution_for_edge_length(L, opt.edge_length);
-  else k = resolution_for_quads(L, opt.target_quads > 0 ? opt.target_quads : std::max<long>(1, M.num_faces() / 2));
-  out.quads = sample_quads(M, L, out.split, charts, params, k);
+  int k0;
+  if (opt.edge_length > 0) k0 = resolution_for_edge_length(L, opt.edge_length);
+  else k0 = resolution_for_quads(L, opt.target_quads > 0 ? opt.target_quads : std::max<long>(1, M.num_faces() / 2));
+  // the first inverted quad at resolution k, described ("" when there is none)
+  auto first_inverted = [&](const QuadMesh& q, int k) -> std::string {
+    for (size_t i = 0; i < q.quads.size(); ++i) {
+      const double s = q.min_scaled_jacobian[i];
+      if (s > 0) continue;
+      const int p = q.quad_patch[i];
+      const LayoutPatch& P = L.patches[p];
+      const auto angles = patch_corner_angles(params[p], out.split, P);
+      auto deg1 = [](double x) { return format_double(std::round(x * 10) / 10); };
+      std::string why;
+      for (int c = 0; c < 4 && why.empty(); ++c)
+        if (angles[c].surface > 180) {
+          const int node = P.corners[c];
+          why = "; the patch's corner at node " + std::to_string(node) + " (" + to_string(L.nodes[node].kind) +
+                ", valence " + std::to_string(L.nodes[node].valence) + ") spans " + deg1(angles[c].surface) +
+                " degrees on the surface (" + deg1(angles[c].chart) +
+                " in the parametrization), which no convex quad can fill: the parametrization's distortion there" +
+                (angles[c].chart > 90.5 ? std::string(", widened by the separatrices' deviation from the iso-lines "
+                                                      "(tmq-quantize solve --mesh removes the deviations that make a "
+                                                      "corner reflex)")
+                                        : std::string());
+        }
+      if (why.empty() && q.bend[i] > 90) {
+        why = "; the surface under it folds: the normals of the input faces at its corners differ by " + deg1(q.bend[i]) +
+              " degrees (a sharp fold of the input mesh that no arc of the layout follows)";
+      }
+      if (why.empty()) {
+        why = "; its corners span";
+        for (int c = 0; c < 4; ++c) why += (c ? ", " : " ") + deg1(angles[c].surface);
+        why += " degrees on the surface (";
+        for (int c = 0; c < 4; ++c) why += (c ? ", " : "") + deg1(angles[c].chart);
+        why += " in the parametrization)";
+      }
+      return "quad " + std::to_string(i) + " of patch " + std::to_string(p) + " (cell (" +
+             std::to_string(q.quad_cell[i][0]) + ", " + std::to_string(q.quad_cell[i][1]) + ") of its " +
+             std::to_string(P.width * k) + " x " + std::to_string(P.height * k) +
+             " grid) is inverted (minimum scaled Jacobian " + format_double(s) + " at its corner " +
+             std::to_string(q.worst_corner[i]) + ")" + why;
+    }
+    return {};
+  };
+  // the asked resolution, else the next finer ones (a coarse quad across a strongly curved or
+  // distorted patch can be non-convex where finer ones are not)
+  const int k_last = k0 + std::max(k0, kMaxExtraResolution);
+  int k = k0;
+  std::string first_problem;
+  for (;; ++k) {
+    out.quads = sample_quads(M, L, out.split, charts, params, k);
+    const std::string problem = first_inverted(out.quads, k);
+    if (problem.empty()) break;
+    if (first_problem.empty()) first_problem = problem;
+    if (k == k_last)
+      throw AlgorithmError(problem + (k > k0 ? " (at quad resolution " + std::to_string(k) + " per unit, after " +
+                                                   std::to_string(k0) + " to " + std::to_string(k - 1) + ")"
+                                             : std::string()));
+  }
   const QuadMesh& q = out.quads;
   double sum = 0, mn = 1;
   for (size_t i = 0; i < q.quads.size(); ++i) {
-    const double s = q.min_scaled_jacobian[i];
-    if (!(s > 0)) {
-      const int p = q.quad_patch[i];
-      std::string why;
-      const auto angles = patch_corner_angles(params[p], out.split, L.patches[p]);
-      for (int c = 0; c < 4 && why.empty(); ++c)
-        if (angles[c].surface > 180) {
-          const int node = L.patches[p].corners[c];
-          why = "; the patch's corner at node " + std::to_string(node) + " (" + to_string(L.nodes[node].kind) +
-                ", valence " + std::to_string(L.nodes[node].valence) + ") spans " +
-                format_double(std::round(angles[c].surface * 10) / 10) + " degrees on the surface (" +
-                format_double(std::round(angles[c].chart * 10) / 10) +
-                " in the parametrization), which no convex quad can fill" +
-                (angles[c].chart > 90.5 ? std::string(": the separatrices there deviate from the iso-lines (a smaller --alpha "
-                                                      "in tmq-trace bounds that)")
-                                        : std::string(": the parametrization's distortion there"));
-        }
-      throw AlgorithmError("quad " + std::to_string(i) + " of patch " + std::to_string(p) +
-                           " is inverted (minimum scaled Jacobian " + format_double(s) + ")" + why);
-    }
-    sum += s;
-    mn = std::min(mn, s);
+    sum += q.min_scaled_jacobian[i];
+    mn = std::min(mn, q.min_scaled_jacobian[i]);
   }
   if (stats) {
     stats->k = k;
+    stats->k_asked = k0;
+    stats->raised_because = first_problem;
     stats->quads = static_cast<long>(q.quads.size());
     stats->vertices = static_cast<long>(q.positions.size());
     stats->split_faces = static_cast<long>(out.split.mesh.faces.size());

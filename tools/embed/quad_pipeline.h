@@ -3,6 +3,8 @@
 // (patch_param), sample k x k quads per unit (quad_sampling), and check that no
 // quad is inverted (scaled Jacobian > 0 at every corner, in 3D).
 #pragma once
+#include <string>
+
 #include "tools/embed/embed.h"
 #include "tools/embed/mesh_split.h"
 #include "tools/embed/quad_sampling.h"
@@ -16,7 +18,9 @@ struct QuadOptions {
 };
 
 struct QuadStats {
-  int k = 0;
+  int k = 0;                   // the resolution used (samples per unit)
+  int k_asked = 0;             // the one the options asked for (k > k_asked: raised, see below)
+  std::string raised_because;  // when raised: the inverted quad at k_asked
   long quads = 0, vertices = 0, split_faces = 0;
   double msj_avg = 0, msj_min = 0;
   int flipped_triangles = 0;   // triangles of the patch maps with area <= 0 (expected 0)
@@ -28,7 +32,13 @@ struct QuadOutputs {
   QuadMesh quads;
 };
 
-// Throws AlgorithmError naming the quad and patch when a quad is inverted.
+// The resolution k (samples per unit) comes from the options; when a quad is
+// inverted at it, the next finer resolutions are tried, up to
+// k + max(k, kMaxExtraResolution) (a coarse quad spanning a strongly curved or
+// distorted part of a patch can be non-convex where finer ones are not).
+// Throws AlgorithmError naming the quad, its patch and cell, and the patch's
+// corner angles when a quad is inverted at all of them.
+constexpr int kMaxExtraResolution = 4;
 QuadOutputs make_quad_mesh(const SeamlessMesh& mesh, const EmbedResult& embedded, const QuadOptions& options,
                            QuadStats* stats = nullptr);
 

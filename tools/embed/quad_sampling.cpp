@@ -137,6 +137,7 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
         const Vec3 below = normal[s[0]] + normal[s[1]] + normal[s[2]] + normal[s[3]];
         const double ln = norm(n);
         double msj = ln > 0 ? 2 : 0;
+        int worst = 0;
         if (ln > 0) {
           n = (dot(n, below) < 0 ? -1 / ln : 1 / ln) * n;
           for (int c = 0; c < 4; ++c) {
@@ -144,12 +145,19 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
             const Vec3 e1 = q.positions[quad[(c + 1) % 4]] - x, e2 = q.positions[quad[(c + 3) % 4]] - x;
             const double d = norm(e1) * norm(e2);
             const double sj = d > 0 ? dot(cross(e1, e2), n) / d : 0;
-            msj = std::min(msj, sj);
+            if (sj < msj) msj = sj, worst = c;
           }
         }
         q.quads.push_back(quad);
         q.quad_patch.push_back(static_cast<int>(p));
         q.min_scaled_jacobian.push_back(msj);
+        q.quad_cell.push_back({i, j});
+        q.worst_corner.push_back(worst);
+        double bend = 0;
+        for (int a = 0; a < 4; ++a)
+          for (int b = a + 1; b < 4; ++b)
+            bend = std::max(bend, std::atan2(norm(cross(normal[s[a]], normal[s[b]])), dot(normal[s[a]], normal[s[b]])));
+        q.bend.push_back(bend * 180 / M_PI);
       }
   }
   return q;
