@@ -40,9 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--prefix", prefix,
                  "write PREFIX.layout, PREFIX-curves.obj, PREFIX-quads.obj and PREFIX-split.ply "
                  "(each unless given explicitly)");
-  auto* oq = app.add_option("--quads", quads, "quad mesh density: about N quads (default: half the input's triangles)")
+  auto* oq = app.add_option("--quads", quads, "quad mesh density: about N quads (default: half the input's triangles; finer, with a warning, where a quad would be inverted)")
                  ->check(CLI::PositiveNumber);
-  app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length")
+  app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length (finer, with a warning, where a quad would be inverted)")
       ->check(CLI::PositiveNumber)
       ->excludes(oq);
   app.add_option("--alpha", alpha, "bound for d_max in degrees (default: the T-mesh's alpha)")->check(CLI::Range(0.0, 45.0));
