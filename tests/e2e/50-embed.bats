@@ -129,6 +129,8 @@ stat_of() {
     run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" -o "$tmpdir/h$a.layout" --quads-obj "$tmpdir/h$a-quads.obj" --stats
     p=$(stat_of patches)
     awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "alpha $a: an inverted quad"
+    # at 15 degrees some separatrices have no straight segment in their class and are bent round a cone
+    [[ $a != 15 ]] || (($(stat_of bent_separatrices) >= 1)) || fail "alpha 15: no bent separatrix: $stderr"
     ((p < prev)) || fail "alpha $a: $p patches, not fewer than $prev"
     awk -v a="$a" '$1 == "#" && $2 == "d_max" { exit !($3 <= a) }' "$tmpdir/h$a.layout" || fail "alpha $a: d_max above alpha"
     prev=$p

@@ -6,8 +6,8 @@
 #    output passes ../shared/tools/check_seamless.py --weld and tmq-metrics input;
 #  * the pipeline tmq-param | tmq-trace | tmq-quantize solve (| tmq-embed);
 #  * determinism, stdin/stdout, options, refusals and the flip exit code.
-# The largest shared models (rocker-arm.obj, fertility.obj) are left to
-# `make bench` to keep this suite fast.
+# The largest shared models (rocker-arm.obj, fertility.obj) go through the
+# whole pipeline once, at alpha 15 (about a second each); `make bench` times them.
 
 load helpers
 
@@ -204,6 +204,28 @@ EOF
     run_tool 0 tmq-quantize solve "$tmpdir/p.tmesh" -o "$tmpdir/p.q.tmesh"
     run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/p.obj" -o "$tmpdir/p.layout" --stats
     [[ "$stderr" == *"tmq-embed: stats: patches "* ]] || fail "$stderr"
+  done
+}
+
+@test "param: every shared plain mesh and elk through tmq-embed at alpha 15 (solve --mesh): the layout checks pass" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  local inputs=() m n
+  for m in rocker-arm2500.obj rocker-arm.obj fertility.obj bunny.off block.off; do
+    [[ -f "$SHARED_DATA/plain/$m" ]] && inputs+=("$SHARED_DATA/plain/$m")
+  done
+  [[ -f "$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off" ]] && inputs+=("$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off")
+  ((${#inputs[@]})) || skip "no input mesh (shared data and libcgal-demo absent)"
+  for m in "${inputs[@]}"; do
+    n=$(basename "$m")
+    run_tool 0 tmq-param "$m" -o "$tmpdir/$n.obj"
+    run_tool 0 tmq-trace --alpha 15 "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
+    run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
+    run_tool 0 tmq-metrics layout "$tmpdir/$n.layout"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$n: $output"
   done
 }
 

@@ -229,6 +229,8 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   // ---- embed every separatrix but the boundary ones
   std::vector<TracedLine> lines(S);
   std::vector<LayoutSeparatrix> lseps(S);
+  int bent = 0;  // separatrices embedded by a bent route
+  std::vector<char> is_bent(S, 0);
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     LayoutSeparatrix& ls = lseps[s];
@@ -282,6 +284,15 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       const Vec2 pa = cq.singular_position[h1], pb = pa + D;
       Transition T;
       std::vector<int> seen;
+      struct WrongCone {
+        int node;
+        Vec2 pos;        // in the development (the chart of the separatrix's first cell)
+        double tt;       // where it is along the segment (0..1)
+        int side;        // the side of the route the layout has it on
+        int patch, corner;
+        Transition dev_to_patch;
+      };
+      std::vector<WrongCone> wrong_cones;
       for (size_t i = 0; i < sp.halfedges.size(); ++i) {
         const int h = sp.halfedges[i];
         for (int lr = 0; lr < 2; ++lr) {
@@ -306,12 +317,119 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
             const double tt = dot(pos - pa, D) / dot(D, D);
             if (side == 0 || !(tt > 0 && tt < 1) || orient2d(pa, pb, pos) == side) continue;
             seen.push_back(node);
+            wrong_cones.push_back({node, pos, tt, side, cell.patch, c, Tc});
             if (count++ < 5)
               wrong += (wrong.empty() ? "" : ", ") + std::to_string(node) + " (" +
                        format_double(std::abs(cross(D, pos - pa)) / norm(D)) + " across)";
           }
         }
         if (i + 1 < sp.halfedges.size()) T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
+      }
+      // A bent route: through a mesh vertex next to each such cone, on the layout's side of it
+      // (inside the cone's corner of the patch that has it), straight in between. Its deviation
+      // d is the same (the displacement between its ends); its pieces are traced like the
+      // straight segment, each ending exactly at its mesh vertex.
+      if (!wrong_cones.empty() && wrong_cones.size() <= 8) {
+        std::stable_sort(wrong_cones.begin(), wrong_cones.end(),
+                         [](const WrongCone& a, const WrongCone& b) { return a.tt < b.tt; });
+        struct Waypoint {
+          int vertex, face;      // the mesh vertex, and a face at it whose chart A maps into the patch chart
+          Vec2 dev;              // its position in the development
+          Transition face_to_dev;
+        };
+        std::vector<Waypoint> way;
+        Vec2 from = pa;
+        bool ok = true;
+        for (const WrongCone& X : wrong_cones) {
+          const TPatch& P = t.patches[X.patch];
+          // an arc leaving the cone along a side of this corner, and its start face's chart in the patch's
+          int arc = -1;
+          bool left = true;
+          const HalfArc first = P.sides[X.corner].front(), last = P.sides[(X.corner + 3) % 4].back();
+          if (first.forward) arc = first.arc, left = true;
+          else if (!last.forward) arc = last.arc, left = false;
+          if (arc < 0 || t.arcs[arc].from != X.node) { ok = false; break; }
+          const int xv = t.nodes[X.node].vertex;
+          const int g = t.arcs[arc].face;
+          const Transition F = left ? frames.face_to_left[arc] : frames.face_to_right[arc];
+          const Vec2 e0 = direction_vector(X.corner), e1 = direction_vector((X.corner + 1) % 4);
+          const Vec2 xp = patch_corner(P, X.corner);
+          const Transition patch_to_dev = X.dev_to_patch.inverse();
+          double best = 1e300;
+          Waypoint pick{-1, -1, {}, {}};
+          // round the cone both ways from the arc's face, at most half a turn each way
+          for (int way_round = 0; way_round < 2; ++way_round) {
+            int f = g;
+            Transition A = F;  // chart of f -> patch chart
+            double turned = 0;
+            for (int steps = 0; steps < 64 && f >= 0; ++steps) {
+              const int c = corner_of(M, f, xv);
+              if (c < 0) break;
+              for (int k = 1; k <= 2; ++k) {
+                const int wv = M.mesh.faces[f][(c + k) % 3];
+                const Vec2 wp = A.apply(M.uv(3 * f + (c + k) % 3));
+                const Vec2 w = wp - xp;
+                if (!(cross(e0, w) > 0 && cross(w, e1) > 0)) continue;  // not inside the patch's corner
+                if (M.vertex_kind[wv] == VertexKind::cone || M.vertex_kind[wv] == VertexKind::boundary_corner ||
+                    M.conn.vertex_on_boundary[wv])
+                  continue;
+                const Vec2 wd = patch_to_dev.apply(wp);
+                if (orient2d(from, wd, X.pos) != X.side || orient2d(wd, pb, X.pos) != X.side) continue;
+                const double dist = norm(w);
+                if (dist < best) best = dist, pick = {wv, f, wd, A.then(patch_to_dev)};
+              }
+              const Vec2 ea = M.uv(3 * f + (c + 1) % 3) - M.uv(3 * f + c), eb = M.uv(3 * f + (c + 2) % 3) - M.uv(3 * f + c);
+              turned += std::atan2(std::fabs(cross(ea, eb)), dot(ea, eb));
+              if (turned > M_PI) break;
+              // the next face round the cone: counter-clockwise across the edge arriving at it, else clockwise
+              const int h = way_round == 0 ? 3 * f + (c + 2) % 3 : 3 * f + c;
+              const int tw = M.conn.twin[h];
+              if (tw < 0) break;
+              A = M.transition[tw].then(A);
+              f = tw / 3;
+            }
+          }
+          if (pick.vertex < 0) { ok = false; break; }
+          way.push_back(pick);
+          from = pick.dev;
+        }
+        if (ok) {
+          try {
+            TracedLine all;
+            Vec2 at = pa;
+            for (size_t w = 0; w <= way.size(); ++w) {
+              const Vec2 to = w < way.size() ? way[w].dev : pb;
+              LineStart piece;
+              if (w == 0) {
+                piece = st;
+                piece.direction = rotate(to - pa, r);
+                const double a0 = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), piece.direction);
+                piece.rotate = a0 < 0 ? -1 : 1;
+              } else {
+                const Waypoint& W = way[w - 1];
+                piece.vertex = W.vertex;
+                piece.halfedge = 3 * W.face + corner_of(M, W.face, W.vertex);
+                piece.direction = W.face_to_dev.inverse().apply_vector(to - at);
+                piece.rotate = 0;
+              }
+              piece.target = w < way.size() ? way[w].vertex : target;
+              TracedLine part = trace_line(M, piece, sep_name(s) + " (bent route, piece " + std::to_string(w) + ")");
+              if (part.hit_boundary) throw AlgorithmError("a piece ends on the boundary");
+              if (w == 0) all = std::move(part);
+              else {
+                all.points.insert(all.points.end(), part.points.begin() + 1, part.points.end());
+                all.segments.insert(all.segments.end(), part.segments.begin(), part.segments.end());
+              }
+              at = to;
+            }
+            lines[s] = std::move(all);
+            is_bent[s] = 1;
+            ++bent;
+            continue;
+          } catch (const AlgorithmError&) {
+            // no bent route either: the separatrix is refused below
+          }
+        }
       }
       const std::string why = wrong.empty() ? ": its straight segment is not in its homotopy class"
                                             : "; its straight segment passes cone node(s) " + wrong +
@@ -514,11 +632,29 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       const Meeting& m = meetings[got[i].second.first];
       ok = m.s[1 - got[i].second.second] == expect[i].second;
     }
-    if (!ok)
-      fail(sep_name(s) + " is not embedded like the layout: on the surface it meets the separatrices [" +
-           list([&](size_t i) { const Meeting& m = meetings[got[i].second.first]; return m.s[1 - got[i].second.second]; }, got.size()) +
-           "] in this order, the layout has it crossing [" +
-           list([&](size_t i) { return expect[i].second; }, expect.size()) + "]");
+    if (!ok) {
+      const std::string what =
+          sep_name(s) + " is not embedded like the layout: on the surface it meets the separatrices [" +
+          list([&](size_t i) { const Meeting& m = meetings[got[i].second.first]; return m.s[1 - got[i].second.second]; }, got.size()) +
+          "] in this order, the layout has it crossing [" +
+          list([&](size_t i) { return expect[i].second; }, expect.size()) + "]";
+      // a bent route (this one or one it meets) that crosses otherwise than the layout: no
+      // embedding of that separatrix was found, as for one without a straight segment
+      int culprit = is_bent[s] ? s : -1;
+      for (size_t i = 0; culprit < 0 && i < got.size(); ++i) {
+        const int o = meetings[got[i].second.first].s[1 - got[i].second.second];
+        if (is_bent[o]) culprit = o;
+      }
+      for (size_t i = 0; culprit < 0 && i < expect.size(); ++i)
+        if (is_bent[expect[i].second]) culprit = expect[i].second;
+      if (culprit >= 0)
+        throw SeparatrixError(what + "; " + sep_name(culprit) +
+                                  " has no straight segment in its homotopy class and its bent route does not cross "
+                                  "like the layout; tmq-quantize solve --mesh separates the ends of such separatrices "
+                                  "and solves again",
+                              {culprit}, "no straight segment in its homotopy class on the mesh");
+      fail(what);
+    }
     for (size_t i = 0; i < got.size(); ++i) {
       Meeting& m = meetings[got[i].second.first];
       if (m.node >= 0 && m.node != expect[i].first)
@@ -776,6 +912,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     int crossings = 0;
     for (int n = 0; n < NN; ++n) crossings += bc.node_kind[n] == LayoutNodeKind::crossing;
     stats->crossings = crossings;
+    stats->bent = bent;
     stats->d_max = res.layout.d_max();
     stats->d_mean = res.layout.d_mean();
     stats->embedding_ms = ms_since(t1);

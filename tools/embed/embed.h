@@ -2,8 +2,10 @@
 // quantized T-mesh -> coarse quad mesh -> base complex (the conforming layout,
 // combinatorially) -> every separatrix embedded as the straight segment in the
 // input parametrization along its homotopy class (iso-line to the boundary;
-// the boundary itself), traced exactly -> regular nodes at the crossings,
-// checked against the combinatorial layout -> the Layout (formats/layout.h).
+// the boundary itself), traced exactly, or, when that segment passes cones on
+// the wrong side, bent through a mesh vertex next to each of them -> convex
+// patch corners at the cones -> regular nodes at the crossings, checked
+// against the combinatorial layout -> the Layout (formats/layout.h).
 #pragma once
 #include <string>
 #include <utility>
@@ -25,6 +27,7 @@ struct EmbedStats {
   long cells = 0, coarse_vertices = 0;
   int separatrices = 0, nodes = 0, arcs = 0, patches = 0;
   int crossings = 0;
+  int bent = 0;  // interior separatrices embedded by a bent route (no straight segment in their class)
   double d_max = 0, d_mean = 0;
   double combinatorial_ms = 0, embedding_ms = 0;
 };

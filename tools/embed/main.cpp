@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: separatrices " << st.separatrices << "\n"
                 << "tmq-embed: stats: nodes " << st.nodes << "\n"
                 << "tmq-embed: stats: crossings " << st.crossings << "\n"
+                << "tmq-embed: stats: bent_separatrices " << st.bent << "\n"
                 << "tmq-embed: stats: arcs " << st.arcs << "\n"
                 << "tmq-embed: stats: d_max " << D(st.d_max) << "\n"
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"
