@@ -53,9 +53,9 @@ stat_of() {
 @test "embed: trace | quantize solve | embed as a pipe on the tmq-gen families; every output well formed" {
   require_tool tmq-quantize
   local fam a
-  for fam in icosa box disk feature sphere; do
+  for fam in icosa genus2 box disk feature sphere; do
     tmq-gen "$fam" -o "$tmpdir/$fam.obj"
-    for a in 5 35; do
+    for a in 5 15 35; do
       run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/$fam.obj' | tmq-quantize solve - | tmq-embed - '$tmpdir/$fam.obj' --prefix '$tmpdir/$fam-$a' --stats"
       local p
       p=$(stat_of patches)

@@ -231,6 +231,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   std::vector<LayoutSeparatrix> lseps(S);
   int bent = 0;  // separatrices embedded by a bent route
   std::vector<char> is_bent(S, 0);
+  std::map<int, std::pair<double, double>> bent_turn;  // bent separatrix -> turns at its start and end
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     LayoutSeparatrix& ls = lseps[s];
@@ -424,6 +425,9 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
             }
             lines[s] = std::move(all);
             is_bent[s] = 1;
+            // its turns from its first and last pieces to the iso-line (e in the development)
+            bent_turn[s] = {-signed_angle(direction_vector(h1 % 4), way.front().dev - pa),
+                            -signed_angle(direction_vector(h1 % 4), pb - way.back().dev)};
             ++bent;
             continue;
           } catch (const AlgorithmError&) {
@@ -450,23 +454,26 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   // parametrization's own (the quad check reports it).
   {
     std::map<int, std::vector<CurveEnd>> ends;  // by singular mesh vertex
-    std::map<int, double> turn_of;               // separatrix -> turn from its direction to its iso-line
+    std::map<int, double> turn_of;               // curve end (2 s: start, 2 s + 1: end of separatrix s) -> turn to its iso-line
     auto corner_uv = [&](int f, int k) { return M.uv(3 * f + k); };
     for (int s = 0; s < S; ++s) {
       const TracedLine& Lt = lines[s];
       const SeparatrixKind kind = bc.separatrices[s].kind;
       if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
-      const double turn = kind == SeparatrixKind::interior ? -std::atan2(lseps[s].displacement.v, lseps[s].displacement.u) : 0;
-      turn_of[s] = turn;
+      double turn = kind == SeparatrixKind::interior ? -std::atan2(lseps[s].displacement.v, lseps[s].displacement.u) : 0;
+      double turn_end = turn;
+      if (auto b = bent_turn.find(s); b != bent_turn.end()) turn = b->second.first, turn_end = b->second.second;
+      turn_of[2 * s] = turn;
       const CurveSegment& g0 = Lt.segments.front();
       ends[Lt.points.front().vertex].push_back(
-          {s, g0.face, g0.along_edge ? corner_uv(g0.face, g0.to_corner) - corner_uv(g0.face, g0.from_corner) : g0.p1 - g0.p0,
+          {2 * s, g0.face, g0.along_edge ? corner_uv(g0.face, g0.to_corner) - corner_uv(g0.face, g0.from_corner) : g0.p1 - g0.p0,
            turn});
       if (kind != SeparatrixKind::interior) continue;
       const CurveSegment& g1 = Lt.segments.back();
+      turn_of[2 * s + 1] = turn_end;
       ends[Lt.points.back().vertex].push_back(
-          {s, g1.face, g1.along_edge ? corner_uv(g1.face, g1.from_corner) - corner_uv(g1.face, g1.to_corner) : g1.p0 - g1.p1,
-           turn});
+          {2 * s + 1, g1.face, g1.along_edge ? corner_uv(g1.face, g1.from_corner) - corner_uv(g1.face, g1.to_corner) : g1.p0 - g1.p1,
+           turn_end});
     }
     std::vector<int> blamed;
     std::string first;
@@ -476,14 +483,15 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
         if (w.surface < 180 || !(w.turned_surface < 180)) continue;
         // how much each end's deviation opens the wedge
         const double open_from = w.from >= 0 ? turn_of[w.from] : 0, open_to = w.to >= 0 ? -turn_of[w.to] : 0;
-        const int pick = open_from >= open_to ? w.from : w.to;
-        if (pick < 0 || std::max(open_from, open_to) <= 0) continue;
+        const int pick_end = open_from >= open_to ? w.from : w.to;
+        if (pick_end < 0 || std::max(open_from, open_to) <= 0) continue;
+        const int pick = pick_end / 2;
         ++reflex;
         if (std::find(blamed.begin(), blamed.end(), pick) == blamed.end()) blamed.push_back(pick);
         if (first.empty()) {
-          auto side = [&](int id) { return id < 0 ? std::string("the boundary") : "separatrix " + std::to_string(id); };
+          auto side = [&](int id) { return id < 0 ? std::string("the boundary") : "separatrix " + std::to_string(id / 2); };
           auto deg1 = [](double x) { return format_double(std::round(x * 10) / 10); };
-          const int n = t.nodes[cq.vertex_singular[bc.separatrices[pick].from]].vertex == v ? lseps[pick].from : lseps[pick].to;
+          const int n = pick_end % 2 == 0 ? lseps[pick].from : lseps[pick].to;
           first = "the patch corner at " + node_name(n) + " (mesh vertex " + std::to_string(v) + ") between " +
                   side(w.from) + " and " + side(w.to) + " spans " + deg1(w.surface) + " degrees on the surface (" +
                   deg1(w.chart) + " in the parametrization; " + deg1(w.turned_surface) +
