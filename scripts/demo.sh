@@ -28,12 +28,9 @@ SPHERE="${DEMO_SPHERE:-$SHARED_DATA/seamless/spherer-param.obj}"
 # (20 of valence 3, 12 of valence 5), random strip widths (not an integer-grid map).
 MODEL="${DEMO_MODEL:-icosa --n 3 --widths random --seed 1}"
 MODEL_NAME="${MODEL%% *}"
-# The alpha sweep of the table and the plot (tmq-run --sweep; DEMO_SWEEP).
-# Up to 30 degrees: at 35-45 degrees tmq-embed's straight separatrices can meet at
-# about 180 degrees in the parametrization on these curved models, and the quad mesh
-# check then refuses inverted quads (a known limit of the straight-separatrix
-# embedding, see tmq-embed --help); the layouts themselves are fine.
-SWEEP="${DEMO_SWEEP:-5,10,15,20,25,30}"
+# The alpha sweep of the table and the plot (tmq-run --sweep; DEMO_SWEEP): the
+# paper's whole range, 5 to 45 degrees.
+SWEEP="${DEMO_SWEEP:-5,10,15,20,25,30,35,40,45}"
 # shellcheck source=scripts/steps.bash
 source "$REPO/scripts/steps.bash"
 
@@ -51,6 +48,7 @@ STEPS=(
   "sphere sweep   | tmq-embed             | sphere.obj      | rc=0; TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run -q sphere.obj --sweep $SWEEP --model spherer --size 800x600 -o sphere-sweep || rc=\$?; copy_out sphere-sweep sweep.txt=sphere-table.txt sweep.png=sphere-plot.png alpha-5/layout.png=sphere-layout-5.png alpha-35/layout.png=sphere-layout-35.png; exit \$rc"
   "param plain    | tmq-param             | plain.obj       | tmq-param --stats plain.obj -o plain-param.obj"
   "param report   | tmq-metrics input     | plain-param.obj | tmq-metrics input plain-param.obj -o plain-param.txt"
+  "param pipeline | tmq-embed             | plain-param.obj | rc=0; TMQ_BIN=$TMQ_BIN $REPO/scripts/tmq-run plain-param.obj --alpha $ALPHA --model plain -o plain-run || rc=\$?; copy_out plain-run layout.png=plain-layout.png quads.png=plain-quads.png metrics.txt=plain-metrics.txt; exit \$rc"
 )
 
 # copy_out DIR FILE[=NAME]...: copies DIR/FILE to NAME (default: FILE's base name)
