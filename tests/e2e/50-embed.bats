@@ -28,7 +28,7 @@ stat_of() {
 
 @test "embed: --help and --version" {
   run_tool 0 tmq-embed --help
-  assert_output --partial "tmq-quantize solve - | tmq-embed - icosa.obj --prefix icosa"
+  assert_output --partial "tmq-quantize solve - --mesh icosa.obj | tmq-embed - icosa.obj --prefix icosa"
   run_tool 0 tmq-embed --version
 }
 

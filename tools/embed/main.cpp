@@ -19,11 +19,14 @@ int main(int argc, char** argv) {
       "tmq-embed: make the quantized T-mesh an explicit conforming quad layout on the surface.\n\n"
       "The quantization's coarse quad mesh gives the layout combinatorially (zero arcs collapsed, T-junctions\n"
       "extended: its base complex); every separatrix is then embedded as the straight segment in the input\n"
-      "parametrization along its homotopy class, traced exactly through the triangles. Checks: every patch\n"
-      "four-sided, no T-junction, arcs meet only at nodes, cones = irregular nodes, d_max <= alpha (exit 7).\n\n"
+      "parametrization along its homotopy class, traced exactly through the triangles (bent through a mesh\n"
+      "vertex next to a cone the segment passes on the wrong side). Checks: every patch four-sided, its\n"
+      "corners at cones convex on the surface, no T-junction, arcs meet only at nodes, cones = irregular\n"
+      "nodes, d_max <= alpha, and with a quad output no inverted quad (exit 7). A separatrix that fails the\n"
+      "first two is named: tmq-quantize solve --mesh MESH separates its ends and solves again.\n\n"
       "Example:\n"
       "  tmq-gen icosa > icosa.obj\n"
-      "  tmq-trace --alpha 15 icosa.obj | tmq-quantize solve - | tmq-embed - icosa.obj --prefix icosa --stats\n"
+      "  tmq-trace --alpha 15 icosa.obj | tmq-quantize solve - --mesh icosa.obj | tmq-embed - icosa.obj --prefix icosa --stats\n"
       "  (writes icosa.layout, icosa-curves.obj, icosa-quads.obj, icosa-split.ply)\n",
       "tmq-embed"};
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
