@@ -49,6 +49,12 @@ int count_isolated_vertices(const TriMesh& mesh);
 inline int face_of(int h) { return h / 3; }
 inline int next_halfedge(int h) { return h - h % 3 + (h % 3 + 1) % 3; }
 inline int prev_halfedge(int h) { return h - h % 3 + (h % 3 + 2) % 3; }
+// The corner (0..2) of face f at vertex v, or -1 when v is not a corner of f.
+inline int corner_of(const TriMesh& m, int f, int v) {
+  for (int k = 0; k < 3; ++k)
+    if (m.faces[f][k] == v) return k;
+  return -1;
+}
 
 struct Connectivity {
   std::vector<int> twin;            // per halfedge (3*#F), -1 = boundary

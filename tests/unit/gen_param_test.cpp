@@ -53,10 +53,10 @@ TEST(GenStrips, WidthsUnitAndRandom) {
 double signed_area(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a) / 2; }
 
 // The corner of vertex v in face f.
-int corner_of(const TriMesh& m, int f, int v) {
-  for (int k = 0; k < 3; ++k)
-    if (m.faces[f][k] == v) return 3 * f + k;
-  return -1;
+// The halfedge (3f + corner) of face f starting at vertex v, or -1.
+int halfedge_at(const TriMesh& m, int f, int v) {
+  const int k = corner_of(m, f, v);
+  return k < 0 ? -1 : 3 * f + k;
 }
 
 class GenMap : public ::testing::TestWithParam<std::tuple<Family, WidthMode>> {};
@@ -85,8 +85,8 @@ TEST_P(GenMap, ExactlySeamlessFlipFreeAndConsistentWidths) {
     const int g = conn.twin[h];
     if (g < 0 || g < h) continue;
     const int a = m.faces[h / 3][h % 3], b = m.faces[h / 3][(h % 3 + 1) % 3];
-    const Vec2 pa = m.uvs[corner_of(m, h / 3, a)], pb = m.uvs[corner_of(m, h / 3, b)];
-    const Vec2 qa = m.uvs[corner_of(m, g / 3, a)], qb = m.uvs[corner_of(m, g / 3, b)];
+    const Vec2 pa = m.uvs[halfedge_at(m, h / 3, a)], pb = m.uvs[halfedge_at(m, h / 3, b)];
+    const Vec2 qa = m.uvs[halfedge_at(m, g / 3, a)], qb = m.uvs[halfedge_at(m, g / 3, b)];
     int rot = 0;
     while (rot < 4 && !(rotate(pb - pa, rot) == qb - qa)) ++rot;
     ASSERT_LT(rot, 4) << "edge " << a << "-" << b << " has no exact transition";
@@ -146,7 +146,7 @@ TEST_P(GenMap, ExactlySeamlessFlipFreeAndConsistentWidths) {
   for (const auto& fe : m.feature_edges) {
     bool found = false;
     for (int f = 0; f < m.num_faces() && !found; ++f) {
-      const int ca = corner_of(m, f, fe[0]), cb = corner_of(m, f, fe[1]);
+      const int ca = halfedge_at(m, f, fe[0]), cb = halfedge_at(m, f, fe[1]);
       if (ca < 0 || cb < 0) continue;
       found = true;
       const Vec2 d = m.uvs[cb] - m.uvs[ca];

@@ -6,15 +6,6 @@
 #include "formats/predicates.h"
 
 namespace tmq::embed {
-namespace {
-
-int corner_of(const SeamlessMesh& M, int f, int v) {
-  for (int k = 0; k < 3; ++k)
-    if (M.mesh.faces[f][k] == v) return k;
-  return -1;
-}
-
-}  // namespace
 
 bool bent_route_waypoints(const TMesh& t, const PatchFrames& frames, const SeamlessMesh& M, Vec2 from, Vec2 to,
                           std::vector<WrongCone> wrong_cones, std::vector<Waypoint>& waypoints) {
@@ -44,7 +35,7 @@ bool bent_route_waypoints(const TMesh& t, const PatchFrames& frames, const Seaml
       Transition A = F;  // chart of f -> patch chart
       double turned = 0;
       for (int steps = 0; steps < 64 && f >= 0; ++steps) {
-        const int c = corner_of(M, f, xv);
+        const int c = corner_of(M.mesh, f, xv);
         if (c < 0) break;
         for (int k = 1; k <= 2; ++k) {
           const int wv = M.mesh.faces[f][(c + k) % 3];

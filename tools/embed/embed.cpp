@@ -74,12 +74,6 @@ double angle_of(Vec2 a, Vec2 b) {  // ccw angle from a to b in [0, 2pi)
   return x < 0 ? x + 2 * M_PI : x;
 }
 
-int corner_of(const SeamlessMesh& M, int f, int v) {
-  for (int k = 0; k < 3; ++k)
-    if (M.mesh.faces[f][k] == v) return k;
-  return -1;
-}
-
 }  // namespace
 
 EmbedResult embed_layout(const TMesh& t, const SeamlessMesh& M, const EmbedOptions& opt, EmbedStats* stats) {
@@ -266,7 +260,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     const int r = ((sf->second.dir - h1 % 4) % 4 + 4) % 4;
     LineStart st;
     st.vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
-    st.halfedge = 3 * sf->second.face + corner_of(M, sf->second.face, st.vertex);
+    st.halfedge = 3 * sf->second.face + corner_of(M.mesh, sf->second.face, st.vertex);
     st.direction = rotate(D, r);
     // which way round the start vertex the direction lies from the start face's first edge
     const double ang = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), st.direction);
@@ -341,7 +335,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
               } else {
                 const Waypoint& W = way[w - 1];
                 piece.vertex = W.vertex;
-                piece.halfedge = 3 * W.face + corner_of(M, W.face, W.vertex);
+                piece.halfedge = 3 * W.face + corner_of(M.mesh, W.face, W.vertex);
                 piece.direction = W.face_to_dev.inverse().apply_vector(to - at);
                 piece.rotate = 0;
               }

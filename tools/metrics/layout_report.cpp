@@ -47,13 +47,6 @@ int count_arc_classes(const TMesh& t) {
 
 namespace {
 
-// The corner of `face` at mesh vertex v, or -1.
-int corner_of(const SeamlessMesh& m, int face, int v) {
-  for (int k = 0; k < 3; ++k)
-    if (m.mesh.faces[face][k] == v) return k;
-  return -1;
-}
-
 // UV of point p in the chart of `face` when every vertex p depends on (non-zero
 // barycentric coordinate) is a corner of `face`.
 std::optional<Vec2> uv_in_face(const SeamlessMesh& m, const SurfacePoint& p, int face) {
@@ -65,7 +58,7 @@ std::optional<Vec2> uv_in_face(const SeamlessMesh& m, const SurfacePoint& p, int
   Vec2 uv{};
   for (int k = 0; k < 3; ++k) {
     if (p.bary[k] == 0) continue;
-    const int c = corner_of(m, face, m.mesh.faces[p.face][k]);
+    const int c = corner_of(m.mesh, face, m.mesh.faces[p.face][k]);
     if (c < 0) return std::nullopt;
     uv = uv + p.bary[k] * m.uv(3 * face + c);
   }
@@ -83,14 +76,14 @@ std::optional<Transition> transition_between(const SeamlessMesh& m, int f, int g
   }
   for (int k = 0; k < 3; ++k) {
     const int v = m.mesh.faces[f][k];
-    if (corner_of(m, g, v) < 0) continue;
+    if (corner_of(m.mesh, g, v) < 0) continue;
     // Walk counter-clockwise around v: from the face of halfedge h (leaving v),
     // cross the previous halfedge (entering v) to its twin's face.
     for (int way = 0; way < 2; ++way) {
       Transition acc;
       int face = f;
       for (int step = 0; step < 64; ++step) {
-        const int c = corner_of(m, face, v);
+        const int c = corner_of(m.mesh, face, v);
         // way 0: cross the edge entering v (prev halfedge); way 1: the edge leaving v.
         const int h = way == 0 ? 3 * face + (c + 2) % 3 : 3 * face + c;
         const int t = m.conn.twin[h];
