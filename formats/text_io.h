@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <optional>
 #include <iosfwd>
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,8 @@ void write_text_atomically(const std::string& path,
 
 // Shortest decimal text that reads back to exactly the same double.
 std::string format_double(double x);
+// x rounded to one decimal, then as format_double ("209.9", "90"): angles in messages.
+inline std::string format_tenths(double x) { return format_double(std::round(x * 10) / 10); }
 
 // Parses a whole token as a finite or non-finite double / integer.
 // Returns false if the token is not a complete number.

@@ -3,6 +3,7 @@
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -22,6 +23,12 @@ namespace tmq::embed {
 namespace {
 
 [[noreturn]] void fail(const std::string& m) { throw AlgorithmError(m); }
+
+// SeparatrixError's reason for a separatrix without an embedding, and the hint of its messages.
+const char* const kNoEmbedding = "no straight segment in its homotopy class on the mesh";
+const char* const kSeparateHint = "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again";
+// Bent routes round at most this many cones (more: the separatrix is refused).
+constexpr size_t kMaxBentCones = 8;
 
 // ---- exact rational helpers
 struct QPoint {
@@ -224,9 +231,10 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   // ---- embed every separatrix but the boundary ones
   std::vector<TracedLine> lines(S);
   std::vector<LayoutSeparatrix> lseps(S);
-  int bent = 0;  // separatrices embedded by a bent route
-  std::vector<char> is_bent(S, 0);
-  std::map<int, std::pair<double, double>> bent_turn;  // bent separatrix -> turns at its start and end
+  std::vector<char> bent(S, 0);  // embedded by a bent route
+  // per traced separatrix: the turns from its direction at its start and at its end to its
+  // iso-line (radians, counter-clockwise; 0 along the iso-line)
+  std::vector<std::array<double, 2>> iso_turn(S, {0, 0});
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     LayoutSeparatrix& ls = lseps[s];
@@ -258,26 +266,61 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       ls.displacement = {1, 0};
     }
     const int r = ((sf->second.dir - h1 % 4) % 4 + 4) % 4;
-    LineStart st;
-    st.vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
-    st.halfedge = 3 * sf->second.face + corner_of(M.mesh, sf->second.face, st.vertex);
-    st.direction = rotate(D, r);
-    // which way round the start vertex the direction lies from the start face's first edge
-    const double ang = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), st.direction);
-    st.rotate = ang < 0 ? -1 : 1;
-    st.target = target;
+    // a line from the separatrix's start vertex along `dev` (a direction in the development)
+    auto start_toward = [&](Vec2 dev) {
+      LineStart st;
+      st.vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
+      st.halfedge = 3 * sf->second.face + corner_of(M.mesh, sf->second.face, st.vertex);
+      st.direction = rotate(dev, r);
+      // which way round the start vertex the direction lies from the start face's first edge
+      const double ang = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), st.direction);
+      st.rotate = ang < 0 ? -1 : 1;
+      return st;
+    };
+    // The route from the start through the waypoints (none: the straight segment) to the end,
+    // every piece straight in the parametrization and traced exactly to its vertex (to the
+    // boundary for a to_boundary separatrix); throws AlgorithmError when a piece fails. Sets the
+    // turns from its first and last pieces to the iso-line (e in the development).
+    const Vec2 pa = cq.singular_position[h1], pb = pa + D;
+    auto trace_route = [&](const std::vector<Waypoint>& way, const std::string& name) {
+      TracedLine all;
+      Vec2 at = pa;
+      for (size_t w = 0; w <= way.size(); ++w) {
+        const Vec2 to = w < way.size() ? way[w].dev : pb;
+        LineStart piece;
+        if (w == 0) {
+          piece = start_toward(to - pa);
+        } else {
+          const Waypoint& W = way[w - 1];
+          piece.vertex = W.vertex;
+          piece.halfedge = 3 * W.face + corner_of(M.mesh, W.face, W.vertex);
+          piece.direction = W.face_to_dev.inverse().apply_vector(to - at);
+        }
+        piece.target = w < way.size() ? way[w].vertex : target;
+        TracedLine part = trace_line(M, piece, way.empty() ? name : name + " (bent route, piece " + std::to_string(w) + ")");
+        if (w == 0) {
+          all = std::move(part);
+        } else {
+          all.points.insert(all.points.end(), part.points.begin() + 1, part.points.end());
+          all.segments.insert(all.segments.end(), part.segments.begin(), part.segments.end());
+        }
+        at = to;
+      }
+      iso_turn[s] = {-signed_angle(e, (way.empty() ? pb : way.front().dev) - pa),
+                     -signed_angle(e, pb - (way.empty() ? pa : way.back().dev))};
+      return all;
+    };
     try {
-      lines[s] = trace_line(M, st,
-                            sep_name(s) + (sp.kind == SeparatrixKind::interior
-                                               ? " [d " + format_double(ls.d) + ", " + std::to_string(sp.halfedges.size()) + " edges]"
-                                               : std::string()));
-    } catch (const AlgorithmError& e) {
+      lines[s] = trace_route({}, sep_name(s) + (sp.kind == SeparatrixKind::interior
+                                                    ? " [d " + format_double(ls.d) + ", " +
+                                                          std::to_string(sp.halfedges.size()) + " edges]"
+                                                    : std::string()));
+    } catch (const AlgorithmError& err) {
       if (sp.kind != SeparatrixKind::interior) throw;
       // Diagnosis: cones of the patches along it that the straight segment passes on the
       // other side than the layout has them (then no straight segment is in its homotopy class).
       std::string wrong;
       int count = 0;
-      const Vec2 pa = cq.singular_position[h1], pb = pa + D;
       Transition T;
       std::vector<int> seen;
       std::vector<WrongCone> wrong_cones;
@@ -315,50 +358,16 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       }
       // A bent route: through a mesh vertex next to each such cone, on the layout's side of it
       // (inside the cone's corner of the patch that has it), straight in between. Its deviation
-      // d is the same (the displacement between its ends); its pieces are traced like the
-      // straight segment, each ending exactly at its mesh vertex.
-      if (!wrong_cones.empty() && wrong_cones.size() <= 8) {
-        std::vector<Waypoint> way;
-        const bool ok = bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way);
-        if (ok) {
-          try {
-            TracedLine all;
-            Vec2 at = pa;
-            for (size_t w = 0; w <= way.size(); ++w) {
-              const Vec2 to = w < way.size() ? way[w].dev : pb;
-              LineStart piece;
-              if (w == 0) {
-                piece = st;
-                piece.direction = rotate(to - pa, r);
-                const double a0 = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), piece.direction);
-                piece.rotate = a0 < 0 ? -1 : 1;
-              } else {
-                const Waypoint& W = way[w - 1];
-                piece.vertex = W.vertex;
-                piece.halfedge = 3 * W.face + corner_of(M.mesh, W.face, W.vertex);
-                piece.direction = W.face_to_dev.inverse().apply_vector(to - at);
-                piece.rotate = 0;
-              }
-              piece.target = w < way.size() ? way[w].vertex : target;
-              TracedLine part = trace_line(M, piece, sep_name(s) + " (bent route, piece " + std::to_string(w) + ")");
-              if (part.hit_boundary) throw AlgorithmError("a piece ends on the boundary");
-              if (w == 0) all = std::move(part);
-              else {
-                all.points.insert(all.points.end(), part.points.begin() + 1, part.points.end());
-                all.segments.insert(all.segments.end(), part.segments.begin(), part.segments.end());
-              }
-              at = to;
-            }
-            lines[s] = std::move(all);
-            is_bent[s] = 1;
-            // its turns from its first and last pieces to the iso-line (e in the development)
-            bent_turn[s] = {-signed_angle(direction_vector(h1 % 4), way.front().dev - pa),
-                            -signed_angle(direction_vector(h1 % 4), pb - way.back().dev)};
-            ++bent;
-            continue;
-          } catch (const AlgorithmError&) {
-            // no bent route either: the separatrix is refused below
-          }
+      // d is the same (the displacement between its ends).
+      std::vector<Waypoint> way;
+      if (!wrong_cones.empty() && wrong_cones.size() <= kMaxBentCones &&
+          bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way)) {
+        try {
+          lines[s] = trace_route(way, sep_name(s));
+          bent[s] = 1;
+          continue;
+        } catch (const AlgorithmError&) {
+          // no bent route either: the separatrix is refused below
         }
       }
       const std::string why = wrong.empty() ? ": its straight segment is not in its homotopy class"
@@ -367,9 +376,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
                                                   "is in its homotopy class";
       // One per call: separating its ends changes the quantization enough that others often
       // embed then (rows for all of them at once made tmq-quantize's rounds diverge on the horse).
-      throw SeparatrixError(std::string(e.what()) + why +
-                                "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again",
-                            {s}, "no straight segment in its homotopy class on the mesh");
+      throw SeparatrixError(std::string(err.what()) + why + kSeparateHint, {s}, kNoEmbedding);
     }
   }
 
@@ -386,9 +393,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       const TracedLine& Lt = lines[s];
       const SeparatrixKind kind = bc.separatrices[s].kind;
       if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
-      double turn = kind == SeparatrixKind::interior ? -std::atan2(lseps[s].displacement.v, lseps[s].displacement.u) : 0;
-      double turn_end = turn;
-      if (auto b = bent_turn.find(s); b != bent_turn.end()) turn = b->second.first, turn_end = b->second.second;
+      const double turn = iso_turn[s][0], turn_end = iso_turn[s][1];
       turn_of[2 * s] = turn;
       const CurveSegment& g0 = Lt.segments.front();
       ends[Lt.points.front().vertex].push_back(
@@ -416,11 +421,10 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
         if (std::find(blamed.begin(), blamed.end(), pick) == blamed.end()) blamed.push_back(pick);
         if (first.empty()) {
           auto side = [&](int id) { return id < 0 ? std::string("the boundary") : "separatrix " + std::to_string(id / 2); };
-          auto deg1 = [](double x) { return format_double(std::round(x * 10) / 10); };
           const int n = pick_end % 2 == 0 ? lseps[pick].from : lseps[pick].to;
           first = "the patch corner at " + node_name(n) + " (mesh vertex " + std::to_string(v) + ") between " +
-                  side(w.from) + " and " + side(w.to) + " spans " + deg1(w.surface) + " degrees on the surface (" +
-                  deg1(w.chart) + " in the parametrization; " + deg1(w.turned_surface) +
+                  side(w.from) + " and " + side(w.to) + " spans " + format_tenths(w.surface) + " degrees on the surface (" +
+                  format_tenths(w.chart) + " in the parametrization; " + format_tenths(w.turned_surface) +
                   " with both along their iso-lines): no convex quad fits there; " + sep_name(pick) + " deviates " +
                   format_double(lseps[pick].d) + " degrees";
         }
@@ -428,7 +432,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     }
     if (!blamed.empty())
       throw SeparatrixError(first + (reflex > 1 ? " (and " + std::to_string(reflex - 1) + " more such corners)" : std::string()) +
-                                "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again",
+                                kSeparateHint,
                             blamed, "it makes a patch corner reflex on the mesh");
   }
 
@@ -574,19 +578,18 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
           list([&](size_t i) { return expect[i].second; }, expect.size()) + "]";
       // a bent route (this one or one it meets) that crosses otherwise than the layout: no
       // embedding of that separatrix was found, as for one without a straight segment
-      int culprit = is_bent[s] ? s : -1;
+      int culprit = bent[s] ? s : -1;
       for (size_t i = 0; culprit < 0 && i < got.size(); ++i) {
         const int o = meetings[got[i].second.first].s[1 - got[i].second.second];
-        if (is_bent[o]) culprit = o;
+        if (bent[o]) culprit = o;
       }
       for (size_t i = 0; culprit < 0 && i < expect.size(); ++i)
-        if (is_bent[expect[i].second]) culprit = expect[i].second;
+        if (bent[expect[i].second]) culprit = expect[i].second;
       if (culprit >= 0)
         throw SeparatrixError(what + "; " + sep_name(culprit) +
                                   " has no straight segment in its homotopy class and its bent route does not cross "
-                                  "like the layout; tmq-quantize solve --mesh separates the ends of such separatrices "
-                                  "and solves again",
-                              {culprit}, "no straight segment in its homotopy class on the mesh");
+                                  "like the layout" + kSeparateHint,
+                              {culprit}, kNoEmbedding);
       fail(what);
     }
     for (size_t i = 0; i < got.size(); ++i) {
@@ -846,7 +849,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     int crossings = 0;
     for (int n = 0; n < NN; ++n) crossings += bc.node_kind[n] == LayoutNodeKind::crossing;
     stats->crossings = crossings;
-    stats->bent = bent;
+    stats->bent = static_cast<int>(std::count(bent.begin(), bent.end(), 1));
     stats->d_max = res.layout.d_max();
     stats->d_mean = res.layout.d_mean();
     stats->embedding_ms = ms_since(t1);

@@ -37,14 +37,13 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
       const int p = q.quad_patch[i];
       const LayoutPatch& P = L.patches[p];
       const auto angles = patch_corner_angles(params[p], out.split, P);
-      auto deg1 = [](double x) { return format_double(std::round(x * 10) / 10); };
       std::string why;
       for (int c = 0; c < 4 && why.empty(); ++c)
         if (angles[c].surface > 180) {
           const int node = P.corners[c];
           why = "; the patch's corner at node " + std::to_string(node) + " (" + to_string(L.nodes[node].kind) +
-                ", valence " + std::to_string(L.nodes[node].valence) + ") spans " + deg1(angles[c].surface) +
-                " degrees on the surface (" + deg1(angles[c].chart) +
+                ", valence " + std::to_string(L.nodes[node].valence) + ") spans " + format_tenths(angles[c].surface) +
+                " degrees on the surface (" + format_tenths(angles[c].chart) +
                 " in the parametrization), which no convex quad can fill: the parametrization's distortion there" +
                 (angles[c].chart > 90.5 ? std::string(", widened by the separatrices' deviation from the iso-lines "
                                                       "(tmq-quantize solve --mesh removes the deviations that make a "
@@ -52,14 +51,14 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
                                         : std::string());
         }
       if (why.empty() && q.bend[i] > 90) {
-        why = "; the surface under it folds: the normals of the input faces at its corners differ by " + deg1(q.bend[i]) +
+        why = "; the surface under it folds: the normals of the input faces at its corners differ by " + format_tenths(q.bend[i]) +
               " degrees (a sharp fold of the input mesh that no arc of the layout follows)";
       }
       if (why.empty()) {
         why = "; its corners span";
-        for (int c = 0; c < 4; ++c) why += (c ? ", " : " ") + deg1(angles[c].surface);
+        for (int c = 0; c < 4; ++c) why += (c ? ", " : " ") + format_tenths(angles[c].surface);
         why += " degrees on the surface (";
-        for (int c = 0; c < 4; ++c) why += (c ? ", " : "") + deg1(angles[c].chart);
+        for (int c = 0; c < 4; ++c) why += (c ? ", " : "") + format_tenths(angles[c].chart);
         why += " in the parametrization)";
       }
       return "quad " + std::to_string(i) + " of patch " + std::to_string(p) + " (cell (" +
