@@ -153,10 +153,11 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
         q.min_scaled_jacobian.push_back(msj);
         q.quad_cell.push_back({i, j});
         q.worst_corner.push_back(worst);
-        double bend = 0;
-        for (int a = 0; a < 4; ++a)
-          for (int b = a + 1; b < 4; ++b)
-            bend = std::max(bend, std::atan2(norm(cross(normal[s[a]], normal[s[b]])), dot(normal[s[a]], normal[s[b]])));
+        double bend = 0;  // only for the message about an inverted quad
+        if (!(msj > 0))
+          for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b)
+              bend = std::max(bend, std::atan2(norm(cross(normal[s[a]], normal[s[b]])), dot(normal[s[a]], normal[s[b]])));
         q.bend.push_back(bend * 180 / M_PI);
       }
   }

@@ -29,7 +29,7 @@ struct QuadMesh {
   std::vector<double> min_scaled_jacobian;  // per quad: min over its 4 corners (see above)
   std::vector<std::array<long, 2>> quad_cell;  // per quad: (i, j) in its patch's (W k) x (H k) grid
   std::vector<int> worst_corner;            // per quad: the corner (0..3) of that minimum
-  std::vector<double> bend;                 // per quad: largest angle (degrees) between the normals of the input faces its corners lie in
+  std::vector<double> bend;                 // per inverted quad (else 0): largest angle (degrees) between the normals of the input faces its corners lie in
 };
 
 // k: samples per unit of the quantization (>= 1).
