@@ -58,8 +58,8 @@ struct IlpRow {
   int from_node = -1, to_node = -1;
   double along = 0, across = 0;
   int round = 0;
-  bool embedding = false;  // added because tmq-embed could not embed it (else: deviation)
-  std::string note;        // embedding rows: why (embed::SeparatrixError::reason), for the LP comment
+  std::string embedding;   // added because tmq-embed could not embed it: why (embed::SeparatrixError::reason,
+                           // for the LP comment); empty: added for its deviation
 };
 
 struct IlpVariable {

@@ -148,7 +148,7 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
             return "round " + std::to_string(r.round) + ": separatrix from node " + std::to_string(r.from_node) +
                    " to node " + std::to_string(r.to_node) + ", exact displacement " + format_double(r.along) +
                    " along, " + format_double(r.across) + " across (" + degrees(std::abs(r.across), r.along) + " deg" +
-                   (r.embedding ? "; " + r.note : std::string()) + ")";
+                   (r.embedding.empty() ? std::string() : "; " + r.embedding) + ")";
           });
 
   if (!m.vars.empty()) {

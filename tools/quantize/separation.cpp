@@ -96,8 +96,7 @@ std::vector<IlpRow> embedding_rows(const TMesh& t, const embed::QuantizedLayout&
     if (row.terms.empty()) continue;
     row.name = row_name(first_index + static_cast<int>(out.size()), row);
     row.round = round;
-    row.embedding = true;
-    row.note = reason;
+    row.embedding = reason;
     out.push_back(std::move(row));
   }
   return out;
