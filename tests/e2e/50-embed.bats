@@ -71,7 +71,7 @@ stat_of() {
       # PLY: a colour and a patch per face
       head -n 2 "$tmpdir/$fam-$a-split.ply" | grep -qx 'format ascii 1.0'
       grep -q '^property uchar red$' "$tmpdir/$fam-$a-split.ply"
-      (($(stat_of msj_min | cut -d. -f1 | tr -d -) >= 0))
+      awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "$fam alpha $a: an inverted quad (msj_min $(stat_of msj_min))"
     done
   done
 }

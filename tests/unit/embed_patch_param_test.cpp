@@ -14,6 +14,7 @@
 #include "tools/embed/patch_param.h"
 #include "tools/embed/quad_pipeline.h"
 #include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/test_util.h"
 
 namespace tmq {
 namespace {
@@ -155,16 +156,13 @@ TEST(EmbedPatchParam, AReflexCornerIsRefusedNamingItsAngle) {
     return Vec3{r * std::cos(a), r * std::sin(a), 0};
   }, 1);
   embed::EmbedResult r = one_patch_layout(m);
-  try {
-    embed::make_quad_mesh(m, r, {});
-    FAIL() << "accepted";
-  } catch (const AlgorithmError& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find("is inverted"), std::string::npos) << w;
-    EXPECT_NE(w.find("node 0 (corner, valence 1) spans 270 degrees on the surface (90 in the parametrization)"),
-              std::string::npos) << w;
-    EXPECT_NE(w.find("the parametrization's distortion"), std::string::npos) << w;
-  }
+  const Error e = test::catch_error([&] { embed::make_quad_mesh(m, r, {}); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm);
+  const std::string w = e.what();
+  EXPECT_NE(w.find("is inverted"), std::string::npos) << w;
+  EXPECT_NE(w.find("node 0 (corner, valence 1) spans 270 degrees on the surface (90 in the parametrization)"),
+            std::string::npos) << w;
+  EXPECT_NE(w.find("the parametrization's distortion"), std::string::npos) << w;
 }
 
 }  // namespace

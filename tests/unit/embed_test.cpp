@@ -22,6 +22,7 @@
 #include "tools/embed/quad_pipeline.h"
 #include "tools/gen/generate.h"
 #include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/test_util.h"
 
 namespace tmq {
 namespace {
@@ -180,14 +181,11 @@ TEST(EmbedLayout, DeviationAboveAlphaIsRefusedNamingTheSeparatrix) {
   SeamlessMesh m = make_input(Family::cube, 2);
   TMesh t = trace(m, 15);
   for (TArc& a : t.arcs) a.q = a.length == 0 ? 1 : 0;
-  try {
-    embed::embed_layout(t, m, {});
-    FAIL() << "accepted";
-  } catch (const AlgorithmError& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find("separatrix"), std::string::npos) << w;
-    EXPECT_NE(w.find("more than alpha = 15"), std::string::npos) << w;
-  }
+  const Error e = test::catch_error([&] { embed::embed_layout(t, m, {}); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm);
+  const std::string w = e.what();
+  EXPECT_NE(w.find("separatrix"), std::string::npos) << w;
+  EXPECT_NE(w.find("more than alpha = 15"), std::string::npos) << w;
 }
 
 TEST(EmbedLayout, FileRoundTripAndDeterminism) {
