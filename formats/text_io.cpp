@@ -1,7 +1,5 @@
 #include "formats/text_io.h"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -26,38 +24,6 @@ std::string read_text_file(const std::string& path) {
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw IoError("read failed", path);
   return s;
-}
-
-void write_text_atomically(const std::string& path,
-                           const std::function<void(std::ostream&)>& write) {
-  if (path == "-") {
-    write(std::cout);
-    std::cout.flush();
-    if (!std::cout) throw IoError("cannot write standard output", "-");
-    return;
-  }
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot open for writing", path);
-    try {
-      write(out);
-      out.flush();
-    } catch (...) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw;
-    }
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw IoError("write failed (disk full?)", path);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw IoError("cannot move the finished output into place", path);
-  }
 }
 
 std::string format_double(double x) {

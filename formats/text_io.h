@@ -1,6 +1,6 @@
 // Text input/output shared by every tool: whole-file reads ("-" = stdin),
-// atomic writes ("-" = stdout; otherwise a temporary file renamed into place,
-// so a failed run never leaves a half-written output), a line tokenizer that
+// the output writer (formats/output.h: atomic, all-or-none, devices and links
+// written through), a line tokenizer that
 // keeps line numbers for messages, and shortest round-trip number printing.
 #pragma once
 #include <functional>
@@ -12,16 +12,12 @@
 #include <string_view>
 #include <vector>
 
+#include "formats/output.h"  // write_text_atomically, OutputSet
+
 namespace tmq {
 
 // Reads the whole file (or stdin for "-"). Throws IoError naming the file.
 std::string read_text_file(const std::string& path);
-
-// Calls `write` with a stream; for a path, the bytes go to "<path>.tmp.<pid>"
-// which is renamed onto `path` only after `write` returned and the stream was
-// flushed without error. For "-" writes to stdout. Throws IoError.
-void write_text_atomically(const std::string& path,
-                           const std::function<void(std::ostream&)>& write);
 
 // Shortest decimal text that reads back to exactly the same double.
 std::string format_double(double x);

@@ -100,12 +100,13 @@ int main(int argc, char** argv) {
                                    std::to_string(qs.k) + " per unit: at " + std::to_string(qs.k_asked) + ", " +
                                    qs.raised_because);
     }
-    tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_layout(o, r.layout); });
-    if (!quads_obj.empty())
-      tmq::write_text_atomically(quads_obj, [&](std::ostream& o) { tmq::embed::write_quads_obj(o, qo.quads); });
-    if (!ply.empty()) tmq::write_text_atomically(ply, [&](std::ostream& o) { tmq::embed::write_split_ply(o, qo.split); });
-    if (!curves_obj.empty())
-      tmq::write_text_atomically(curves_obj, [&](std::ostream& o) { tmq::embed::write_curves_obj(o, r.layout); });
+    // all outputs or none (formats/output.h)
+    tmq::OutputSet out;
+    out.add(output, [&](std::ostream& o) { tmq::write_layout(o, r.layout); });
+    if (!quads_obj.empty()) out.add(quads_obj, [&](std::ostream& o) { tmq::embed::write_quads_obj(o, qo.quads); });
+    if (!ply.empty()) out.add(ply, [&](std::ostream& o) { tmq::embed::write_split_ply(o, qo.split); });
+    if (!curves_obj.empty()) out.add(curves_obj, [&](std::ostream& o) { tmq::embed::write_curves_obj(o, r.layout); });
+    out.commit();
     if (stats) {
       auto D = tmq::format_double;
       std::cerr << "tmq-embed: stats: cells " << st.cells << "\n"

@@ -201,8 +201,10 @@ int main(int argc, char** argv) {
       tmq::IlpModel m = tmq::build_ilp(t, ilp, input);
       const double build_ms = ms_since(t1);
       auto t2 = Clock::now();
-      tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_lp_text(o, m, t); });
-      if (!mps.empty()) tmq::write_text_atomically(mps, [&](std::ostream& o) { tmq::write_mps_text(o, m); });
+      tmq::OutputSet out;  // the LP and the MPS file, both or none
+      out.add(output, [&](std::ostream& o) { tmq::write_lp_text(o, m, t); });
+      if (!mps.empty()) out.add(mps, [&](std::ostream& o) { tmq::write_mps_text(o, m); });
+      out.commit();
       const double write_ms = ms_since(t2);
       if (stats) {
         model_stats(m);
@@ -273,7 +275,10 @@ int main(int argc, char** argv) {
     std::string edited;
     if (!lp_in.empty()) edited = tmq::read_text_file(lp_in);
     tmq::QuantizeRun run = tmq::run_quantize(t, input, qo, lp_in.empty() ? nullptr : &edited, lp_in);
-    if (!lp_out.empty()) tmq::write_text_atomically(lp_out, [&](std::ostream& o) { o << run.lp_text; });
+    // --write-lp and -o are committed together; when the solve fails, the LP
+    // that failed is still written (the thing to inspect), and no T-mesh.
+    tmq::OutputSet out;
+    if (!lp_out.empty()) out.add(lp_out, [&](std::ostream& o) { o << run.lp_text; });
     if (stats) {
       model_stats(run.model);
       stat("read_ms", ms(read_ms));
@@ -291,7 +296,10 @@ int main(int argc, char** argv) {
       if (run.applied) stat("objective", tmq::format_double(tmq::objective_value(run.model, tmq::values_of(t, run.model))));
     }
     const tmq::ExitCode code = tmq::exit_code(run.result.status);
-    if (!run.applied) throw tmq::Error(code, tmq::describe_outcome(run, time_limit), run.lp_name);
+    if (!run.applied) {
+      out.commit();
+      throw tmq::Error(code, tmq::describe_outcome(run, time_limit), run.lp_name);
+    }
     warn_unknown(run.unknown_columns, run.lp_name);
     if (run.edited) warn_violated(run.model, run.violated_model_rows);
     if (!run.layout_problem.empty())
@@ -302,7 +310,8 @@ int main(int argc, char** argv) {
       throw tmq::AlgorithmError("the solution of the emitted ILP fails the quantization check (see above): "
                                 "a bug in tmq-quantize or a T-mesh the ILP construction does not cover; "
                                 "no output written");
-    tmq::write_text_atomically(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
+    out.add(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
+    out.commit();
     if (!ok) {
       tmq::warn(kTool, "the quantization of the edited LP fails the check (see above); output written anyway (exit 8)");
       return static_cast<int>(tmq::ExitCode::flawed_output);
