@@ -1,5 +1,6 @@
 #include "formats/off_io.h"
 
+#include <limits>
 #include <ostream>
 
 #include "formats/errors.h"
@@ -45,6 +46,8 @@ TriMesh read_off(const std::string& text, const std::string& file_name) {
   if (in.tokens().size() < first + 2) in.fail("expected the counts \"#V #F #E\"");
   long long nv = in.integer(first), nf = in.integer(first + 1);
   if (nv < 0 || nf < 0) in.fail("negative element count");
+  if (nv > std::numeric_limits<int>::max() || nf > std::numeric_limits<int>::max()) in.fail("element count too large");
+  in.expect_room_for(nv + nf, 6, "vertices and faces");  // "0 0 0\n", "3 0 1 2\n"
   // Advances to the record of element i of n; the file must not end before.
   auto next_element = [&](long long i, long long n, const char* what) {
     if (!in.next())
@@ -73,6 +76,9 @@ TriMesh read_off(const std::string& text, const std::string& file_name) {
     m.faces.push_back(face);
     m.face_line.push_back(in.line_number());
   }
+  if (in.next())
+    in.fail("a record after the " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+            " faces the header announces (is the face count in the header right?)");
   return m;
 }
 

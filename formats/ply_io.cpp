@@ -52,6 +52,7 @@ class BinaryCursor {
  public:
   BinaryCursor(const std::string& b, size_t pos, bool big, const std::string& file)
       : b_(b), pos_(pos), big_(big), file_(file) {}
+  size_t pos() const { return pos_; }
   double read(PlyType t) {
     size_t n = type_size(t);
     if (pos_ + n > b_.size()) throw ParseError("unexpected end of binary PLY data", file_);
@@ -218,6 +219,7 @@ TriMesh read_ply(const std::string& bytes, const std::string& file_name) {
         else if (&e == fe) store_face(list, i, in.line_number());
       }
     }
+    if (in.next()) in.fail("a record after the elements the header announces (is a count in the header right?)");
   } else {
     BinaryCursor cur(bytes, data_start, format == "binary_big_endian", file_name);
     for (const auto& e : elements) {
@@ -240,6 +242,10 @@ TriMesh read_ply(const std::string& bytes, const std::string& file_name) {
         else if (&e == fe) store_face(list, i, 0);
       }
     }
+    if (bytes.find_first_not_of(" \t\r\n", cur.pos()) != std::string::npos)
+      throw ParseError(std::to_string(bytes.size() - cur.pos()) +
+                           " bytes after the elements the header announces (is a count in the header right?)",
+                       file_name);
   }
   return m;
 }

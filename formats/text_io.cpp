@@ -1,5 +1,10 @@
 #include "formats/text_io.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -19,8 +24,10 @@ std::string read_text_file(const std::string& path) {
     if (std::cin.bad()) throw IoError("cannot read standard input", "-");
     return ss.str();
   }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw IoError("is a directory, not a file", path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open for reading", path);
+  if (!in) throw IoError(std::string("cannot open for reading (") + std::strerror(errno) + ")", path);
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw IoError("read failed", path);
   return s;
@@ -82,16 +89,18 @@ std::vector<std::string_view> split_fields(std::string_view s, std::string_view 
 }
 
 LineReader::LineReader(std::string text, std::string file_name)
-    : text_(std::move(text)), file_(std::move(file_name)) {}
+    : text_(std::move(text)), file_(std::move(file_name)) {
+  if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // a UTF-8 byte order mark
+}
 
 bool LineReader::next() {
   while (pos_ < text_.size()) {
-    size_t end = text_.find('\n', pos_);
+    // a line ends at "\n", "\r\n" or a lone "\r" (old Mac files)
+    size_t end = text_.find_first_of("\r\n", pos_);
     if (end == std::string::npos) end = text_.size();
     ++line_no_;
     line_ = std::string_view(text_).substr(pos_, end - pos_);
-    if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
-    pos_ = end + 1;
+    pos_ = end + (end + 1 < text_.size() && text_[end] == '\r' && text_[end + 1] == '\n' ? 2 : 1);
     std::string_view body = line_;
     if (size_t h = body.find('#'); h != std::string_view::npos) body = body.substr(0, h);
     split_fields(body, " \t", tokens_);
@@ -99,6 +108,14 @@ bool LineReader::next() {
   }
   tokens_.clear();
   return false;
+}
+
+void LineReader::expect_room_for(long long count, size_t min_bytes, std::string_view what) const {
+  if (count < 0) fail("negative count of " + std::string(what));
+  // the last record may lack its line end
+  if (static_cast<unsigned long long>(count) > (bytes_left() + 1) / min_bytes)
+    fail("the header says " + std::to_string(count) + " " + std::string(what) + ", but the rest of the file (" +
+         std::to_string(bytes_left()) + " bytes) cannot hold them");
 }
 
 void LineReader::fail(const std::string& message) const {
@@ -166,6 +183,7 @@ long read_section_count(LineReader& r, std::string_view keyword) {
   next_keyword_line(r, keyword, 2, "unexpected end of file, expected '" + std::string(keyword) + " <count>'");
   long long n = r.integer(1);
   if (n < 0) r.fail("negative count");
+  r.expect_room_for(n, 2, "records in section '" + std::string(keyword) + "'");  // "0\n" at least
   return static_cast<long>(n);
 }
 

@@ -56,6 +56,12 @@ class LineReader {
   void expect_count(size_t n) const;          // exactly n tokens
   void expect_at_least(size_t n) const;       // at least n tokens
   void expect_keyword(size_t i, std::string_view kw) const;
+  // Bytes after the current line.
+  size_t bytes_left() const { return pos_ < text_.size() ? text_.size() - pos_ : 0; }
+  // Fails unless `count` records of at least `min_bytes` bytes each fit in the
+  // rest of the file: a header count no file could back is refused before
+  // anything is allocated for it.
+  void expect_room_for(long long count, size_t min_bytes, std::string_view what) const;
 
  private:
   std::string text_, file_;

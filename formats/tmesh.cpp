@@ -1,5 +1,7 @@
 #include "formats/tmesh.h"
 
+#include <limits>
+
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -267,11 +269,14 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
   next_keyword_line(r, "input", 2, eof);
   t.input = std::string(r.tokens()[1]);
   next_keyword_line(r, "mesh", 3, eof);
+  for (int k = 1; k <= 2; ++k)
+    if (r.integer(k) < 0 || r.integer(k) > std::numeric_limits<int>::max())
+      r.fail("mesh counts must be in [0, " + std::to_string(std::numeric_limits<int>::max()) + "]");
   t.mesh_vertices = static_cast<int>(r.integer(1));
   t.mesh_faces = static_cast<int>(r.integer(2));
   next_keyword_line(r, "alpha", 2, eof);
   t.alpha = r.real(1);
-  if (!(t.alpha > 0 && t.alpha <= 45)) r.fail("alpha must be in (0, 45] degrees");
+  if (!alpha_in_range(t.alpha)) r.fail(std::string("alpha ") + alpha_range_text() + ", got " + format_double(t.alpha));
 
   TMeshLines lines;
   long nn = read_section_count(r, "nodes");
@@ -282,7 +287,12 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     r.expect_count(10);
     TNode& n = t.nodes[i];
     n.kind = read_kind(r, 1, {NodeKind::cone, NodeKind::corner, NodeKind::crossing, NodeKind::tjunction}, "node kind");
-    n.valence = static_cast<int>(r.integer(2));
+    const long long valence = r.integer(2);
+    if (valence < 1 || valence > kMaxValence)
+      r.fail("valence " + std::to_string(valence) + " out of range [1, " + std::to_string(kMaxValence) + "]");
+    if (n.kind == NodeKind::cone && valence == 4) r.fail("a cone has valence != 4 (4 is a regular vertex)");
+    if (n.kind == NodeKind::corner && valence == 2) r.fail("a boundary corner has valence != 2 (2 is a regular boundary vertex)");
+    n.valence = static_cast<int>(valence);
     n.vertex = static_cast<int>(r.integer(3));
     if (t.mesh_vertices > 0 && (n.vertex < -1 || n.vertex >= t.mesh_vertices)) r.fail("vertex out of range");
     n.face = static_cast<int>(r.index(4, t.mesh_faces > 0 ? t.mesh_faces : (1LL << 40), "face"));
@@ -305,6 +315,8 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     tr.length = r.real(5);
     long long na = r.integer(6);
     if (na < 1) r.fail("a trace has at least one arc");
+    if (na > static_cast<long long>(r.tokens().size()) - 7)
+      r.fail("the trace says " + std::to_string(na) + " arcs but lists " + std::to_string(r.tokens().size() - 7));
     r.expect_count(7 + na);
     for (long long j = 0; j < na; ++j) tr.arcs.push_back(static_cast<int>(r.integer(7 + j)));
   }
@@ -351,6 +363,8 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     a.dir = static_cast<int>(r.index(10, 4, "direction"));
     long long np = r.integer(11);
     if (np < 0) r.fail("negative path length");
+    if (np > static_cast<long long>(r.tokens().size()) - 12)
+      r.fail("the arc says " + std::to_string(np) + " halfedges but lists " + std::to_string(r.tokens().size() - 12));
     r.expect_count(12 + np);
     for (long long j = 0; j < np; ++j)
       a.path.push_back(static_cast<int>(r.index(12 + j, t.mesh_faces > 0 ? 3LL * t.mesh_faces : (1LL << 40), "halfedge")));

@@ -143,6 +143,17 @@ int half_arc_to(const TMesh& t, HalfArc h);
 // the smallest arc id in it (the ILP names its variable q_a<root>).
 std::vector<int> arc_classes(const TMesh& t);
 
+// The range of alpha (degrees) every tool accepts. The lower bound bounds the
+// work: the motorcycle graph grows like 1/alpha (the shared horse at 1 degree:
+// 16 MB of T-mesh, 1.7 s to trace; at 0.01 degrees 1.4 GB and minutes).
+constexpr double kAlphaMin = 1, kAlphaMax = 45;
+inline bool alpha_in_range(double a) { return a >= kAlphaMin && a <= kAlphaMax; }
+// "must be in [1, 45] degrees": for messages.
+inline const char* alpha_range_text() { return "must be in [1, 45] degrees"; }
+// The largest valence a T-mesh node may have (a cone of valence k has the
+// angle k * 90 degrees).
+constexpr long long kMaxValence = 1000;
+
 // tan(alpha) for alpha in degrees, exactly 1 for 45.
 double tan_degrees(double alpha);
 // The paper's angle test for a crossing with legs l_short (the trace that was

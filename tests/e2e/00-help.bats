@@ -4,7 +4,7 @@
 # Conventions checked (see formats/FORMATS.md, "Exit codes"):
 #   --help      exit 0, prints "Usage"
 #   --version   exit 0, prints the tmq version
-#   an unknown option             exit 2 with a message on stderr
+#   an unknown option             exit 2 with "tmq-<tool>: error: ..." on stderr
 #   no arguments at all           exit 2 with a message (every tool needs its
 #                                 input named; "-" is how to ask for stdin)
 
@@ -65,7 +65,8 @@ commands() {
   local c
   while read -r -a c; do
     run_tool 2 timeout 20 "${c[@]}" --no-such-option-xyz </dev/null
-    [[ -n "$stderr" ]] || fail "'${c[*]} --no-such-option-xyz' exits 2 but says nothing on stderr"
+    [[ "$stderr" == "$(basename "${c[0]}"): error: "* ]] ||
+      fail "'${c[*]} --no-such-option-xyz' exits 2 but its message is not 'tmq-<tool>: error: ...': $stderr"
   done < <(commands)
 }
 
@@ -73,6 +74,7 @@ commands() {
   local c
   while read -r -a c; do
     run_tool 2 timeout 20 "${c[@]}" </dev/null
-    [[ -n "$stderr" ]] || fail "'${c[*]}' without arguments exits 2 but says nothing on stderr"
+    [[ "$stderr" == "$(basename "${c[0]}"): error: "* ]] ||
+      fail "'${c[*]}' without arguments exits 2 but its message is not 'tmq-<tool>: error: ...': $stderr"
   done < <(commands)
 }

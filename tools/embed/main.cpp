@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "formats/cli.h"
+#include "formats/cli_app.h"
 #include "formats/errors.h"
 #include "formats/layout.h"
 #include "formats/obj_io.h"
@@ -48,18 +49,14 @@ int main(int argc, char** argv) {
   app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length (finer, with a warning, where a quad would be inverted)")
       ->check(CLI::PositiveNumber)
       ->excludes(oq);
-  app.add_option("--alpha", alpha, "bound for d_max in degrees (default: the T-mesh's alpha)")->check(CLI::Range(0.0, 45.0));
+  app.add_option("--alpha", alpha, "bound for d_max in degrees, in [1, 45] (default: the T-mesh's alpha)")
+      ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
   app.add_flag("--stats", stats, "print counts and timings on stderr");
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");
   app.set_version_flag("--version", tmq::version_string());
   app.footer("Exit codes: 0 ok, 2 usage, 3 I/O, 4 parse, 5 topology, 6 parametrization, 7 a layout check failed\n"
              "(nothing is written). Formats: formats/FORMATS.md, sections Layout and tmq-embed outputs.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
   if (!prefix.empty()) {
     if (output == "-") output = prefix + ".layout";
     if (curves_obj.empty()) curves_obj = prefix + "-curves.obj";

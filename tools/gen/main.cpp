@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formats/cli.h"
+#include "formats/cli_app.h"
 #include "formats/obj_io.h"
 #include "formats/text_io.h"
 #include "tools/gen/generate.h"
@@ -70,12 +71,7 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "seed of the random widths (default 1)");
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      const int rc = app.exit(e);
-      return rc == 0 ? 0 : 2;
-    }
+    if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
 
     tmq::GenerateOptions opt;
     opt.family = tmq::parse_family(family);

@@ -127,7 +127,13 @@ struct DecodedHeader {
   png_uint_32 width = 0, height = 0;
 };
 
-bool decode_png(PngBuffer& buf, std::vector<std::uint8_t>& pixels, DecodedHeader& hdr) {
+// The largest image read_png_file decodes (a header can claim 4G x 4G).
+constexpr double kMaxPngPixels = 100e6;
+
+// libpng reports errors by longjmp back into this function, so its frame holds
+// no C++ object: the pixels and row pointers belong to the caller.
+bool decode_png_rows(PngBuffer& buf, std::vector<std::uint8_t>& pixels, std::vector<png_bytep>& rows,
+                DecodedHeader& hdr) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &buf, png_error_fn, png_warning_fn);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -137,6 +143,8 @@ bool decode_png(PngBuffer& buf, std::vector<std::uint8_t>& pixels, DecodedHeader
   }
   png_set_read_fn(png, &buf, png_read_fn);
   png_read_info(png, info);
+  if (static_cast<double>(png_get_image_width(png, info)) * png_get_image_height(png, info) > kMaxPngPixels)
+    png_error(png, "the image is larger than 100 megapixels");
   png_set_strip_16(png);
   png_set_palette_to_rgb(png);
   png_set_expand_gray_1_2_4_to_8(png);
@@ -148,8 +156,8 @@ bool decode_png(PngBuffer& buf, std::vector<std::uint8_t>& pixels, DecodedHeader
   hdr.height = png_get_image_height(png, info);
   const size_t rowbytes = png_get_rowbytes(png, info);
   if (rowbytes != hdr.width * 3) png_error(png, "unsupported PNG colour layout");
-  pixels.resize(rowbytes * hdr.height);  // may throw bad_alloc: acceptable (internal error)
-  std::vector<png_bytep> rows(hdr.height);
+  pixels.resize(rowbytes * hdr.height);
+  rows.resize(hdr.height);
   for (png_uint_32 y = 0; y < hdr.height; ++y) rows[y] = pixels.data() + y * rowbytes;
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
@@ -175,16 +183,18 @@ void write_png_file(const std::string& path, const Image& image) {
   write_text_atomically(path, [&](std::ostream& o) { write_png(o, image); });
 }
 
-Image read_png_file(const std::string& path) {
-  const std::string data = read_text_file(path);
+Image read_png_file(const std::string& path) { return decode_png(read_text_file(path), path); }
+
+Image decode_png(const std::string& data, const std::string& path) {
   if (data.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8) != 0)
     throw ParseError("not a PNG file (bad signature)", path);
   PngBuffer buf;
   buf.in = reinterpret_cast<const std::uint8_t*>(data.data());
   buf.in_size = data.size();
   std::vector<std::uint8_t> pixels;
+  std::vector<png_bytep> rows;
   DecodedHeader hdr;
-  if (!decode_png(buf, pixels, hdr)) throw ParseError(std::string("broken PNG: ") + buf.error, path);
+  if (!decode_png_rows(buf, pixels, rows, hdr)) throw ParseError(std::string("broken PNG: ") + buf.error, path);
   Image img;
   img.width = static_cast<int>(hdr.width);
   img.height = static_cast<int>(hdr.height);

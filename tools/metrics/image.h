@@ -37,6 +37,8 @@ void write_png_file(const std::string& path, const Image& image);
 // Reads any PNG libpng understands, converted to 8-bit RGB (alpha dropped onto
 // white). Throws IoError / ParseError naming the file.
 Image read_png_file(const std::string& path);
+// The same for the bytes of a PNG file; `name` is the file named in errors.
+Image decode_png(const std::string& data, const std::string& name);
 
 // Pixel statistics: how much of the picture differs from its background.
 struct ImageStats {

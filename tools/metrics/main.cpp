@@ -16,6 +16,7 @@
 #include <string>
 
 #include "formats/cli.h"
+#include "formats/cli_app.h"
 #include "formats/errors.h"
 #include "formats/layout.h"
 #include "formats/obj_io.h"
@@ -266,12 +267,7 @@ int main(int argc, char** argv) {
     img->add_option("--min-coverage", img_min_cov, "fail (exit 8) below this non-background fraction")
         ->check(CLI::Range(0.0, 1.0));
 
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      const int rc = app.exit(e);
-      return rc == 0 ? 0 : 2;
-    }
+    if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
 
     if (input->parsed()) {
       in_opt.weld = !in_no_weld;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "formats/cli.h"
+#include "formats/cli_app.h"
 #include "formats/errors.h"
 #include "formats/obj_io.h"
 #include "formats/text_io.h"
@@ -73,12 +74,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 1000));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
     app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      const int rc = app.exit(e);
-      return rc == 0 ? 0 : 2;
-    }
+    if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     opt.use_feature_lines = !no_lines;
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;

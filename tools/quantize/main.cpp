@@ -8,6 +8,7 @@
 #include <string>
 
 #include "formats/cli.h"
+#include "formats/cli_app.h"
 #include "formats/errors.h"
 #include "formats/obj_io.h"
 #include "formats/seamless.h"
@@ -140,15 +141,15 @@ int main(int argc, char** argv) {
     emit->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
     emit->add_option("-o,--output", output, "LP file to write, - for stdout (default)");
     emit->add_option("--mps", mps, "also write the model as free MPS to this file");
-    emit->add_option("--alpha", alpha, "angle bound in degrees, at least the T-mesh's (default: the T-mesh's)")
-        ->check(CLI::Range(0.0, 45.0));
+    emit->add_option("--alpha", alpha, "angle bound in degrees, in [1, 45], at least the T-mesh's (default: the T-mesh's)")
+        ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
     emit->add_flag("--stats", stats, "print sizes and timings on stderr");
 
     auto* solve = app.add_subcommand("solve", "solve the ILP with lp_solve and write the quantized T-mesh");
     solve->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
     solve->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
-    solve->add_option("--alpha", alpha, "angle bound in degrees, at least the T-mesh's (default: the T-mesh's)")
-        ->check(CLI::Range(0.0, 45.0));
+    solve->add_option("--alpha", alpha, "angle bound in degrees, in [1, 45], at least the T-mesh's (default: the T-mesh's)")
+        ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
     solve->add_option("--time-limit", time_limit,
                       "seconds (fractions allowed); on time-out the best solution is written (exit 9)")
         ->check(CLI::PositiveNumber);
@@ -180,17 +181,10 @@ int main(int argc, char** argv) {
     base->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
     base->add_flag("--stats", stats, "print sizes and timings on stderr");
 
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      const int rc = app.exit(e);
-      return rc == 0 ? 0 : 2;
-    }
+    if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     if (input == "-" && solution == "-") throw tmq::UsageError("IN and SOLUTION cannot both be stdin");
     tmq::IlpOptions ilp;
     if (alpha > 0) ilp.alpha = alpha;
-    else if (emit->count("--alpha") + solve->count("--alpha") > 0)
-      throw tmq::UsageError("--alpha must be in (0, 45] degrees");
 
     auto t0 = Clock::now();
     tmq::TMesh t = load(input);
@@ -304,7 +298,7 @@ int main(int argc, char** argv) {
     if (run.edited) warn_violated(run.model, run.violated_model_rows);
     if (!run.layout_problem.empty())
       tmq::warn(kTool, "separation rounds stopped: the layout of the quantization cannot be built (" +
-                           run.layout_problem + "); tmq-embed will refuse this T-mesh");
+                           run.layout_problem + "); tmq-embed will refuse this T-mesh; output written (exit 8)");
     const bool ok = report_check(t, run.report);
     if (!ok && !run.edited)
       throw tmq::AlgorithmError("the solution of the emitted ILP fails the quantization check (see above): "
@@ -312,6 +306,7 @@ int main(int argc, char** argv) {
                                 "no output written");
     out.add(output, [&](std::ostream& o) { tmq::write_tmesh(o, t); });
     out.commit();
+    if (!run.layout_problem.empty()) return static_cast<int>(tmq::ExitCode::flawed_output);
     if (!ok) {
       tmq::warn(kTool, "the quantization of the edited LP fails the check (see above); output written anyway (exit 8)");
       return static_cast<int>(tmq::ExitCode::flawed_output);

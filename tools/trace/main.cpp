@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "formats/cli.h"
+#include "formats/cli_app.h"
 #include "formats/obj_io.h"
 #include "formats/seamless.h"
 #include "formats/text_io.h"
@@ -24,7 +25,9 @@ int main(int argc, char** argv) {
   std::string input, output = "-";
   tmq::trace::TraceOptions opt;
   bool stats = false, no_weld = false;
-  app.add_option("--alpha,-a", opt.alpha, "angle bound in degrees, in (0, 45]")->required();
+  app.add_option("--alpha,-a", opt.alpha, "angle bound in degrees, in [1, 45]")
+      ->required()
+      ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
   app.add_option("input", input, "seamless mesh (OBJ with per-corner UVs), '-' for stdin")->required();
   app.add_option("-o,--output", output, "T-mesh output file, '-' for stdout (default)");
   app.add_option("--cap-factor", opt.cap_factor,
@@ -36,12 +39,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", tmq::version_string());
   app.footer("Exit codes: 0 ok, 2 usage, 3 I/O, 4 parse, 5 topology, 6 parametrization, 7 algorithm check failed.\n"
              "Format of the output: formats/FORMATS.md, section T-mesh.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
   return tmq::run_tool("tmq-trace", [&] {
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;

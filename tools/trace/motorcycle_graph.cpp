@@ -1067,7 +1067,9 @@ TMesh Tracer::build(TraceStats* stats) {
   }
   // Euler characteristic: the patches are disks iff V - E + F = chi
   {
-    const long chi = static_cast<long>(M_.num_vertices()) - M_.conn.num_edges() + M_.num_faces();
+    // (vertices that no face uses are not part of the surface)
+    const long chi = static_cast<long>(M_.num_vertices() - count_isolated_vertices(M_.mesh)) - M_.conn.num_edges() +
+                     M_.num_faces();
     const long tchi = static_cast<long>(T.nodes.size()) - A + static_cast<long>(T.patches.size());
     if (tchi != chi)
       throw AlgorithmError("the T-mesh's patches are not all disks: V - E + F = " + std::to_string(tchi) +
@@ -1084,8 +1086,8 @@ TMesh Tracer::build(TraceStats* stats) {
 }
 
 TMesh Tracer::run(TraceStats* stats) {
-  if (!(opt_.alpha > 0 && opt_.alpha <= 45))
-    throw UsageError("--alpha must be in (0, 45] degrees, got " + format_double(opt_.alpha));
+  if (!alpha_in_range(opt_.alpha))
+    throw UsageError(std::string("--alpha ") + alpha_range_text() + ", got " + format_double(opt_.alpha));
   if (!M_.folded_faces.empty())
     throw ParametrizationError(std::to_string(M_.folded_faces.size()) +
                                " folded UV triangles: the motorcycle graph needs a fold-free parametrization");
