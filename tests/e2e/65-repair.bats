@@ -1,0 +1,74 @@
+#!/usr/bin/env bats
+# tmq-repair end to end: folds injected into exact tmq-gen inputs
+# (tests/tools/inject_folds.py) are removed locally, the result passes the
+# independent checker with 0 flips and the whole pipeline; the shared duck's
+# folds at cones are refused, naming the cones and faces; nothing to repair is
+# a no-op.
+
+load helpers
+
+INJECT="$REPO/tests/tools/inject_folds.py"
+
+setup() {
+  require_tool tmq-repair
+  require_tool tmq-gen
+  command -v python3 >/dev/null || skip "python3 is needed to inject folds"
+}
+
+@test "repair: --help and --version" {
+  run_tool 0 tmq-repair --help
+  assert_output --partial "tmq-repair duck.obj -o duck-repaired.obj"
+  run_tool 0 tmq-repair --version
+}
+
+@test "repair: injected folds on tmq-gen models are removed; checker 0 flips; the pipeline passes at alpha 15" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  local fam
+  for fam in cube:6 genus2:3 box:4; do
+    local name=${fam%%:*} n=${fam##*:}
+    tmq-gen "$name" --n "$n" -o "$tmpdir/$name.obj"
+    python3 "$INJECT" "$tmpdir/$name.obj" "$tmpdir/$name-f.obj" 3 7
+    run_tool 6 tmq-trace --alpha 15 "$tmpdir/$name-f.obj" -o "$tmpdir/x.tmesh"
+    run_tool 0 tmq-repair "$tmpdir/$name-f.obj" -o "$tmpdir/$name-r.obj" --stats
+    [[ "$stderr" == *"tmq-repair: region 0: "*"faces changed"*"angle distortion"* ]] || fail "$name: $stderr"
+    [[ "$stderr" == *"stats: folded_after 0"* ]] || fail "$name: $stderr"
+    if [[ -f "$CHECK_SEAMLESS" ]]; then
+      run python3 "$CHECK_SEAMLESS" --weld "$tmpdir/$name-r.obj"
+      [[ "$output" == *"n_flipped_uv                       0"* ]] || fail "$name: checker: $output"
+    fi
+    run_tool 0 bash -c "tmq-trace --alpha 15 '$tmpdir/$name-r.obj' | tmq-quantize solve - | tmq-embed - '$tmpdir/$name-r.obj' -o '$tmpdir/$name.layout'"
+  done
+}
+
+@test "repair: only the corners of the regions change; same bytes on a second run" {
+  tmq-gen cube --n 6 -o "$tmpdir/c.obj"
+  python3 "$INJECT" "$tmpdir/c.obj" "$tmpdir/cf.obj" 2 3
+  run_tool 0 tmq-repair "$tmpdir/cf.obj" -o "$tmpdir/r1.obj"
+  run_tool 0 tmq-repair "$tmpdir/cf.obj" -o "$tmpdir/r2.obj"
+  cmp "$tmpdir/r1.obj" "$tmpdir/r2.obj"
+  # nothing to repair: the UVs read back unchanged
+  run_tool 0 tmq-repair "$tmpdir/c.obj" -o "$tmpdir/same.obj" --stats
+  [[ "$stderr" == *"stats: folded_before 0"* && "$stderr" == *"stats: regions 0"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics input --json "$tmpdir/c.obj"
+  local want=$(sed 's/"file": "[^"]*"//' <<<"$output")
+  run_tool 0 tmq-metrics input --json "$tmpdir/same.obj"
+  [[ "$(sed 's/"file": "[^"]*"//' <<<"$output")" == "$want" ]] || fail "a no-op repair changed the mesh"
+}
+
+@test "repair: folds at the shared duck's cones are refused (exit 6), naming the cones and the faces" {
+  require_shared_data seamless/duck_miq_4_param.obj
+  run_tool 6 tmq-repair "$SHARED_DATA/seamless/duck_miq_4_param.obj" --max-rings 8 -o "$tmpdir/duck.obj"
+  [[ "$stderr" == *"groups of folded triangles cannot be repaired locally"* ]] || fail "$stderr"
+  [[ "$stderr" == *"the fold stays at the cone at vertex 99 (valence 1 in the input"* ]] || fail "$stderr"
+  [[ "$stderr" == *"face 8140 (line 77164)"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/duck.obj" ]]
+}
+
+@test "repair: input without UVs is exit 6; usage errors exit 2" {
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmpdir/plain.obj"
+  run_tool 6 tmq-repair "$tmpdir/plain.obj"
+  [[ "$stderr" == *"plain.obj: the mesh has no UVs"* ]] || fail "$stderr"
+  run_tool 2 tmq-repair "$tmpdir/plain.obj" --max-rings 0
+}

@@ -1,0 +1,78 @@
+// tmq-repair: remove the folded UV triangles of a seamless parametrization by
+// local re-solves (tools/repair/fold_repair.h, formats/FORMATS.md "tmq-repair").
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <string>
+
+#include "formats/cli.h"
+#include "formats/cli_app.h"
+#include "formats/obj_io.h"
+#include "formats/text_io.h"
+#include "tools/repair/repair_run.h"
+
+namespace {
+
+const char* kDescription =
+    "tmq-repair: removes the folded UV triangles (negative signed area) of a seamless\n"
+    "parametrization so that tmq-trace accepts it. Each group of folds is re-solved in a\n"
+    "small region around it, grown ring by ring until a fold-free solution exists: the\n"
+    "region is unfolded into one chart through the input's own transitions, its interior\n"
+    "vertices are placed by mean-value weights of the 3D triangles with its boundary\n"
+    "fixed, and each triangle's sign is checked exactly. Cones, transitions, seams,\n"
+    "boundaries and feature curves are kept; nothing outside the regions changes.\n"
+    "One line per region on stderr: faces changed, largest UV change, angle distortion.\n";
+
+const char* kFooter =
+    "Examples:\n"
+    "  tmq-repair duck.obj -o duck-repaired.obj\n"
+    "  tmq-repair duck.obj | tmq-trace --alpha 15 - -o duck.tmesh\n"
+    "\n"
+    "Exit codes: 0 ok (also when there is nothing to repair), 2 usage, 3 I/O, 4 parse,\n"
+    "5 topology, 6 a fold that cannot be repaired locally (named with its faces; nothing\n"
+    "is written) or another parametrization defect, 7 internal check failed.";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tmq::run_tool("tmq-repair", [&]() -> int {
+    CLI::App app{kDescription, "tmq-repair"};
+    app.footer(kFooter);
+    app.set_version_flag("--version", tmq::version_string());
+    std::string input, output = "-";
+    tmq::repair::RepairOptions opt;
+    bool stats = false, no_weld = false;
+    app.add_option("MESH", input, "seamless mesh (OBJ with per-corner UVs), - for stdin")->required();
+    app.add_option("-o,--output", output, "repaired OBJ, - for stdout (default)");
+    app.add_option("--max-rings", opt.max_rings, "largest region tried, in vertex rings around a fold (default 24)")
+        ->check(CLI::Range(1, 1000));
+    app.add_option("--max-region-faces", opt.max_region_faces,
+                   "largest region tried, in faces (default 20000)")
+        ->check(CLI::Range(1, 100000000));
+    app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
+    app.add_flag("--stats", stats, "print counts and the time on stderr");
+    if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
+    tmq::MeshReadOptions ro;
+    ro.weld = !no_weld;
+    const tmq::repair::RepairRun run = tmq::repair::repair_mesh(tmq::read_mesh_file(input, ro), opt);
+    tmq::ObjWriteOptions wo;
+    wo.share_identical_uvs = true;
+    const std::string base = input.substr(input.find_last_of('/') + 1);
+    wo.comment = "tmq-repair: " + (input == "-" ? std::string("stdin") : base) + " with " +
+                 std::to_string(run.result.folded_before) + " folded triangles repaired (" + tmq::version_string() + ")";
+    tmq::write_text_atomically(output, [&](std::ostream& out) { tmq::write_obj(out, run.mesh, wo); });
+    const std::string regions = tmq::repair::describe_regions(run.result);
+    size_t b = 0;
+    while (b < regions.size()) {
+      const size_t e = regions.find('\n', b);
+      std::cerr << "tmq-repair: " << regions.substr(b, e - b) << "\n";
+      b = e + 1;
+    }
+    if (stats)
+      std::cerr << "tmq-repair: stats: folded_before " << run.result.folded_before << "\n"
+                << "tmq-repair: stats: folded_after " << run.folded_after << "\n"
+                << "tmq-repair: stats: regions " << run.result.regions.size() << "\n"
+                << "tmq-repair: stats: repair_ms " << tmq::format_double(run.ms) << "\n";
+    return 0;
+  });
+}
