@@ -357,6 +357,7 @@ TMesh read_tmesh(const std::string& text, const std::string& file_name) {
     else {
       a.q = static_cast<long>(r.integer(6));
       if (a.q < 0) r.fail("quantization q must be >= 0 (or '-' for none)");
+      if (a.q > (1L << 40)) r.fail("quantization q " + std::to_string(a.q) + " is larger than 2^40");
     }
     a.face = static_cast<int>(r.index(7, t.mesh_faces > 0 ? t.mesh_faces : (1LL << 40), "face"));
     a.uv = {r.real(8), r.real(9)};

@@ -115,3 +115,21 @@ setup() {
   # the same T-mesh but for the input line and the vertex count
   diff <(grep -v '^input\|^mesh' "$tmpdir/want.tmesh") <(grep -v '^input\|^mesh' "$tmpdir/got.tmesh")
 }
+
+@test "robust: tmq-embed refuses a quad density beyond its bound instead of running out of memory" {
+  require_tool tmq-embed
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-gen
+  tmq-gen icosa -o "$tmpdir/icosa.obj"
+  tmq-trace --alpha 15 "$tmpdir/icosa.obj" | tmq-quantize solve - -o "$tmpdir/q.tmesh"
+  run_tool 2 timeout 20 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/icosa.obj" --quads 2000000000 --quads-obj "$tmpdir/x.obj"
+  [[ "$stderr" == "tmq-embed: error: the quad mesh asked for (--quads / --edge-length) would have about "*"more than the 20000000"* ]] ||
+    fail "message: $stderr"
+  run_tool 2 timeout 20 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/icosa.obj" --edge-length 1e-300 --quads-obj "$tmpdir/x.obj"
+  [[ ! -e "$tmpdir/x.obj" ]]
+  # a quantization q beyond 2^40 is refused by the reader, naming the line
+  awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = "9223372036854775807"; n = 0} {print}' "$tmpdir/q.tmesh" >"$tmpdir/big-q.tmesh"
+  run_tool 4 tmq-embed "$tmpdir/big-q.tmesh" "$tmpdir/icosa.obj"
+  [[ "$stderr" == *"big-q.tmesh:"*": quantization q 9223372036854775807 is larger than 2^40"* ]] || fail "message: $stderr"
+}

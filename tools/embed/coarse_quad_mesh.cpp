@@ -33,13 +33,22 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
   CoarseQuadMesh m;
 
   // --- grid points and their identification
+  // (every count is checked before it is added or multiplied: q, W and H come
+  // from a file and may be anything up to LONG_MAX)
+  constexpr long kMaxPoints = 1L << 30;
+  auto too_fine = [] { fail("more than 2^30 grid points: the quantization is far too fine for a layout"); };
   std::vector<long> arc_base(A), patch_base(P);
   long n = N;
-  for (int a = 0; a < A; ++a) arc_base[a] = n, n += t.arcs[a].q + 1;
+  for (int a = 0; a < A; ++a) {
+    if (t.arcs[a].q > kMaxPoints) too_fine();
+    arc_base[a] = n, n += t.arcs[a].q + 1;
+    if (n > kMaxPoints) too_fine();
+  }
   for (int p = 0; p < P; ++p) {
     patch_base[p] = n;
+    if (f.wq[p] > kMaxPoints || f.hq[p] > kMaxPoints || (f.wq[p] + 1) > kMaxPoints / (f.hq[p] + 1)) too_fine();
     n += (f.wq[p] + 1) * (f.hq[p] + 1);
-    if (n > (1L << 30)) fail("more than 2^30 grid points: the quantization is far too fine for a layout");
+    if (n > kMaxPoints) too_fine();
   }
   auto grid = [&](int p, long i, long j) { return patch_base[p] + i * (f.hq[p] + 1) + j; };
   auto side_point = [&](int p, int s, long pos) {

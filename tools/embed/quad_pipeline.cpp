@@ -29,6 +29,14 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   int k0;
   if (opt.edge_length > 0) k0 = resolution_for_edge_length(L, opt.edge_length);
   else k0 = resolution_for_quads(L, opt.target_quads > 0 ? opt.target_quads : std::max<long>(1, M.num_faces() / 2));
+  {  // one work bound for every way of asking for a density
+    double cells = 0;
+    for (const LayoutPatch& p : L.patches) cells += static_cast<double>(p.width) * p.height;
+    const double quads = cells * k0 * k0;
+    if (quads > kMaxQuads)
+      throw UsageError("the quad mesh asked for (--quads / --edge-length) would have about " + format_double(std::round(quads)) +
+                       " quads, more than the " + std::to_string(static_cast<long>(kMaxQuads)) + " tmq-embed writes; ask for fewer");
+  }
   // the first inverted quad at resolution k, described ("" when there is none)
   auto first_inverted = [&](const QuadMesh& q, int k) -> std::string {
     for (size_t i = 0; i < q.quads.size(); ++i) {

@@ -11,6 +11,10 @@
 
 namespace tmq::embed {
 
+// The most quads tmq-embed writes (a work and memory bound: about 2 GB of
+// quad mesh); a density asking for more is a usage error (exit 2).
+constexpr double kMaxQuads = 20e6;
+
 struct QuadOptions {
   long target_quads = 0;     // > 0: choose k for about this many quads
   double edge_length = 0;    // > 0: choose k for about this 3D edge length

@@ -36,7 +36,8 @@ int resolution_for_quads(const Layout& L, long target) {
   long area = 0;
   for (const LayoutPatch& p : L.patches) area += p.width * p.height;
   if (area <= 0 || target <= area) return 1;
-  return std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(target) / static_cast<double>(area)))));
+  // clamped before the conversion (a huge k is refused by the caller's quad bound)
+  return static_cast<int>(std::clamp(std::round(std::sqrt(static_cast<double>(target) / static_cast<double>(area))), 1.0, 1e6));
 }
 
 int resolution_for_edge_length(const Layout& L, double h) {
@@ -47,7 +48,7 @@ int resolution_for_edge_length(const Layout& L, double h) {
     units += a.length;
   }
   if (units == 0 || !(h > 0)) return 1;
-  return std::max(1, static_cast<int>(std::lround(len / static_cast<double>(units) / h)));
+  return static_cast<int>(std::clamp(std::round(len / static_cast<double>(units) / h), 1.0, 1e6));
 }
 
 QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S, const SplitCharts& C,
