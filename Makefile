@@ -30,7 +30,7 @@ UNIT_OBJ    := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
 UNIT_BIN    := $(BUILD)/unit_tests
 ALL_LIBS     = -Wl,--start-group $(TOOL_LIBS) $(FORMATS_LIB) -Wl,--end-group
 
-.PHONY: all deps test unit e2e demo bench clean install help
+.PHONY: all deps test unit e2e demo bench clean install help fuzz fuzz-build asan
 .DEFAULT_GOAL := all
 
 all: $(BINS)
@@ -41,6 +41,8 @@ help:
 	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
 	@echo "make demo       run the whole pipeline on the default model into out/demo/"
 	@echo "make bench      print timings and sizes of the pipeline's stages"
+	@echo "make fuzz       libFuzzer + ASan/UBSan on every reader, FUZZ_SECONDS each (default 60)"
+	@echo "make asan       build with ASan + UBSan into build-asan/, run the unit tests, Bats and the demo"
 	@echo "make install    install the tools and scripts/tmq-run into PREFIX/bin (PREFIX=$(PREFIX))"
 	@echo "make clean      remove build/, bin/ and out/"
 
@@ -96,12 +98,40 @@ bench: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all
 	bash scripts/bench.sh
 
+# --- sanitizers and fuzzing (clang's libFuzzer; each in its own build folder)
+SAN_FLAGS   := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_SRC    := $(sort $(wildcard tests/fuzz/fuzz_*.cpp))
+FUZZ_BINS    = $(FUZZ_SRC:tests/fuzz/%.cpp=$(BUILD)/fuzz/%)
+
+# the readers live in formats/, tools/quantize (LP solutions) and tools/metrics (PNG)
+FUZZ_LIBS    = $(BUILD)/tools/quantize/solution_reader.o $(BUILD)/tools/metrics/image.o $(FORMATS_LIB)
+$(BUILD)/fuzz/%: tests/fuzz/%.cpp $(FUZZ_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) -fsanitize=fuzzer $< -o $@ -Wl,--start-group $(FUZZ_LIBS) -Wl,--end-group $(LDLIBS_ALL)
+
+fuzz-build: $(FUZZ_BINS)
+
+fuzz:
+	@bash scripts/deps.sh fuzz
+	@$(MAKE) --no-print-directory -j$(JOBS) BUILD=build-fuzz BINDIR=build-fuzz/bin CXX=clang++ \
+	  CXXFLAGS="-O1 -g $(SAN_FLAGS) -fsanitize=fuzzer-no-link" fuzz-build
+	bash scripts/fuzz.sh build-fuzz/fuzz
+
+asan: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) BUILD=build-asan BINDIR=build-asan/bin CXXFLAGS="-O1 -g $(SAN_FLAGS)" \
+	  all build-asan/unit_tests
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-asan/unit_tests --gtest_brief=1
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TMQ_BIN=$(CURDIR)/build-asan/bin \
+	  bats --print-output-on-failure tests/e2e
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TMQ_BIN=$(CURDIR)/build-asan/bin \
+	  DEMO_OUT=$(CURDIR)/out/asan-demo bash scripts/demo.sh
+
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(BINS) $(DESTDIR)$(PREFIX)/bin/
 	install -m 755 scripts/tmq-run $(DESTDIR)$(PREFIX)/bin/
 
 clean:
-	rm -rf $(BUILD) $(BINDIR) out
+	rm -rf $(BUILD) $(BINDIR) out build-asan build-fuzz
 
 -include $(FORMATS_OBJ:.o=.d) $(UNIT_OBJ:.o=.d) $(foreach t,$(TOOLS),$(patsubst %.cpp,$(BUILD)/%.d,$(wildcard tools/$(t)/*.cpp)))
