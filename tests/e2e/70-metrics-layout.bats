@@ -197,6 +197,38 @@ close_to() {  # close_to A B TOL
   [[ ${#lines[@]} == 4 ]]
 }
 
+@test "layout: density of the shared sphere: spiralling separatrices at alpha 5, none at 35" {
+  require_shared_data seamless/spherer-param.obj
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  cd "$tmpdir"
+  local a
+  for a in 5 35; do
+    tmq-trace --alpha $a "$SHARED_DATA/seamless/spherer-param.obj" -o s.tmesh
+    tmq-quantize solve s.tmesh -o q.tmesh
+    tmq-embed q.tmesh "$SHARED_DATA/seamless/spherer-param.obj" -o s$a.layout
+    run_tool 0 tmq-metrics layout --json s$a.layout -o s$a.json
+  done
+  # alpha 35: 13 patches, every separatrix crosses any other at most once, none is long.
+  [[ $(json_value s35.json 'd["patches"]') == 13 ]]
+  [[ $(json_value s35.json 'd["wrapping_separatrices"]') == 0 ]]
+  [[ $(json_value s35.json 'd["max_pair_crossings"]') == 1 ]]
+  [[ $(json_value s35.json 'd["long_separatrices"]') == 0 ]]
+  # alpha 5: all 12 separatrices wrap (one pair crosses 11 times) and every patch is one
+  # cell: every grid line of the quantization lies on a separatrix.
+  [[ $(json_value s5.json 'd["wrapping_separatrices"]') == 12 ]]
+  [[ $(json_value s5.json 'd["max_pair_crossings"]') == 11 ]]
+  [[ $(json_value s5.json 'd["cells"]') == "$(json_value s5.json 'd["patches"]')" ]]
+  (($(json_value s5.json 'd["longest_separatrix_arcs"]') > 10))
+  (($(json_value s5.json 'd["long_separatrices"]') > 0))
+  # The bound is an option; the text report names the same figures.
+  run_tool 0 tmq-metrics layout s5.layout --long-separatrix 1000
+  [[ $output == *"long separatrices"*"0 of 12 with more than 1000 arcs"* ]]
+  [[ $output == *"wrapping separatrices"*"12 cross one separatrix more than once (most crossings of one pair 11)"* ]]
+  run_tool 2 tmq-metrics layout s5.layout --long-separatrix 0
+}
+
 @test "table: text, markdown, CSV and JSON of several runs; run directories" {
   cp "$FIX"/grid.obj "$FIX"/two-patch.layout "$FIX"/two-patch-quads.obj "$tmpdir/"
   mkdir "$tmpdir/run1"

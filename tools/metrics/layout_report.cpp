@@ -169,6 +169,7 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
   for (const LayoutSeparatrix& s : L.separatrices) r.interior_separatrices += s.kind == SeparatrixKind::interior;
   r.d_mean_stored = L.d_mean();
   r.d_max_stored = L.d_max();
+  r.density = measure_layout_density(L, opt.long_separatrix_arcs);
 
   // Stats logs (times, the alpha quantize used).
   RunStats st;
@@ -460,6 +461,21 @@ void write_layout_report_text(std::ostream& o, const LayoutReport& r) {
   line("#quads", opt_int(r.quads));
   line("layout", std::to_string(r.layout_nodes) + " nodes, " + std::to_string(r.layout_arcs) + " arcs, " +
                      std::to_string(r.separatrices) + " separatrices");
+  const LayoutDensity& dn = r.density;
+  line("longest separatrix", dn.longest < 0 ? std::string("-")
+                                            : std::to_string(dn.longest_arcs) + " arcs, " + std::to_string(dn.longest_cells) +
+                                                  " cells (separatrix " + std::to_string(dn.longest) + "; most cells " +
+                                                  std::to_string(dn.max_cells) + ")");
+  line("long separatrices", std::to_string(dn.long_separatrices) + " of " + std::to_string(dn.separatrices) +
+                                " with more than " + std::to_string(dn.long_bound) + " arcs");
+  line("wrapping separatrices", std::to_string(dn.wrapping_separatrices) +
+                                    " cross one separatrix more than once (most crossings of one pair " +
+                                    std::to_string(dn.max_pair_crossings) + ")");
+  line("cells", std::to_string(dn.cells) + " (W x H summed over the patches; #P / cells " +
+                    fmt("%.2f", dn.cells ? static_cast<double>(r.patches) / dn.cells : 0.0) + ")");
+  line("strips", std::to_string(dn.strips) + " (" + std::to_string(dn.closed_strips) + " closed), longest " +
+                     std::to_string(dn.longest_strip) + " patches, " + std::to_string(dn.self_crossing_strips) +
+                     " cross themselves");
   for (const LayoutCheck& c : r.checks) line("check " + c.name, std::string(to_string(c.status)) + ": " + c.detail);
   line("verdict", r.all_pass() ? "all checks pass" : "FAILED checks (exit 7)");
 }
@@ -498,6 +514,19 @@ void write_layout_report_json(std::ostream& o, const LayoutReport& r) {
   o << "  \"layout_arcs\": " << r.layout_arcs << ",\n";
   o << "  \"separatrices\": " << r.separatrices << ",\n";
   o << "  \"interior_separatrices\": " << r.interior_separatrices << ",\n";
+  const LayoutDensity& dn = r.density;
+  o << "  \"longest_separatrix_arcs\": " << dn.longest_arcs << ",\n";
+  o << "  \"longest_separatrix_cells\": " << dn.longest_cells << ",\n";
+  o << "  \"max_separatrix_cells\": " << dn.max_cells << ",\n";
+  o << "  \"long_separatrix_bound\": " << dn.long_bound << ",\n";
+  o << "  \"long_separatrices\": " << dn.long_separatrices << ",\n";
+  o << "  \"wrapping_separatrices\": " << dn.wrapping_separatrices << ",\n";
+  o << "  \"max_pair_crossings\": " << dn.max_pair_crossings << ",\n";
+  o << "  \"cells\": " << dn.cells << ",\n";
+  o << "  \"strips\": " << dn.strips << ",\n";
+  o << "  \"closed_strips\": " << dn.closed_strips << ",\n";
+  o << "  \"longest_strip\": " << dn.longest_strip << ",\n";
+  o << "  \"self_crossing_strips\": " << dn.self_crossing_strips << ",\n";
   o << "  \"checks\": [";
   for (size_t i = 0; i < r.checks.size(); ++i)
     o << (i ? "," : "") << "\n    {\"name\": " << json_string(r.checks[i].name) << ", \"status\": \""

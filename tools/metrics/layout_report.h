@@ -30,6 +30,7 @@
 #include "formats/layout.h"
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
+#include "tools/metrics/layout_density.h"
 #include "tools/metrics/quad_quality.h"
 #include "tools/metrics/run_stats.h"
 
@@ -52,6 +53,7 @@ struct LayoutReportOptions {
   std::string model;              // empty: the input file's base name
   bool weld = true;               // reading the input mesh
   double d_tolerance = 1e-6;      // degrees: recomputed vs stored d
+  int long_separatrix_arcs = kDefaultLongSeparatrixArcs;  // layout_density.h
 };
 
 struct LayoutReport {
@@ -74,6 +76,7 @@ struct LayoutReport {
   // Layout counts
   int layout_nodes = 0, layout_arcs = 0, separatrices = 0, interior_separatrices = 0;
   std::vector<double> d_values;         // per separatrix (recomputed, or stored)
+  LayoutDensity density;                // what makes it dense (layout_density.h)
   std::vector<LayoutCheck> checks;
   int exit_code = 0;                    // 0, or 7 when a check fails
 

@@ -66,6 +66,9 @@ const char* kLayoutFooter =
     "(V - E + F), d recomputed from the input parametrization (the separatrices' polylines developed\n"
     "through the mesh's transitions) agrees with the layout's, d_max <= alpha, no inverted quad\n"
     "(every corner's scaled Jacobian > 0), quads cover every patch. Exit 7 when a check fails.\n"
+    "Density (what makes #P large): the longest separatrix (arcs, cells), separatrices with more\n"
+    "arcs than --long-separatrix, separatrices that cross one separatrix more than once (they wrap\n"
+    "round a handle), the strips (chains of patches through opposite sides): longest, self-crossing.\n"
     "The T-mesh and input mesh are the ones the layout names (as given, or next to the layout\n"
     "file); times come from the tools' --stats output saved in files (--stats, repeatable):\n"
     "  tmq-trace --alpha 15 --stats m.obj -o m.tmesh 2> trace.stats\n"
@@ -212,6 +215,10 @@ int main(int argc, char** argv) {
     lay->add_option("--model", lay_opt.model, "model name in the table (default: the input's base name)");
     lay->add_flag("--json", lay_json, "print the report as JSON (the input of `tmq-metrics table`)");
     lay->add_flag("--no-weld", lay_no_weld, "do not merge input vertices with exactly equal positions");
+    lay->add_option("--long-separatrix", lay_opt.long_separatrix_arcs,
+                    "a separatrix with more arcs than this counts as long (default " +
+                        std::to_string(tmq::kDefaultLongSeparatrixArcs) + ")")
+        ->check(CLI::Range(1, 1000000));
     lay->add_option("-o,--output", lay_output, "report file, - for stdout (default)");
 
     // --- table
