@@ -229,6 +229,56 @@ EOF
   done
 }
 
+# coarse_run MESH ALPHA MAX_P: tmq-param (defaults) and the pipeline at ALPHA; the
+# layout passes every check, d_max <= ALPHA and #P <= MAX_P (issue 14: measured
+# with the curvature-aligned default field; the smoothest field, --curvature-weight 0,
+# gave rocker arm 887, block 214, fertility 440, bunny 467, elk 2486 patches).
+coarse_run() {
+  local m=$1 a=$2 max=$3 n p
+  n=$(basename "$m")
+  run_tool 0 tmq-param "$m" -o "$tmpdir/$n.obj"
+  run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/$n.layout" -o "$tmpdir/$n.json"
+  [[ $(json_value "$tmpdir/$n.json" 'd["all_pass"]') == true ]] || fail "$n: $(cat "$tmpdir/$n.json")"
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['d_max'] <= $a else 1)" "$tmpdir/$n.json" ||
+    fail "$n: d_max above $a"
+  p=$(json_value "$tmpdir/$n.json" 'd["patches"]')
+  ((p <= max)) || fail "$n at alpha $a: $p patches, more than $max"
+}
+
+@test "param: as coarse as measured: the shared rocker arm at alpha 15, #P <= 300 (paper 159)" {
+  require_shared_data plain/rocker-arm.obj
+  require_tool tmq-embed
+  coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 300
+}
+
+@test "param: as coarse as measured: the shared block at alpha 35, #P <= 108 (paper 76)" {
+  require_shared_data plain/block.off
+  require_tool tmq-embed
+  coarse_run "$SHARED_DATA/plain/block.off" 35 108
+}
+
+@test "param: as coarse as measured: the shared fertility at alpha 30, #P <= 150 (paper 105)" {
+  require_shared_data plain/fertility.obj
+  require_tool tmq-embed
+  coarse_run "$SHARED_DATA/plain/fertility.obj" 30 150
+}
+
+@test "param: as coarse as measured: the shared bunny at alpha 35, #P <= 280 (paper 148 at 20-35)" {
+  require_shared_data plain/bunny.off
+  require_tool tmq-embed
+  coarse_run "$SHARED_DATA/plain/bunny.off" 35 280
+}
+
+@test "param: as coarse as measured: elk (libcgal-demo) at alpha 15, #P <= 1470 (paper 134)" {
+  require_tool tmq-embed
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  coarse_run "$elk" 15 1470
+}
+
 @test "param: the fandisk features go through tmq-trace as feature traces" {
   require_tool tmq-trace
   require_tool tmq-quantize

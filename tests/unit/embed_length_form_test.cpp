@@ -118,11 +118,15 @@ TEST(EmbedSeparatrixDisplacement, FormsAgreeOnEveryFamily) {
 // than it; each gets a row that the current solution violates (its quantized
 // across is 0) and whose value at the exact lengths is |across| > 0.
 TEST(QuantizeSeparation, RowsForSeparatricesBeyondTheBound) {
-  // A cube blown up to a sphere, parametrized by tmq-param: its cones are not
-  // on common iso-lines, so the layout's separatrices deviate.
+  // A cube blown up to a sphere, parametrized by tmq-param with the smoothest
+  // field (no curvature alignment, which would put its cones on common
+  // iso-lines): its cones are not on common iso-lines, so the layout's
+  // separatrices deviate.
   TriMesh cube = test::subdivided_cube(6);
   for (Vec3& p : cube.positions) p = (1 / norm(p)) * p;
-  ParamResult pr = parametrize(cube);
+  ParamOptions smoothest;
+  smoothest.curvature_weight = 0;
+  ParamResult pr = parametrize(cube, smoothest);
   ASSERT_EQ(pr.flipped.size(), 0u);
   pr.mesh.source = "test";
   SeamlessMesh s = make_seamless_mesh(std::move(pr.mesh));

@@ -112,6 +112,21 @@ TEST(ParamCrossField, CurvatureAlignedTorusHasNoCones) {
   }
 }
 
+TEST(ParamCrossField, FlatMeshIgnoresTheCurvatureTerm) {
+  // No principal directions on a flat disk: the field is the one without the
+  // term (the term would otherwise pull every face towards q = 0).
+  const FieldRun a = run_field(test::square_disk(8, 0.0), {}, 0.0);
+  const FieldRun b = run_field(test::square_disk(8, 0.0), {}, 0.5);
+  ASSERT_EQ(a.field.angle.size(), b.field.angle.size());
+  for (size_t f = 0; f < a.field.angle.size(); ++f) EXPECT_EQ(a.field.angle[f], b.field.angle[f]) << f;
+  // A curved one does feel it.
+  const FieldRun c = run_field(test::square_disk(8, 0.3), {}, 0.0);
+  const FieldRun d = run_field(test::square_disk(8, 0.3), {}, 0.5);
+  double diff = 0;
+  for (size_t f = 0; f < c.field.angle.size(); ++f) diff = std::max(diff, std::fabs(c.field.angle[f] - d.field.angle[f]));
+  EXPECT_GT(diff, 1e-6);
+}
+
 TEST(ParamCrossField, SmoothestTorusFieldSatisfiesPoincareHopf) {
   const FieldRun r = run_field(test::torus(24, 8));
   EXPECT_TRUE(r.field.eigen);

@@ -108,8 +108,36 @@ TEST(ParamSolve, TorusWithCurvatureAlignmentHasNoCones) {
   EXPECT_GT(res.stats.cut_edges, 0);
 }
 
+TEST(ParamSolve, DefaultFieldFollowsTheTorusParallels) {
+  // The smoothest field of a torus of revolution has cone pairs (its parallels
+  // curve geodesically), and the iso-lines of its parametrization wind round the
+  // tube; the default small curvature weight gives the field of the parallels
+  // and meridians: no cone.
+  for (auto [n, m] : {std::pair{24, 8}, std::pair{40, 12}}) {
+    const UvReport r = check_uv(parametrize(test::torus(n, m)).mesh);
+    EXPECT_TRUE(r.interior_valence.empty()) << n << "x" << m;
+    EXPECT_EQ(r.flipped, 0);
+    ParamOptions smoothest;
+    smoothest.curvature_weight = 0;
+    EXPECT_FALSE(check_uv(parametrize(test::torus(n, m), smoothest).mesh).interior_valence.empty()) << n << "x" << m;
+  }
+}
+
+TEST(ParamSolve, DefaultAddsNoCurvatureTermWhereBoundaryEdgesAlignTheField) {
+  ParamOptions off;
+  off.curvature_weight = 0;
+  ParamOptions on;
+  on.curvature_weight = kDefaultCurvatureWeight;
+  const TriMesh disk = test::square_disk(8, 0.3);
+  const std::vector<Vec2> def = parametrize(disk).mesh.uvs;
+  EXPECT_EQ(def, parametrize(disk, off).mesh.uvs);
+  EXPECT_NE(def, parametrize(disk, on).mesh.uvs);
+}
+
 TEST(ParamSolve, SmoothestTorusFieldIsSeamlessToo) {
-  const ParamResult res = parametrize(test::torus(24, 8));
+  ParamOptions smoothest;
+  smoothest.curvature_weight = 0;
+  const ParamResult res = parametrize(test::torus(24, 8), smoothest);
   const UvReport r = check_uv(res.mesh);
   EXPECT_LE(r.seam_residual, 1e-9 * r.extent);
   int index_sum = 0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -99,10 +100,12 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
     }
   }
   const double kappa = trace_m > 0 ? trace_a / trace_m : 1.0;
-  const bool curvature = options.curvature_weight > 0;
+  std::vector<std::complex<double>> q;
+  if (options.curvature_weight > 0) q = principal_direction_field(mesh, conn, frames);
+  // A flat mesh has no principal directions (q = 0): the smoothest field then.
+  const bool curvature = std::any_of(q.begin(), q.end(), [](std::complex<double> z) { return z != 0.0; });
   const bool eigen = constraints.num_fixed == 0 && !curvature;
   if (curvature) {
-    const auto q = principal_direction_field(mesh, conn, frames);
     const double s = options.curvature_weight * kappa;
     for (int f = 0; f < nf; ++f)
       if (index[f] >= 0) {

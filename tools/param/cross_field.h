@@ -9,7 +9,11 @@
 // of the smallest eigenvalue of A u = lambda M u, found by inverse power
 // iteration from a deterministic start vector with one factorization.
 // Optional curvature alignment adds c * kappa * sum_f A_f |u_f - q_f|^2,
-// kappa = trace(A) / trace(M), q from principal_direction_field().
+// kappa = trace(A) / trace(M), q from principal_direction_field(); u then
+// solves (A + c kappa M) u = c kappa M q (plus the fixed faces' terms). With a
+// small c this is the smooth field that correlates best with the principal
+// directions (Knoppel et al. 2013, Section 6). A mesh without curvature
+// (q = 0 everywhere) gets the smoothest field as with c = 0.
 #pragma once
 #include <vector>
 

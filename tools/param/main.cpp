@@ -18,8 +18,10 @@ const char* kDescription =
     "tmq-param: computes a seamless parametrization of a plain triangle mesh and\n"
     "writes it as an OBJ with per-corner UVs (v, vt, f v/vt, l for feature edges)\n"
     "that tmq-trace accepts. Per connected component: a smooth cross field\n"
-    "(power field, aligned to the boundary and to feature edges), its cones, a cut\n"
-    "graph, and the MIQ Poisson energy with exact seamless constraints (rotations\n"
+    "(power field, aligned to the boundary and to feature edges; on closed components\n"
+    "without feature edges softly to the principal curvature directions, so that\n"
+    "iso-lines close round cylinder-like parts instead of winding round them), its\n"
+    "cones, a cut graph, and the MIQ Poisson energy with exact seamless constraints (rotations\n"
     "from the field, translations continuous: seamless, not integer), boundary and\n"
     "feature edges on iso-lines, flips reduced by local stiffening.\n";
 
@@ -61,7 +63,9 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->excludes(el);
     app.add_option("--curvature-weight", opt.curvature_weight,
-                   "weight of the alignment to principal curvature directions (default 0)")
+                   "weight of the alignment to principal curvature directions (default " +
+                       tmq::format_double(tmq::kDefaultCurvatureWeight) +
+                       " on closed components without feature edges, else 0; 0 = the smoothest field only)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--feature-angle", opt.feature_angle_deg,
                    "dihedral angle in degrees above which an edge is a sharp feature "

@@ -91,7 +91,9 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
   stats.fixed_faces += constraints.num_fixed;
   clock.lap("features");
   CrossFieldOptions cfo;
-  cfo.curvature_weight = options.curvature_weight;
+  cfo.curvature_weight = options.curvature_weight >= 0 ? options.curvature_weight
+                         : constraints.num_fixed == 0 ? kDefaultCurvatureWeight
+                                                      : 0.0;
   const CrossField field = compute_cross_field(mesh, conn, frames, constraints, cfo);
   stats.field_energy += field.energy;
   stats.field_iterations = std::max(stats.field_iterations, field.iterations);
@@ -211,8 +213,8 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
     throw UsageError("--edge-length and --scale must be positive numbers");
   if (options.edge_length > 0 && options.scale > 0)
     throw UsageError("give either --edge-length or --scale, not both");
-  if (options.curvature_weight < 0 || !std::isfinite(options.curvature_weight))
-    throw UsageError("--curvature-weight must be >= 0");
+  if (!std::isfinite(options.curvature_weight))
+    throw UsageError("--curvature-weight must be a finite number >= 0");
   if (options.feature_angle_deg < 0 || options.feature_angle_deg >= 180)
     throw UsageError("--feature-angle must be in [0, 180) degrees (0 = off)");
   ParamResult result;

@@ -13,11 +13,23 @@ namespace tmq {
 
 // Default target edge length: this fraction of the bounding-box diagonal.
 constexpr double kDefaultEdgeLengthFraction = 0.025;
+// Default weight of the cross field's alignment to principal curvature
+// directions (cross_field.h). Small: the field stays the smoothest one in
+// effect, but among the smooth fields the one that follows the principal
+// directions, so that iso-lines close round cylinder-like parts instead of
+// winding round them as helices (issue 14: the layouts' separatrices then
+// spiral; measured on the shared models, formats/FORMATS.md "tmq-param").
+// Used by default on components without a fixed face (no boundary, no feature
+// edge); where boundary or feature edges fix faces, they align the field and
+// the default adds no curvature term.
+constexpr double kDefaultCurvatureWeight = 0.001;
 
 struct ParamOptions {
   double edge_length = 0;       // target edge length (model units); 0 = default
   double scale = 0;             // or h directly (UV units per model unit); 0 = unused
-  double curvature_weight = 0;  // alignment to principal curvature directions; 0 = off
+  double curvature_weight = -1;  // alignment to principal curvature directions; 0 = off;
+                                 // < 0 (default) = kDefaultCurvatureWeight on components
+                                 // without boundary or feature edges, else 0
   double feature_angle_deg = 0; // dihedral angle above which an edge is a feature; 0 = off
   bool use_feature_lines = true;  // OBJ `l` lines are features
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
