@@ -149,24 +149,26 @@ stat_of() {
   cmp "$tmpdir/h15.q.tmesh" "$tmpdir/again15.q.tmesh" || fail "re-solving the written LP gives another quantization"
 }
 
-@test "embed: shared spherer at alpha 40: a patch corner made reflex by deviating separatrices is refused; solve --mesh separates them" {
+@test "embed: shared spherer at alpha 40 and 45 without --mesh: reflex patch corners at the cones are split on the surface; at 45 the ILP's 6-patch cube" {
   require_tool tmq-quantize
+  require_tool tmq-metrics
   require_shared_data seamless/spherer-param.obj
-  local m="$SHARED_DATA/seamless/spherer-param.obj"
-  tmq-trace --alpha 40 "$m" -o "$tmpdir/s40.tmesh"
-  # without --mesh the quantization keeps two separatrices that open a valence-3
-  # cone's patch corner to about 210 degrees on the surface (about 100 along the iso-lines)
-  run_tool 0 tmq-quantize solve "$tmpdir/s40.tmesh" -o "$tmpdir/plain40.q.tmesh"
-  run_tool 7 tmq-embed "$tmpdir/plain40.q.tmesh" "$m" -o "$tmpdir/plain40.layout"
-  [[ "$stderr" == *"the patch corner at cone node "*" degrees on the surface ("*" with both along their iso-lines): no convex quad fits there; separatrix "*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/plain40.layout" ]]
-  run_tool 0 tmq-quantize solve "$tmpdir/s40.tmesh" --mesh "$m" --write-lp "$tmpdir/s40.lp" --stats -o "$tmpdir/s40.q.tmesh"
-  local rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-  ((rows >= 1)) || fail "$stderr"
-  grep -q 'it makes a patch corner reflex on the mesh' "$tmpdir/s40.lp" || fail "no provenance comment"
-  run_tool 0 tmq-embed "$tmpdir/s40.q.tmesh" "$m" -o "$tmpdir/s40.layout" --quads-obj "$tmpdir/s40-quads.obj" --stats
-  awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "an inverted quad: $stderr"
-  awk '$1 == "#" && $2 == "d_max" { exit !($3 <= 40) }' "$tmpdir/s40.layout" || fail "d_max above alpha"
+  local m="$SHARED_DATA/seamless/spherer-param.obj" a
+  for a in 40 45; do
+    tmq-trace --alpha $a "$m" -o "$tmpdir/s$a.tmesh"
+    # the ILP alone keeps separatrices that open valence-3 cones' patch corners to about 210
+    # degrees on the surface along their straight segments (the straight embedding refuses
+    # them): their ends move onto other mesh edges at the cones (the same d), and the ILP's
+    # optimum is embedded as it is, without separation rows
+    run_tool 0 tmq-quantize solve "$tmpdir/s$a.tmesh" --max-rounds 0 --stats -o "$tmpdir/s$a.q.tmesh"
+    [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "alpha $a: $stderr"
+    run_tool 0 tmq-embed "$tmpdir/s$a.q.tmesh" "$m" --prefix "$tmpdir/s$a" --stats
+    (($(stat_of split_corner_ends) >= 1)) || fail "alpha $a: no end moved: $stderr"
+    [[ $a != 45 || "$(stat_of patches)" == 6 ]] || fail "alpha 45: $(stat_of patches) patches, not the cube's 6"
+    run_tool 0 tmq-metrics layout "$tmpdir/s$a.layout" "$tmpdir/s$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+    [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
+  done
 }
 
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {

@@ -1,7 +1,5 @@
 #include "tools/embed/embed.h"
 
-#include <gmpxx.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,8 +13,10 @@
 #include "tools/embed/base_complex.h"
 #include "tools/embed/bent_route.h"
 #include "tools/embed/coarse_quad_mesh.h"
+#include "tools/embed/corner_split.h"
 #include "tools/embed/patch_frames.h"
 #include "tools/embed/separatrix_displacement.h"
+#include "tools/embed/separatrix_meetings.h"
 #include "tools/embed/vertex_wedges.h"
 
 namespace tmq::embed {
@@ -29,43 +29,9 @@ const char* const kNoEmbedding = "no straight segment in its homotopy class on t
 const char* const kSeparateHint = "; tmq-quantize solve --mesh separates the ends of such separatrices and solves again";
 // Bent routes round at most this many cones (more: the separatrix is refused).
 constexpr size_t kMaxBentCones = 8;
-
-// ---- exact rational helpers
-struct QPoint {
-  mpq_class u, v;
-};
-// Intersection of the lines (a0,a1) and (b0,b1); false when parallel. t: parameter along a.
-bool intersect(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, QPoint& X, double& t) {
-  mpq_class ax(a0.u), ay(a0.v), dax = mpq_class(a1.u) - ax, day = mpq_class(a1.v) - ay;
-  mpq_class bx(b0.u), by(b0.v), dbx = mpq_class(b1.u) - bx, dby = mpq_class(b1.v) - by;
-  mpq_class den = dax * dby - day * dbx;
-  if (sgn(den) == 0) return false;
-  mpq_class s = ((bx - ax) * dby - (by - ay) * dbx) / den;
-  X.u = ax + s * dax;
-  X.v = ay + s * day;
-  t = s.get_d();
-  return true;
-}
-int orient_q(Vec2 a, Vec2 b, const QPoint& X) {
-  mpq_class ax(a.u), ay(a.v);
-  mpq_class c = (mpq_class(b.u) - ax) * (X.v - ay) - (mpq_class(b.v) - ay) * (X.u - ax);
-  return sgn(c);
-}
-bool collinear(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) { return orient2d(a0, a1, b0) == 0 && orient2d(a0, a1, b1) == 0; }
-
-// Position along a traced line: points at 2*i, segment i at 2*i+1 with parameter mu.
-struct Pos {
-  long k = 0;
-  double mu = 0;
-  friend bool operator<(const Pos& a, const Pos& b) { return a.k != b.k ? a.k < b.k : a.mu < b.mu; }
-};
-
-struct Meeting {
-  int s[2] = {-1, -1};
-  Pos pos[2];
-  SurfacePoint at;
-  int node = -1;
-};
+// A cone's separatrix ends are moved to split its surface angle when a patch corner there spans
+// this many degrees or more on the surface (corner_split.h).
+constexpr double kSplitCornersFrom = 170;
 
 // Per outgoing coarse halfedge at a singular vertex: the T-mesh trace it continues.
 struct StartFrame {
@@ -235,6 +201,54 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   // per traced separatrix: the turns from its direction at its start and at its end to its
   // iso-line (radians, counter-clockwise; 0 along the iso-line)
   std::vector<std::array<double, 2>> iso_turn(S, {0, 0});
+  // per traced separatrix: where and how its route starts, and the waypoints it goes through
+  struct Route {
+    int start_vertex = -1, start_face = -1, start_dir = 0;
+    int r = 0;                 // quarter turns from the development into the start face's chart
+    double start_angle = 0;    // of the start direction, from the start face's first edge
+    int target = -1;           // the end's mesh vertex, -1: the boundary
+    Vec2 e, pa, pb;            // in the development: the start direction, the start and the end
+    std::vector<Waypoint> way;
+  };
+  std::vector<Route> routes(S);
+  // The route of separatrix s from its start through the waypoints (none: the straight segment)
+  // to its end, every piece straight in the parametrization and traced exactly to its vertex (to
+  // the boundary for a to_boundary separatrix); throws AlgorithmError when a piece fails. Sets the
+  // separatrix's turns from its first and last pieces to the iso-line (e in the development).
+  auto trace_separatrix = [&](int s, const std::vector<Waypoint>& way, const std::string& name) {
+    const Route& R = routes[s];
+    TracedLine all;
+    Vec2 at = R.pa;
+    for (size_t w = 0; w <= way.size(); ++w) {
+      const Vec2 to = w < way.size() ? way[w].dev : R.pb;
+      LineStart piece;
+      if (w == 0) {  // from the start vertex along to - pa in the development
+        piece.vertex = R.start_vertex;
+        piece.halfedge = 3 * R.start_face + corner_of(M.mesh, R.start_face, R.start_vertex);
+        piece.direction = rotate(to - R.pa, R.r);
+        // which way round the start vertex the direction lies from the start face's first edge
+        const double ang = R.start_angle + signed_angle(direction_vector(R.start_dir), piece.direction);
+        piece.rotate = ang < 0 ? -1 : 1;
+      } else {
+        const Waypoint& W = way[w - 1];
+        piece.vertex = W.vertex;
+        piece.halfedge = 3 * W.face + corner_of(M.mesh, W.face, W.vertex);
+        piece.direction = W.face_to_dev.inverse().apply_vector(to - at);
+      }
+      piece.target = w < way.size() ? way[w].vertex : R.target;
+      TracedLine part = trace_line(M, piece, way.empty() ? name : name + " (bent route, piece " + std::to_string(w) + ")");
+      if (w == 0) {
+        all = std::move(part);
+      } else {
+        all.points.insert(all.points.end(), part.points.begin() + 1, part.points.end());
+        all.segments.insert(all.segments.end(), part.segments.begin(), part.segments.end());
+      }
+      at = to;
+    }
+    iso_turn[s] = {-signed_angle(R.e, (way.empty() ? R.pb : way.front().dev) - R.pa),
+                   -signed_angle(R.e, R.pb - (way.empty() ? R.pa : way.back().dev))};
+    return all;
+  };
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     LayoutSeparatrix& ls = lseps[s];
@@ -265,50 +279,19 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     } else {
       ls.displacement = {1, 0};
     }
-    const int r = ((sf->second.dir - h1 % 4) % 4 + 4) % 4;
-    // a line from the separatrix's start vertex along `dev` (a direction in the development)
-    auto start_toward = [&](Vec2 dev) {
-      LineStart st;
-      st.vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
-      st.halfedge = 3 * sf->second.face + corner_of(M.mesh, sf->second.face, st.vertex);
-      st.direction = rotate(dev, r);
-      // which way round the start vertex the direction lies from the start face's first edge
-      const double ang = start_angle[h1] + signed_angle(direction_vector(sf->second.dir), st.direction);
-      st.rotate = ang < 0 ? -1 : 1;
-      return st;
-    };
-    // The route from the start through the waypoints (none: the straight segment) to the end,
-    // every piece straight in the parametrization and traced exactly to its vertex (to the
-    // boundary for a to_boundary separatrix); throws AlgorithmError when a piece fails. Sets the
-    // turns from its first and last pieces to the iso-line (e in the development).
-    const Vec2 pa = cq.singular_position[h1], pb = pa + D;
+    Route& R = routes[s];
+    R.start_vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
+    R.start_face = sf->second.face;
+    R.start_dir = sf->second.dir;
+    R.r = ((sf->second.dir - h1 % 4) % 4 + 4) % 4;
+    R.start_angle = start_angle[h1];
+    R.target = target;
+    R.e = e;
+    R.pa = cq.singular_position[h1];
+    R.pb = R.pa + D;
+    const Vec2 pa = R.pa, pb = R.pb;
     auto trace_route = [&](const std::vector<Waypoint>& way, const std::string& name) {
-      TracedLine all;
-      Vec2 at = pa;
-      for (size_t w = 0; w <= way.size(); ++w) {
-        const Vec2 to = w < way.size() ? way[w].dev : pb;
-        LineStart piece;
-        if (w == 0) {
-          piece = start_toward(to - pa);
-        } else {
-          const Waypoint& W = way[w - 1];
-          piece.vertex = W.vertex;
-          piece.halfedge = 3 * W.face + corner_of(M.mesh, W.face, W.vertex);
-          piece.direction = W.face_to_dev.inverse().apply_vector(to - at);
-        }
-        piece.target = w < way.size() ? way[w].vertex : target;
-        TracedLine part = trace_line(M, piece, way.empty() ? name : name + " (bent route, piece " + std::to_string(w) + ")");
-        if (w == 0) {
-          all = std::move(part);
-        } else {
-          all.points.insert(all.points.end(), part.points.begin() + 1, part.points.end());
-          all.segments.insert(all.segments.end(), part.segments.begin(), part.segments.end());
-        }
-        at = to;
-      }
-      iso_turn[s] = {-signed_angle(e, (way.empty() ? pb : way.front().dev) - pa),
-                     -signed_angle(e, pb - (way.empty() ? pa : way.back().dev))};
-      return all;
+      return trace_separatrix(s, way, name);
     };
     try {
       lines[s] = trace_route({}, sep_name(s) + (sp.kind == SeparatrixKind::interior
@@ -364,6 +347,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
           bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way)) {
         try {
           lines[s] = trace_route(way, sep_name(s));
+          routes[s].way = way;
           bent[s] = 1;
           continue;
         } catch (const AlgorithmError&) {
@@ -380,6 +364,168 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     }
   }
 
+  // ---- split the surface angle at the cones: where a patch corner at a cone is too wide on the
+  // surface, move separatrix ends onto other mesh edges there (corner_split.h; d is unchanged)
+  auto corner_uv = [&](int f, int k) { return M.uv(3 * f + k); };
+  // the direction of separatrix s leaving its start (at_start) or its end, in the chart of its face there
+  auto end_direction = [&](int s, bool at_start) {
+    const TracedLine& Lt = lines[s];
+    const CurveSegment& g = at_start ? Lt.segments.front() : Lt.segments.back();
+    if (at_start)
+      return g.along_edge ? corner_uv(g.face, g.to_corner) - corner_uv(g.face, g.from_corner) : g.p1 - g.p0;
+    return g.along_edge ? corner_uv(g.face, g.from_corner) - corner_uv(g.face, g.to_corner) : g.p0 - g.p1;
+  };
+  int split_ends = 0;
+  std::vector<int> split_moves(S, 0);  // per separatrix: its ends moved
+  struct Unsplit {                     // per separatrix with moved ends: its route before
+    TracedLine line;
+    std::vector<Waypoint> way;
+    std::array<double, 2> turn{};
+  };
+  std::vector<Unsplit> unsplit(S);
+  if (opt.split_corners) {
+    auto is_cone = [&](int v) { return M.vertex_kind[v] == VertexKind::cone && !M.conn.vertex_on_boundary[v]; };
+    std::map<int, char> cones;
+    for (int s = 0; s < S; ++s) {
+      const SeparatrixKind kind = bc.separatrices[s].kind;
+      if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
+      if (is_cone(lines[s].points.front().vertex)) cones[lines[s].points.front().vertex] = 1;
+      if (kind == SeparatrixKind::interior && is_cone(lines[s].points.back().vertex)) cones[lines[s].points.back().vertex] = 1;
+    }
+    for (const auto& [v, unused] : cones) {
+      std::vector<SeparatrixEnd> ends;
+      for (int s = 0; s < S; ++s) {
+        const SeparatrixKind kind = bc.separatrices[s].kind;
+        if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
+        const Route& R = routes[s];
+        if (lines[s].points.front().vertex == v) {
+          const Vec2 next = R.way.empty() ? R.pb : R.way.front().dev;
+          ends.push_back({s, true, lines[s].segments.front().face, end_direction(s, true), next - R.pa, R.pa, next,
+                          kind == SeparatrixKind::interior});
+        }
+        if (kind == SeparatrixKind::interior && lines[s].points.back().vertex == v) {
+          const Vec2 next = R.way.empty() ? R.pa : R.way.back().dev;
+          ends.push_back({s, false, lines[s].segments.back().face, end_direction(s, false), next - R.pb, R.pb, next, true});
+        }
+      }
+      const std::vector<EndMove> moves = split_cone_corners(M, v, ends, kSplitCornersFrom);
+      if (moves.empty()) continue;
+      // every moved separatrix traced again; when one fails, none of this cone's moves is kept
+      std::map<int, std::vector<Waypoint>> way;
+      for (const EndMove& m : moves) {
+        const SeparatrixEnd& E = ends[m.end];
+        auto it = way.find(E.separatrix);
+        if (it == way.end()) it = way.emplace(E.separatrix, routes[E.separatrix].way).first;
+        if (E.at_start) it->second.insert(it->second.begin(), m.waypoint);
+        else it->second.push_back(m.waypoint);
+      }
+      std::map<int, TracedLine> traced;
+      const auto turns = iso_turn;
+      try {
+        for (const auto& [s, w] : way) traced[s] = trace_separatrix(s, w, sep_name(s) + " (its ends split the corners at a cone)");
+      } catch (const AlgorithmError&) {
+        iso_turn = turns;
+        continue;
+      }
+      for (auto& [s, line] : traced) {
+        if (split_moves[s] == 0) unsplit[s] = {lines[s], routes[s].way, turns[s]};
+        lines[s] = std::move(line);
+        routes[s].way = way[s];
+      }
+      for (const EndMove& m : moves) ++split_moves[ends[m.end].separatrix];
+      split_ends += static_cast<int>(moves.size());
+    }
+  }
+
+  // ---- meetings of the traced separatrices, compared with the combinatorial crossings. A
+  // separatrix whose ends were moved at a cone (corner split) that crosses otherwise than the
+  // layout gets its route before the split back, and the meetings are found again.
+  std::vector<Meeting> meetings;
+  std::vector<std::vector<std::pair<Pos, std::pair<int, int>>>> along(S);  // (pos, (meeting, side))
+  // per separatrix: the expected crossings along it, (node, other separatrix)
+  std::vector<std::vector<std::pair<int, int>>> expect(S);
+  for (int s = 0; s < S; ++s) {
+    const BaseSeparatrix& sp = bc.separatrices[s];
+    if (sp.kind == SeparatrixKind::boundary) continue;
+    for (size_t i = 0; i + 1 < sp.halfedges.size(); ++i) {
+      const int n = bc.vertex_node[cq.to(sp.halfedges[i])];
+      if (n >= 0) expect[s].push_back({n, bc.halfedge_separatrix[CoarseQuadMesh::next(sp.halfedges[i])]});
+    }
+  }
+  auto other = [&](const std::pair<Pos, std::pair<int, int>>& x) {
+    return meetings[x.second.first].s[1 - x.second.second];
+  };
+  for (bool again = true; again;) {
+    again = false;
+    meetings = find_meetings(M, lines, sep_name);
+    along.assign(S, {});
+    for (int m = 0; m < static_cast<int>(meetings.size()); ++m)
+      for (int k = 0; k < 2; ++k) along[meetings[m].s[k]].push_back({meetings[m].pos[k], {m, k}});
+    for (int s = 0; s < S; ++s) {
+      auto& v = along[s];
+      std::sort(v.begin(), v.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (size_t i = 1; i < v.size(); ++i)
+        if (!(v[i - 1].first < v[i].first)) fail(sep_name(s) + ": three separatrices meet in one point");
+    }
+    for (int s = 0; s < S && !again; ++s) {
+      if (bc.separatrices[s].kind == SeparatrixKind::boundary) continue;
+      const auto& got = along[s];
+      const auto& exp = expect[s];
+      bool ok = exp.size() == got.size();
+      for (size_t i = 0; ok && i < got.size(); ++i) ok = other(got[i]) == exp[i].second;
+      if (ok) continue;
+      // a corner split of this separatrix, else of one it meets more or less often than the layout has it
+      std::vector<int> undo;
+      if (split_moves[s] > 0) undo.push_back(s);
+      for (size_t i = 0; undo.empty() && i < got.size(); ++i) {
+        const int o = other(got[i]);
+        const long n_got = std::count_if(got.begin(), got.end(), [&](const auto& x) { return other(x) == o; });
+        const long n_exp = std::count_if(exp.begin(), exp.end(), [&](const auto& x) { return x.second == o; });
+        if (split_moves[o] > 0 && n_got != n_exp) undo.push_back(o);
+      }
+      for (size_t i = 0; undo.empty() && i < got.size(); ++i)
+        if (split_moves[other(got[i])] > 0) undo.push_back(other(got[i]));
+      for (size_t i = 0; undo.empty() && i < exp.size(); ++i)
+        if (split_moves[exp[i].second] > 0) undo.push_back(exp[i].second);
+      if (!undo.empty()) {
+        for (int u : undo) {
+          lines[u] = unsplit[u].line;
+          routes[u].way = unsplit[u].way;
+          iso_turn[u] = unsplit[u].turn;
+          split_ends -= split_moves[u];
+          split_moves[u] = 0;
+        }
+        again = true;
+        continue;
+      }
+      auto list = [&](auto get, size_t count) {
+        std::string r;
+        size_t from = 0;
+        while (from < got.size() && from < exp.size() && other(got[from]) == exp[from].second) ++from;
+        from = from > 3 ? from - 3 : 0;
+        if (from > 0) r = "... ";
+        for (size_t i = from; i < count && i < from + 10; ++i) r += (i > from ? " " : "") + std::to_string(get(i));
+        return r + (count > from + 10 ? " ..." : "");
+      };
+      const std::string what =
+          sep_name(s) + " is not embedded like the layout: on the surface it meets the separatrices [" +
+          list([&](size_t i) { return other(got[i]); }, got.size()) + "] in this order, the layout has it crossing [" +
+          list([&](size_t i) { return exp[i].second; }, exp.size()) + "]";
+      // a bent route (this one or one it meets) that crosses otherwise than the layout: no
+      // embedding of that separatrix was found, as for one without a straight segment
+      int culprit = bent[s] ? s : -1;
+      for (size_t i = 0; culprit < 0 && i < got.size(); ++i)
+        if (bent[other(got[i])]) culprit = other(got[i]);
+      for (size_t i = 0; culprit < 0 && i < exp.size(); ++i)
+        if (bent[exp[i].second]) culprit = exp[i].second;
+      if (culprit >= 0)
+        throw SeparatrixError(what + "; " + sep_name(culprit) +
+                                  " has no straight segment in its homotopy class and its bent route does not cross "
+                                  "like the layout" + kSeparateHint,
+                              {culprit}, kNoEmbedding);
+      fail(what);
+    }
+  }
   // ---- convex patch corners at the cones and boundary corners: a wedge between two consecutive
   // separatrices wider than 180 degrees on the surface fits no convex quad. When it would be narrower
   // with the two along their iso-lines, the one whose deviation opens it more is to blame (the
@@ -388,23 +534,16 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   {
     std::map<int, std::vector<CurveEnd>> ends;  // by singular mesh vertex
     std::map<int, double> turn_of;               // curve end (2 s: start, 2 s + 1: end of separatrix s) -> turn to its iso-line
-    auto corner_uv = [&](int f, int k) { return M.uv(3 * f + k); };
     for (int s = 0; s < S; ++s) {
       const TracedLine& Lt = lines[s];
       const SeparatrixKind kind = bc.separatrices[s].kind;
       if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
       const double turn = iso_turn[s][0], turn_end = iso_turn[s][1];
       turn_of[2 * s] = turn;
-      const CurveSegment& g0 = Lt.segments.front();
-      ends[Lt.points.front().vertex].push_back(
-          {2 * s, g0.face, g0.along_edge ? corner_uv(g0.face, g0.to_corner) - corner_uv(g0.face, g0.from_corner) : g0.p1 - g0.p0,
-           turn});
+      ends[Lt.points.front().vertex].push_back({2 * s, Lt.segments.front().face, end_direction(s, true), turn});
       if (kind != SeparatrixKind::interior) continue;
-      const CurveSegment& g1 = Lt.segments.back();
       turn_of[2 * s + 1] = turn_end;
-      ends[Lt.points.back().vertex].push_back(
-          {2 * s + 1, g1.face, g1.along_edge ? corner_uv(g1.face, g1.from_corner) - corner_uv(g1.face, g1.to_corner) : g1.p0 - g1.p1,
-           turn_end});
+      ends[Lt.points.back().vertex].push_back({2 * s + 1, Lt.segments.back().face, end_direction(s, false), turn_end});
     }
     std::vector<int> blamed;
     std::string first;
@@ -436,168 +575,16 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
                             blamed, "it makes a patch corner reflex on the mesh");
   }
 
-  // ---- meetings of the traced separatrices
-  std::vector<Meeting> meetings;
-  {
-    std::map<int, std::vector<std::pair<int, int>>> vertex_hits, edge_hits, edge_along, face_chords;
-    for (int s = 0; s < S; ++s) {
-      const TracedLine& L = lines[s];
-      if (L.points.empty()) continue;
-      const int np = static_cast<int>(L.points.size());
-      for (int j = 1; j < np; ++j) {
-        const CurvePoint& p = L.points[j];
-        if (j == np - 1) continue;  // the end: a singularity or the boundary
-        if (p.kind == CurvePoint::Kind::vertex) vertex_hits[p.vertex].push_back({s, j});
-        else edge_hits[M.conn.edge_of[p.halfedge]].push_back({s, j});
-      }
-      for (int i = 0; i < static_cast<int>(L.segments.size()); ++i) {
-        const CurveSegment& g = L.segments[i];
-        if (g.along_edge) {
-          int h = (g.to_corner == (g.from_corner + 1) % 3) ? 3 * g.face + g.from_corner : 3 * g.face + g.to_corner;
-          edge_along[M.conn.edge_of[h]].push_back({s, i});
-        } else {
-          face_chords[g.face].push_back({s, i});
-        }
-      }
-    }
-    auto add = [&](int s0, Pos p0, int s1, Pos p1, const SurfacePoint& at) {
-      Meeting m;
-      m.s[0] = s0, m.s[1] = s1, m.pos[0] = p0, m.pos[1] = p1, m.at = at;
-      meetings.push_back(m);
-    };
-    for (auto& [v, hits] : vertex_hits)
-      for (size_t a = 0; a < hits.size(); ++a)
-        for (size_t b = a + 1; b < hits.size(); ++b)
-          add(hits[a].first, {2L * hits[a].second, 0}, hits[b].first, {2L * hits[b].second, 0},
-              lines[hits[a].first].points[hits[a].second].at);
-    auto hit_line = [&](int s, int j, int in_halfedge, Vec2& q0, Vec2& q1) {
-      const CurvePoint& p = lines[s].points[j];
-      const CurveSegment& g = lines[s].segments[j - 1];
-      q0 = g.p0, q1 = g.p1;
-      if (p.halfedge != in_halfedge) {  // the twin: into the chart of face(in_halfedge)
-        const Transition& T = M.transition[p.halfedge];
-        q0 = T.apply(q0), q1 = T.apply(q1);
-      }
-    };
-    for (auto& [e, hits] : edge_hits) {
-      for (size_t a = 0; a < hits.size(); ++a)
-        for (size_t b = a + 1; b < hits.size(); ++b) {
-          const int h = lines[hits[a].first].points[hits[a].second].halfedge;
-          Vec2 a0, a1, b0, b1;
-          hit_line(hits[a].first, hits[a].second, h, a0, a1);
-          hit_line(hits[b].first, hits[b].second, h, b0, b1);
-          QPoint X;
-          double tt;
-          if (!intersect(a0, a1, b0, b1, X, tt)) {
-            if (collinear(a0, a1, b0, b1))
-              fail(sep_name(hits[a].first) + " and " + sep_name(hits[b].first) + " overlap (they run on one line)");
-            continue;
-          }
-          const Vec2 ua = M.uv(h), ub = M.uv(3 * (h / 3) + (h % 3 + 1) % 3);
-          if (orient_q(ua, ub, X) != 0) continue;
-          add(hits[a].first, {2L * hits[a].second, 0}, hits[b].first, {2L * hits[b].second, 0},
-              lines[hits[a].first].points[hits[a].second].at);
-        }
-      auto al = edge_along.find(e);
-      if (al == edge_along.end()) continue;
-      for (auto [s1, i1] : al->second)
-        for (auto [s2, j2] : hits) {
-          const CurveSegment& g = lines[s1].segments[i1];
-          const CurvePoint& p = lines[s2].points[j2];
-          const int va = M.mesh.faces[g.face][g.from_corner];
-          const int hv = M.mesh.faces[p.halfedge / 3][p.halfedge % 3];
-          const double mu = hv == va ? p.lambda : 1 - p.lambda;
-          add(s1, {2L * i1 + 1, mu}, s2, {2L * j2, 0}, p.at);
-        }
-    }
-    for (auto& [e, al] : edge_along)
-      if (al.size() > 1) fail(sep_name(al[0].first) + " and " + sep_name(al[1].first) + " run along the same mesh edge");
-    for (auto& [f, chords] : face_chords)
-      for (size_t a = 0; a < chords.size(); ++a)
-        for (size_t b = a + 1; b < chords.size(); ++b) {
-          const CurveSegment& g1 = lines[chords[a].first].segments[chords[a].second];
-          const CurveSegment& g2 = lines[chords[b].first].segments[chords[b].second];
-          QPoint X;
-          double t1, t2;
-          if (!intersect(g1.p0, g1.p1, g2.p0, g2.p1, X, t1)) {
-            if (collinear(g1.p0, g1.p1, g2.p0, g2.p1))
-              fail(sep_name(chords[a].first) + " and " + sep_name(chords[b].first) + " overlap in face " + std::to_string(f));
-            continue;
-          }
-          const Vec2 u0 = M.uv(3 * f), u1 = M.uv(3 * f + 1), u2 = M.uv(3 * f + 2);
-          if (orient_q(u0, u1, X) <= 0 || orient_q(u1, u2, X) <= 0 || orient_q(u2, u0, X) <= 0) continue;
-          QPoint Y;
-          intersect(g2.p0, g2.p1, g1.p0, g1.p1, Y, t2);
-          add(chords[a].first, {2L * chords[a].second + 1, t1}, chords[b].first, {2L * chords[b].second + 1, t2},
-              face_point(M, f, {X.u.get_d(), X.v.get_d()}));
-        }
-  }
-  // per separatrix: its meetings in order along it
-  std::vector<std::vector<std::pair<Pos, std::pair<int, int>>>> along(S);  // (pos, (meeting, side))
-  for (int m = 0; m < static_cast<int>(meetings.size()); ++m)
-    for (int k = 0; k < 2; ++k) along[meetings[m].s[k]].push_back({meetings[m].pos[k], {m, k}});
+  // name the nodes
   for (int s = 0; s < S; ++s) {
-    auto& v = along[s];
-    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (size_t i = 1; i < v.size(); ++i)
-      if (!(v[i - 1].first < v[i].first))
-        fail(sep_name(s) + ": three separatrices meet in one point");
-  }
-  // compare with the combinatorial crossings; name the nodes
-  for (int s = 0; s < S; ++s) {
-    const BaseSeparatrix& sp = bc.separatrices[s];
-    if (sp.kind == SeparatrixKind::boundary) continue;
-    std::vector<std::pair<int, int>> expect;  // (node, other separatrix)
-    for (size_t i = 0; i + 1 < sp.halfedges.size(); ++i) {
-      const int w = cq.to(sp.halfedges[i]);
-      const int n = bc.vertex_node[w];
-      if (n >= 0) expect.push_back({n, bc.halfedge_separatrix[CoarseQuadMesh::next(sp.halfedges[i])]});
-    }
+    if (bc.separatrices[s].kind == SeparatrixKind::boundary) continue;
     const auto& got = along[s];
-    auto list = [&](auto get, size_t count) {
-      std::string r;
-      size_t from = 0;
-      while (from < got.size() && from < expect.size() &&
-             meetings[got[from].second.first].s[1 - got[from].second.second] == expect[from].second)
-        ++from;
-      from = from > 3 ? from - 3 : 0;
-      if (from > 0) r = "... ";
-      for (size_t i = from; i < count && i < from + 10; ++i) r += (i > from ? " " : "") + std::to_string(get(i));
-      return r + (count > from + 10 ? " ..." : "");
-    };
-    bool ok = expect.size() == got.size();
-    for (size_t i = 0; ok && i < got.size(); ++i) {
-      const Meeting& m = meetings[got[i].second.first];
-      ok = m.s[1 - got[i].second.second] == expect[i].second;
-    }
-    if (!ok) {
-      const std::string what =
-          sep_name(s) + " is not embedded like the layout: on the surface it meets the separatrices [" +
-          list([&](size_t i) { const Meeting& m = meetings[got[i].second.first]; return m.s[1 - got[i].second.second]; }, got.size()) +
-          "] in this order, the layout has it crossing [" +
-          list([&](size_t i) { return expect[i].second; }, expect.size()) + "]";
-      // a bent route (this one or one it meets) that crosses otherwise than the layout: no
-      // embedding of that separatrix was found, as for one without a straight segment
-      int culprit = bent[s] ? s : -1;
-      for (size_t i = 0; culprit < 0 && i < got.size(); ++i) {
-        const int o = meetings[got[i].second.first].s[1 - got[i].second.second];
-        if (bent[o]) culprit = o;
-      }
-      for (size_t i = 0; culprit < 0 && i < expect.size(); ++i)
-        if (bent[expect[i].second]) culprit = expect[i].second;
-      if (culprit >= 0)
-        throw SeparatrixError(what + "; " + sep_name(culprit) +
-                                  " has no straight segment in its homotopy class and its bent route does not cross "
-                                  "like the layout" + kSeparateHint,
-                              {culprit}, kNoEmbedding);
-      fail(what);
-    }
     for (size_t i = 0; i < got.size(); ++i) {
       Meeting& m = meetings[got[i].second.first];
-      if (m.node >= 0 && m.node != expect[i].first)
-        fail(sep_name(s) + ": its crossing with separatrix " + std::to_string(expect[i].second) +
+      if (m.node >= 0 && m.node != expect[s][i].first)
+        fail(sep_name(s) + ": its crossing with separatrix " + std::to_string(expect[s][i].second) +
              " lands on a different layout node than seen from the other one");
-      m.node = expect[i].first;
+      m.node = expect[s][i].first;
     }
   }
 
@@ -850,6 +837,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     for (int n = 0; n < NN; ++n) crossings += bc.node_kind[n] == LayoutNodeKind::crossing;
     stats->crossings = crossings;
     stats->bent = static_cast<int>(std::count(bent.begin(), bent.end(), 1));
+    stats->split_ends = split_ends;
     stats->d_max = res.layout.d_max();
     stats->d_mean = res.layout.d_mean();
     stats->embedding_ms = ms_since(t1);

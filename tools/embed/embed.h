@@ -3,8 +3,9 @@
 // combinatorially) -> every separatrix embedded as the straight segment in the
 // input parametrization along its homotopy class (iso-line to the boundary;
 // the boundary itself), traced exactly, or, when that segment passes cones on
-// the wrong side, bent through a mesh vertex next to each of them -> convex
-// patch corners at the cones -> regular nodes at the crossings, checked
+// the wrong side, bent through a mesh vertex next to each of them -> the
+// surface angle of every cone split among its patch corners (corner_split.h)
+// -> convex patch corners at the cones -> regular nodes at the crossings, checked
 // against the combinatorial layout -> the Layout (formats/layout.h).
 #pragma once
 #include <string>
@@ -21,6 +22,11 @@ namespace tmq::embed {
 
 struct EmbedOptions {
   double alpha = 0;  // the bound d_max must meet; 0: the T-mesh's alpha
+  // Split the surface angle of the cones where a patch corner is wide (corner_split.h). Off by
+  // default: tmq-quantize solve --mesh asks for the straight embedding, whose reflex corners it
+  // separates (they also stand for strongly sheared patches, see its separation rows); tmq-embed
+  // turns it on.
+  bool split_corners = false;
 };
 
 struct EmbedStats {
@@ -28,6 +34,7 @@ struct EmbedStats {
   int separatrices = 0, nodes = 0, arcs = 0, patches = 0;
   int crossings = 0;
   int bent = 0;  // interior separatrices embedded by a bent route (no straight segment in their class)
+  int split_ends = 0;  // separatrix ends moved onto another mesh edge at a cone to split its surface angle
   double d_max = 0, d_mean = 0;
   double combinatorial_ms = 0, embedding_ms = 0;
 };

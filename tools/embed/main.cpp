@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
       "The quantization's coarse quad mesh gives the layout combinatorially (zero arcs collapsed, T-junctions\n"
       "extended: its base complex); every separatrix is then embedded as the straight segment in the input\n"
       "parametrization along its homotopy class, traced exactly through the triangles (bent through a mesh\n"
-      "vertex next to a cone the segment passes on the wrong side). Checks: every patch four-sided, its\n"
+      "vertex next to a cone the segment passes on the wrong side; where a patch corner at a cone spans 170\n"
+      "degrees or more on the surface, separatrix ends there are moved onto other mesh edges of the cone,\n"
+      "with the same deviation). Checks: every patch four-sided, its\n"
       "corners at cones convex on the surface, no T-junction, arcs meet only at nodes, cones = irregular\n"
       "nodes, d_max <= alpha, and with a quad output no inverted quad (exit 7). A separatrix that fails the\n"
       "first two is named: tmq-quantize solve --mesh MESH separates its ends and solves again.\n\n"
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
                             tmq::format_double(t.alpha) + ")");
     tmq::embed::EmbedOptions opt;
     opt.alpha = alpha;
+    opt.split_corners = true;
     tmq::embed::EmbedStats st;
     tmq::embed::EmbedResult r = tmq::embed::embed_layout(t, mesh, opt, &st);
     r.layout.tmesh = tmesh_path;
@@ -114,6 +117,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: nodes " << st.nodes << "\n"
                 << "tmq-embed: stats: crossings " << st.crossings << "\n"
                 << "tmq-embed: stats: bent_separatrices " << st.bent << "\n"
+                << "tmq-embed: stats: split_corner_ends " << st.split_ends << "\n"
                 << "tmq-embed: stats: arcs " << st.arcs << "\n"
                 << "tmq-embed: stats: d_max " << D(st.d_max) << "\n"
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"

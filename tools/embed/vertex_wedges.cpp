@@ -30,12 +30,14 @@ double surface_angle(const FanFace& F, Vec2 d) {
   return angle_between(F.E1, a * F.E1 + b * F.E2);
 }
 
-}  // namespace
-
-std::vector<VertexWedge> vertex_wedges(const SeamlessMesh& M, int v, const std::vector<CurveEnd>& ends) {
-  std::vector<FanFace> fan;
-  std::map<int, int> index_of;  // face -> index in fan
+struct Fan {
+  std::vector<FanFace> faces;
+  std::map<int, int> index_of;  // face -> index in faces
   double total3 = 0, total2 = 0;
+};
+
+Fan build_fan(const SeamlessMesh& M, int v) {
+  Fan fan;
   const int h0 = M.conn.vertex_halfedge[v];
   for (int h = h0, steps = 0; h >= 0 && steps <= M.num_faces(); ++steps) {
     FanFace F;
@@ -45,15 +47,55 @@ std::vector<VertexWedge> vertex_wedges(const SeamlessMesh& M, int v, const std::
     F.E1 = M.mesh.positions[fv[(c + 1) % 3]] - M.mesh.positions[fv[c]];
     F.E2 = M.mesh.positions[fv[(c + 2) % 3]] - M.mesh.positions[fv[c]];
     F.e1 = M.uv(3 * F.face + (c + 1) % 3) - M.uv(h), F.e2 = M.uv(3 * F.face + (c + 2) % 3) - M.uv(h);
-    F.chart0 = total2, F.surface0 = total3;
+    F.chart0 = fan.total2, F.surface0 = fan.total3;
     F.chart = angle_between(F.e1, F.e2);
-    total3 += angle_between(F.E1, F.E2);
-    total2 += F.chart;
-    index_of[F.face] = static_cast<int>(fan.size());
-    fan.push_back(F);
+    fan.total3 += angle_between(F.E1, F.E2);
+    fan.total2 += F.chart;
+    fan.index_of[F.face] = static_cast<int>(fan.faces.size());
+    fan.faces.push_back(F);
     h = M.conn.twin[prev_halfedge(h)];
     if (h == h0) break;
   }
+  return fan;
+}
+
+FanPosition position_of(const Fan& fan, int v, const CurveEnd& e) {
+  auto it = fan.index_of.find(e.face);
+  if (it == fan.index_of.end())
+    throw AlgorithmError("curve " + std::to_string(e.id) + " does not leave mesh vertex " + std::to_string(v) +
+                         " into a face at it (face " + std::to_string(e.face) + ")");
+  const FanFace& F = fan.faces[it->second];
+  return {F.surface0 + surface_angle(F, e.direction),
+          F.chart0 + (cross(F.e1, e.direction) == 0 ? 0 : angle_between(F.e1, e.direction))};
+}
+
+}  // namespace
+
+std::vector<FanPosition> end_positions(const SeamlessMesh& M, int v, const std::vector<CurveEnd>& ends) {
+  const Fan fan = build_fan(M, v);
+  std::vector<FanPosition> out;
+  for (const CurveEnd& e : ends) out.push_back(position_of(fan, v, e));
+  return out;
+}
+
+std::vector<FanEdge> fan_edges(const SeamlessMesh& M, int v, double* total_surface, double* total_chart) {
+  const Fan fan = build_fan(M, v);
+  std::vector<FanEdge> out;
+  for (const FanFace& F : fan.faces)
+    out.push_back({M.mesh.faces[F.face][(F.corner + 1) % 3], F.face, {F.surface0, F.chart0}});
+  if (M.conn.vertex_on_boundary[v] && !fan.faces.empty()) {
+    const FanFace& F = fan.faces.back();
+    out.push_back({M.mesh.faces[F.face][(F.corner + 2) % 3], F.face, {fan.total3, fan.total2}});
+  }
+  if (total_surface) *total_surface = fan.total3;
+  if (total_chart) *total_chart = fan.total2;
+  return out;
+}
+
+std::vector<VertexWedge> vertex_wedges(const SeamlessMesh& M, int v, const std::vector<CurveEnd>& ends) {
+  const Fan F0 = build_fan(M, v);
+  const std::vector<FanFace>& fan = F0.faces;
+  const double total3 = F0.total3, total2 = F0.total2;
   const bool open = M.conn.vertex_on_boundary[v];
   // a position around the vertex in the charts -> on the surface
   auto surface_at = [&](double chart) {
@@ -72,14 +114,9 @@ std::vector<VertexWedge> vertex_wedges(const SeamlessMesh& M, int v, const std::
   };
   std::vector<At> at;
   for (const CurveEnd& e : ends) {
-    auto it = index_of.find(e.face);
-    if (it == index_of.end())
-      throw AlgorithmError("curve " + std::to_string(e.id) + " does not leave mesh vertex " + std::to_string(v) +
-                           " into a face at it (face " + std::to_string(e.face) + ")");
-    const FanFace& F = fan[it->second];
-    const double chart = F.chart0 + (cross(F.e1, e.direction) == 0 ? 0 : angle_between(F.e1, e.direction));
-    const auto [tc, ts] = surface_at(chart + e.turn);
-    at.push_back(At{F.surface0 + surface_angle(F, e.direction), chart, ts, tc, e.id});
+    const FanPosition p = position_of(F0, v, e);
+    const auto [tc, ts] = surface_at(p.chart + e.turn);
+    at.push_back(At{p.surface, p.chart, ts, tc, e.id});
   }
   std::stable_sort(at.begin(), at.end(), [](const At& x, const At& y) { return x.surface < y.surface; });
   constexpr double deg = 180 / M_PI;

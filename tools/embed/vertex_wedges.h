@@ -41,4 +41,24 @@ struct VertexWedge {
 // vertex. Throws AlgorithmError when an end's face is not at v.
 std::vector<VertexWedge> vertex_wedges(const SeamlessMesh& mesh, int v, const std::vector<CurveEnd>& ends);
 
+// A position round vertex v: radians counter-clockwise from the first edge of
+// its fan (the one of mesh.conn.vertex_halfedge[v]), on the surface and in the
+// charts.
+struct FanPosition {
+  double surface = 0, chart = 0;
+};
+// The positions of the given ends (as vertex_wedges measures them; turns not used).
+std::vector<FanPosition> end_positions(const SeamlessMesh& mesh, int v, const std::vector<CurveEnd>& ends);
+
+// An edge leaving v: its other vertex, a face at v that has it as its first
+// edge there counter-clockwise (the last edge of an open fan: as its second),
+// and its position round v.
+struct FanEdge {
+  int vertex = -1, face = -1;
+  FanPosition at;
+};
+// Every edge leaving v, counter-clockwise; the totals of the fan's angles (radians).
+std::vector<FanEdge> fan_edges(const SeamlessMesh& mesh, int v, double* total_surface = nullptr,
+                               double* total_chart = nullptr);
+
 }  // namespace tmq::embed
