@@ -120,6 +120,7 @@ stat_of() {
 
 @test "embed: shared horse, trace | quantize solve --mesh | embed at alpha 5, 15, 35: separation rows, layout checks pass" {
   require_tool tmq-quantize
+  require_tool tmq-metrics
   require_shared_data seamless/horsers-param-rot-seamless_2018.obj
   local m="$SHARED_DATA/seamless/horsers-param-rot-seamless_2018.obj" a prev=1000000000 p
   for a in 5 15 35; do
@@ -136,12 +137,16 @@ stat_of() {
     prev=$p
   done
   # At 15 degrees the paper's ILP alone has a separatrix passing a cone on the wrong
-  # side of its straight segment: tmq-embed refuses it and points at --mesh.
+  # side of its straight segment: on the input its route bent round the cone crosses
+  # otherwise than the layout; on the input subdivided once (waypoints nearer the cone)
+  # it is embedded, and every layout check passes.
   run_tool 0 tmq-quantize solve "$tmpdir/h15.tmesh" --max-rounds 0 --stats -o "$tmpdir/plain15.q.tmesh"
   [[ "$stderr" == *"stats: separation_rounds 0"* && "$stderr" != *"separatrix_d_max"* ]] || fail "$stderr"
-  run_tool 7 tmq-embed "$tmpdir/plain15.q.tmesh" "$m" -o "$tmpdir/plain15.layout"
-  [[ "$stderr" == *"homotopy class"*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/plain15.layout" ]]
+  run_tool 0 tmq-embed "$tmpdir/plain15.q.tmesh" "$m" --prefix "$tmpdir/plain15" --stats
+  [[ "$stderr" == *"subdivided 1 time(s)"*"homotopy class"* ]] || fail "$stderr"
+  (($(stat_of bent_separatrices) >= 1)) || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/plain15.layout" "$tmpdir/plain15-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* && "$output" != *"fail"* ]] || fail "$output"
   # the written LP has the separation rows and solving it again gives the same T-mesh
   grep -q '^S0_n[0-9]*_n[0-9]*: ' "$tmpdir/h15.lp" || fail "no separation row in the LP"
   grep -q 'no straight segment in its homotopy class' "$tmpdir/h15.lp" || fail "no provenance comment"
@@ -166,6 +171,29 @@ stat_of() {
     (($(stat_of split_corner_ends) >= 1)) || fail "alpha $a: no end moved: $stderr"
     [[ $a != 45 || "$(stat_of patches)" == 6 ]] || fail "alpha 45: $(stat_of patches) patches, not the cube's 6"
     run_tool 0 tmq-metrics layout "$tmpdir/s$a.layout" "$tmpdir/s$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+    [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
+  done
+}
+
+@test "embed: shared horse integer-grid map at alpha 5 and 15 without --mesh: cones distorted on coarse triangles get split corners on the input subdivided; every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  require_shared_data seamless/horsers-param-full-seamless_2018.obj
+  local m="$SHARED_DATA/seamless/horsers-param-full-seamless_2018.obj" a
+  for a in 5 15; do
+    tmq-trace --alpha $a "$m" | tmq-quantize solve - --max-rounds 0 -o "$tmpdir/h$a.q.tmesh"
+    # on the input a valence-3 cone's patch corner spans 261 degrees on the surface (124 in
+    # the parametrization) and no mesh edge at the cone is close enough to move an end onto
+    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" --prefix "$tmpdir/h$a" --stats
+    [[ "$(stat_of subdivisions)" == 1 ]] || fail "alpha $a: $stderr"
+    [[ "$stderr" == *"warning: embedded on the input subdivided 1 time(s)"*"inverted"* ]] || fail "alpha $a: $stderr"
+    (($(stat_of split_corner_ends) >= 1)) || fail "alpha $a: $stderr"
+    # the layout names the input mesh (its faces and barycentric coordinates there)
+    local counts
+    counts=$(tmq-metrics input "$m" | awk '$1 == "vertices" {v = $2} $1 == "faces" {f = $2} END {print v, f}')
+    grep -qx "mesh $counts" "$tmpdir/h$a.layout" || fail "alpha $a: the layout is not of the input ($counts)"
+    run_tool 0 tmq-metrics layout "$tmpdir/h$a.layout" "$tmpdir/h$a-quads.obj"
     [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
     [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
   done

@@ -12,6 +12,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/outputs.h"
+#include "tools/embed/embed_run.h"
 #include "tools/embed/quad_pipeline.h"
 
 int main(int argc, char** argv) {
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
       "parametrization along its homotopy class, traced exactly through the triangles (bent through a mesh\n"
       "vertex next to a cone the segment passes on the wrong side; where a patch corner at a cone spans 170\n"
       "degrees or more on the surface, separatrix ends there are moved onto other mesh edges of the cone,\n"
-      "with the same deviation). Checks: every patch four-sided, its\n"
+      "with the same deviation; where that or the quad mesh fails, all of it is repeated on the input\n"
+      "subdivided 1 to 4, up to twice, and the layout written on the input). Checks: every patch four-sided, its\n"
       "corners at cones convex on the surface, no T-junction, arcs meet only at nodes, cones = irregular\n"
       "nodes, d_max <= alpha, and with a quad output no inverted quad (exit 7). A separatrix that fails the\n"
       "first two is named: tmq-quantize solve --mesh MESH separates its ends and solves again.\n\n"
@@ -82,19 +84,23 @@ int main(int argc, char** argv) {
     tmq::embed::EmbedOptions opt;
     opt.alpha = alpha;
     opt.split_corners = true;
-    tmq::embed::EmbedStats st;
-    tmq::embed::EmbedResult r = tmq::embed::embed_layout(t, mesh, opt, &st);
+    // the quad mesh first: an inverted quad is an error and nothing is written
+    const bool want_quads = !quads_obj.empty() || !ply.empty();
+    tmq::embed::QuadOptions qopt;
+    qopt.target_quads = quads;
+    qopt.edge_length = edge_length;
+    tmq::embed::EmbedRun run = tmq::embed::run_embed(t, mesh, opt, want_quads ? &qopt : nullptr);
+    tmq::embed::EmbedResult& r = run.embedded;
+    const tmq::embed::EmbedStats& st = run.stats;
+    const tmq::embed::QuadStats& qs = run.quad_stats;
+    const tmq::embed::QuadOutputs& qo = run.quads;
     r.layout.tmesh = tmesh_path;
     r.layout.input = mesh_path;
-    // the quad mesh first: an inverted quad is an error and nothing is written
-    tmq::embed::QuadStats qs;
-    tmq::embed::QuadOutputs qo;
-    const bool want_quads = !quads_obj.empty() || !ply.empty();
+    if (run.subdivisions > 0)
+      tmq::warn("tmq-embed", "embedded on the input subdivided " + std::to_string(run.subdivisions) +
+                                 " time(s) (1 to 4 at the edge midpoints, the same parametrization): on the input, " +
+                                 run.subdivided_because);
     if (want_quads) {
-      tmq::embed::QuadOptions qopt;
-      qopt.target_quads = quads;
-      qopt.edge_length = edge_length;
-      qo = tmq::embed::make_quad_mesh(mesh, r, qopt, &qs);
       if (qs.flipped_triangles > 0)
         tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +
                                    " triangles of the patch maps are flipped (the quads are checked and fine)");
@@ -118,6 +124,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: crossings " << st.crossings << "\n"
                 << "tmq-embed: stats: bent_separatrices " << st.bent << "\n"
                 << "tmq-embed: stats: split_corner_ends " << st.split_ends << "\n"
+                << "tmq-embed: stats: subdivisions " << run.subdivisions << "\n"
                 << "tmq-embed: stats: arcs " << st.arcs << "\n"
                 << "tmq-embed: stats: d_max " << D(st.d_max) << "\n"
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"

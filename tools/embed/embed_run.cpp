@@ -1,0 +1,56 @@
+#include "tools/embed/embed_run.h"
+
+#include <algorithm>
+#include <exception>
+#include <memory>
+
+#include "formats/errors.h"
+#include "tools/embed/subdivide.h"
+
+namespace tmq::embed {
+
+EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
+                   const QuadOptions* quad_options) {
+  QuadOptions qo;
+  if (quad_options) {
+    qo = *quad_options;
+    if (qo.edge_length <= 0 && qo.target_quads <= 0) qo.target_quads = std::max<long>(1, mesh.num_faces() / 2);
+  }
+  auto attempt = [&](const TMesh& tm, const SeamlessMesh& m) {
+    EmbedRun r;
+    r.embedded = embed_layout(tm, m, options, &r.stats);
+    if (quad_options) r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
+    return r;
+  };
+  std::exception_ptr first;
+  std::string why;
+  try {
+    return attempt(t, mesh);
+  } catch (const SeparatrixError& e) {
+    if (e.reason == "deviates more than alpha") throw;
+    first = std::current_exception();
+    why = e.what();
+  } catch (const AlgorithmError& e) {
+    first = std::current_exception();
+    why = e.what();
+  }
+  // finer meshes, each from the last (the T-mesh carried along)
+  std::vector<std::unique_ptr<Subdivision>> levels;
+  for (int level = 1; level <= kMaxSubdivisions; ++level) {
+    const SeamlessMesh& m = levels.empty() ? mesh : levels.back()->mesh;
+    const TMesh& tm = levels.empty() ? t : levels.back()->tmesh;
+    levels.push_back(std::make_unique<Subdivision>(subdivide(m, tm)));
+    try {
+      EmbedRun r = attempt(levels.back()->tmesh, levels.back()->mesh);
+      for (int i = static_cast<int>(levels.size()) - 1; i >= 0; --i) layout_to_input(*levels[i], r.embedded.layout);
+      r.subdivisions = level;
+      r.subdivided_because = why;
+      return r;
+    } catch (const AlgorithmError&) {
+      // the next level, else the input's error below
+    }
+  }
+  std::rethrow_exception(first);
+}
+
+}  // namespace tmq::embed

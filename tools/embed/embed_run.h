@@ -1,0 +1,33 @@
+// tmq-embed's whole run on one input: the layout (embed.h) and, when asked,
+// its quad mesh (quad_pipeline.h). Where the input's triangles near a cone
+// are as large as the layout's patches, the corner split has no mesh edge to
+// move a separatrix onto; then the run is repeated on the input subdivided
+// (subdivide.h: the same parametrization, vertices twice as close), up to
+// kMaxSubdivisions times. The layout is always given on the input mesh.
+#pragma once
+#include <string>
+
+#include "tools/embed/embed.h"
+#include "tools/embed/quad_pipeline.h"
+
+namespace tmq::embed {
+
+constexpr int kMaxSubdivisions = 2;
+
+struct EmbedRun {
+  EmbedResult embedded;   // its layout on the input mesh (its arc curves on the mesh used)
+  QuadOutputs quads;      // empty unless asked
+  EmbedStats stats;
+  QuadStats quad_stats;
+  int subdivisions = 0;   // times the input was subdivided
+  std::string subdivided_because;  // the error on the input, when subdivided
+};
+
+// quad_options null: no quad mesh. The quad density options refer to the
+// input (the default: about half as many quads as the input has triangles).
+// Throws the error of the run on the input when no subdivision helps; a
+// separatrix deviating more than alpha is not retried.
+EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
+                   const QuadOptions* quad_options);
+
+}  // namespace tmq::embed
