@@ -1,7 +1,6 @@
 #include "tools/embed/embed_run.h"
 
 #include <algorithm>
-#include <exception>
 #include <memory>
 
 #include "formats/errors.h"
@@ -22,20 +21,18 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     if (quad_options) r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
     return r;
   };
-  std::exception_ptr first;
   std::string why;
   try {
     return attempt(t, mesh);
   } catch (const SeparatrixError& e) {
     if (e.reason == "deviates more than alpha") throw;
-    first = std::current_exception();
     why = e.what();
   } catch (const AlgorithmError& e) {
-    first = std::current_exception();
     why = e.what();
   }
   // finer meshes, each from the last (the T-mesh carried along)
   std::vector<std::unique_ptr<Subdivision>> levels;
+  std::string finest;
   for (int level = 1; level <= kMaxSubdivisions; ++level) {
     const SeamlessMesh& m = levels.empty() ? mesh : levels.back()->mesh;
     const TMesh& tm = levels.empty() ? t : levels.back()->tmesh;
@@ -46,11 +43,12 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
       r.subdivisions = level;
       r.subdivided_because = why;
       return r;
-    } catch (const AlgorithmError&) {
-      // the next level, else the input's error below
+    } catch (const AlgorithmError& e) {
+      finest = e.what();  // the next level, else the error below
     }
   }
-  std::rethrow_exception(first);
+  throw AlgorithmError(why + "; on the input subdivided " + std::to_string(kMaxSubdivisions) +
+                       (kMaxSubdivisions == 1 ? " time: " : " times: ") + finest);
 }
 
 }  // namespace tmq::embed

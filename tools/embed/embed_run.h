@@ -3,7 +3,7 @@
 // are as large as the layout's patches, the corner split has no mesh edge to
 // move a separatrix onto; then the run is repeated on the input subdivided
 // (subdivide.h: the same parametrization, vertices twice as close), up to
-// kMaxSubdivisions times. The layout is always given on the input mesh.
+// kMaxSubdivisions times (each level has four times the faces). The layout is always given on the input mesh.
 #pragma once
 #include <string>
 
@@ -12,7 +12,7 @@
 
 namespace tmq::embed {
 
-constexpr int kMaxSubdivisions = 2;
+constexpr int kMaxSubdivisions = 1;
 
 struct EmbedRun {
   EmbedResult embedded;   // its layout on the input mesh (its arc curves on the mesh used)
@@ -25,8 +25,9 @@ struct EmbedRun {
 
 // quad_options null: no quad mesh. The quad density options refer to the
 // input (the default: about half as many quads as the input has triangles).
-// Throws the error of the run on the input when no subdivision helps; a
-// separatrix deviating more than alpha is not retried.
+// Throws AlgorithmError with the errors on the input and on the finest mesh
+// when no subdivision helps; a separatrix deviating more than alpha is
+// thrown as it is, not retried.
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                    const QuadOptions* quad_options);
 

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
       "vertex next to a cone the segment passes on the wrong side; where a patch corner at a cone spans 170\n"
       "degrees or more on the surface, separatrix ends there are moved onto other mesh edges of the cone,\n"
       "with the same deviation; where that or the quad mesh fails, all of it is repeated on the input\n"
-      "subdivided 1 to 4, up to twice, and the layout written on the input). Checks: every patch four-sided, its\n"
+      "subdivided 1 to 4 once, and the layout written on the input). Checks: every patch four-sided, its\n"
       "corners at cones convex on the surface, no T-junction, arcs meet only at nodes, cones = irregular\n"
       "nodes, d_max <= alpha, and with a quad output no inverted quad (exit 7). A separatrix that fails the\n"
       "first two is named: tmq-quantize solve --mesh MESH separates its ends and solves again.\n\n"
