@@ -197,6 +197,10 @@ stat_of() {
     [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
     [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
   done
+  # same input, same bytes on the subdivided route too
+  run_tool 0 tmq-embed "$tmpdir/h15.q.tmesh" "$m" --prefix "$tmpdir/again15"
+  local x
+  for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h15$x" "$tmpdir/again15$x"; done
 }
 
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {
