@@ -437,6 +437,59 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     }
   }
 
+  // ---- convex patch corners at the cones and boundary corners: a wedge between two consecutive
+  // separatrices wider than 180 degrees on the surface fits no convex quad. When it would be narrower
+  // with the two along their iso-lines, the one whose deviation opens it more is to blame (the
+  // quantization can separate its ends); a reflex corner between iso-lines is the
+  // parametrization's own (the quad check reports it).
+  auto check_corners = [&] {
+    std::map<int, std::vector<CurveEnd>> ends;  // by singular mesh vertex
+    std::map<int, double> turn_of;               // curve end (2 s: start, 2 s + 1: end of separatrix s) -> turn to its iso-line
+    for (int s = 0; s < S; ++s) {
+      const TracedLine& Lt = lines[s];
+      const SeparatrixKind kind = bc.separatrices[s].kind;
+      if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
+      const double turn = iso_turn[s][0], turn_end = iso_turn[s][1];
+      turn_of[2 * s] = turn;
+      ends[Lt.points.front().vertex].push_back({2 * s, Lt.segments.front().face, end_direction(s, true), turn});
+      if (kind != SeparatrixKind::interior) continue;
+      turn_of[2 * s + 1] = turn_end;
+      ends[Lt.points.back().vertex].push_back({2 * s + 1, Lt.segments.back().face, end_direction(s, false), turn_end});
+    }
+    std::vector<int> blamed;
+    std::string first;
+    int reflex = 0;
+    for (const auto& [v, e] : ends) {
+      for (const VertexWedge& w : vertex_wedges(M, v, e)) {
+        if (w.surface < 180 || !(w.turned_surface < 180)) continue;
+        // how much each end's deviation opens the wedge
+        const double open_from = w.from >= 0 ? turn_of[w.from] : 0, open_to = w.to >= 0 ? -turn_of[w.to] : 0;
+        const int pick_end = open_from >= open_to ? w.from : w.to;
+        if (pick_end < 0 || std::max(open_from, open_to) <= 0) continue;
+        const int pick = pick_end / 2;
+        ++reflex;
+        if (std::find(blamed.begin(), blamed.end(), pick) == blamed.end()) blamed.push_back(pick);
+        if (first.empty()) {
+          auto side = [&](int id) { return id < 0 ? std::string("the boundary") : "separatrix " + std::to_string(id / 2); };
+          const int n = pick_end % 2 == 0 ? lseps[pick].from : lseps[pick].to;
+          first = "the patch corner at " + node_name(n) + " (mesh vertex " + std::to_string(v) + ") between " +
+                  side(w.from) + " and " + side(w.to) + " spans " + format_tenths(w.surface) + " degrees on the surface (" +
+                  format_tenths(w.chart) + " in the parametrization; " + format_tenths(w.turned_surface) +
+                  " with both along their iso-lines): no convex quad fits there; " + sep_name(pick) + " deviates " +
+                  format_double(lseps[pick].d) + " degrees";
+        }
+      }
+    }
+    if (!blamed.empty())
+      throw SeparatrixError(first + (reflex > 1 ? " (and " + std::to_string(reflex - 1) + " more such corners)" : std::string()) +
+                                kSeparateHint,
+                            blamed, "it makes a patch corner reflex on the mesh");
+  };
+
+  // (the straight embedding: corners before crossings, as tmq-quantize solve --mesh separates them;
+  // with the corner split: after the crossings, which can give a split route back)
+  if (!opt.split_corners) check_corners();
+
   // ---- meetings of the traced separatrices, compared with the combinatorial crossings. A
   // separatrix whose ends were moved at a cone (corner split) that crosses otherwise than the
   // layout gets its route before the split back, and the meetings are found again.
@@ -526,54 +579,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       fail(what);
     }
   }
-  // ---- convex patch corners at the cones and boundary corners: a wedge between two consecutive
-  // separatrices wider than 180 degrees on the surface fits no convex quad. When it would be narrower
-  // with the two along their iso-lines, the one whose deviation opens it more is to blame (the
-  // quantization can separate its ends); a reflex corner between iso-lines is the
-  // parametrization's own (the quad check reports it).
-  {
-    std::map<int, std::vector<CurveEnd>> ends;  // by singular mesh vertex
-    std::map<int, double> turn_of;               // curve end (2 s: start, 2 s + 1: end of separatrix s) -> turn to its iso-line
-    for (int s = 0; s < S; ++s) {
-      const TracedLine& Lt = lines[s];
-      const SeparatrixKind kind = bc.separatrices[s].kind;
-      if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
-      const double turn = iso_turn[s][0], turn_end = iso_turn[s][1];
-      turn_of[2 * s] = turn;
-      ends[Lt.points.front().vertex].push_back({2 * s, Lt.segments.front().face, end_direction(s, true), turn});
-      if (kind != SeparatrixKind::interior) continue;
-      turn_of[2 * s + 1] = turn_end;
-      ends[Lt.points.back().vertex].push_back({2 * s + 1, Lt.segments.back().face, end_direction(s, false), turn_end});
-    }
-    std::vector<int> blamed;
-    std::string first;
-    int reflex = 0;
-    for (const auto& [v, e] : ends) {
-      for (const VertexWedge& w : vertex_wedges(M, v, e)) {
-        if (w.surface < 180 || !(w.turned_surface < 180)) continue;
-        // how much each end's deviation opens the wedge
-        const double open_from = w.from >= 0 ? turn_of[w.from] : 0, open_to = w.to >= 0 ? -turn_of[w.to] : 0;
-        const int pick_end = open_from >= open_to ? w.from : w.to;
-        if (pick_end < 0 || std::max(open_from, open_to) <= 0) continue;
-        const int pick = pick_end / 2;
-        ++reflex;
-        if (std::find(blamed.begin(), blamed.end(), pick) == blamed.end()) blamed.push_back(pick);
-        if (first.empty()) {
-          auto side = [&](int id) { return id < 0 ? std::string("the boundary") : "separatrix " + std::to_string(id / 2); };
-          const int n = pick_end % 2 == 0 ? lseps[pick].from : lseps[pick].to;
-          first = "the patch corner at " + node_name(n) + " (mesh vertex " + std::to_string(v) + ") between " +
-                  side(w.from) + " and " + side(w.to) + " spans " + format_tenths(w.surface) + " degrees on the surface (" +
-                  format_tenths(w.chart) + " in the parametrization; " + format_tenths(w.turned_surface) +
-                  " with both along their iso-lines): no convex quad fits there; " + sep_name(pick) + " deviates " +
-                  format_double(lseps[pick].d) + " degrees";
-        }
-      }
-    }
-    if (!blamed.empty())
-      throw SeparatrixError(first + (reflex > 1 ? " (and " + std::to_string(reflex - 1) + " more such corners)" : std::string()) +
-                                kSeparateHint,
-                            blamed, "it makes a patch corner reflex on the mesh");
-  }
+  if (opt.split_corners) check_corners();
 
   // name the nodes
   for (int s = 0; s < S; ++s) {
