@@ -120,6 +120,7 @@ stat_of() {
 
 @test "embed: shared horse, trace | quantize solve --mesh | embed at alpha 5, 15, 35: separation rows, layout checks pass" {
   require_tool tmq-quantize
+  require_tool tmq-metrics
   require_shared_data seamless/horsers-param-rot-seamless_2018.obj
   local m="$SHARED_DATA/seamless/horsers-param-rot-seamless_2018.obj" a prev=1000000000 p
   for a in 5 15 35; do
@@ -136,12 +137,16 @@ stat_of() {
     prev=$p
   done
   # At 15 degrees the paper's ILP alone has a separatrix passing a cone on the wrong
-  # side of its straight segment: tmq-embed refuses it and points at --mesh.
+  # side of its straight segment: on the input its route bent round the cone crosses
+  # otherwise than the layout; on the input subdivided once (waypoints nearer the cone)
+  # it is embedded, and every layout check passes.
   run_tool 0 tmq-quantize solve "$tmpdir/h15.tmesh" --max-rounds 0 --stats -o "$tmpdir/plain15.q.tmesh"
   [[ "$stderr" == *"stats: separation_rounds 0"* && "$stderr" != *"separatrix_d_max"* ]] || fail "$stderr"
-  run_tool 7 tmq-embed "$tmpdir/plain15.q.tmesh" "$m" -o "$tmpdir/plain15.layout"
-  [[ "$stderr" == *"homotopy class"*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/plain15.layout" ]]
+  run_tool 0 tmq-embed "$tmpdir/plain15.q.tmesh" "$m" --prefix "$tmpdir/plain15" --stats
+  [[ "$stderr" == *"subdivided 1 time(s)"*"homotopy class"* ]] || fail "$stderr"
+  (($(stat_of bent_separatrices) >= 1)) || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/plain15.layout" "$tmpdir/plain15-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* && "$output" != *"fail"* ]] || fail "$output"
   # the written LP has the separation rows and solving it again gives the same T-mesh
   grep -q '^S0_n[0-9]*_n[0-9]*: ' "$tmpdir/h15.lp" || fail "no separation row in the LP"
   grep -q 'no straight segment in its homotopy class' "$tmpdir/h15.lp" || fail "no provenance comment"
@@ -149,24 +154,53 @@ stat_of() {
   cmp "$tmpdir/h15.q.tmesh" "$tmpdir/again15.q.tmesh" || fail "re-solving the written LP gives another quantization"
 }
 
-@test "embed: shared spherer at alpha 40: a patch corner made reflex by deviating separatrices is refused; solve --mesh separates them" {
+@test "embed: shared spherer at alpha 40 and 45 without --mesh: reflex patch corners at the cones are split on the surface; at 45 the ILP's 6-patch cube" {
   require_tool tmq-quantize
+  require_tool tmq-metrics
   require_shared_data seamless/spherer-param.obj
-  local m="$SHARED_DATA/seamless/spherer-param.obj"
-  tmq-trace --alpha 40 "$m" -o "$tmpdir/s40.tmesh"
-  # without --mesh the quantization keeps two separatrices that open a valence-3
-  # cone's patch corner to about 210 degrees on the surface (about 100 along the iso-lines)
-  run_tool 0 tmq-quantize solve "$tmpdir/s40.tmesh" -o "$tmpdir/plain40.q.tmesh"
-  run_tool 7 tmq-embed "$tmpdir/plain40.q.tmesh" "$m" -o "$tmpdir/plain40.layout"
-  [[ "$stderr" == *"the patch corner at cone node "*" degrees on the surface ("*" with both along their iso-lines): no convex quad fits there; separatrix "*"tmq-quantize solve --mesh"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/plain40.layout" ]]
-  run_tool 0 tmq-quantize solve "$tmpdir/s40.tmesh" --mesh "$m" --write-lp "$tmpdir/s40.lp" --stats -o "$tmpdir/s40.q.tmesh"
-  local rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-  ((rows >= 1)) || fail "$stderr"
-  grep -q 'it makes a patch corner reflex on the mesh' "$tmpdir/s40.lp" || fail "no provenance comment"
-  run_tool 0 tmq-embed "$tmpdir/s40.q.tmesh" "$m" -o "$tmpdir/s40.layout" --quads-obj "$tmpdir/s40-quads.obj" --stats
-  awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "an inverted quad: $stderr"
-  awk '$1 == "#" && $2 == "d_max" { exit !($3 <= 40) }' "$tmpdir/s40.layout" || fail "d_max above alpha"
+  local m="$SHARED_DATA/seamless/spherer-param.obj" a
+  for a in 40 45; do
+    tmq-trace --alpha $a "$m" -o "$tmpdir/s$a.tmesh"
+    # the ILP alone keeps separatrices that open valence-3 cones' patch corners to about 210
+    # degrees on the surface along their straight segments (the straight embedding refuses
+    # them): their ends move onto other mesh edges at the cones (the same d), and the ILP's
+    # optimum is embedded as it is, without separation rows
+    run_tool 0 tmq-quantize solve "$tmpdir/s$a.tmesh" --max-rounds 0 --stats -o "$tmpdir/s$a.q.tmesh"
+    [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "alpha $a: $stderr"
+    run_tool 0 tmq-embed "$tmpdir/s$a.q.tmesh" "$m" --prefix "$tmpdir/s$a" --stats
+    (($(stat_of split_corner_ends) >= 1)) || fail "alpha $a: no end moved: $stderr"
+    [[ $a != 45 || "$(stat_of patches)" == 6 ]] || fail "alpha 45: $(stat_of patches) patches, not the cube's 6"
+    run_tool 0 tmq-metrics layout "$tmpdir/s$a.layout" "$tmpdir/s$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+    [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
+  done
+}
+
+@test "embed: shared horse integer-grid map at alpha 5 and 15 without --mesh: cones distorted on coarse triangles get split corners on the input subdivided; every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  require_shared_data seamless/horsers-param-full-seamless_2018.obj
+  local m="$SHARED_DATA/seamless/horsers-param-full-seamless_2018.obj" a
+  for a in 5 15; do
+    tmq-trace --alpha $a "$m" | tmq-quantize solve - --max-rounds 0 -o "$tmpdir/h$a.q.tmesh"
+    # on the input a valence-3 cone's patch corner spans 261 degrees on the surface (124 in
+    # the parametrization) and no mesh edge at the cone is close enough to move an end onto
+    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" --prefix "$tmpdir/h$a" --stats
+    [[ "$(stat_of subdivisions)" == 1 ]] || fail "alpha $a: $stderr"
+    [[ "$stderr" == *"warning: embedded on the input subdivided 1 time(s)"*"inverted"* ]] || fail "alpha $a: $stderr"
+    (($(stat_of split_corner_ends) >= 1)) || fail "alpha $a: $stderr"
+    # the layout names the input mesh (its faces and barycentric coordinates there)
+    local counts
+    counts=$(tmq-metrics input "$m" | awk '$1 == "vertices" {v = $2} $1 == "faces" {f = $2} END {print v, f}')
+    grep -qx "mesh $counts" "$tmpdir/h$a.layout" || fail "alpha $a: the layout is not of the input ($counts)"
+    run_tool 0 tmq-metrics layout "$tmpdir/h$a.layout" "$tmpdir/h$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+    [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
+  done
+  # same input, same bytes on the subdivided route too
+  run_tool 0 tmq-embed "$tmpdir/h15.q.tmesh" "$m" --prefix "$tmpdir/again15"
+  local x
+  for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h15$x" "$tmpdir/again15$x"; done
 }
 
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {
