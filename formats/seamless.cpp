@@ -12,6 +12,7 @@
 #include "formats/connectivity.h"
 #include "formats/predicates.h"
 #include "formats/text_io.h"
+#include "formats/uv_corners.h"
 
 namespace tmq {
 
@@ -169,7 +170,16 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
     double second = INFINITY;
     for (int r = 0; r < 4; ++r)
       if (r != best) second = std::min(second, d[r]);
-    if (second - d[best] <= seam_tol_abs) ambiguous.push_back(h);
+    if (second - d[best] <= seam_tol_abs) {
+      // A zero-length UV edge (within the tolerance on both sides): the
+      // rotation from the collapsed triangles' other corners (uv_corners.h).
+      const int rz = norm(ef) <= seam_tol_abs && norm(eg) <= seam_tol_abs
+                         ? rotation_across_zero_edge(uv_in[prev_halfedge(h)] - fa,
+                                                     uv_in[prev_halfedge(t)] - ga, 2 * seam_tol_abs)
+                         : -1;
+      if (rz < 0) ambiguous.push_back(h);
+      else best = rz;
+    }
     rot[h] = best;
     rot[t] = (4 - best) % 4;
     if (d[best] >= R.seam_residual_before) {
@@ -191,7 +201,8 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
            mesh.describe_face(conn.twin[h] / 3);
     }
     if (ambiguous.size() > 10) s += "; ...";
-    s += "; degenerate UV triangles are not accepted";
+    s += "; a zero-length UV edge is accepted when its two triangles are segments (a strip of "
+         "width 0), not when a triangle is collapsed to a point";
     defect(ExitCode::parametrization, s);
   }
   if (!bad_seams.empty()) {
@@ -907,23 +918,27 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
                                       norm(T.apply(uv[next_halfedge(h)]) - uv[t])});
   }
 
-  // ---- 7. folds (exact orientation)
-  std::vector<int> folded;
+  // ---- 7. folds (exact orientation); zero-area triangles are accepted
+  std::vector<int> folded, degenerate, collapsed;
   for (int f = 0; f < nf; ++f) {
     const int o = orient2d(uv[3 * f], uv[3 * f + 1], uv[3 * f + 2]);
-    if (o <= 0) {
+    if (o < 0) {
       folded.push_back(f);
-      if (o < 0) ++R.num_folded_faces;
-      else ++R.num_degenerate_faces;
+      ++R.num_folded_faces;
+    } else if (o == 0) {
+      degenerate.push_back(f);
+      ++R.num_degenerate_faces;
+      if (uv[3 * f] == uv[3 * f + 1] && uv[3 * f] == uv[3 * f + 2]) collapsed.push_back(f);
     }
   }
 
-  // ---- 6. classification, Poincaré–Hopf
+  // ---- 6. classification, Poincaré–Hopf (corner angles: uv_corners.h)
   std::vector<double> angle_sum(nv, 0);
   for (int c = 0; c < nh; ++c) {
-    const Vec2 p = uv[c], q = uv[next_halfedge(c)], r = uv[prev_halfedge(c)];
-    const Vec2 a = q - p, b = r - p;
-    angle_sum[vertex_at(mesh, c)] += std::atan2(cross(a, b), dot(a, b));
+    const Vec2 p = uv[c];
+    double a = 0;
+    if (uv_corner_angle(uv[next_halfedge(c)] - p, uv[prev_halfedge(c)] - p, a))
+      angle_sum[vertex_at(mesh, c)] += a;
   }
   S.vertex_kind.assign(nv, VertexKind::regular);
   S.vertex_valence.assign(nv, 0);
@@ -945,11 +960,20 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
   R.poincare_hopf_sum = ph;
   R.poincare_hopf_expected = 4 * (used - ne + nf);
 
+  if (!collapsed.empty()) {
+    std::string s = "UV triangles collapsed to a point: " + std::to_string(collapsed.size()) +
+                    " face(s) have three equal corner UVs, so the angles at their vertices (the "
+                    "valences) are undetermined: ";
+    for (size_t i = 0; i < collapsed.size() && i < 20; ++i)
+      s += (i ? ", " : "") + mesh.describe_face(collapsed[i]);
+    if (collapsed.size() > 20) s += ", ...";
+    s += "; zero-area triangles that are segments (strips of width 0) are accepted, points "
+         "(two such strips crossing) are not";
+    defect(ExitCode::parametrization, s);
+  }
   if (!folded.empty() && !opt.allow_folds) {
-    std::string s = "folded or degenerate UV triangles: " + std::to_string(folded.size()) + " of " +
-                    std::to_string(nf) + " faces have a signed UV area <= 0 (" +
-                    std::to_string(R.num_folded_faces) + " folded, " +
-                    std::to_string(R.num_degenerate_faces) + " degenerate): ";
+    std::string s = "folded UV triangles: " + std::to_string(folded.size()) + " of " +
+                    std::to_string(nf) + " faces have a negative signed UV area: ";
     for (size_t i = 0; i < folded.size() && i < 20; ++i) s += (i ? ", " : "") + mesh.describe_face(folded[i]);
     if (folded.size() > 20) s += ", ...";
     if (2 * folded.size() > static_cast<size_t>(nf))
@@ -957,13 +981,14 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
     s += "; fix the parametrization (e.g. tmq-param), or pass --allow-folds to only report them";
     defect(ExitCode::parametrization, s);
   }
-  if (folded.empty() && R.poincare_hopf_sum != R.poincare_hopf_expected)
+  if (folded.empty() && collapsed.empty() && R.poincare_hopf_sum != R.poincare_hopf_expected)
     defect(ExitCode::parametrization,
            "the UV angle sums fail the Poincare-Hopf check: sum of (4 - valence) over interior and "
            "(2 - valence) over boundary vertices is " + std::to_string(R.poincare_hopf_sum) +
                ", expected 4 x Euler characteristic = " + std::to_string(R.poincare_hopf_expected) +
                " (a broken parametrization)");
   S.folded_faces = std::move(folded);
+  S.degenerate_faces = std::move(degenerate);
   S.mesh = std::move(mesh);
   S.conn = conn;
   return S;

@@ -53,7 +53,7 @@ struct SanitizeReport {
   std::vector<int> unaligned_edges;  // edges above boundary_tolerance (left unsnapped)
   int num_aligned_edges = 0;         // boundary + feature edges (snapped iso-lines)
   int num_folded_faces = 0;          // signed UV area < 0 (exact, after sanitization)
-  int num_degenerate_faces = 0;      // signed UV area == 0
+  int num_degenerate_faces = 0;      // signed UV area == 0 (accepted unless collapsed to a point)
   int holonomy_valence_mismatches = 0;  // interior vertices whose fan rotation != 4 - valence (mod 4)
   int poincare_hopf_sum = 0;         // sum (4 - valence) interior + (2 - valence) boundary
   int poincare_hopf_expected = 0;    // 4 * Euler characteristic
@@ -64,7 +64,7 @@ struct SeamlessOptions {
   bool weld = true;                 // (used by the readers) weld equal positions
   double seam_tolerance = 1e-5;     // relative to uv_extent: larger residual is refused
   double boundary_tolerance = 1e-5; // relative to uv_extent: larger misalignment is refused
-  bool allow_folds = false;         // true: report folded UV triangles instead of refusing
+  bool allow_folds = false;         // true: report folded (negative-area) UV triangles instead of refusing
   bool allow_unaligned_boundary = false;  // true: report instead of refusing
   // true: record every parametrization defect in SeamlessMesh::defects and go
   // on as far as possible (for reports such as `tmq-metrics input`);
@@ -86,8 +86,10 @@ struct SeamlessMesh {
   std::vector<int> vertex_valence;      // per vertex: UV angle sum in quarter turns
                                         // (4 regular interior, 2 regular boundary)
   std::vector<char> edge_is_feature;    // per edge (Connectivity::edge_of)
-  std::vector<int> folded_faces;        // faces with non-positive signed UV area
+  std::vector<int> folded_faces;        // faces with negative signed UV area
                                         // (non-empty only with allow_folds / keep_going)
+  std::vector<int> degenerate_faces;    // faces with zero signed UV area (accepted when
+                                        // they are segments; see formats/uv_corners.h)
   std::vector<int> fan_rotation;        // per vertex: sum of the transitions' quarter
                                         // turns around its fan (interior), mod 4; 0 else
   std::vector<SeamlessDefect> defects;  // only with keep_going

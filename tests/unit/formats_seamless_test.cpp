@@ -364,7 +364,7 @@ TEST(Seamless, FoldedAndDegenerateTriangles) {
   for (int c = 0; c < 3 * m.num_faces(); ++c)
     if (m.faces[c / 3][c % 3] == v) m.uvs[c] = m.uvs[c] + Vec2{1.5, 1.5};
   std::string s = seamless_error(m, ExitCode::parametrization);
-  EXPECT_NE(s.find("folded or degenerate UV triangles"), std::string::npos) << s;
+  EXPECT_NE(s.find("folded UV triangles"), std::string::npos) << s;
   SeamlessOptions allow;
   allow.allow_folds = true;
   SeamlessMesh S = make_seamless_mesh(m, allow);
@@ -372,15 +372,65 @@ TEST(Seamless, FoldedAndDegenerateTriangles) {
   ASSERT_FALSE(S.folded_faces.empty());
   EXPECT_NE(s.find("face " + std::to_string(S.folded_faces[0])), std::string::npos) << s;
 
-  // degenerate: vertex (1,1) moved onto the line v = 0 through (0,0) and (1,0)
+  // collapsed to a point: vertex (1,1) and its neighbours (1,0), (0,1)... onto
+  // one UV point is refused (undetermined angles), naming a face
   TriMesh d = seam_disk(4, 0);
-  for (int c = 0; c < 3 * d.num_faces(); ++c)
-    if (d.faces[c / 3][c % 3] == v) d.uvs[c] = d.uvs[c] + Vec2{0.5, -1};
+  for (int c = 0; c < 3 * d.num_faces(); ++c) {
+    const int w = d.faces[c / 3][c % 3];
+    if (w == v || w == 1 * 5 + 2 || w == 2 * 5 + 2) d.uvs[c] = {1, 1};
+  }
   s = seamless_error(d, ExitCode::parametrization);
-  EXPECT_NE(s.find("degenerate)"), std::string::npos) << s;
-  SeamlessMesh D = make_seamless_mesh(d, allow);
-  EXPECT_GE(D.report.num_degenerate_faces, 1);
-  EXPECT_NE(s.find("face 0 (") == std::string::npos && s.find("face 0,") == std::string::npos, true) << s;
+  EXPECT_NE(s.find("collapsed to a point"), std::string::npos) << s;
+}
+
+// A strip of width 0 (the middle column of cells of a 4 x 3 disk squeezed to
+// zero width): zero-area UV triangles that are segments are accepted, the
+// zero-length edges across the strip get their rotation from the collapsed
+// triangles, every interior vertex stays regular and the contract holds.
+TriMesh zero_strip_disk(int r) {
+  // cells (i, j), i in 0..3, j in 0..2; column 1 has width 0; the top row has
+  // its own chart, rotated by r: the seam crosses the strip at a zero-length
+  // edge, whose rotation only the collapsed triangles tell
+  TriMesh m;
+  auto id = [](int i, int j) { return j * 5 + i; };
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i <= 4; ++i) m.positions.push_back({double(i), double(j), 0});
+  const double x[5] = {0, 1, 1, 2, 3};
+  const Chart top{r, {5, -2}};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const Chart ch = j == 2 ? top : Chart{};
+      const Vec2 l[4] = {{x[i], double(j)}, {x[i + 1], double(j)}, {x[i + 1], double(j + 1)}, {x[i], double(j + 1)}};
+      const std::array<int, 4> c{id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
+      m.faces.push_back({c[0], c[1], c[2]});
+      m.uvs.insert(m.uvs.end(), {ch.apply(l[0]), ch.apply(l[1]), ch.apply(l[2])});
+      m.faces.push_back({c[0], c[2], c[3]});
+      m.uvs.insert(m.uvs.end(), {ch.apply(l[0]), ch.apply(l[2]), ch.apply(l[3])});
+    }
+  m.source = "zero-strip";
+  return m;
+}
+
+TEST(Seamless, ZeroWidthStripIsAccepted) {
+  for (int r = 0; r < 4; ++r) {
+    SCOPED_TRACE(r);
+    SeamlessMesh S = make_seamless_mesh(zero_strip_disk(r));
+    EXPECT_EQ(S.report.num_degenerate_faces, 6);  // the 3 cells of column 1
+    EXPECT_EQ(S.degenerate_faces.size(), 6u);
+    EXPECT_EQ(S.report.num_folded_faces, 0);
+    EXPECT_EQ(S.report.max_uv_displacement, 0);
+    EXPECT_EQ(check_seamless_contract(S), "");
+    EXPECT_EQ(S.report.holonomy_valence_mismatches, 0);
+    for (int v = 0; v < S.num_vertices(); ++v) {
+      if (S.conn.vertex_on_boundary[v]) continue;
+      EXPECT_EQ(S.vertex_kind[v], VertexKind::regular) << "vertex " << v;
+      EXPECT_EQ(S.vertex_valence[v], 4) << "vertex " << v;
+    }
+    // the boundary corners of the disk are exactly its 4 corners
+    int corners = 0;
+    for (int v = 0; v < S.num_vertices(); ++v) corners += S.vertex_kind[v] == VertexKind::boundary_corner;
+    EXPECT_EQ(corners, 4);
+  }
 }
 
 TEST(Seamless, MissingUvsAndKeepGoing) {

@@ -52,11 +52,8 @@ InputReport make_input_report(const std::string& path, const InputReportOptions&
   }
   r.sanitize = S.report;
   r.holonomy_valence_mismatches = S.report.holonomy_valence_mismatches;
-  for (int f : S.folded_faces) {
-    // folded_faces holds both kinds; tell them apart again
-    const int o = orient2d(m.uvs[3 * f], m.uvs[3 * f + 1], m.uvs[3 * f + 2]);
-    (o == 0 ? r.degenerate_faces : r.folded_faces).push_back(f);
-  }
+  r.folded_faces = S.folded_faces;
+  r.degenerate_faces = S.degenerate_faces;
   r.contract_violation = check_seamless_contract(S);
   r.defects = S.defects;
   if (!r.contract_violation.empty() && r.defects.empty())
