@@ -170,6 +170,47 @@ EOF
   check_gen sphere random '{"3": 80, "5": 12, "6": 30}' '{}' 0 0
 }
 
+@test "pillow unit: 6 valence-2 and 2 valence-6 cones" {
+  check_gen pillow unit '{"2": 6, "6": 2}' '{}' 0 0
+}
+@test "pillow random" {
+  check_gen pillow random '{"2": 6, "6": 2}' '{}' 0 0
+}
+@test "fold unit: 2 valence-1 cones and 1 valence-2 cone (triangles, not quads)" {
+  check_gen fold unit '{"1": 2, "2": 1}' '{}' 0 0
+  run_tool 2 tmq-gen fold --widths random
+  [[ "$stderr" == *"fold takes only --n or --size"* ]] || fail "stderr: $stderr"
+}
+
+@test "--zero-strips: zero-area (never folded) UV triangles, exact, same cones; tmq-metrics and the checker agree" {
+  require_tool tmq-metrics
+  local f want
+  for f in cube:'{"3": 8}' icosa:'{"3": 20, "5": 12}' sphere:'{"3": 80, "5": 12, "6": 30}' pillow:'{"2": 6, "6": 2}'; do
+    want=${f#*:}
+    f=${f%%:*}
+    run_tool 0 tmq-gen "$f" --zero-strips 3 --seed 5 --verbose -o "$tmpdir/$f.obj"
+    [[ "$stderr" == *" of width 0)"* ]] || fail "$f: $stderr"
+    run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
+    echo "$output" >"$tmpdir/$f.json"
+    [[ "$(json_value "$tmpdir/$f.json" 'd["usable"] and d["contract_ok"] and d["max_uv_displacement"] == 0')" == true ]] ||
+      fail "$f: $output"
+    [[ "$(json_value "$tmpdir/$f.json" 'd["folded_uv_triangles"] == 0 and d["degenerate_uv_triangles"] > 0')" == true ]] ||
+      fail "$f: $output"
+    [[ "$(json_value "$tmpdir/$f.json" 'd["cones_by_valence"] == '"$want")" == true ]] || fail "$f: $output"
+    if have_check_seamless; then
+      # the checker: exactly seamless, no flips, the same zero-area count; its
+      # cones away from zero-area triangles are ours (it gives the vertices at
+      # zero-area corners other angle sums, so they are not compared)
+      run_tool 0 python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/$f.obj"
+      echo "$output" >"$tmpdir/$f.check.json"
+      [[ "$(json_value "$tmpdir/$f.check.json" 'd[0]["seamless"] and d[0]["n_flipped_uv"] == 0')" == true ]] ||
+        fail "$f: $output"
+      [[ "$(json_value "$tmpdir/$f.check.json" 'd[0]["n_degenerate_uv"]')" == \
+         "$(json_value "$tmpdir/$f.json" 'd["degenerate_uv_triangles"]')" ]] || fail "$f: degenerate counts differ"
+    fi
+  done
+}
+
 @test "feature: the cube's 12 edges are marked by l lines (12 n segments)" {
   run_tool 0 tmq-gen feature --n 5 -o "$tmpdir/f.obj"
   run grep -c '^l ' "$tmpdir/f.obj"
@@ -255,7 +296,7 @@ EOF
 @test "tmq-metrics input accepts the medium model of every family (random widths)" {
   require_tool tmq-metrics
   local f
-  for f in cube torus icosa genus2 box disk feature sphere; do
+  for f in cube torus icosa genus2 box disk feature sphere pillow; do
     run_tool 0 tmq-gen "$f" --size medium --widths random --seed 9 -o "$tmpdir/$f.obj"
     run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
     [[ "$output" == *'"usable": true'* ]] || fail "$f medium: $output"

@@ -101,15 +101,33 @@ defect() {
 }
 
 @test "defect: folded UV triangle -> 6 with the face; --allow-folds reports it" {
-  defect folded-uv.obj 6 "folded or degenerate UV triangles: 1 of 8 faces" "(1 folded, 0 degenerate): face 3 (line 23)"
+  defect folded-uv.obj 6 "folded UV triangles: 1 of 8 faces have a negative signed UV area: face 3 (line 23)"
   assert_line --regexp '^folded uv triangles +1 \(faces 3\)$'
   run_tool 0 tmq-metrics input --allow-folds "$FIX/folded-uv.obj"
   assert_line --regexp '^folded uv triangles +1 \(faces 3\)$'
 }
 
-@test "defect: degenerate UV triangle -> 6 with the face" {
-  defect degenerate-uv.obj 6 "(0 folded, 1 degenerate): face 3 (line 23)"
+@test "zero-area UV triangle (a vertex on the opposite edge): accepted and reported" {
+  run_tool 0 tmq-metrics input "$FIX/degenerate-uv.obj"
   assert_line --regexp '^degenerate uv triangles +1 \(faces 3\)$'
+  assert_line --regexp '^folded uv triangles +0$'
+  assert_line --regexp '^verdict +ok: usable by the pipeline$'
+}
+
+@test "zero-width strip (tmq-gen cube --n 3 --zero-strips 1): 24 zero-area triangles accepted, 8 cones" {
+  run_tool 0 tmq-metrics input "$FIX/zero-strip-cube.obj"
+  assert_line --regexp '^degenerate uv triangles +24 \(faces 38 39 44 45 '
+  assert_line --regexp '^cones +8 \(valence 3 x 8\)$'
+  assert_line --regexp '^contract +exact'
+  assert_line --regexp '^verdict +ok: usable by the pipeline$'
+  # the fixture is what tmq-gen makes (same bytes)
+  run_tool 0 tmq-gen cube --n 3 --zero-strips 1 --seed 1 -o "$tmpdir/z.obj"
+  cmp "$tmpdir/z.obj" "$FIX/zero-strip-cube.obj"
+}
+
+@test "defect: UV cell collapsed to a point -> 6, names the faces" {
+  defect point-uv-cell.obj 6 "UV triangles collapsed to a point: 2 face(s)" "face 0 (line 20), face 1 (line 21)" \
+    "cannot determine the rotation"
 }
 
 @test "defect: zero-length UV edge -> 6, rotation undetermined" {
@@ -210,7 +228,7 @@ assert d["seam_residual_after"] == 0 and d["contract_ok"]' "$tmpdir/ours.json"
 
 @test "real data: duck refused, 18 folds with face ids, agrees" {
   cross_check duck_miq_4_param.obj 6
-  grep -q "folded or degenerate UV triangles: 18 of 19720 faces .*(18 folded, 0 degenerate): face 4640 (line 73664)" "$tmpdir/stderr.txt" ||
+  grep -q "folded UV triangles: 18 of 19720 faces have a negative signed UV area: face 4640 (line 73664)" "$tmpdir/stderr.txt" ||
     fail "$(cat "$tmpdir/stderr.txt")"
   [[ "$(json_value "$tmpdir/ours.json" 'len(d["folded_faces"])')" == 18 ]]
   run_tool 0 tmq-metrics input --allow-folds "$SHARED_DATA/seamless/duck_miq_4_param.obj"

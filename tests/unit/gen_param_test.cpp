@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <tuple>
 
 #include "formats/connectivity.h"
 #include "formats/errors.h"
+#include "formats/seamless.h"
 #include "tools/gen/generate.h"
 #include "tools/gen/quad_param.h"
 #include "tools/gen/quad_strips.h"
@@ -160,7 +162,7 @@ INSTANTIATE_TEST_SUITE_P(
     All, GenMap,
     ::testing::Combine(::testing::Values(Family::cube, Family::torus, Family::icosa,
                                          Family::genus2, Family::box, Family::disk,
-                                         Family::feature, Family::sphere),
+                                         Family::feature, Family::sphere, Family::pillow),
                        ::testing::Values(WidthMode::unit, WidthMode::random)),
     [](const ::testing::TestParamInfo<GenMap::ParamType>& info) {
       return std::string(family_name(std::get<0>(info.param))) +
@@ -196,6 +198,74 @@ TEST(GenGenerate, StatsAndDescriptions) {
   EXPECT_EQ(format_histogram(r.stats.cones.interior_cones), "3:20 5:12");
   EXPECT_EQ(describe_options(o), "icosa n=1 sub=1 widths=unit");
   EXPECT_NE(describe_stats(r.stats).find("cones by valence: 3:20 5:12"), std::string::npos);
+}
+
+// --zero-strips: strips of width 0 give zero-area (never folded) UV triangles,
+// the map stays exactly seamless (make_seamless_mesh moves nothing) with the
+// family's cones, and the choice is deterministic by seed.
+TEST(GenGenerate, ZeroStrips) {
+  for (Family f : {Family::cube, Family::icosa, Family::genus2, Family::sphere, Family::pillow}) {
+    for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+      GenerateOptions o;
+      o.family = f;
+      o.params = size_params(f, Size::small);
+      o.widths = w;
+      o.seed = 5;
+      o.zero_strips = 3;
+      SCOPED_TRACE(describe_options(o));
+      const GenerateResult r = generate(o);
+      EXPECT_GE(r.stats.num_zero_strips, 1);
+      EXPECT_LE(r.stats.num_zero_strips, 3);
+      EXPECT_EQ(r.stats.min_width, 0);
+      int zero = 0;
+      for (int k = 0; k < r.mesh.num_faces(); ++k) {
+        const double a = signed_area(r.mesh.uvs[3 * k], r.mesh.uvs[3 * k + 1], r.mesh.uvs[3 * k + 2]);
+        EXPECT_GE(a, 0) << "face " << k;
+        zero += a == 0;
+      }
+      EXPECT_GT(zero, 0);
+      TriMesh m = r.mesh;
+      m.source = "gen";
+      const SeamlessMesh S = make_seamless_mesh(std::move(m));
+      EXPECT_EQ(S.report.num_degenerate_faces, zero);
+      EXPECT_EQ(S.report.max_uv_displacement, 0);
+      std::map<int, int> cones;
+      for (int v = 0; v < S.num_vertices(); ++v)
+        if (S.vertex_kind[v] == VertexKind::cone) ++cones[S.vertex_valence[v]];
+      EXPECT_EQ(cones, r.stats.cones.interior_cones);
+      GenerateOptions o2 = o;
+      EXPECT_EQ(generate(o2).mesh.uvs, r.mesh.uvs);
+    }
+  }
+  // the description names the option
+  GenerateOptions o;
+  o.zero_strips = 2;
+  EXPECT_EQ(describe_options(o), "cube n=1 sub=1 widths=unit zero-strips=2 seed=1");
+}
+
+// fold: valence-1 and valence-2 cones (triangles, not quads), exact.
+TEST(GenGenerate, FoldHasValenceOneAndTwoCones) {
+  for (int n : {1, 2, 5}) {
+    GenerateOptions o;
+    o.family = Family::fold;
+    o.params = {n, 1};
+    SCOPED_TRACE(describe_options(o));
+    const GenerateResult r = generate(o);
+    EXPECT_EQ(r.stats.num_triangles, predicted_triangles(Family::fold, o.params));
+    EXPECT_EQ(format_histogram(r.stats.cones.interior_cones), "1:2 2:1");
+    EXPECT_EQ(r.stats.euler_characteristic, 2);
+    for (int k = 0; k < r.mesh.num_faces(); ++k)
+      EXPECT_GT(signed_area(r.mesh.uvs[3 * k], r.mesh.uvs[3 * k + 1], r.mesh.uvs[3 * k + 2]), 0);
+    for (const Vec2& p : r.mesh.uvs) {
+      EXPECT_EQ(p.u, std::round(p.u));
+      EXPECT_EQ(p.v, std::round(p.v));
+    }
+  }
+  GenerateOptions bad;
+  bad.family = Family::fold;
+  bad.params = {2, 2};
+  EXPECT_THROW(generate(bad), UsageError);
+  EXPECT_THROW(build_family(Family::fold, {2, 1}), UsageError);
 }
 
 TEST(GenLayout, RefusesNonRectangularLengths) {

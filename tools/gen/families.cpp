@@ -131,6 +131,22 @@ QuadMesh split_sphere(int frequency, int sub) {
   return q;
 }
 
+// Two hexagons glued along their rim, split: valence-2 cones at the 6 rim
+// vertices, valence-6 cones at the two centres (lifted to z = +-0.5 so that
+// they do not coincide).
+QuadMesh hexagon_pillow() {
+  PolyMesh m;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < 6; ++i)
+    m.positions.push_back({std::cos(pi * i / 3), std::sin(pi * i / 3), 0});
+  m.faces = {{0, 1, 2, 3, 4, 5}, {5, 4, 3, 2, 1, 0}};
+  QuadMesh q = catmull_clark_split(m);
+  const int n = q.num_vertices();
+  q.positions[n - 2].z = 0.5;  // the face centres come last, in face order
+  q.positions[n - 1].z = -0.5;
+  return q;
+}
+
 void mark_all_edges_as_features(QuadMesh& m) {
   std::map<std::array<int, 2>, int> seen;
   for (const auto& q : m.quads)
@@ -146,7 +162,8 @@ void mark_all_edges_as_features(QuadMesh& m) {
 const std::vector<Family>& all_families() {
   static const std::vector<Family> f = {Family::cube,  Family::torus, Family::icosa,
                                         Family::genus2, Family::box,  Family::disk,
-                                        Family::feature, Family::sphere};
+                                        Family::feature, Family::sphere, Family::pillow,
+                                        Family::fold};
   return f;
 }
 
@@ -160,6 +177,8 @@ const char* family_name(Family f) {
     case Family::disk: return "disk";
     case Family::feature: return "feature";
     case Family::sphere: return "sphere";
+    case Family::pillow: return "pillow";
+    case Family::fold: return "fold";
   }
   return "?";
 }
@@ -192,6 +211,8 @@ FamilyParams size_params(Family family, Size size) {
     case Family::genus2: return {pick(2, 10, 45), 1};     // 100 n^2: 400, 10000, 202500
     case Family::box: return {pick(6, 32, 141), 1};       // 10 n^2: 360, 10240, 198810
     case Family::disk: return {pick(8, 41, 183), 1};      // 6 n^2: 384, 10086, 200934
+    case Family::pillow: return {pick(4, 20, 90), 1};     // 24 n^2: 384, 9600, 194400
+    case Family::fold: return {pick(5, 25, 112), 1};      // 16 n^2 - 8: 392, 9992, 200696
     case Family::sphere:                                  // 120 f^2 sub^2
       return {pick(2, 5, 10), pick(1, 2, 4)};             // 480, 12000, 192000
   }
@@ -209,6 +230,8 @@ long long predicted_triangles(Family family, const FamilyParams& p) {
     case Family::genus2: return 100 * n * n * s2;
     case Family::box: return 10 * n * n * s2;
     case Family::disk: return 6 * n * n * s2;
+    case Family::pillow: return 24 * n * n * s2;
+    case Family::fold: return (16 * n * n - 8) * s2;
   }
   return 0;
 }
@@ -238,6 +261,10 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
     case Family::torus: m = torus_grid(p.n, torus_tube(p.n)); break;
     case Family::genus2: m = subdivide_quads(genus2_block(), p.n); break;
     case Family::disk: m = subdivide_quads(l_disk(), p.n); break;
+    case Family::pillow: m = subdivide_quads(hexagon_pillow(), p.n); break;
+    case Family::fold:
+      throw UsageError("fold is not a quad mesh (a valence-1 cone needs a quad glued to itself): "
+                       "it is built as triangles (build_fold)");
     case Family::icosa: return split_sphere(1, p.n * p.sub);
     case Family::sphere: return split_sphere(p.n, p.sub);
   }
@@ -253,6 +280,8 @@ ExpectedCones expected_cones(Family family, const FamilyParams& p) {
     case Family::genus2: return {{{3, 8}, {5, 16}}, {}};
     case Family::box: return {{{3, 4}}, {}};
     case Family::disk: return {{}, {{1, 5}, {3, 1}}};
+    case Family::pillow: return {{{2, 6}, {6, 2}}, {}};
+    case Family::fold: return {{{1, 2}, {2, 1}}, {}};
     case Family::sphere: {
       const int f2 = p.n * p.n;
       if (p.n == 1) return {{{3, 20}, {5, 12}}, {}};

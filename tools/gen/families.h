@@ -10,12 +10,16 @@
 //   disk     cells per block of an L of 3       boundary 1:5, 3:1
 //   feature  cube, its 12 edges marked          interior 3:8; features 12n edges
 //   sphere   geodesic frequency f               interior 3:20f^2, 5:12, 6:10f^2-10
+//   pillow   split of each of the 12 quads      interior 2:6, 6:2
+//   fold     2n cells per block side (no --sub) interior 1:2, 2:1 (triangles, tools/gen/fold.h)
 //
 // icosa is the Catmull-Clark split of an icosahedron (sphere with f = 1);
 // sphere splits a geodesic sphere (icosahedron, each triangle into f^2) the
 // same way, giving many cones (30 f^2 + 2). genus2 is the surface of a 3 x 5
 // block of unit cubes with two cubes removed (two holes). Every family can in
-// addition split each quad sub x sub (spheres are re-projected).
+// addition split each quad sub x sub (spheres are re-projected). pillow is the
+// Catmull-Clark split of two hexagons glued along their rim (a lens): the rim
+// vertices lie in 2 quads (valence-2 cones), the two centres in 6.
 #pragma once
 #include <map>
 #include <string>
@@ -25,7 +29,7 @@
 
 namespace tmq {
 
-enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere };
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold };
 
 // All families in a stable order, and their names.
 const std::vector<Family>& all_families();
@@ -47,7 +51,8 @@ FamilyParams size_params(Family family, Size size);
 // Number of triangles (2 per quad) the family gives, without building it.
 long long predicted_triangles(Family family, const FamilyParams& params);
 
-// Builds the quad mesh. Throws UsageError if n or sub is out of range.
+// Builds the quad mesh. Throws UsageError if n or sub is out of range, or for
+// fold, which is not a quad mesh (build_fold in tools/gen/fold.h).
 QuadMesh build_family(Family family, const FamilyParams& params);
 
 // The cone histograms the integer-grid map of the family must show.

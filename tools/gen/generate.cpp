@@ -5,6 +5,8 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "formats/seamless.h"
+#include "tools/gen/fold.h"
 #include "tools/gen/quad_param.h"
 
 namespace tmq {
@@ -23,7 +25,8 @@ std::string describe_options(const GenerateOptions& o) {
   std::ostringstream s;
   s << family_name(o.family) << " n=" << o.params.n << " sub=" << o.params.sub
     << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
-  if (o.widths == WidthMode::random) s << " seed=" << o.seed;
+  if (o.zero_strips > 0) s << " zero-strips=" << o.zero_strips;
+  if (o.widths == WidthMode::random || o.zero_strips > 0) s << " seed=" << o.seed;
   return s.str();
 }
 
@@ -31,7 +34,9 @@ std::string describe_stats(const GenerateStats& st) {
   std::ostringstream s;
   s << st.num_vertices << " vertices, " << st.num_quads << " quads -> " << st.num_triangles
     << " triangles, " << st.num_edges << " quad edges, " << st.num_strips << " strips (widths "
-    << format_double(st.min_width) << ".." << format_double(st.max_width) << ")\n"
+    << format_double(st.min_width) << ".." << format_double(st.max_width);
+  if (st.num_zero_strips > 0) s << ", " << st.num_zero_strips << " of width 0";
+  s << ")\n"
     << "euler characteristic " << st.euler_characteristic << ", " << st.num_boundary_loops
     << " boundary loops (" << st.num_boundary_edges << " edges), " << st.num_feature_edges
     << " feature edges\n"
@@ -40,11 +45,45 @@ std::string describe_stats(const GenerateStats& st) {
   return s.str();
 }
 
+namespace {
+
+// The fold family (triangles, not quads): counts from the mesh, cones measured
+// by make_seamless_mesh (an independent check of the construction).
+GenerateResult generate_fold(const GenerateOptions& o) {
+  if (o.params.sub != 1 || o.widths != WidthMode::unit || o.zero_strips > 0)
+    throw UsageError("fold takes only --n or --size (no --sub, --widths random or --zero-strips)");
+  GenerateResult r;
+  r.mesh = build_fold(o.params.n);
+  const SeamlessMesh S = make_seamless_mesh(r.mesh);
+  GenerateStats& st = r.stats;
+  st.num_vertices = r.mesh.num_vertices();
+  st.num_triangles = r.mesh.num_faces();
+  st.euler_characteristic = st.num_vertices - S.conn.num_edges() + st.num_triangles;
+  st.min_width = st.max_width = 1;
+  for (int v = 0; v < st.num_vertices; ++v)
+    if (S.vertex_kind[v] == VertexKind::cone) {
+      ++st.cones.interior_cones[S.vertex_valence[v]];
+      st.cones.index_sum += 4 - S.vertex_valence[v];
+    }
+  const ExpectedCones want = expected_cones(o.family, o.params);
+  if (st.cones.interior_cones != want.interior || st.euler_characteristic != 2 ||
+      S.report.max_uv_displacement != 0)
+    throw AlgorithmError(describe_options(o) + ": cones " + format_histogram(st.cones.interior_cones) +
+                         ", expected " + format_histogram(want.interior));
+  return r;
+}
+
+}  // namespace
+
 GenerateResult generate(const GenerateOptions& o) {
+  if (o.family == Family::fold) return generate_fold(o);
   const QuadMesh quads = build_family(o.family, o.params);
   const QuadTopology topo = build_quad_topology(quads);
   const QuadStrips strips = find_quad_strips(quads, topo);
-  const std::vector<double> width = strip_widths(strips.num_strips, o.widths, o.seed);
+  std::vector<double> width = strip_widths(strips.num_strips, o.widths, o.seed);
+  const std::vector<int> zeroed =
+      o.zero_strips > 0 ? zero_some_strips(quads, topo, strips, o.zero_strips, o.seed, width)
+                        : std::vector<int>{};
   std::vector<double> edge_length(topo.num_edges());
   for (int e = 0; e < topo.num_edges(); ++e) edge_length[e] = width[strips.strip_of_edge[e]];
 
@@ -65,6 +104,7 @@ GenerateResult generate(const GenerateOptions& o) {
     st.max_width = *std::max_element(width.begin(), width.end());
   }
   st.cones = valence_histogram(topo);
+  st.num_zero_strips = static_cast<int>(zeroed.size());
 
   // Self-checks: a failure is a bug in the generator, not a user error.
   const ExpectedCones want = expected_cones(o.family, o.params);

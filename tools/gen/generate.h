@@ -18,6 +18,7 @@ struct GenerateOptions {
   FamilyParams params;
   WidthMode widths = WidthMode::unit;
   std::uint64_t seed = 1;
+  int zero_strips = 0;  // strips of width 0 (zero-area UV triangles), see zero_some_strips
 };
 
 struct GenerateStats {
@@ -31,6 +32,7 @@ struct GenerateStats {
   int num_feature_edges = 0;
   int euler_characteristic = 0; // of the surface (same for quads and triangles)
   double min_width = 0, max_width = 0;
+  int num_zero_strips = 0;      // strips given width 0 (<= the requested number)
   ValenceHistogram cones;       // valence histograms and index sum
 };
 

@@ -18,7 +18,10 @@ const char* kDescription =
     "split along its diagonal (a,b,c),(a,c,d): with --widths unit a unit square (an\n"
     "integer-grid map), with --widths random a rectangle of its two strips' widths\n"
     "(k/64, k in [32,128], drawn from --seed): exactly seamless and flip-free, cones\n"
-    "no longer on integer iso-lines. A vertex of k quads is a cone of angle k*pi/2.\n";
+    "no longer on integer iso-lines. A vertex of k quads is a cone of angle k*pi/2.\n"
+    "--zero-strips K gives up to K strips (chosen from --seed, never two crossing in a\n"
+    "quad, at most half of the quads) width 0: their quads become segments, i.e. zero-area\n"
+    "(not folded) UV triangles, as integer-grid maps have them.\n";
 
 const char* kFooter =
     "Families (--n meaning; cones by valence of the integer-grid map):\n"
@@ -31,6 +34,9 @@ const char* kFooter =
     "  feature  cube with its 12 sharp edges as feature lines (`l`); 3:8\n"
     "  sphere   Catmull-Clark split of a geodesic sphere of frequency n;\n"
     "           3:20n^2 5:12 6:10n^2-10 (30n^2+2 cones)\n"
+    "  pillow   two hexagons glued along the rim, split, cells per quad; 2:6 6:2\n"
+    "  fold     two squares of 2n x 2n cells, each folded at a corner, glued at their\n"
+    "           rims (triangles, not quads; no --sub/--widths/--zero-strips); 1:2 2:1\n"
     "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
     "Sizes: small ~100-1000 triangles (tests), medium ~10k, large ~200k (benches).\n"
     "Many cones for benches: sphere --n 2 --sub 14 (94080 triangles, 122 cones),\n"
@@ -52,11 +58,11 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0;
+    int n = 0, sub = 0, zero_strips = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
     app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature or sphere")
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow or fold")
         ->required();
     auto* size_opt = app.add_option("--size", size, "small (default), medium or large")
                          ->check(CLI::IsMember({"small", "medium", "large"}));
@@ -67,7 +73,10 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--widths", widths, "unit (integer-grid map, default) or random")
         ->check(CLI::IsMember({"unit", "random"}));
-    app.add_option("--seed", seed, "seed of the random widths (default 1)");
+    app.add_option("--seed", seed, "seed of the random widths and zero strips (default 1)");
+    app.add_option("--zero-strips", zero_strips,
+                   "give up to K strips width 0 (zero-area UV triangles; default 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
     try {
@@ -88,6 +97,7 @@ int main(int argc, char** argv) {
     if (sub > 0) opt.params.sub = sub;
     opt.widths = widths == "random" ? tmq::WidthMode::random : tmq::WidthMode::unit;
     opt.seed = seed;
+    opt.zero_strips = zero_strips;
 
     const tmq::GenerateResult result = tmq::generate(opt);
     const std::string summary = tmq::describe_stats(result.stats);

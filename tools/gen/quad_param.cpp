@@ -14,7 +14,7 @@ std::vector<std::array<Vec2, 4>> layout_quad_charts(const QuadMesh& mesh,
   auto local = [&](int q) {
     const double w = edge_length[topo.edge_of[4 * q + 0]];
     const double h = edge_length[topo.edge_of[4 * q + 1]];
-    if (!(w > 0) || !(h > 0) || w != edge_length[topo.edge_of[4 * q + 2]] ||
+    if (!(w >= 0) || !(h >= 0) || w != edge_length[topo.edge_of[4 * q + 2]] ||
         h != edge_length[topo.edge_of[4 * q + 3]])
       throw AlgorithmError("quad " + std::to_string(q) +
                            ": edge lengths are not those of a rectangle");
@@ -22,6 +22,11 @@ std::vector<std::array<Vec2, 4>> layout_quad_charts(const QuadMesh& mesh,
   };
   std::vector<std::array<Vec2, 4>> uv(nq);
   std::vector<char> placed(nq, 0);
+  // Quarter turns of each placed quad's frame: halfedge k of quad q points in
+  // direction (k + turn[q]) % 4 (0 +u, 1 +v, 2 -u, 3 -v). Taken from the
+  // combinatorics, not from the edge vectors, so that a zero-length edge (a
+  // strip of width 0) still gives its neighbour the right rotation.
+  std::vector<int> turn(nq, 0);
   std::vector<int> queue;
   queue.reserve(nq);
   for (int root = 0; root < nq; ++root) {
@@ -41,14 +46,15 @@ std::vector<std::array<Vec2, 4>> layout_quad_charts(const QuadMesh& mesh,
         const Vec2 target_from = uv[q][(k + 1) % 4], target_to = uv[q][k];
         const Vec2 d_local = L[(kp + 1) % 4] - L[kp];
         const Vec2 d_target = target_to - target_from;
-        int r = 0;
-        while (r < 4 && !(rotate(d_local, r) == d_target)) ++r;
-        if (r == 4)
+        // halfedge kp of p runs opposite to halfedge k of q
+        const int r = ((k + turn[q] + 2 - kp) % 4 + 4) % 4;
+        if (!(rotate(d_local, r) == d_target))
           throw AlgorithmError("edge " + std::to_string(mesh.quads[q][k]) + "-" +
                                std::to_string(mesh.quads[q][(k + 1) % 4]) +
                                ": the two quads disagree on its length or axis");
         const Vec2 shift = target_from - rotate(L[kp], r);
         for (int i = 0; i < 4; ++i) uv[p][i] = rotate(L[i], r) + shift;
+        turn[p] = r;
         placed[p] = 1;
         queue.push_back(p);
       }

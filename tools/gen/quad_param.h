@@ -19,7 +19,8 @@
 namespace tmq {
 
 // Per quad the UVs of its 4 corners (same order as QuadMesh::quads).
-// edge_length: per undirected edge (QuadTopology numbering), > 0, equal on
+// edge_length: per undirected edge (QuadTopology numbering), >= 0 (0: a strip of
+// width 0, whose quads become segments: zero-area UV triangles), equal on
 // opposite edges of every quad. Throws AlgorithmError if it is not.
 std::vector<std::array<Vec2, 4>> layout_quad_charts(const QuadMesh& mesh,
                                                     const QuadTopology& topo,

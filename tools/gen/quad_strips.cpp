@@ -1,5 +1,6 @@
 #include "tools/gen/quad_strips.h"
 
+#include <algorithm>
 #include <numeric>
 
 #include "tools/gen/splitmix.h"
@@ -49,6 +50,49 @@ std::vector<double> strip_widths(int num_strips, WidthMode mode, std::uint64_t s
     for (double& x : w) x = static_cast<double>(rng.range(32, 128)) / 64.0;
   }
   return w;
+}
+
+std::vector<int> zero_some_strips(const QuadMesh& mesh, const QuadTopology& topo,
+                                  const QuadStrips& strips, int count, std::uint64_t seed,
+                                  std::vector<double>& widths) {
+  const int nq = mesh.num_quads(), ns = strips.num_strips;
+  // per strip its quads; a quad whose two edge pairs are one strip is in it twice
+  std::vector<std::vector<int>> quads_of(ns);
+  std::vector<char> self_crossing(ns, 0);
+  for (int q = 0; q < nq; ++q) {
+    const int a = strips.strip_of_edge[topo.edge_of[4 * q + 0]];
+    const int b = strips.strip_of_edge[topo.edge_of[4 * q + 1]];
+    quads_of[a].push_back(q);
+    if (b == a) self_crossing[a] = 1;
+    else quads_of[b].push_back(q);
+  }
+  std::vector<int> order(ns);
+  std::iota(order.begin(), order.end(), 0);
+  SplitMix64 rng(seed ^ 0x5A5A5A5A5A5A5A5Aull);  // Fisher-Yates, portable
+  for (int i = ns - 1; i > 0; --i)
+    std::swap(order[i], order[static_cast<int>(rng.below(static_cast<std::uint64_t>(i) + 1))]);
+  std::vector<char> covered(nq, 0);
+  int num_covered = 0;
+  std::vector<int> taken;
+  for (int s : order) {
+    if (static_cast<int>(taken.size()) >= count) break;
+    if (self_crossing[s]) continue;
+    bool ok = 2 * (num_covered + static_cast<int>(quads_of[s].size())) <= nq;
+    for (int q : quads_of[s]) {
+      if (covered[q]) ok = false;
+      for (int k = 0; k < 4; ++k) {
+        const int t = topo.twin[4 * q + k];
+        if (t < 0 || covered[t / 4]) ok = false;  // boundary, or next to a taken strip
+      }
+    }
+    if (!ok) continue;
+    for (int q : quads_of[s]) covered[q] = 1;
+    num_covered += static_cast<int>(quads_of[s].size());
+    widths[s] = 0;
+    taken.push_back(s);
+  }
+  std::sort(taken.begin(), taken.end());
+  return taken;
 }
 
 }  // namespace tmq

@@ -26,4 +26,17 @@ enum class WidthMode { unit, random };
 // UV coordinate built from them is exact in double.
 std::vector<double> strip_widths(int num_strips, WidthMode mode, std::uint64_t seed);
 
+// Sets the width of up to `count` strips to 0 (quads of those strips become
+// segments in the map: zero-area, not folded, UV triangles, as in real
+// integer-grid maps). Candidates are visited in an order drawn from
+// SplitMix64(seed); a strip is taken only if no quad lies in it twice (a
+// self-crossing strip would collapse that quad to a point), none of its quads
+// is in or next to a strip already taken (crossing: a point; side by side:
+// three vertices at one UV point), none touches the boundary, and the quads of
+// all taken strips stay at most half of all quads. Returns the strips set to
+// 0, ascending.
+std::vector<int> zero_some_strips(const QuadMesh& mesh, const QuadTopology& topo,
+                                  const QuadStrips& strips, int count, std::uint64_t seed,
+                                  std::vector<double>& widths);
+
 }  // namespace tmq
