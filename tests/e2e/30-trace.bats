@@ -32,6 +32,63 @@ section_count() { awk -v k="$2" '$1 == k && NF == 2 { print $2; exit }' "$1"; }
   done
 }
 
+# cone_starts FILE: "valence:traces" per cone node of a T-mesh (how many
+# motorcycles start at it), one per line
+cone_starts() {
+  awk '/^nodes /{s="n"; next} /^traces /{s="t"; next} /^crossings /{s=""}
+       s == "n" && $2 == "cone" {val[$1] = $3}
+       s == "t" && $2 == "motorcycle" {n[$3]++}
+       END {for (c in val) print val[c] ":" n[c] + 0}' "$1" | sort
+}
+
+# every cone of valence k starts exactly k traces
+check_cone_starts() {
+  local bad
+  bad=$(cone_starts "$1" | awk -F: '$1 != $2')
+  [[ -z "$bad" ]] || fail "$1: cones (valence:traces) $bad"
+  [[ -n "$(cone_starts "$1")" ]] || fail "$1: no cones"
+}
+
+@test "trace: zero-width strips (zero-area UV triangles) are traced through; valence-k cones start k traces" {
+  require_tool tmq-metrics
+  for fam in cube icosa genus2 sphere pillow; do
+    for w in unit random; do
+      run_tool 0 tmq-gen "$fam" --widths "$w" --zero-strips 3 --seed 5 -o "$tmpdir/$fam-$w.obj"
+      for a in 5 15 45; do
+        run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$fam-$w.obj" -o "$tmpdir/$fam-$w-$a.tmesh"
+        check_cone_starts "$tmpdir/$fam-$w-$a.tmesh"
+        # the T-mesh passes its own checks again when read (patches are rectangles)
+        run_tool 0 tmq-metrics tmesh "$tmpdir/$fam-$w-$a.tmesh"
+      done
+    done
+  done
+  run_tool 0 tmq-trace --alpha 15 "$REPO/tests/fixtures/mesh/zero-strip-cube.obj" -o "$tmpdir/z.tmesh"
+  check_cone_starts "$tmpdir/z.tmesh"
+  [[ $(section_count "$tmpdir/z.tmesh" traces) -eq 24 ]]
+}
+
+@test "trace: cones of valence 1, 2 and 6 (fold, pillow) start 1, 2 and 6 traces" {
+  require_tool tmq-metrics
+  for spec in "fold --n 1" "fold --n 3" "pillow --n 1" "pillow --n 3" "sphere --n 2"; do
+    run_tool 0 tmq-gen $spec -o "$tmpdir/m.obj"
+    for a in 5 25 45; do
+      run_tool 0 tmq-trace --alpha "$a" "$tmpdir/m.obj" -o "$tmpdir/m.tmesh"
+      check_cone_starts "$tmpdir/m.tmesh"
+      run_tool 0 tmq-metrics tmesh "$tmpdir/m.tmesh"
+    done
+  done
+  run_tool 0 tmq-gen fold --n 2 -o "$tmpdir/f.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/f.obj" -o "$tmpdir/f.tmesh"
+  run cone_starts "$tmpdir/f.tmesh"
+  assert_output "$(printf '1:1\n1:1\n2:2')"
+}
+
+@test "trace: a strip of width 0 that reaches the boundary is refused (6), naming the edge" {
+  run_tool 6 tmq-trace --alpha 15 "$REPO/tests/fixtures/mesh/zero-strip-disk.obj" -o "$tmpdir/d.tmesh"
+  [[ "$stderr" == *"boundary edge 1-2 has UV length 0"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/d.tmesh" ]]
+}
+
 @test "trace: the cube gives 8 cones, 24 traces, 6 faces plus 12 zero-width strips at every alpha" {
   run_tool 0 tmq-gen cube --n 3 -o "$tmpdir/cube.obj"
   for a in 5 15 35; do

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -11,6 +12,8 @@
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/gen/generate.h"
+#include "tools/gen/quad_param.h"
+#include "tools/gen/quad_strips.h"
 #include "tools/trace/motorcycle_graph.h"
 #include "tools/trace/symbolic.h"
 
@@ -179,6 +182,101 @@ TEST(TraceFamilies, ValidDeterministicRoundTrip) {
           EXPECT_EQ(w0, w2);
         }
       }
+    }
+  }
+}
+
+// Checks a T-mesh the way later stages rely on it: its own reader re-checks
+// every invariant (patches are disks with four corners...), opposite sides
+// have equal length, and every cone of valence k starts exactly k traces.
+void expect_valid_tmesh(const TMesh& t, const SeamlessMesh& m) {
+  const std::string text = to_text(t);
+  const TMesh r = read_tmesh(text, "check.tmesh");
+  EXPECT_EQ(text, to_text(r));
+  for (const TPatch& p : r.patches)
+    for (int k = 0; k < 2; ++k) {
+      double a = 0, b = 0;
+      for (auto& h : p.sides[k]) a += r.arcs[h.arc].length;
+      for (auto& h : p.sides[k + 2]) b += r.arcs[h.arc].length;
+      EXPECT_EQ(a, b);
+    }
+  std::map<int, int> starts;
+  for (const TTrace& tr : r.traces)
+    if (tr.kind == TraceKind::motorcycle) ++starts[tr.origin];
+  int cones = 0;
+  for (int i = 0; i < static_cast<int>(r.nodes.size()); ++i) {
+    const TNode& n = r.nodes[i];
+    if (n.kind != NodeKind::cone) continue;
+    ++cones;
+    EXPECT_EQ(m.vertex_kind[n.vertex], VertexKind::cone);
+    EXPECT_EQ(starts[i], n.valence) << "cone node " << i << " (vertex " << n.vertex << ")";
+  }
+  int mesh_cones = 0;
+  for (int v = 0; v < m.num_vertices(); ++v) mesh_cones += m.vertex_kind[v] == VertexKind::cone;
+  EXPECT_EQ(cones, mesh_cones);
+}
+
+// Strips of width 0 (zero-area UV triangles): traces cross them at zero
+// length and cones next to them start their traces across them.
+TEST(TraceZeroArea, ZeroWidthStrips) {
+  for (Family f : {Family::cube, Family::icosa, Family::genus2, Family::sphere, Family::pillow}) {
+    for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+      GenerateOptions o;
+      o.family = f;
+      o.params = size_params(f, Size::small);
+      o.widths = w;
+      o.seed = 5;
+      o.zero_strips = 3;
+      SCOPED_TRACE(describe_options(o));
+      TriMesh mesh = generate(o).mesh;
+      mesh.source = "test";
+      const SeamlessMesh m = make_seamless_mesh(std::move(mesh));
+      ASSERT_GT(m.report.num_degenerate_faces, 0);
+      for (double alpha : {5.0, 45.0}) {
+        const TMesh a = trace(m, alpha);
+        ASSERT_EQ(to_text(a), to_text(trace(m, alpha)));
+        expect_valid_tmesh(a, m);
+      }
+    }
+  }
+}
+
+// The cube with one cell per face and one of its 3 strips at width 0: the
+// cube corners on the two sides of the strip sit at one UV point (two cones
+// joined by zero-length edges): refused with a message, not traced wrongly.
+TEST(TraceZeroArea, TwoConesAtOneUvPointAreRefused) {
+  const QuadMesh q = build_family(Family::cube, {1, 1});
+  const QuadTopology topo = build_quad_topology(q);
+  const QuadStrips strips = find_quad_strips(q, topo);
+  std::vector<double> len(topo.num_edges(), 1.0);
+  for (int e = 0; e < topo.num_edges(); ++e)
+    if (strips.strip_of_edge[e] == 0) len[e] = 0;
+  TriMesh mesh = triangulate_quads(q, layout_quad_charts(q, topo, len));
+  mesh.source = "cube-collapsed";
+  const SeamlessMesh m = make_seamless_mesh(std::move(mesh));
+  EXPECT_GT(m.report.num_degenerate_faces, 0);
+  try {
+    trace(m, 15);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::parametrization);
+    EXPECT_NE(std::string(e.what()).find("sit at the same UV point"), std::string::npos) << e.what();
+  }
+}
+
+// Low- and high-valence cones: valence 1, 2 (fold), 2 and 6 (pillow), 6 and 3,
+// 5 (sphere): a valence-k cone starts k traces, the patches are rectangles.
+TEST(TraceCones, LowAndHighValence) {
+  for (Family f : {Family::fold, Family::pillow, Family::sphere}) {
+    for (int n : {1, 2, 3}) {
+      GenerateOptions o;
+      o.family = f;
+      o.params = {n, 1};
+      SCOPED_TRACE(describe_options(o));
+      TriMesh mesh = generate(o).mesh;
+      mesh.source = "test";
+      const SeamlessMesh m = make_seamless_mesh(std::move(mesh));
+      for (double alpha : {5.0, 25.0, 45.0}) expect_valid_tmesh(trace(m, alpha), m);
     }
   }
 }

@@ -340,12 +340,16 @@ TMesh Tracer::build(TraceStats* stats) {
   for (int v = 0; v < M_.num_vertices(); ++v) {
     VertexKind k = M_.vertex_kind[v];
     const int h = M_.conn.vertex_halfedge[v];
-    if (k == VertexKind::cone || k == VertexKind::boundary_corner)
+    if (k == VertexKind::cone || k == VertexKind::boundary_corner) {
       vertex_node_[v] = add_node(k == VertexKind::cone ? NodeKind::cone : NodeKind::corner, M_.vertex_valence[v], v,
                                  face_of(h), uv(h));
-    else if (feature_node_[v])  // a regular vertex where feature curves end, turn or meet
+      // exactly the vertex's corner, also in a zero-area face (same numbers otherwise)
+      T.nodes.back().bary = {0, 0, 0};
+      T.nodes.back().bary[h % 3] = 1;
+    } else if (feature_node_[v]) {  // a regular vertex where feature curves end, turn or meet
       vertex_node_[v] = add_node(node_kind_arcs_[v] == 3 ? NodeKind::tjunction : NodeKind::crossing,
                                  node_kind_arcs_[v] == 3 ? 3 : 4, v, face_of(h), uv(h));
+    }
   }
   const int nm = static_cast<int>(mc_.size());
   const int ns = static_cast<int>(sides_.size());

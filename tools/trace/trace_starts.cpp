@@ -39,6 +39,12 @@ void Tracer::collect_boundary_sides() {
     do {
       const Vec2 e = uv(next_halfedge(h)) - uv(h);
       const int d = dir_of_vector(e);
+      if (e == Vec2{})
+        throw ParametrizationError("boundary edge " + std::to_string(M_.mesh.faces[face_of(h)][h % 3]) + "-" +
+                                   std::to_string(M_.mesh.faces[face_of(h)][(h + 1) % 3]) +
+                                   " has UV length 0 (a strip of width 0 that reaches the boundary): not "
+                                   "supported yet",
+                                   M_.mesh.source);
       if (d < 0)
         throw ParametrizationError("boundary edge " + std::to_string(M_.mesh.faces[face_of(h)][h % 3]) + "-" +
                                    std::to_string(M_.mesh.faces[face_of(h)][(h + 1) % 3]) +
@@ -67,12 +73,47 @@ void Tracer::collect_boundary_sides() {
 }
 
 // ---- motorcycles at cones and corners ------------------------------------------
+// The next corner counter-clockwise around the UV point of corner h (the
+// corner of face(h) at the start of halfedge h). Normally the corner of the
+// same vertex in the next face of its fan; but if the edge to h's previous
+// corner has UV length 0 (a strip of width 0: that vertex sits at the same UV
+// point), the walk goes on around that vertex, in the same face. So the walk
+// goes round the whole cluster of vertices at one UV point, whose corner
+// wedges together cover the directions at the point. *crossed: the halfedge
+// whose transition the walk crossed into the new corner's face (-1 if it
+// stayed in the face). Returns -1 at the boundary.
+int Tracer::next_corner_ccw(int h, int* crossed) const {
+  const int p = prev_halfedge(h);
+  if (uv(p) == uv(h)) {
+    if (crossed) *crossed = -1;
+    return p;
+  }
+  if (crossed) *crossed = p;
+  return M_.conn.twin[p];
+}
+
 std::vector<NodeDir> Tracer::directions_at(int v, bool corner) const {
   const auto& C = M_.conn;
   std::vector<NodeDir> out;
   int slot = corner ? 1 : 0;
   int h = C.vertex_halfedge[v];
   const int h0 = h;
+  // The other vertices at v's UV point (across zero-length edges) must be
+  // regular: two singularities at one point are not supported.
+  {
+    int g = h;
+    for (int guard = 0; guard < 4096; ++guard) {
+      const int w = M_.mesh.faces[face_of(g)][g % 3];
+      if (w != v && M_.vertex_kind[w] != VertexKind::regular)
+        throw ParametrizationError("vertices " + std::to_string(v) + " and " + std::to_string(w) +
+                                       " (both cones, boundary or corners) sit at the same UV point, joined "
+                                       "by UV edges of length 0 (a strip of width 0 between two "
+                                       "singularities): not supported",
+                                   M_.mesh.source);
+      g = next_corner_ccw(g, nullptr);
+      if (g < 0 || g == h0) break;
+    }
+  }
   do {
     const Vec2 p = uv(h), en = uv(next_halfedge(h)) - p, ep = uv(prev_halfedge(h)) - p;
     // axis directions d with angle in [en, ep): the half-open wedge of this corner
@@ -109,18 +150,19 @@ std::vector<NodeDir> Tracer::directions_at(int v, bool corner) const {
           return c != 0 ? sgn(c) : sgn(cross(y2, x));
         };
         if (cs(a, L, dv) > 0 && cs2(L, dv, b) > 0) break;
-        const int nx = C.twin[prev_halfedge(hh)];
-        if (nx < 0 || guard > 64)
+        int crossed = -1;
+        const int nx = next_corner_ccw(hh, &crossed);
+        if (nx < 0 || guard > 4096)
           throw AlgorithmError("internal: no first face for the trace from vertex " + std::to_string(v));
-        dd = (dd + M_.transition[prev_halfedge(hh)].r) % 4;
+        if (crossed >= 0) dd = (dd + M_.transition[crossed].r) % 4;
         hh = nx;
       }
       nd.start_he = hh;
       nd.start_dir = dd;
       out.push_back(nd);
     }
-    if (corner && C.twin[prev_halfedge(h)] < 0) break;
-    h = C.twin[prev_halfedge(h)];
+    h = next_corner_ccw(h, nullptr);
+    if (corner && h < 0) break;
   } while (h != h0 && h >= 0);
   return out;
 }

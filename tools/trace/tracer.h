@@ -164,6 +164,7 @@ class Tracer {
   void collect_boundary_sides();
   void start_motorcycles();
   std::vector<NodeDir> directions_at(int v, bool corner) const;
+  int next_corner_ccw(int h, int* crossed) const;
   void walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeDir>>& node_dirs);
   void apply_rule(int t, const Sym& l_self, double l_other, double l_other_len, int d_self, int d_other,
                   bool& t_end);
