@@ -211,6 +211,42 @@ EOF
   done
 }
 
+@test "--from-quads: any pure quad mesh as an integer-grid map (also with zero strips); bad files exit 4/5 naming the line" {
+  require_tool tmq-metrics
+  # a quad mesh written as OBJ quads: the icosa family's own quads
+  run_tool 0 tmq-gen icosa -o "$tmpdir/i.obj"
+  awk '/^v /{print} /^f /{n++; split($2,a,"/"); split($3,b,"/"); split($4,c,"/");
+       if (n % 2) {q0=a[1]; q1=b[1]; q2=c[1]} else {print "f", q0, q1, q2, c[1]}}' "$tmpdir/i.obj" >"$tmpdir/q.obj"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/q.obj" -o "$tmpdir/fq.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/fq.obj"
+  echo "$output" >"$tmpdir/fq.json"
+  [[ "$(json_value "$tmpdir/fq.json" 'd["cones_by_valence"]')" == '{"3": 20, "5": 12}' ]] || fail "$output"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/q.obj" --zero-strips 3 --seed 2 -o "$tmpdir/fz.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/fz.obj"
+  echo "$output" >"$tmpdir/fz.json"
+  [[ "$(json_value "$tmpdir/fz.json" 'd["usable"] and d["degenerate_uv_triangles"] > 0 and d["folded_uv_triangles"] == 0')" == true ]] ||
+    fail "$output"
+  # the pillow's quads started at their second corner: the two quads at each
+  # valence-2 vertex then have the same diagonal a-c, which must not become an
+  # edge of four triangles (tmq-embed's quad output has such pairs)
+  run_tool 0 tmq-gen pillow --n 1 -o "$tmpdir/pillow.obj"
+  awk '/^v /{print} /^f /{n++; split($2,a,"/"); split($3,b,"/"); split($4,c,"/");
+       if (n % 2) {q0=a[1]; q1=b[1]; q2=c[1]} else {print "f", q1, q2, c[1], q0}}' "$tmpdir/pillow.obj" >"$tmpdir/pq.obj"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/pq.obj" -o "$tmpdir/fp.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/fp.obj"
+  echo "$output" >"$tmpdir/fp.json"
+  [[ "$(json_value "$tmpdir/fp.json" 'd["cones_by_valence"]')" == '{"2": 6, "6": 2}' ]] || fail "$output"
+  run_tool 2 tmq-gen cube --from-quads "$tmpdir/q.obj"
+  run_tool 2 tmq-gen --from-quads "$tmpdir/q.obj" --n 3
+  printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n' >"$tmpdir/tri.obj"
+  run_tool 5 tmq-gen --from-quads "$tmpdir/tri.obj"
+  [[ "$stderr" == *"tri.obj:4: not a quad mesh"* ]] || fail "$stderr"
+  printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3 9\n' >"$tmpdir/range.obj"
+  run_tool 4 tmq-gen --from-quads "$tmpdir/range.obj"
+  [[ "$stderr" == *"range.obj:4:"*"out of range"* ]] || fail "$stderr"
+  run_tool 3 tmq-gen --from-quads "$tmpdir/none.obj"
+}
+
 @test "feature: the cube's 12 edges are marked by l lines (12 n segments)" {
   run_tool 0 tmq-gen feature --n 5 -o "$tmpdir/f.obj"
   run grep -c '^l ' "$tmpdir/f.obj"

@@ -7,6 +7,7 @@
 #include "formats/text_io.h"
 #include "formats/seamless.h"
 #include "tools/gen/fold.h"
+#include "tools/gen/quad_obj.h"
 #include "tools/gen/quad_param.h"
 
 namespace tmq {
@@ -23,7 +24,9 @@ std::string format_histogram(const std::map<int, int>& histogram) {
 
 std::string describe_options(const GenerateOptions& o) {
   std::ostringstream s;
-  s << family_name(o.family) << " n=" << o.params.n << " sub=" << o.params.sub
+  if (!o.quads_file.empty()) s << "from-quads " << o.quads_file;
+  else s << family_name(o.family) << " n=" << o.params.n << " sub=" << o.params.sub;
+  s
     << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
   if (o.zero_strips > 0) s << " zero-strips=" << o.zero_strips;
   if (o.widths == WidthMode::random || o.zero_strips > 0) s << " seed=" << o.seed;
@@ -76,8 +79,9 @@ GenerateResult generate_fold(const GenerateOptions& o) {
 }  // namespace
 
 GenerateResult generate(const GenerateOptions& o) {
-  if (o.family == Family::fold) return generate_fold(o);
-  const QuadMesh quads = build_family(o.family, o.params);
+  const bool from_file = !o.quads_file.empty();
+  if (!from_file && o.family == Family::fold) return generate_fold(o);
+  const QuadMesh quads = from_file ? read_quad_obj(o.quads_file) : build_family(o.family, o.params);
   const QuadTopology topo = build_quad_topology(quads);
   const QuadStrips strips = find_quad_strips(quads, topo);
   std::vector<double> width = strip_widths(strips.num_strips, o.widths, o.seed);
@@ -107,8 +111,12 @@ GenerateResult generate(const GenerateOptions& o) {
   st.num_zero_strips = static_cast<int>(zeroed.size());
 
   // Self-checks: a failure is a bug in the generator, not a user error.
-  const ExpectedCones want = expected_cones(o.family, o.params);
   const std::string what = describe_options(o) + ": ";
+  if (st.cones.index_sum != 4 * st.euler_characteristic)
+    throw AlgorithmError(what + "Poincare-Hopf fails: index sum " +
+                         std::to_string(st.cones.index_sum) + " != 4 chi");
+  if (from_file) return r;  // a given quad mesh: its cones are what they are
+  const ExpectedCones want = expected_cones(o.family, o.params);
   if (st.euler_characteristic != family_euler_characteristic(o.family))
     throw AlgorithmError(what + "Euler characteristic " + std::to_string(st.euler_characteristic) +
                          ", expected " + std::to_string(family_euler_characteristic(o.family)));
@@ -117,9 +125,6 @@ GenerateResult generate(const GenerateOptions& o) {
                          " / boundary " + format_histogram(st.cones.boundary_corners) +
                          ", expected " + format_histogram(want.interior) + " / " +
                          format_histogram(want.boundary));
-  if (st.cones.index_sum != 4 * st.euler_characteristic)
-    throw AlgorithmError(what + "Poincare-Hopf fails: index sum " +
-                         std::to_string(st.cones.index_sum) + " != 4 chi");
   return r;
 }
 

@@ -19,6 +19,7 @@ struct GenerateOptions {
   WidthMode widths = WidthMode::unit;
   std::uint64_t seed = 1;
   int zero_strips = 0;  // strips of width 0 (zero-area UV triangles), see zero_some_strips
+  std::string quads_file;  // non-empty: this quad mesh (read_quad_obj) instead of `family`
 };
 
 struct GenerateStats {

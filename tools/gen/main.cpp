@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formats/cli.h"
+#include "formats/errors.h"
 #include "formats/obj_io.h"
 #include "formats/text_io.h"
 #include "tools/gen/generate.h"
@@ -47,8 +48,13 @@ const char* kFooter =
     "  tmq-gen icosa --n 4 --widths random --seed 7 --verbose > icosa.obj\n"
     "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-quantize solve - | ...\n"
     "\n"
-    "Exit codes: 0 ok, 2 usage error, 3 output cannot be written, 7 internal\n"
-    "self-check failed (see formats/FORMATS.md).";
+    "--from-quads Q.obj maps a given pure quad mesh the same way (with --widths,\n"
+    "--zero-strips): tmq-gen --from-quads P-quads.obj --zero-strips 4 makes an\n"
+    "integer-grid map with zero-area triangles from tmq-embed's quad output.\n"
+    "\n"
+    "Exit codes: 0 ok, 2 usage error, 3 a file cannot be read or written, 4 a bad\n"
+    "--from-quads file (line named), 5 not a manifold, oriented quad mesh, 7\n"
+    "internal self-check failed (see formats/FORMATS.md).";
 
 }  // namespace
 
@@ -61,9 +67,13 @@ int main(int argc, char** argv) {
     int n = 0, sub = 0, zero_strips = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
-    app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow or fold")
-        ->required();
+    std::string from_quads;
+    auto* family_opt = app.add_option("FAMILY", family,
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow or fold");
+    app.add_option("--from-quads", from_quads,
+                   "instead of a family: this pure quad mesh (OBJ `v`, `f a b c d`), e.g. tmq-embed's "
+                   "--quads-obj output")
+        ->excludes(family_opt);
     auto* size_opt = app.add_option("--size", size, "small (default), medium or large")
                          ->check(CLI::IsMember({"small", "medium", "large"}));
     app.add_option("--n", n, "the family's resolution (see below), instead of --size")
@@ -87,7 +97,11 @@ int main(int argc, char** argv) {
     }
 
     tmq::GenerateOptions opt;
-    opt.family = tmq::parse_family(family);
+    if (family.empty() && from_quads.empty()) throw tmq::UsageError("give a FAMILY or --from-quads FILE");
+    opt.quads_file = from_quads;
+    if (!from_quads.empty() && (n > 0 || sub > 0 || !size.empty()))
+      throw tmq::UsageError("--from-quads takes no --n, --sub or --size");
+    if (from_quads.empty()) opt.family = tmq::parse_family(family);
     if (n > 0) {
       opt.params.n = n;
       opt.params.sub = 1;

@@ -1,5 +1,7 @@
 #include "tools/gen/quad_param.h"
 
+#include <algorithm>
+#include <set>
 #include <string>
 
 #include "formats/errors.h"
@@ -68,13 +70,24 @@ TriMesh triangulate_quads(const QuadMesh& mesh, const std::vector<std::array<Vec
   t.positions = mesh.positions;
   t.faces.reserve(2 * mesh.quads.size());
   if (!charts.empty()) t.uvs.reserve(6 * mesh.quads.size());
+  // Edges already present (quad edges, diagonals used so far): a quad whose
+  // diagonal a-c is one of them (two quads sharing three vertices, around a
+  // valence-2 vertex) is split along b-d instead, else the triangle mesh would
+  // have an edge of four triangles.
+  std::set<std::pair<int, int>> used;
+  auto key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  for (const auto& c : mesh.quads)
+    for (int k = 0; k < 4; ++k) used.insert(key(c[k], c[(k + 1) % 4]));
   for (size_t q = 0; q < mesh.quads.size(); ++q) {
     const auto& c = mesh.quads[q];
-    t.faces.push_back({c[0], c[1], c[2]});
-    t.faces.push_back({c[0], c[2], c[3]});
+    const int s = used.count(key(c[0], c[2])) && !used.count(key(c[1], c[3])) ? 1 : 0;
+    auto k = [&](int i) { return (i + s) % 4; };
+    used.insert(key(c[k(0)], c[k(2)]));
+    t.faces.push_back({c[k(0)], c[k(1)], c[k(2)]});
+    t.faces.push_back({c[k(0)], c[k(2)], c[k(3)]});
     if (!charts.empty()) {
       const auto& u = charts[q];
-      t.uvs.insert(t.uvs.end(), {u[0], u[1], u[2], u[0], u[2], u[3]});
+      t.uvs.insert(t.uvs.end(), {u[k(0)], u[k(1)], u[k(2)], u[k(0)], u[k(2)], u[k(3)]});
     }
   }
   t.feature_edges = mesh.feature_edges;

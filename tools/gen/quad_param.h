@@ -27,7 +27,9 @@ std::vector<std::array<Vec2, 4>> layout_quad_charts(const QuadMesh& mesh,
                                                     const std::vector<double>& edge_length);
 
 // Triangulates: quad q = (a,b,c,d) becomes faces 2q = (a,b,c) and 2q+1 =
-// (a,c,d), with the per-corner UVs of `charts` (if not empty) and the feature
+// (a,c,d) -- or (b,c,d), (b,d,a) if a-c is already an edge (a quad edge or an
+// earlier quad's diagonal: two quads sharing three vertices around a valence-2
+// vertex) -- with the per-corner UVs of `charts` (if not empty) and the feature
 // edges of the quad mesh.
 TriMesh triangulate_quads(const QuadMesh& mesh,
                           const std::vector<std::array<Vec2, 4>>& charts);
