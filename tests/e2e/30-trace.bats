@@ -83,10 +83,15 @@ check_cone_starts() {
   assert_output "$(printf '1:1\n1:1\n2:2')"
 }
 
-@test "trace: a strip of width 0 that reaches the boundary is refused (6), naming the edge" {
+@test "trace: a strip of width 0 that reaches the boundary or crosses a feature curve is refused (6), naming the edge" {
   run_tool 6 tmq-trace --alpha 15 "$REPO/tests/fixtures/mesh/zero-strip-disk.obj" -o "$tmpdir/d.tmesh"
   [[ "$stderr" == *"boundary edge 1-2 has UV length 0"* ]] || fail "$stderr"
   [[ ! -e "$tmpdir/d.tmesh" ]]
+  # and one across a feature curve (the feature cube with zero strips)
+  run_tool 0 tmq-gen feature --zero-strips 3 --seed 5 -o "$tmpdir/f.obj"
+  run_tool 6 tmq-trace --alpha 15 "$tmpdir/f.obj" -o "$tmpdir/f.tmesh"
+  [[ "$stderr" == *"feature edge "*" has UV length 0 (a strip of width 0 across a feature curve)"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/f.tmesh" ]]
 }
 
 @test "trace: the cube gives 8 cones, 24 traces, 6 faces plus 12 zero-width strips at every alpha" {

@@ -177,6 +177,12 @@ void Tracer::start_motorcycles() {
   for (int e = 0; e < C.num_edges(); ++e)
     if (M_.edge_is_feature[e]) {
       int h = C.edge_halfedge[e];
+      if (uv(h) == uv(next_halfedge(h)))
+        throw ParametrizationError("feature edge " + std::to_string(M_.mesh.faces[face_of(h)][h % 3]) + "-" +
+                                       std::to_string(M_.mesh.faces[face_of(h)][(h + 1) % 3]) +
+                                       " has UV length 0 (a strip of width 0 across a feature curve): not "
+                                       "supported yet",
+                                   M_.mesh.source);
       ++fdeg[M_.mesh.faces[face_of(h)][h % 3]];
       ++fdeg[M_.mesh.faces[face_of(h)][(h + 1) % 3]];
     }
