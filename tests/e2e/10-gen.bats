@@ -176,6 +176,12 @@ EOF
 @test "pillow random" {
   check_gen pillow random '{"2": 6, "6": 2}' '{}' 0 0
 }
+@test "slit unit: a square cut to its centre, boundary corners 1:6 and 4:1 (360 degrees at the tip)" {
+  check_gen slit unit '{}' '{"1": 6, "4": 1}' 0 1
+}
+@test "slit random" {
+  check_gen slit random '{}' '{"1": 6, "4": 1}' 0 1
+}
 @test "fold unit: 2 valence-1 cones and 1 valence-2 cone (triangles, not quads)" {
   check_gen fold unit '{"1": 2, "2": 1}' '{}' 0 0
   run_tool 2 tmq-gen fold --widths random
@@ -332,7 +338,7 @@ EOF
 @test "tmq-metrics input accepts the medium model of every family (random widths)" {
   require_tool tmq-metrics
   local f
-  for f in cube torus icosa genus2 box disk feature sphere pillow; do
+  for f in cube torus icosa genus2 box disk feature sphere pillow slit; do
     run_tool 0 tmq-gen "$f" --size medium --widths random --seed 9 -o "$tmpdir/$f.obj"
     run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
     [[ "$output" == *'"usable": true'* ]] || fail "$f medium: $output"

@@ -67,7 +67,7 @@ check_cone_starts() {
   [[ $(section_count "$tmpdir/z.tmesh" traces) -eq 24 ]]
 }
 
-@test "trace: cones of valence 1, 2 and 6 (fold, pillow) start 1, 2 and 6 traces" {
+@test "trace: cones of valence 1, 2 and 6 (fold, pillow) start 1, 2 and 6 traces; a boundary corner of valence 4 (slit) 3" {
   require_tool tmq-metrics
   for spec in "fold --n 1" "fold --n 3" "pillow --n 1" "pillow --n 3" "sphere --n 2"; do
     run_tool 0 tmq-gen $spec -o "$tmpdir/m.obj"
@@ -77,6 +77,15 @@ check_cone_starts() {
       run_tool 0 tmq-metrics tmesh "$tmpdir/m.tmesh"
     done
   done
+  # the tip of the slit: a boundary corner of valence 4 starts 3 traces
+  run_tool 0 tmq-gen slit -o "$tmpdir/s.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/s.obj" -o "$tmpdir/s.tmesh"
+  local corners
+  corners=$(awk '/^nodes /{s="n"; next} /^traces /{s="t"; next} /^crossings /{s=""}
+           s == "n" && $2 == "corner" {val[$1] = $3}
+           s == "t" && $2 == "motorcycle" {n[$3]++}
+           END {for (c in val) print val[c] ":" n[c] + 0}' "$tmpdir/s.tmesh" | sort | tr '\n' ' ')
+  [[ "$corners" == "1:0 1:0 1:0 1:0 1:0 1:0 4:3 " ]] || fail "corners (valence:traces): $corners"
   run_tool 0 tmq-gen fold --n 2 -o "$tmpdir/f.obj"
   run_tool 0 tmq-trace --alpha 15 "$tmpdir/f.obj" -o "$tmpdir/f.tmesh"
   run cone_starts "$tmpdir/f.tmesh"

@@ -162,7 +162,8 @@ INSTANTIATE_TEST_SUITE_P(
     All, GenMap,
     ::testing::Combine(::testing::Values(Family::cube, Family::torus, Family::icosa,
                                          Family::genus2, Family::box, Family::disk,
-                                         Family::feature, Family::sphere, Family::pillow),
+                                         Family::feature, Family::sphere, Family::pillow,
+                                         Family::slit),
                        ::testing::Values(WidthMode::unit, WidthMode::random)),
     [](const ::testing::TestParamInfo<GenMap::ParamType>& info) {
       return std::string(family_name(std::get<0>(info.param))) +

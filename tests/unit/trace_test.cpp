@@ -281,6 +281,28 @@ TEST(TraceCones, LowAndHighValence) {
   }
 }
 
+// A boundary corner of valence 4 (the tip of the slit, 360 degrees) starts 3
+// traces, the corners of valence 1 none; the T-mesh is valid at every alpha.
+TEST(TraceCones, BoundaryCornerOfValenceFour) {
+  for (WidthMode w : {WidthMode::unit, WidthMode::random}) {
+    const SeamlessMesh m = make_input(Family::slit, 3, w, 2);
+    for (double alpha : {5.0, 45.0}) {
+      const TMesh t = trace(m, alpha);
+      expect_valid_tmesh(t, m);
+      std::map<int, int> starts;
+      for (const TTrace& tr : t.traces)
+        if (tr.kind == TraceKind::motorcycle) ++starts[tr.origin];
+      int corners = 0;
+      for (int i = 0; i < static_cast<int>(t.nodes.size()); ++i)
+        if (t.nodes[i].kind == NodeKind::corner) {
+          ++corners;
+          EXPECT_EQ(starts[i], t.nodes[i].valence - 1) << "corner node " << i;
+        }
+      EXPECT_EQ(corners, 7);
+    }
+  }
+}
+
 TEST(TraceInput, ClosedSurfaceWithoutConesIsRefused) {
   SeamlessMesh m = make_input(Family::torus, 4);
   try {

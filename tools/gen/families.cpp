@@ -147,6 +147,31 @@ QuadMesh hexagon_pillow() {
   return q;
 }
 
+// The square [0, 2n]^2 of unit cells cut along x = n from y = 0 to y = n: the
+// points of the cut have a second copy for the cells on its right, lifted
+// (z > 0) so that no two vertices share a position; the tip (n, n) is shared.
+QuadMesh slit_square(int n) {
+  QuadMesh m;
+  const int s = 2 * n + 1;
+  for (int j = 0; j < s; ++j)
+    for (int i = 0; i < s; ++i) m.positions.push_back({double(i), double(j), 0});
+  std::vector<int> right_copy(n, -1);
+  for (int j = 0; j < n; ++j) {
+    right_copy[j] = m.num_vertices();
+    m.positions.push_back({double(n), double(j), 0.5 * (n - j) / n});
+  }
+  auto id = [&](int i, int j, bool right_of_cut) {
+    if (i == n && j < n && right_of_cut) return right_copy[j];
+    return j * s + i;
+  };
+  for (int j = 0; j < 2 * n; ++j)
+    for (int i = 0; i < 2 * n; ++i) {
+      const bool r = i >= n;  // the cell lies right of the cut line x = n
+      m.quads.push_back({id(i, j, r), id(i + 1, j, r), id(i + 1, j + 1, r), id(i, j + 1, r)});
+    }
+  return m;
+}
+
 void mark_all_edges_as_features(QuadMesh& m) {
   std::map<std::array<int, 2>, int> seen;
   for (const auto& q : m.quads)
@@ -163,7 +188,7 @@ const std::vector<Family>& all_families() {
   static const std::vector<Family> f = {Family::cube,  Family::torus, Family::icosa,
                                         Family::genus2, Family::box,  Family::disk,
                                         Family::feature, Family::sphere, Family::pillow,
-                                        Family::fold};
+                                        Family::fold, Family::slit};
   return f;
 }
 
@@ -179,6 +204,7 @@ const char* family_name(Family f) {
     case Family::sphere: return "sphere";
     case Family::pillow: return "pillow";
     case Family::fold: return "fold";
+    case Family::slit: return "slit";
   }
   return "?";
 }
@@ -213,6 +239,7 @@ FamilyParams size_params(Family family, Size size) {
     case Family::disk: return {pick(8, 41, 183), 1};      // 6 n^2: 384, 10086, 200934
     case Family::pillow: return {pick(4, 20, 90), 1};     // 24 n^2: 384, 9600, 194400
     case Family::fold: return {pick(5, 25, 112), 1};      // 16 n^2 - 8: 392, 9992, 200696
+    case Family::slit: return {pick(6, 35, 158), 1};      // 8 n^2: 288, 9800, 199712
     case Family::sphere:                                  // 120 f^2 sub^2
       return {pick(2, 5, 10), pick(1, 2, 4)};             // 480, 12000, 192000
   }
@@ -232,6 +259,7 @@ long long predicted_triangles(Family family, const FamilyParams& p) {
     case Family::disk: return 6 * n * n * s2;
     case Family::pillow: return 24 * n * n * s2;
     case Family::fold: return (16 * n * n - 8) * s2;
+    case Family::slit: return 8 * n * n * s2;
   }
   return 0;
 }
@@ -262,6 +290,7 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
     case Family::genus2: m = subdivide_quads(genus2_block(), p.n); break;
     case Family::disk: m = subdivide_quads(l_disk(), p.n); break;
     case Family::pillow: m = subdivide_quads(hexagon_pillow(), p.n); break;
+    case Family::slit: m = slit_square(p.n); break;
     case Family::fold:
       throw UsageError("fold is not a quad mesh (a valence-1 cone needs a quad glued to itself): "
                        "it is built as triangles (build_fold)");
@@ -282,6 +311,7 @@ ExpectedCones expected_cones(Family family, const FamilyParams& p) {
     case Family::disk: return {{}, {{1, 5}, {3, 1}}};
     case Family::pillow: return {{{2, 6}, {6, 2}}, {}};
     case Family::fold: return {{{1, 2}, {2, 1}}, {}};
+    case Family::slit: return {{}, {{1, 6}, {4, 1}}};
     case Family::sphere: {
       const int f2 = p.n * p.n;
       if (p.n == 1) return {{{3, 20}, {5, 12}}, {}};
@@ -296,7 +326,8 @@ int family_euler_characteristic(Family family) {
     case Family::torus: return 0;
     case Family::genus2: return -2;
     case Family::box:
-    case Family::disk: return 1;
+    case Family::disk:
+    case Family::slit: return 1;
     default: return 2;
   }
 }

@@ -12,6 +12,7 @@
 //   sphere   geodesic frequency f               interior 3:20f^2, 5:12, 6:10f^2-10
 //   pillow   split of each of the 12 quads      interior 2:6, 6:2
 //   fold     2n cells per block side (no --sub) interior 1:2, 2:1 (triangles, tools/gen/fold.h)
+//   slit     2n x 2n cells, slit n deep          boundary 1:6, 4:1
 //
 // icosa is the Catmull-Clark split of an icosahedron (sphere with f = 1);
 // sphere splits a geodesic sphere (icosahedron, each triangle into f^2) the
@@ -19,7 +20,9 @@
 // block of unit cubes with two cubes removed (two holes). Every family can in
 // addition split each quad sub x sub (spheres are re-projected). pillow is the
 // Catmull-Clark split of two hexagons glued along their rim (a lens): the rim
-// vertices lie in 2 quads (valence-2 cones), the two centres in 6.
+// vertices lie in 2 quads (valence-2 cones), the two centres in 6. slit is a
+// square with a cut from the middle of one side to the centre: the tip is a
+// boundary corner of valence 4 (angle 2 pi), the cut's mouth two of valence 1.
 #pragma once
 #include <map>
 #include <string>
@@ -29,7 +32,7 @@
 
 namespace tmq {
 
-enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold };
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit };
 
 // All families in a stable order, and their names.
 const std::vector<Family>& all_families();

@@ -38,6 +38,8 @@ const char* kFooter =
     "  pillow   two hexagons glued along the rim, split, cells per quad; 2:6 6:2\n"
     "  fold     two squares of 2n x 2n cells, each folded at a corner, glued at their\n"
     "           rims (triangles, not quads; no --sub/--widths/--zero-strips); 1:2 2:1\n"
+    "  slit     2n x 2n cells cut from a side's middle to the centre; boundary\n"
+    "           corners 1:6 and 4:1 (the tip of the cut spans 360 degrees)\n"
     "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
     "Sizes: small ~100-1000 triangles (tests), medium ~10k, large ~200k (benches).\n"
     "Many cones for benches: sphere --n 2 --sub 14 (94080 triangles, 122 cones),\n"
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
     bool verbose = false;
     std::string from_quads;
     auto* family_opt = app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow or fold");
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold or slit");
     app.add_option("--from-quads", from_quads,
                    "instead of a family: this pure quad mesh (OBJ `v`, `f a b c d`), e.g. tmq-embed's "
                    "--quads-obj output")
