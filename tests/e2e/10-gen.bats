@@ -170,6 +170,89 @@ EOF
   check_gen sphere random '{"3": 80, "5": 12, "6": 30}' '{}' 0 0
 }
 
+@test "pillow unit: 6 valence-2 and 2 valence-6 cones" {
+  check_gen pillow unit '{"2": 6, "6": 2}' '{}' 0 0
+}
+@test "pillow random" {
+  check_gen pillow random '{"2": 6, "6": 2}' '{}' 0 0
+}
+@test "slit unit: a square cut to its centre, boundary corners 1:6 and 4:1 (360 degrees at the tip)" {
+  check_gen slit unit '{}' '{"1": 6, "4": 1}' 0 1
+}
+@test "slit random" {
+  check_gen slit random '{}' '{"1": 6, "4": 1}' 0 1
+}
+@test "fold unit: 2 valence-1 cones and 1 valence-2 cone (triangles, not quads)" {
+  check_gen fold unit '{"1": 2, "2": 1}' '{}' 0 0
+  run_tool 2 tmq-gen fold --widths random
+  [[ "$stderr" == *"fold takes only --n or --size"* ]] || fail "stderr: $stderr"
+}
+
+@test "--zero-strips: zero-area (never folded) UV triangles, exact, same cones; tmq-metrics and the checker agree" {
+  require_tool tmq-metrics
+  local f want
+  for f in cube:'{"3": 8}' icosa:'{"3": 20, "5": 12}' sphere:'{"3": 80, "5": 12, "6": 30}' pillow:'{"2": 6, "6": 2}'; do
+    want=${f#*:}
+    f=${f%%:*}
+    run_tool 0 tmq-gen "$f" --zero-strips 3 --seed 5 --verbose -o "$tmpdir/$f.obj"
+    [[ "$stderr" == *" of width 0)"* ]] || fail "$f: $stderr"
+    run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
+    echo "$output" >"$tmpdir/$f.json"
+    [[ "$(json_value "$tmpdir/$f.json" 'd["usable"] and d["contract_ok"] and d["max_uv_displacement"] == 0')" == true ]] ||
+      fail "$f: $output"
+    [[ "$(json_value "$tmpdir/$f.json" 'd["folded_uv_triangles"] == 0 and d["degenerate_uv_triangles"] > 0')" == true ]] ||
+      fail "$f: $output"
+    [[ "$(json_value "$tmpdir/$f.json" 'd["cones_by_valence"] == '"$want")" == true ]] || fail "$f: $output"
+    if have_check_seamless; then
+      # the checker: exactly seamless, no flips, the same zero-area count; its
+      # cones away from zero-area triangles are ours (it gives the vertices at
+      # zero-area corners other angle sums, so they are not compared)
+      run_tool 0 python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/$f.obj"
+      echo "$output" >"$tmpdir/$f.check.json"
+      [[ "$(json_value "$tmpdir/$f.check.json" 'd[0]["seamless"] and d[0]["n_flipped_uv"] == 0')" == true ]] ||
+        fail "$f: $output"
+      [[ "$(json_value "$tmpdir/$f.check.json" 'd[0]["n_degenerate_uv"]')" == \
+         "$(json_value "$tmpdir/$f.json" 'd["degenerate_uv_triangles"]')" ]] || fail "$f: degenerate counts differ"
+    fi
+  done
+}
+
+@test "--from-quads: any pure quad mesh as an integer-grid map (also with zero strips); bad files exit 4/5 naming the line" {
+  require_tool tmq-metrics
+  # a quad mesh written as OBJ quads: the icosa family's own quads
+  run_tool 0 tmq-gen icosa -o "$tmpdir/i.obj"
+  awk '/^v /{print} /^f /{n++; split($2,a,"/"); split($3,b,"/"); split($4,c,"/");
+       if (n % 2) {q0=a[1]; q1=b[1]; q2=c[1]} else {print "f", q0, q1, q2, c[1]}}' "$tmpdir/i.obj" >"$tmpdir/q.obj"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/q.obj" -o "$tmpdir/fq.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/fq.obj"
+  echo "$output" >"$tmpdir/fq.json"
+  [[ "$(json_value "$tmpdir/fq.json" 'd["cones_by_valence"]')" == '{"3": 20, "5": 12}' ]] || fail "$output"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/q.obj" --zero-strips 3 --seed 2 -o "$tmpdir/fz.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/fz.obj"
+  echo "$output" >"$tmpdir/fz.json"
+  [[ "$(json_value "$tmpdir/fz.json" 'd["usable"] and d["degenerate_uv_triangles"] > 0 and d["folded_uv_triangles"] == 0')" == true ]] ||
+    fail "$output"
+  # the pillow's quads started at their second corner: the two quads at each
+  # valence-2 vertex then have the same diagonal a-c, which must not become an
+  # edge of four triangles (tmq-embed's quad output has such pairs)
+  run_tool 0 tmq-gen pillow --n 1 -o "$tmpdir/pillow.obj"
+  awk '/^v /{print} /^f /{n++; split($2,a,"/"); split($3,b,"/"); split($4,c,"/");
+       if (n % 2) {q0=a[1]; q1=b[1]; q2=c[1]} else {print "f", q1, q2, c[1], q0}}' "$tmpdir/pillow.obj" >"$tmpdir/pq.obj"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/pq.obj" -o "$tmpdir/fp.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/fp.obj"
+  echo "$output" >"$tmpdir/fp.json"
+  [[ "$(json_value "$tmpdir/fp.json" 'd["cones_by_valence"]')" == '{"2": 6, "6": 2}' ]] || fail "$output"
+  run_tool 2 tmq-gen cube --from-quads "$tmpdir/q.obj"
+  run_tool 2 tmq-gen --from-quads "$tmpdir/q.obj" --n 3
+  printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n' >"$tmpdir/tri.obj"
+  run_tool 5 tmq-gen --from-quads "$tmpdir/tri.obj"
+  [[ "$stderr" == *"tri.obj:4: not a quad mesh"* ]] || fail "$stderr"
+  printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3 9\n' >"$tmpdir/range.obj"
+  run_tool 4 tmq-gen --from-quads "$tmpdir/range.obj"
+  [[ "$stderr" == *"range.obj:4:"*"out of range"* ]] || fail "$stderr"
+  run_tool 3 tmq-gen --from-quads "$tmpdir/none.obj"
+}
+
 @test "feature: the cube's 12 edges are marked by l lines (12 n segments)" {
   run_tool 0 tmq-gen feature --n 5 -o "$tmpdir/f.obj"
   run grep -c '^l ' "$tmpdir/f.obj"
@@ -255,7 +338,7 @@ EOF
 @test "tmq-metrics input accepts the medium model of every family (random widths)" {
   require_tool tmq-metrics
   local f
-  for f in cube torus icosa genus2 box disk feature sphere; do
+  for f in cube torus icosa genus2 box disk feature sphere pillow slit; do
     run_tool 0 tmq-gen "$f" --size medium --widths random --seed 9 -o "$tmpdir/$f.obj"
     run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
     [[ "$output" == *'"usable": true'* ]] || fail "$f medium: $output"

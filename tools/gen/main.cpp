@@ -7,6 +7,7 @@
 
 #include "formats/cli.h"
 #include "formats/cli_app.h"
+#include "formats/errors.h"
 #include "formats/obj_io.h"
 #include "formats/text_io.h"
 #include "tools/gen/generate.h"
@@ -19,7 +20,10 @@ const char* kDescription =
     "split along its diagonal (a,b,c),(a,c,d): with --widths unit a unit square (an\n"
     "integer-grid map), with --widths random a rectangle of its two strips' widths\n"
     "(k/64, k in [32,128], drawn from --seed): exactly seamless and flip-free, cones\n"
-    "no longer on integer iso-lines. A vertex of k quads is a cone of angle k*pi/2.\n";
+    "no longer on integer iso-lines. A vertex of k quads is a cone of angle k*pi/2.\n"
+    "--zero-strips K gives up to K strips (chosen from --seed, never two crossing in a\n"
+    "quad, at most half of the quads) width 0: their quads become segments, i.e. zero-area\n"
+    "(not folded) UV triangles, as integer-grid maps have them.\n";
 
 const char* kFooter =
     "Families (--n meaning; cones by valence of the integer-grid map):\n"
@@ -32,6 +36,11 @@ const char* kFooter =
     "  feature  cube with its 12 sharp edges as feature lines (`l`); 3:8\n"
     "  sphere   Catmull-Clark split of a geodesic sphere of frequency n;\n"
     "           3:20n^2 5:12 6:10n^2-10 (30n^2+2 cones)\n"
+    "  pillow   two hexagons glued along the rim, split, cells per quad; 2:6 6:2\n"
+    "  fold     two squares of 2n x 2n cells, each folded at a corner, glued at their\n"
+    "           rims (triangles, not quads; no --sub/--widths/--zero-strips); 1:2 2:1\n"
+    "  slit     2n x 2n cells cut from a side's middle to the centre; boundary\n"
+    "           corners 1:6 and 4:1 (the tip of the cut spans 360 degrees)\n"
     "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
     "Sizes: small ~100-1000 triangles (tests), medium ~10k, large ~200k (benches).\n"
     "Many cones for benches: sphere --n 2 --sub 14 (94080 triangles, 122 cones),\n"
@@ -42,8 +51,13 @@ const char* kFooter =
     "  tmq-gen icosa --n 4 --widths random --seed 7 --verbose > icosa.obj\n"
     "  tmq-gen cube | tmq-trace --alpha 15 - | tmq-quantize solve - | ...\n"
     "\n"
-    "Exit codes: 0 ok, 2 usage error, 3 output cannot be written, 7 internal\n"
-    "self-check failed (see formats/FORMATS.md).";
+    "--from-quads Q.obj maps a given pure quad mesh the same way (with --widths,\n"
+    "--zero-strips): tmq-gen --from-quads P-quads.obj --zero-strips 4 makes an\n"
+    "integer-grid map with zero-area triangles from tmq-embed's quad output.\n"
+    "\n"
+    "Exit codes: 0 ok, 2 usage error, 3 a file cannot be read or written, 4 a bad\n"
+    "--from-quads file (line named), 5 not a manifold, oriented quad mesh, 7\n"
+    "internal self-check failed (see formats/FORMATS.md).";
 
 }  // namespace
 
@@ -53,12 +67,16 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0;
+    int n = 0, sub = 0, zero_strips = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
-    app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature or sphere")
-        ->required();
+    std::string from_quads;
+    auto* family_opt = app.add_option("FAMILY", family,
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold or slit");
+    app.add_option("--from-quads", from_quads,
+                   "instead of a family: this pure quad mesh (OBJ `v`, `f a b c d`), e.g. tmq-embed's "
+                   "--quads-obj output")
+        ->excludes(family_opt);
     auto* size_opt = app.add_option("--size", size, "small (default), medium or large")
                          ->check(CLI::IsMember({"small", "medium", "large"}));
     app.add_option("--n", n, "the family's resolution (see below), instead of --size")
@@ -68,13 +86,20 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--widths", widths, "unit (integer-grid map, default) or random")
         ->check(CLI::IsMember({"unit", "random"}));
-    app.add_option("--seed", seed, "seed of the random widths (default 1)");
+    app.add_option("--seed", seed, "seed of the random widths and zero strips (default 1)");
+    app.add_option("--zero-strips", zero_strips,
+                   "give up to K strips width 0 (zero-area UV triangles; default 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
 
     tmq::GenerateOptions opt;
-    opt.family = tmq::parse_family(family);
+    if (family.empty() && from_quads.empty()) throw tmq::UsageError("give a FAMILY or --from-quads FILE");
+    opt.quads_file = from_quads;
+    if (!from_quads.empty() && (n > 0 || sub > 0 || !size.empty()))
+      throw tmq::UsageError("--from-quads takes no --n, --sub or --size");
+    if (from_quads.empty()) opt.family = tmq::parse_family(family);
     if (n > 0) {
       opt.params.n = n;
       opt.params.sub = 1;
@@ -84,6 +109,7 @@ int main(int argc, char** argv) {
     if (sub > 0) opt.params.sub = sub;
     opt.widths = widths == "random" ? tmq::WidthMode::random : tmq::WidthMode::unit;
     opt.seed = seed;
+    opt.zero_strips = zero_strips;
 
     const tmq::GenerateResult result = tmq::generate(opt);
     const std::string summary = tmq::describe_stats(result.stats);
