@@ -142,6 +142,14 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
   for (const Vec2& p : uv_in) extent = std::max({extent, std::fabs(p.u), std::fabs(p.v)});
   if (extent == 0)
     throw ParametrizationError("degenerate parametrization: every UV is (0, 0)", file);
+  // squares of coordinates (angles, areas) must stay normal doubles: the grid
+  // below and every predicate rely on it
+  if (extent > std::ldexp(1.0, 200) || extent < std::ldexp(1.0, -200))
+    throw ParametrizationError("the UV coordinates reach " + format_double(extent) +
+                                   " in absolute value: outside the range tmq computes in exactly (2^-200 to 2^200, "
+                                   "about 6e-61 to 1.6e60); scale the parametrization (tmq quantizes its unit grid, "
+                                   "so an integer-grid map must keep its scale)",
+                               file);
   R.uv_extent = extent;
   int ex;
   const double mant = std::frexp(extent, &ex);  // extent = mant * 2^ex, mant in [0.5, 1)
@@ -978,7 +986,8 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
     if (folded.size() > 20) s += ", ...";
     if (2 * folded.size() > static_cast<size_t>(nf))
       s += "; most faces are folded: the UV map seems mirrored (negate one UV coordinate)";
-    s += "; fix the parametrization (e.g. tmq-param), or pass --allow-folds to only report them";
+    s += "; repair them with tmq-repair (removes folds locally, keeping cones, transitions and seams) or "
+         "re-parametrize with tmq-param (tmq-metrics input --allow-folds only reports them)";
     defect(ExitCode::parametrization, s);
   }
   if (folded.empty() && collapsed.empty() && R.poincare_hopf_sum != R.poincare_hopf_expected)

@@ -133,3 +133,27 @@ setup() {
   run_tool 4 tmq-embed "$tmpdir/big-q.tmesh" "$tmpdir/icosa.obj"
   [[ "$stderr" == *"big-q.tmesh:"*": quantization q 9223372036854775807 is larger than 2^40"* ]] || fail "message: $stderr"
 }
+
+@test "robust: UVs at an extreme scale are refused with the range, not an internal error or -nan" {
+  require_tool tmq-trace
+  require_tool tmq-gen
+  tmq-gen cube -o "$tmpdir/cube.obj"
+  local s
+  for s in 1e-320 1e-200 1e200 1e300 1e307; do
+    awk -v s=$s '$1 == "vt" {printf "vt %.17g %.17g\n", $2 * s, $3 * s; next} {print}' "$tmpdir/cube.obj" >"$tmpdir/s.obj"
+    run_tool 6 tmq-trace --alpha 15 "$tmpdir/s.obj" -o "$tmpdir/s.tmesh"
+    [[ "$stderr" == *"s.obj: the UV coordinates reach "*"outside the range tmq computes in exactly"* ]] || fail "scale $s: $stderr"
+    run_tool 6 tmq-metrics input "$tmpdir/s.obj"
+  done
+  [[ ! -e "$tmpdir/s.tmesh" ]]
+  # a moderate scale is fine
+  awk '$1 == "vt" {printf "vt %.17g %.17g\n", $2 * 1e-50, $3 * 1e-50; next} {print}' "$tmpdir/cube.obj" >"$tmpdir/s.obj"
+  run_tool 0 tmq-metrics input "$tmpdir/s.obj"
+}
+
+@test "robust: tmq-trace's fold refusal names tmq-repair" {
+  require_tool tmq-trace
+  run_tool 6 tmq-trace --alpha 15 "$REPO/tests/fixtures/mesh/folded-uv.obj"
+  [[ "$stderr" == *"repair them with tmq-repair"* ]] || fail "message: $stderr"
+  [[ "$stderr" != *"pass --allow-folds"* ]] || fail "message: $stderr"
+}

@@ -59,7 +59,9 @@ TEST(Repair, FoldAtARegularVertexIsRemovedLocally) {
     for (int k = 0; k < 3; ++k) {
       const tmq::Vec3 p = m.positions[m.faces[f][k]];
       const double dx = std::abs(p.x * n - 4), dy = std::abs(p.y * n - 4);
-      if (std::max(dx, dy) > r.regions[0].rings + 1) EXPECT_EQ(r.uvs[3 * f + k], m.uvs[3 * f + k]);
+      if (std::max(dx, dy) > r.regions[0].rings + 1) {
+        EXPECT_EQ(r.uvs[3 * f + k], m.uvs[3 * f + k]);
+      }
     }
   EXPECT_LT(r.regions[0].angle_distortion_after, r.regions[0].angle_distortion_before);
   EXPECT_GT(r.regions[0].max_uv_change, 0.5);  // the vertex came back from 1.5 units away
