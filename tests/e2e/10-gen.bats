@@ -169,6 +169,21 @@ EOF
 @test "sphere random" {
   check_gen sphere random '{"3": 80, "5": 12, "6": 30}' '{}' 0 0
 }
+@test "cones unit: torus of 3 blocks, one rotated edge each (3:6 5:6)" {
+  check_gen cones unit '{"3": 6, "5": 6}' '{}' 1 0
+}
+@test "cones random" {
+  check_gen cones random '{"3": 6, "5": 6}' '{}' 1 0
+}
+@test "cones --n 21: 20580 triangles, 840 cones, exactly seamless" {
+  require_tool tmq-metrics
+  run_tool 0 tmq-gen cones --n 21 --widths random -o "$tmpdir/c.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/c.obj"
+  echo "$output" >"$tmpdir/c.json"
+  run_tool 0 python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); ok = r["usable"] and r["seam_residual_before"] == 0 and r["cones_by_valence"] == {"3": 420, "5": 420}; sys.exit(0 if ok else 1)' "$tmpdir/c.json"
+  run grep -c '^f ' "$tmpdir/c.obj"
+  [[ "$output" == 20580 ]] || fail "faces: $output"
+}
 
 @test "feature: the cube's 12 edges are marked by l lines (12 n segments)" {
   run_tool 0 tmq-gen feature --n 5 -o "$tmpdir/f.obj"
@@ -255,7 +270,7 @@ EOF
 @test "tmq-metrics input accepts the medium model of every family (random widths)" {
   require_tool tmq-metrics
   local f
-  for f in cube torus icosa genus2 box disk feature sphere; do
+  for f in cube torus icosa genus2 box disk feature sphere cones; do
     run_tool 0 tmq-gen "$f" --size medium --widths random --seed 9 -o "$tmpdir/$f.obj"
     run_tool 0 tmq-metrics input --json "$tmpdir/$f.obj"
     [[ "$output" == *'"usable": true'* ]] || fail "$f medium: $output"

@@ -160,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(
     All, GenMap,
     ::testing::Combine(::testing::Values(Family::cube, Family::torus, Family::icosa,
                                          Family::genus2, Family::box, Family::disk,
-                                         Family::feature, Family::sphere),
+                                         Family::feature, Family::sphere, Family::cones),
                        ::testing::Values(WidthMode::unit, WidthMode::random)),
     [](const ::testing::TestParamInfo<GenMap::ParamType>& info) {
       return std::string(family_name(std::get<0>(info.param))) +

@@ -178,7 +178,8 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_tuple(Family::feature, 3, 2),
                       std::make_tuple(Family::sphere, 1, 1), std::make_tuple(Family::sphere, 2, 1),
                       std::make_tuple(Family::sphere, 5, 1),
-                      std::make_tuple(Family::sphere, 3, 2)),
+                      std::make_tuple(Family::sphere, 3, 2), std::make_tuple(Family::cones, 1, 1),
+                      std::make_tuple(Family::cones, 4, 1), std::make_tuple(Family::cones, 3, 2)),
     [](const ::testing::TestParamInfo<GenFamily::ParamType>& info) {
       return std::string(family_name(std::get<0>(info.param))) + "_n" +
              std::to_string(std::get<1>(info.param)) + "_sub" +

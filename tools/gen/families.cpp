@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "formats/errors.h"
+#include "tools/gen/cone_scatter.h"
 
 namespace tmq {
 
@@ -146,7 +147,7 @@ void mark_all_edges_as_features(QuadMesh& m) {
 const std::vector<Family>& all_families() {
   static const std::vector<Family> f = {Family::cube,  Family::torus, Family::icosa,
                                         Family::genus2, Family::box,  Family::disk,
-                                        Family::feature, Family::sphere};
+                                        Family::feature, Family::sphere, Family::cones};
   return f;
 }
 
@@ -160,6 +161,7 @@ const char* family_name(Family f) {
     case Family::disk: return "disk";
     case Family::feature: return "feature";
     case Family::sphere: return "sphere";
+    case Family::cones: return "cones";
   }
   return "?";
 }
@@ -194,6 +196,7 @@ FamilyParams size_params(Family family, Size size) {
     case Family::disk: return {pick(8, 41, 183), 1};      // 6 n^2: 384, 10086, 200934
     case Family::sphere:                                  // 120 f^2 sub^2
       return {pick(2, 5, 10), pick(1, 2, 4)};             // 480, 12000, 192000
+    case Family::cones: return {pick(3, 14, 62), 1};      // 98 n max(1,n/2): 294, 9604, 188356
   }
   return {};
 }
@@ -209,6 +212,8 @@ long long predicted_triangles(Family family, const FamilyParams& p) {
     case Family::genus2: return 100 * n * n * s2;
     case Family::box: return 10 * n * n * s2;
     case Family::disk: return 6 * n * n * s2;
+    case Family::cones:
+      return 2LL * kConeScatterBlock * kConeScatterBlock * n * cone_scatter_tube(p.n) * s2;
   }
   return 0;
 }
@@ -240,6 +245,7 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
     case Family::disk: m = subdivide_quads(l_disk(), p.n); break;
     case Family::icosa: return split_sphere(1, p.n * p.sub);
     case Family::sphere: return split_sphere(p.n, p.sub);
+    case Family::cones: m = cone_scatter_torus(p.n); break;
   }
   return subdivide_quads(m, p.sub);
 }
@@ -258,13 +264,18 @@ ExpectedCones expected_cones(Family family, const FamilyParams& p) {
       if (p.n == 1) return {{{3, 20}, {5, 12}}, {}};
       return {{{3, 20 * f2}, {5, 12}, {6, 10 * f2 - 10}}, {}};
     }
+    case Family::cones: {
+      const int pairs = 2 * p.n * cone_scatter_tube(p.n);
+      return {{{3, pairs}, {5, pairs}}, {}};
+    }
   }
   return {};
 }
 
 int family_euler_characteristic(Family family) {
   switch (family) {
-    case Family::torus: return 0;
+    case Family::torus:
+    case Family::cones: return 0;
     case Family::genus2: return -2;
     case Family::box:
     case Family::disk: return 1;

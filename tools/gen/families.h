@@ -10,10 +10,12 @@
 //   disk     cells per block of an L of 3       boundary 1:5, 3:1
 //   feature  cube, its 12 edges marked          interior 3:8; features 12n edges
 //   sphere   geodesic frequency f               interior 3:20f^2, 5:12, 6:10f^2-10
+//   cones    7x7-quad blocks around a torus     interior 3:2b, 5:2b (b = n max(1,n/2) blocks)
 //
 // icosa is the Catmull-Clark split of an icosahedron (sphere with f = 1);
 // sphere splits a geodesic sphere (icosahedron, each triangle into f^2) the
-// same way, giving many cones (30 f^2 + 2). genus2 is the surface of a 3 x 5
+// same way, giving many cones (30 f^2 + 2); cones scatters 3-5 cone pairs over a
+// torus grid, one per block (tools/gen/cone_scatter.h), for benches at scale. genus2 is the surface of a 3 x 5
 // block of unit cubes with two cubes removed (two holes). Every family can in
 // addition split each quad sub x sub (spheres are re-projected).
 #pragma once
@@ -25,7 +27,7 @@
 
 namespace tmq {
 
-enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere };
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, cones };
 
 // All families in a stable order, and their names.
 const std::vector<Family>& all_families();

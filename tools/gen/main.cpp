@@ -31,10 +31,13 @@ const char* kFooter =
     "  feature  cube with its 12 sharp edges as feature lines (`l`); 3:8\n"
     "  sphere   Catmull-Clark split of a geodesic sphere of frequency n;\n"
     "           3:20n^2 5:12 6:10n^2-10 (30n^2+2 cones)\n"
+    "  cones    torus of n x max(1,n/2) blocks of 7x7 quads, one rotated edge\n"
+    "           per block: 3:2b 5:2b (b blocks, 4b cones)\n"
     "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
     "Sizes: small ~100-1000 triangles (tests), medium ~10k, large ~200k (benches).\n"
     "Many cones for benches: sphere --n 2 --sub 14 (94080 triangles, 122 cones),\n"
-    "sphere --n 5 --sub 2 (12000 triangles, 752 cones), sphere --n 11 (14520, 3632).\n"
+    "sphere --n 5 --sub 2 (12000 triangles, 752 cones), sphere --n 11 (14520, 3632),\n"
+    "cones --n 21 (20580 triangles, 840 cones), cones --n 44 (94864, 3872).\n"
     "\n"
     "Examples:\n"
     "  tmq-gen cube --size small -o cube.obj\n"
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     bool verbose = false;
     app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature or sphere")
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere or cones")
         ->required();
     auto* size_opt = app.add_option("--size", size, "small (default), medium or large")
                          ->check(CLI::IsMember({"small", "medium", "large"}));
