@@ -15,7 +15,7 @@ CXX    ?= g++
 OPT    ?= -O2
 CXXFLAGS ?= $(OPT) -g0
 override CXXFLAGS += -std=c++20 -Wall -Wextra -I. -I/usr/include/eigen3 -MMD -MP
-LDLIBS_ALL := -llpsolve55 -lcolamd -ldl -lpng -lgmp -lmpfr -lpthread
+LDLIBS_ALL := -lCbcSolver -lCbc -lCgl -lOsiClp -lOsi -lClp -lCoinUtils -llpsolve55 -lcolamd -ldl -lpng -lgmp -lmpfr -lpthread
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 
 TOOLS       := $(sort $(notdir $(patsubst %/,%,$(dir $(wildcard tools/*/main.cpp)))))

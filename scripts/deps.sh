@@ -3,7 +3,7 @@
 set -euo pipefail
 pkgs=(g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev liblpsolve55-dev lp-solve
       libcli11-dev libgtest-dev bats bats-support bats-assert libpng-dev python3
-      gnuplot-nox coinor-cbc hyperfine time libcgal-demo)
+      gnuplot-nox coinor-cbc coinor-libcbc-dev hyperfine time libcgal-demo)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

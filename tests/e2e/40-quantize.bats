@@ -145,19 +145,27 @@ stat_of() {
   cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
 }
 
-@test "quantize solve --solver cbc: the same T-mesh as lp_solve, nothing on stdout but the T-mesh" {
-  command -v cbc >/dev/null || skip "cbc not installed (Debian coinor-cbc)"
-  local f
+@test "quantize solve: CBC library (default), lp_solve and the CBC program give the same T-mesh, nothing on stdout but it" {
+  local f s
   for f in "$FIX"/*.tmesh; do
-    run_tool 0 tmq-quantize solve "$f" --solver cbc --stats
+    run_tool 0 tmq-quantize solve "$f" --stats
     [[ "${lines[0]}" == "tmesh 1" && "${lines[-1]}" == "end" ]] || fail "stdout is not just a T-mesh for $f"
-    [[ "$(stat_of solver)" == cbc && "$(stat_of status)" == optimal ]]
+    [[ "$(stat_of solver)" == cbc && "$(stat_of status)" == optimal ]] || fail "$f: $stderr"
     echo "$output" >"$tmpdir/cbc.tmesh"
-    run_tool 0 tmq-quantize solve "$f" -o "$tmpdir/lps.tmesh"
-    cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
+    for s in lp_solve cbc-program; do
+      [[ $s == cbc-program ]] && ! command -v cbc >/dev/null && continue
+      run_tool 0 tmq-quantize solve "$f" --solver $s -o "$tmpdir/$s.tmesh"
+      cmp "$tmpdir/cbc.tmesh" "$tmpdir/$s.tmesh" || fail "$f: --solver $s differs from the default"
+    done
   done
-  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver cbc --lp "$FIX/../../../README.md"
+  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver cbc-program --lp "$FIX/../../../README.md"
   run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver glpk
+}
+
+@test "quantize solve: the same T-mesh twice gives the same bytes (CBC library, one thread)" {
+  run_tool 0 tmq-quantize solve "$FIX/cube-like.tmesh" -o "$tmpdir/a.tmesh"
+  run_tool 0 tmq-quantize solve "$FIX/cube-like.tmesh" -o "$tmpdir/b.tmesh"
+  cmp "$tmpdir/a.tmesh" "$tmpdir/b.tmesh"
 }
 
 @test "quantize solve --lp: parse error of a hand-edited LP -> 4 with the line" {
@@ -202,14 +210,22 @@ hard_lp() {
   hard_lp 1
   run lp_solve -S1 -parse_only "$tmpdir/hard.lp"
   [[ "$status" -eq 0 ]] || fail "test LP does not parse: $output"
-  run_tool 9 tmq-quantize solve "$FIX/single-patch.tmesh" --lp "$tmpdir/hard.lp" --time-limit 0.5 -o "$tmpdir/sub.tmesh"
-  [[ "$stderr" == *"time limit (0.5 s) reached"* ]] || fail "$stderr"
-  [[ "$stderr" == *"are no variable of this T-mesh"* ]] || fail "$stderr"
-  [[ -s "$tmpdir/sub.tmesh" ]]
-  hard_lp 0
-  run_tool 12 tmq-quantize solve "$FIX/single-patch.tmesh" --lp "$tmpdir/hard.lp" --time-limit 0.5 -o "$tmpdir/none.tmesh"
-  [[ "$stderr" == *"no feasible solution was found within the time limit"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/none.tmesh" ]]
+  local s
+  for s in cbc lp_solve; do
+    hard_lp 1
+    run_tool 9 tmq-quantize solve "$FIX/single-patch.tmesh" --solver $s --lp "$tmpdir/hard.lp" --time-limit 0.5 \
+      -o "$tmpdir/sub.tmesh"
+    [[ "$stderr" == *"time limit (0.5 s) reached"*"bound "*", gap "*"%"* ]] || fail "$s: $stderr"
+    [[ "$stderr" == *"are no variable of this T-mesh"* ]] || fail "$stderr"
+    [[ -s "$tmpdir/sub.tmesh" ]]
+    hard_lp 0
+    # (CBC may also prove 2 sum(x) = 41 infeasible at once: 10)
+    run --separate-stderr tmq-quantize solve "$FIX/single-patch.tmesh" --solver $s --lp "$tmpdir/hard.lp" \
+      --time-limit 0.5 -o "$tmpdir/none.tmesh"
+    [[ $status -eq 12 && "$stderr" == *"no feasible solution was found within the time limit"* ]] ||
+      [[ $s == cbc && $status -eq 10 ]] || fail "$s: exit $status: $stderr"
+    [[ ! -e "$tmpdir/none.tmesh" ]]
+  done
 }
 
 @test "quantize apply: solver outcomes and bad solutions" {

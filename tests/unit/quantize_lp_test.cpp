@@ -221,14 +221,14 @@ TEST(QuantizeSolution, VariableValuesAreCheckedWithLines) {
 
 bool have_cbc() { return std::system("command -v cbc >/dev/null 2>&1") == 0; }
 
-TEST(QuantizeCbc, SameQuantizationAsLpSolve) {
-  if (!have_cbc()) GTEST_SKIP() << "cbc not installed (Debian coinor-cbc)";
+void same_quantization_as_lp_solve(Solver solver) {
   for (double alpha : {15.0, 35.0}) {
     for (const TMesh& t0 : {test::two_cones(alpha).t, test::tjunction(alpha).t, test::feature_pair(alpha).t,
                             test::cube_like(alpha)}) {
       TMesh a = t0, b = t0;
       QuantizeOptions lp, cbc;
-      cbc.solver = Solver::cbc;
+      lp.solver = Solver::lp_solve;
+      cbc.solver = solver;
       QuantizeRun ra = run_quantize(a, "x", lp), rb = run_quantize(b, "x", cbc);
       ASSERT_EQ(rb.result.status, SolveStatus::optimal) << rb.result.lp_status_text;
       ASSERT_TRUE(rb.applied);
@@ -240,6 +240,13 @@ TEST(QuantizeCbc, SameQuantizationAsLpSolve) {
       EXPECT_EQ(ra.report.ok(), rb.report.ok()) << "alpha " << alpha;
     }
   }
+}
+
+TEST(QuantizeCbc, LibrarySameQuantizationAsLpSolve) { same_quantization_as_lp_solve(Solver::cbc); }
+
+TEST(QuantizeCbc, ProgramSameQuantizationAsLpSolve) {
+  if (!have_cbc()) GTEST_SKIP() << "cbc not installed (Debian coinor-cbc)";
+  same_quantization_as_lp_solve(Solver::cbc_program);
 }
 
 TEST(QuantizeCbc, InfeasibleAndMissingProgram) {
@@ -256,10 +263,10 @@ TEST(QuantizeCbc, InfeasibleAndMissingProgram) {
   EXPECT_EQ(r.values, std::vector<double>{1});
 }
 
-TEST(QuantizeCbc, EditedLpIsForLpSolveOnly) {
+TEST(QuantizeCbc, EditedLpIsNotForTheProgram) {
   TMesh t = test::single_patch();
   QuantizeOptions o;
-  o.solver = Solver::cbc;
+  o.solver = Solver::cbc_program;
   const std::string lp = "min: ;\n";
   EXPECT_THROW(run_quantize(t, "x", o, &lp, "e.lp"), UsageError);
 }

@@ -6,9 +6,12 @@
 // the line number.
 #pragma once
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "tools/quantize/linear_program.h"
 
 namespace tmq {
 
@@ -22,8 +25,20 @@ enum class SolveStatus : char {
 };
 const char* to_string(SolveStatus s);
 
+// A solver's state during a long solve, for progress lines.
+struct SolveProgress {
+  double seconds = 0;   // since the solve started
+  long nodes = 0;       // branch-and-bound nodes so far
+  double incumbent = std::numeric_limits<double>::quiet_NaN();  // best solution's objective (NaN: none yet)
+  double bound = std::numeric_limits<double>::quiet_NaN();      // best bound known (NaN: not known)
+};
+
 struct SolveOptions {
   double time_limit = 0;  // seconds (fractions allowed); <= 0: no limit
+  // Called from inside the solve, at most every `progress_every` seconds and
+  // only after `progress_after` seconds (quick solves say nothing).
+  std::function<void(const SolveProgress&)> progress;
+  double progress_after = 3, progress_every = 2;
   // A point to test the rows against when the model is infeasible (e.g. the
   // all-positive baseline): the rows and bounds it violates are reported in
   // SolveResult::probe_violations. Columns not named here count as 0.
@@ -36,6 +51,10 @@ struct SolveResult {
   int lp_status = 0;            // lp_solve's solve() return code
   std::string lp_status_text;   // lp_solve's text for it
   double objective = 0;         // for optimal / suboptimal
+  // suboptimal: the best bound the solver proved (CBC: its best possible
+  // objective; lp_solve: the root LP relaxation); NaN when not known.
+  double bound = std::numeric_limits<double>::quiet_NaN();
+  long nodes = 0;               // branch-and-bound nodes (when the solver says)
   std::vector<std::string> names;  // every column, in lp_solve's order
   std::vector<double> values;      // their values (optimal / suboptimal only)
   int n_rows = 0;
@@ -48,5 +67,15 @@ struct SolveResult {
 // Error(internal) if lp_solve runs out of memory. Solver outcomes are not
 // exceptions: they are in SolveResult::status.
 SolveResult solve_lp_text(const std::string& text, const std::string& file_name, const SolveOptions& options);
+
+// Reads `text` with lp_solve's LP parser (the same read_lp as solve_lp_text)
+// into plain arrays, for another solver. Throws ParseError as solve_lp_text,
+// and UsageError for what only lp_solve can solve (range rows R1: a <= ... <=
+// b, semi-continuous or SOS variables), naming the first such row/column.
+LinearProgram read_lp_program(const std::string& text, const std::string& file_name);
+
+// The relative gap |incumbent - bound| / max(1, |incumbent|); NaN when the
+// bound is not known.
+double relative_gap(double incumbent, double bound);
 
 }  // namespace tmq

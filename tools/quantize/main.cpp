@@ -2,6 +2,8 @@
 // emit it as an LP file, solve it with lp_solve, or apply a solution.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -36,8 +38,8 @@ const char* kFooter =
     "Subcommands:\n"
     "  emit  IN.tmesh [-o OUT.lp] [--mps OUT.mps]   write the ILP (LP text; MPS for CBC, GLPK, ...)\n"
     "  solve IN.tmesh [-o OUT.tmesh] [--mesh MESH.obj] [--lp EDITED.lp] [--time-limit S]\n"
-    "        [--solver lp_solve|cbc] [--write-lp SOLVED.lp]\n"
-    "                                               solve with the lp_solve library and write the\n"
+    "        [--solver cbc|lp_solve|cbc-program] [--write-lp SOLVED.lp]\n"
+    "                                               solve (CBC library by default) and write the\n"
     "                                               quantized T-mesh (q on every arc); then build\n"
     "                                               the solution's layout and, while a separatrix\n"
     "                                               deviates more than alpha (with --mesh: or has no\n"
@@ -144,20 +146,22 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 45.0));
     emit->add_flag("--stats", stats, "print sizes and timings on stderr");
 
-    auto* solve = app.add_subcommand("solve", "solve the ILP with lp_solve and write the quantized T-mesh");
+    auto* solve = app.add_subcommand("solve", "solve the ILP (CBC library by default) and write the quantized T-mesh");
     solve->add_option("IN", input, "T-mesh file (.tmesh), - for stdin")->required();
     solve->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
     solve->add_option("--alpha", alpha, "angle bound in degrees, at least the T-mesh's (default: the T-mesh's)")
         ->check(CLI::Range(0.0, 45.0));
     solve->add_option("--time-limit", time_limit,
-                      "seconds (fractions allowed); on time-out the best solution is written (exit 9)")
+                      "seconds (fractions allowed, wall clock); on time-out the best solution is written with its gap "
+                      "(exit 9); solves over 3 s print progress on stderr")
         ->check(CLI::PositiveNumber);
     solve->add_option("--lp", lp_in, "solve this (hand-edited) LP file instead of the emitted one");
-    std::string solver = "lp_solve";
+    std::string solver = "cbc";
     solve->add_option("--solver", solver,
-                      "lp_solve (library, default) or cbc (runs the CBC program on the MPS export; "
-                      "much faster on large T-meshes)")
-        ->check(CLI::IsMember({"lp_solve", "cbc"}));
+                      "cbc (the CBC library in-process, default), lp_solve (the lp_solve library; slow on "
+                      "large T-meshes) or cbc-program (runs the cbc program on the MPS export); all solve the "
+                      "same LP text")
+        ->check(CLI::IsMember({"cbc", "lp_solve", "cbc-program"}));
     solve->add_option("--write-lp", lp_out, "also write the solved LP text (with its separation rows) to this file");
     std::string mesh_path;
     solve->add_option("--mesh", mesh_path,
@@ -262,7 +266,21 @@ int main(int argc, char** argv) {
     tmq::QuantizeOptions qo;
     qo.ilp = ilp;
     qo.solve.time_limit = time_limit;
-    qo.solver = solver == "cbc" ? tmq::Solver::cbc : tmq::Solver::lp_solve;
+    qo.solver = solver == "lp_solve" ? tmq::Solver::lp_solve
+                : solver == "cbc-program" ? tmq::Solver::cbc_program
+                                          : tmq::Solver::cbc;
+    qo.solve.progress = [](const tmq::SolveProgress& p) {
+      char buf[200];
+      auto num = [](double x) { return std::isnan(x) ? std::string("none") : tmq::format_double(x); };
+      std::snprintf(buf, sizeof buf, "%.1f s, %ld nodes", p.seconds, p.nodes);
+      std::string line = std::string("solving: ") + buf + ", incumbent " + num(p.incumbent) + ", bound " + num(p.bound);
+      const double gap = tmq::relative_gap(p.incumbent, p.bound);
+      if (!std::isnan(gap)) {
+        std::snprintf(buf, sizeof buf, ", gap %.2f%%", 100 * gap);
+        line += buf;
+      }
+      std::cerr << kTool << ": " << line << std::endl;
+    };
     qo.max_rounds = max_rounds;
     std::optional<tmq::SeamlessMesh> mesh;
     if (!mesh_path.empty()) {

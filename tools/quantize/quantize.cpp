@@ -1,5 +1,7 @@
 #include "tools/quantize/quantize.h"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "formats/text_io.h"
@@ -7,6 +9,7 @@
 #include "tools/quantize/apply.h"
 #include "tools/quantize/baseline.h"
 #include "tools/quantize/cbc_driver.h"
+#include "tools/quantize/cbc_library.h"
 #include "tools/quantize/lp_writer.h"
 #include "tools/quantize/mps_writer.h"
 #include "tools/quantize/separation.h"
@@ -26,6 +29,15 @@ std::string name_list(const std::vector<std::string>& names, size_t limit) {
 
 }  // namespace
 
+const char* to_string(Solver s) {
+  switch (s) {
+    case Solver::cbc: return "cbc";
+    case Solver::lp_solve: return "lp_solve";
+    case Solver::cbc_program: return "cbc-program";
+  }
+  return "?";
+}
+
 ExitCode exit_code(SolveStatus s) {
   switch (s) {
     case SolveStatus::optimal: return ExitCode::ok;
@@ -41,8 +53,8 @@ ExitCode exit_code(SolveStatus s) {
 QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
                          const std::string* edited_lp, const std::string& edited_name) {
   QuantizeRun run;
-  if (edited_lp && options.solver == Solver::cbc)
-    throw UsageError("--lp is solved with lp_solve only; for CBC convert it (lp_solve -S1 -parse_only FILE.lp "
+  if (edited_lp && options.solver == Solver::cbc_program)
+    throw UsageError("--lp is solved with the CBC library or lp_solve only; for the CBC program convert it (lp_solve -S1 -parse_only FILE.lp "
                      "-wfmps FILE.mps), run cbc FILE.mps solve solu FILE.sol and use tmq-quantize apply");
   auto t0 = Clock::now();
   run.model = build_ilp(t, options.ilp, source_name);
@@ -77,6 +89,12 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
   }
   auto solve_once = [&]() {
     if (options.solver == Solver::cbc) {
+      auto t = Clock::now();
+      const LinearProgram p = read_lp_program(run.lp_text, run.lp_name);
+      const double parse_ms = ms_since(t);
+      run.result = solve_with_cbc_library(p, so);
+      run.result.parse_ms = parse_ms;
+    } else if (options.solver == Solver::cbc_program) {
       std::ostringstream mps;
       write_mps_text(mps, run.model);
       std::vector<std::string> columns;
@@ -181,9 +199,18 @@ std::string describe_outcome(const QuantizeRun& run, double time_limit) {
   const std::string limit = time_limit > 0 ? format_double(time_limit) + " s" : "no limit";
   switch (r.status) {
     case SolveStatus::optimal: return "optimal";
-    case SolveStatus::suboptimal:
+    case SolveStatus::suboptimal: {
+      std::string gap = "gap not known";
+      const double g = relative_gap(r.objective, r.bound);
+      if (!std::isnan(g)) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3g%%", 100 * g);
+        gap = "bound " + format_double(r.bound) + ", gap " + buf;
+      }
       return "time limit (" + limit + ") reached: the best solution found so far (objective " +
-             format_double(r.objective) + ") is written but not proven optimal; allow more time with --time-limit";
+             format_double(r.objective) + ", " + gap +
+             ") is written but not proven optimal; allow more time with --time-limit";
+    }
     case SolveStatus::infeasible: {
       std::string s = "the ILP is infeasible (solver: " + r.lp_status_text + "). ";
       if (run.edited)

@@ -1,6 +1,6 @@
 // The `solve` pipeline of tmq-quantize as a library call: build the ILP,
 // write it as LP text (or take a hand-edited LP text), solve that text with
-// lp_solve, apply the values to every arc and check the result with the
+// the CBC library (default) or lp_solve, apply the values to every arc and check the result with the
 // independent checks of formats/quantization_check.h. Solver outcomes map to
 // the exit codes of formats/errors.h (see exit_code()).
 #pragma once
@@ -18,14 +18,17 @@
 namespace tmq {
 
 enum class Solver : char {
-  lp_solve,  // the lp_solve library on the LP text (default)
-  cbc,       // the CBC program on the MPS text (cbc_driver.h)
+  cbc,          // the CBC library in-process on the LP text as lp_solve's parser reads it (default; cbc_library.h)
+  lp_solve,     // the lp_solve library on the LP text
+  cbc_program,  // the CBC program on the MPS text of the model (cbc_driver.h)
 };
+// "cbc", "lp_solve", "cbc-program".
+const char* to_string(Solver s);
 
 struct QuantizeOptions {
   IlpOptions ilp;
   SolveOptions solve;
-  Solver solver = Solver::lp_solve;
+  Solver solver = Solver::cbc;
   std::string cbc_program = "cbc";
   // Separation rounds (tools/quantize/separation.h): after a solve, rows for the
   // separatrices deviating more than alpha are added and the ILP solved again,
@@ -66,8 +69,8 @@ struct QuantizeRun {
 // separation rounds run after an optimal solve; run.model and run.lp_text are
 // then the final model with its separation rows. AlgorithmError when they do
 // not converge within options.max_rounds. `edited_lp`: if non-null, the LP text to solve instead of the
-// emitted one, named `edited_name` in messages (lp_solve only: UsageError
-// with Solver::cbc). With Solver::cbc the MPS text of the same model is solved. Throws ParseError for an LP
+// emitted one, named `edited_name` in messages (UsageError with
+// Solver::cbc_program). With Solver::cbc_program the MPS text of the same model is solved. Throws ParseError for an LP
 // lp_solve cannot read and for values that are not a quantization (missing
 // variable, non-integral, negative).
 QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const QuantizeOptions& options,
