@@ -30,7 +30,7 @@ UNIT_OBJ    := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
 UNIT_BIN    := $(BUILD)/unit_tests
 ALL_LIBS     = -Wl,--start-group $(TOOL_LIBS) $(FORMATS_LIB) -Wl,--end-group
 
-.PHONY: all deps test unit e2e demo bench clean install help
+.PHONY: all deps test unit e2e demo bench bench-scale clean install help
 .DEFAULT_GOAL := all
 
 all: $(BINS)
@@ -41,6 +41,7 @@ help:
 	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
 	@echo "make demo       run the whole pipeline on the default model into out/demo/"
 	@echo "make bench      print timings and sizes of the pipeline's stages"
+	@echo "make bench-scale  tmq-quantize at BRAIN scale: ILP sizes, solvers side by side (scripts/bench_scale.sh)"
 	@echo "make install    install the tools and scripts/tmq-run into PREFIX/bin (PREFIX=$(PREFIX))"
 	@echo "make clean      remove build/, bin/ and out/"
 
@@ -95,6 +96,10 @@ demo: deps
 bench: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all
 	bash scripts/bench.sh
+
+bench-scale: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	bash scripts/bench_scale.sh
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin

@@ -75,15 +75,16 @@ embed_figures() {
 export -f embed_figures
 
 # The ILP of tmq-quantize on each T-mesh: its size (paper Section 5.2: #variables
-# ~ 1.3 x #traces) and the solve time measured inside the tool, with lp_solve
-# (library) and with CBC (--solver cbc, the same model as MPS), side by side.
+# ~ 1.3 x #traces) and the solve time measured inside the tool, with the CBC
+# library (default), lp_solve (library) and the CBC program (--solver
+# cbc-program, the same model as MPS), side by side.
 quantize_internal_times() {
   local f s
   for f in horse15.tmesh horse5.tmesh sphere3k-15.tmesh sphere15k-15.tmesh; do
     [[ -e $f ]] || continue
-    for s in lp_solve cbc; do
-      if [[ $s == cbc ]] && ! command -v cbc >/dev/null; then
-        echo "t_ILP $f cbc: cbc not installed (Debian coinor-cbc)"
+    for s in cbc lp_solve cbc-program; do
+      if [[ $s == cbc-program ]] && ! command -v cbc >/dev/null; then
+        echo "t_ILP $f cbc-program: cbc not installed (Debian coinor-cbc)"
         continue
       fi
       local mesh=()
@@ -119,12 +120,12 @@ STEPS=(
   "gen sphere 15k tr | tmq-gen           |               | measure 'tmq-gen sphere --n 11 (14520 tri, 3632 cones)' tmq-gen sphere --n 11 --widths random -o sphere15k.obj"
   "trace 3k a15      | tmq-trace         | sphere3k.obj  | tmq-trace --alpha 15 sphere3k.obj -o sphere3k-15.tmesh"
   "trace 15k a15     | tmq-trace         | sphere15k.obj | tmq-trace --alpha 15 sphere15k.obj -o sphere15k-15.tmesh"
-  "quantize horse a15 | tmq-quantize     | horse15.tmesh | measure 'tmq-quantize solve horse a15 (168 traces, lp_solve, no --mesh)' tmq-quantize solve horse15.tmesh -o horse15.nomesh.q.tmesh"
+  "quantize horse a15 | tmq-quantize     | horse15.tmesh | measure 'tmq-quantize solve horse a15 (168 traces, CBC library, no --mesh)' tmq-quantize solve horse15.tmesh -o horse15.nomesh.q.tmesh"
   "quantize horse a15 mesh | tmq-quantize | horse15.tmesh | measure 'tmq-quantize solve --mesh horse a15 (separation rounds with embedding)' tmq-quantize solve horse15.tmesh --mesh horse.obj -o horse15.q.tmesh"
-  "quantize horse a5 | tmq-quantize      | horse5.tmesh  | measure 'tmq-quantize solve --mesh horse a5 (lp_solve)' tmq-quantize solve horse5.tmesh --mesh horse.obj -o horse5.q.tmesh"
-  "quantize 3k lps   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve sphere3k a15 (3000 traces, lp_solve)' tmq-quantize solve sphere3k-15.tmesh -o sphere3k-15.q.tmesh"
-  "quantize 3k cbc   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere3k a15' tmq-quantize solve --solver cbc sphere3k-15.tmesh -o sphere3k-15.cbc.tmesh"
-  "quantize 15k cbc  | tmq-quantize      | sphere15k-15.tmesh | measure 'tmq-quantize solve --solver cbc sphere15k a15 (14520 traces)' tmq-quantize solve --solver cbc sphere15k-15.tmesh -o sphere15k-15.cbc.tmesh"
+  "quantize horse a5 | tmq-quantize      | horse5.tmesh  | measure 'tmq-quantize solve --mesh horse a5 (CBC library)' tmq-quantize solve horse5.tmesh --mesh horse.obj -o horse5.q.tmesh"
+  "quantize 3k lps   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve --solver lp_solve sphere3k a15 (3000 traces)' tmq-quantize solve --solver lp_solve sphere3k-15.tmesh -o sphere3k-15.q.tmesh"
+  "quantize 3k cbc   | tmq-quantize      | sphere3k-15.tmesh | measure 'tmq-quantize solve sphere3k a15 (CBC library)' tmq-quantize solve sphere3k-15.tmesh -o sphere3k-15.cbc.tmesh"
+  "quantize 15k cbc  | tmq-quantize      | sphere15k-15.tmesh | measure 'tmq-quantize solve sphere15k a15 (14520 traces, CBC library)' tmq-quantize solve sphere15k-15.tmesh -o sphere15k-15.cbc.tmesh"
   "t_ILP (in-tool)   | tmq-quantize      |               | quantize_internal_times"
   "embed 100k a15    | tmq-embed         | sphere100k-15.tmesh | tmq-quantize solve sphere100k-15.tmesh -o sphere100k-15.q.tmesh && measure 'tmq-embed sphere100k a15 (layout, curves, quads, split PLY)' tmq-embed sphere100k-15.q.tmesh sphere100k.obj --prefix sphere100k-15 && embed_figures sphere100k-15 sphere100k.obj"
   "embed horse a15   | tmq-embed         | horse15.q.tmesh | measure 'tmq-embed horse a15 (layout, curves, quads, split PLY)' tmq-embed horse15.q.tmesh horse.obj --prefix horse15 && embed_figures horse15 horse.obj"
