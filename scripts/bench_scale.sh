@@ -41,7 +41,8 @@ timed() {
   local log=$1
   shift
   /usr/bin/time -f '%e %M %x' -o time.txt "$@" 2>"$log" >/dev/null
-  awk '{ printf "%s %.1f %s\n", $1, $2 / 1024, $3 }' time.txt
+  # (the last line: GNU time puts "Command exited with non-zero status N" before it)
+  tail -1 time.txt | awk '{ printf "%s %.1f %s\n", $1, $2 / 1024, $3 }'
 }
 
 printf 'model\talpha\tsolver\tvariables\trows\tsolve_ms\trounds\tstatus\twall_s\tpeak_mb\tobjective\n' >scale.tsv
@@ -89,6 +90,13 @@ for n in $MODELS; do
         read -r w p x < <(timed solve.log tmq-quantize solve "$m-5.tmesh" --alpha "$a" --solver "$s" --stats \
           "${extra[@]}" -o "$m-$a.$s.tmesh")
         status=$(stat_of solve.log status)
+        if [[ $s == lp_solve ]] && ((x == 12)); then
+          status="none@${LPS_LIMIT}s"
+          ws+=("$w") peak=$p
+          rounds=- vars=$(stat_of solve.log variables) rows=$(stat_of solve.log rows) obj=-
+          sms+=("$(awk -v l="$LPS_LIMIT" 'BEGIN { print l * 1000 }')")
+          break
+        fi
         if ((x != 0 && x != 9)); then
           echo "bench-scale: tmq-quantize solve --solver $s failed (exit $x):"
           tail -3 solve.log

@@ -74,6 +74,43 @@ TEST(QuantizeSolver, ReadsTheLpTextAsLpSolveDoes) {
   EXPECT_EQ(e.code(), ExitCode::parse);
 }
 
+// The CBC library solves an unedited model straight from the IlpModel: that
+// program must be exactly what lp_solve's parser reads from its LP text.
+void expect_same_program(const LinearProgram& a, const LinearProgram& b) {
+  EXPECT_EQ(a.maximize, b.maximize);
+  EXPECT_EQ(a.col_names, b.col_names);
+  EXPECT_EQ(a.row_names, b.row_names);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.col_lower, b.col_lower);
+  EXPECT_EQ(a.col_upper, b.col_upper);
+  EXPECT_EQ(a.integer, b.integer);
+  EXPECT_EQ(a.col_start, b.col_start);
+  EXPECT_EQ(a.row_index, b.row_index);
+  EXPECT_EQ(a.value, b.value);
+  EXPECT_EQ(a.row_lower, b.row_lower);
+  EXPECT_EQ(a.row_upper, b.row_upper);
+}
+
+TEST(QuantizeSolver, ProgramOfTheModelIsWhatItsLpTextSays) {
+  for (double alpha : {15.0, 35.0}) {
+    for (const TMesh& t : {test::two_cones(alpha).t, test::tjunction(alpha).t, test::feature_pair(alpha).t,
+                           test::cube_like(alpha), test::single_patch()}) {
+      IlpModel m = build_ilp(t, {}, "x");
+      // a separation row as `solve` appends it, after the trace rows
+      IlpRow sep;
+      sep.kind = RowKind::separation;
+      sep.name = "S0_n0_n1";
+      sep.terms = {{0, 2}, {static_cast<int>(m.vars.size()) - 1, -1}};
+      sep.rhs = 1;
+      m.rows.insert(m.rows.begin(), sep);  // the model's order is not the text's
+      std::ostringstream lp;
+      write_lp_text(lp, m, t);
+      SCOPED_TRACE(lp.str());
+      expect_same_program(linear_program_of(m), read_lp_program(lp.str(), "x"));
+    }
+  }
+}
+
 TEST(QuantizeSolver, RangeRowsAreForLpSolveOnly) {
   EXPECT_THROW(read_lp_program("min: x;\nc1: 1 <= x + y <= 3;\n", "r.lp"), UsageError);
   EXPECT_THROW(read_lp_program("min: x;\nc1: x + y >= 1;\nx <= 5;\nsec x;\n", "s.lp"), UsageError);

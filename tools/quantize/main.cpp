@@ -282,6 +282,7 @@ int main(int argc, char** argv) {
       std::cerr << kTool << ": " << line << std::endl;
     };
     qo.max_rounds = max_rounds;
+    qo.lp_text = !lp_out.empty();
     std::optional<tmq::SeamlessMesh> mesh;
     if (!mesh_path.empty()) {
       if (mesh_path == "-" && input == "-") throw tmq::UsageError("IN and --mesh cannot both be stdin");

@@ -64,13 +64,19 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
     run.lp_name = edited_name;
     run.edited = true;
   } else {
+    run.lp_name = "(emitted LP of " + (source_name.empty() ? std::string("-") : source_name) + ")";
+  }
+  // The LP text of the model, unless nobody needs it.
+  const bool need_text = options.lp_text || options.solver != Solver::cbc;
+  auto write_text = [&]() {
+    if (run.edited || !need_text) return;
     auto t1 = Clock::now();
     std::ostringstream lp;
     write_lp_text(lp, run.model, t);
     run.lp_text = lp.str();
-    run.lp_name = "(emitted LP of " + (source_name.empty() ? std::string("-") : source_name) + ")";
-    run.write_ms = ms_since(t1);
-  }
+    run.write_ms += ms_since(t1);
+  };
+  write_text();
   SolveOptions so = options.solve;
   if (!so.probe) {
     // For infeasibility reports: the rows the all-positive baseline violates.
@@ -90,7 +96,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
   auto solve_once = [&]() {
     if (options.solver == Solver::cbc) {
       auto t = Clock::now();
-      const LinearProgram p = read_lp_program(run.lp_text, run.lp_name);
+      const LinearProgram p = run.edited ? read_lp_program(run.lp_text, run.lp_name) : linear_program_of(run.model);
       const double parse_ms = ms_since(t);
       run.result = solve_with_cbc_library(p, so);
       run.result.parse_ms = parse_ms;
@@ -152,11 +158,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
     ++run.rounds;
     run.separation_rows += static_cast<long>(c.rows.size());
     for (IlpRow& r : c.rows) run.model.rows.push_back(std::move(r));
-    auto t3 = Clock::now();
-    std::ostringstream lp;
-    write_lp_text(lp, run.model, t);
-    run.lp_text = lp.str();
-    run.write_ms += ms_since(t3);
+    write_text();
     if (!solve_once()) return run;
   }
   return run;

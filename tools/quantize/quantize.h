@@ -30,6 +30,9 @@ struct QuantizeOptions {
   SolveOptions solve;
   Solver solver = Solver::cbc;
   std::string cbc_program = "cbc";
+  // Make QuantizeRun::lp_text also when the solver does not need it (the CBC
+  // library solves an unedited model straight from it: linear_program_of).
+  bool lp_text = true;
   // Separation rounds (tools/quantize/separation.h): after a solve, rows for the
   // separatrices deviating more than alpha are added and the ILP solved again,
   // at most max_rounds times (0: the layout is not checked at all). Not for a
@@ -43,7 +46,7 @@ struct QuantizeOptions {
 
 struct QuantizeRun {
   IlpModel model;
-  std::string lp_text;        // what was solved
+  std::string lp_text;        // what was solved (empty when not needed: QuantizeOptions::lp_text)
   std::string lp_name;        // its name in messages ("(emitted)" or the file)
   bool edited = false;        // lp_text came from the caller (hand-edited LP)
   SolveResult result;
