@@ -5,16 +5,19 @@
 #include <sstream>
 
 #include "formats/errors.h"
+#include "tools/quantize/cbc_library.h"
 #include "tools/quantize/lp_solve_driver.h"
 
 namespace tmq {
 
 namespace {
 
+// With the CBC library (as `solve`): lp_solve took 82 s on the two programs of
+// tmq-gen cones --n 44 (12.9k variables).
 std::map<std::string, double> solve_aux(const std::string& lp, const char* what) {
-  SolveResult r = solve_lp_text(lp, what, SolveOptions{});
+  SolveResult r = solve_with_cbc_library(read_lp_program(lp, what), SolveOptions{});
   if (r.status != SolveStatus::optimal)
-    throw AlgorithmError(std::string(what) + ": lp_solve: " + r.lp_status_text + " (a broken T-mesh?)");
+    throw AlgorithmError(std::string(what) + ": CBC: " + r.lp_status_text + " (a broken T-mesh?)");
   std::map<std::string, double> by_name;
   for (size_t i = 0; i < r.names.size(); ++i) by_name[r.names[i]] = r.values[i];
   return by_name;

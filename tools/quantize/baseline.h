@@ -24,9 +24,9 @@ namespace tmq {
 // T-junctions). Otherwise: (1) the classes that may be positive, from the LP
 // max sum(t) s.t. consistency, t_v <= q_v, t_v <= 1 (every class that can be
 // positive gets t_v = 1 at the optimum); (2) the optimum of min sum(q) s.t.
-// consistency, q_v >= 1 on those classes, q_v = 0 on the others (lp_solve).
+// consistency, q_v >= 1 on those classes, q_v = 0 on the others (CBC library).
 // `forced_zero` (if given) receives the classes consistency forces to 0.
-// Throws AlgorithmError if lp_solve fails on these auxiliary programs.
+// Throws AlgorithmError if CBC fails on these auxiliary programs.
 std::vector<long> baseline_quantization(const IlpModel& m, std::vector<int>* forced_zero = nullptr);
 
 }  // namespace tmq
