@@ -124,6 +124,10 @@ TEST(QuantizeSolver, CbcStatuses) {
   EXPECT_EQ(inf.probe_violations, std::vector<std::string>{"c1"});
   const SolveResult unb = solve_with_cbc_library(read_lp_program("max: x;\nc1: x >= 2;\nint x;\n", "u"), {});
   EXPECT_EQ(unb.status, SolveStatus::unbounded);
+  // a (hand-edited) model without columns
+  const SolveResult empty = solve_with_cbc_library(read_lp_program("min: ;\n", "e"), {});
+  EXPECT_EQ(empty.status, SolveStatus::optimal);
+  EXPECT_TRUE(empty.values.empty());
 }
 
 TEST(QuantizeSolver, CbcIsDeterministicAndAgreesWithLpSolveOnTMeshes) {

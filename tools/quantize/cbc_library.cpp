@@ -131,6 +131,14 @@ SolveResult solve_with_cbc_library(const LinearProgram& lp, const SolveOptions& 
   const int ncols = lp.num_cols(), nrows = lp.num_rows();
   r.n_rows = nrows;
   r.names = lp.col_names;
+  if (ncols == 0) {
+    // CBC cannot take a model without columns (status -1): every row is 0.
+    bool feasible = true;
+    for (int i = 0; i < nrows; ++i) feasible = feasible && lp.row_lower[i] <= 0 && 0 <= lp.row_upper[i];
+    r.status = feasible ? SolveStatus::optimal : SolveStatus::infeasible;
+    r.lp_status_text = feasible ? "optimal (no columns)" : "infeasible (a row without columns)";
+    return r;
+  }
   // CBC takes DBL_MAX as infinity.
   auto fin = [](const std::vector<double>& v) {
     std::vector<double> out(v);
