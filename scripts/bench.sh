@@ -54,7 +54,7 @@ trace_internal_times() {
     [[ -e $f ]] || continue
     for a in 15 5; do
       for _ in 1 2 3 4 5; do
-        tmq-trace --alpha "$a" --stats "$f" -o /dev/null 2>&1 |
+        tmq-trace --alpha "$a" --stats "$f" -o discard.out 2>&1 |
           awk '/time trace/ { gsub(",", ""); print $4 + $7 }'
       done | sort -g | awk -v f="$f" -v a="$a" '{ v[NR] = $1 } END { printf "t_MCG %s alpha %s: median %.1f ms (trace + build, 5 runs)\n", f, a, v[3] }'
     done
@@ -66,7 +66,7 @@ export -f trace_internal_times
 # run) and the sizes of the outputs of the measured run.
 embed_figures() {
   local p=$1 m=$2 f
-  tmq-embed "$p.q.tmesh" "$m" -o /dev/null --quads-obj /dev/null --stats 2>&1 |
+  tmq-embed "$p.q.tmesh" "$m" -o discard.out --quads-obj discard.obj --stats 2>&1 |
     awk -v p="$p" '/stats: (patches|quads|d_max|msj_avg|combinatorial_ms|embedding_ms|split_ms|param_ms|sample_ms) / { printf "tmq-embed %s: %s %s\n", p, $3, $4 }' | tee -a internal.txt
   for f in "$p.layout" "$p-curves.obj" "$p-quads.obj" "$p-split.ply"; do
     printf 'tmq-embed %s: output %s %s bytes\n' "$p" "$f" "$(stat -c %s "$f")"
@@ -89,7 +89,7 @@ quantize_internal_times() {
       fi
       local mesh=()
       [[ $f == horse* ]] && mesh=(--mesh horse.obj)
-      tmq-quantize solve --solver "$s" --stats "${mesh[@]}" "$f" -o /dev/null 2>q.stats
+      tmq-quantize solve --solver "$s" --stats "${mesh[@]}" "$f" -o discard.out 2>q.stats
       awk -v f="$f" -v s="$s" '$2 == "stats:" { v[$3] = $4 }
         END { printf "t_ILP %s %-8s: %d traces, %d arcs -> %d variables (%.2f x traces), %d rows (%d consistency, %d validity, %d layout, %d end); build %.1f ms, solve %.1f ms (all rounds), %s, objective %s; separation: %d rounds, %d rows (%d for the embedding), %.1f ms\n",
                      f, s, v["traces"], v["arcs"], v["variables"], v["variables"] / v["traces"], v["rows"],

@@ -67,7 +67,7 @@ for n in $MODELS; do
     "inside (sweep + assembly) $(printf '%s\n' "${inside[@]}" | median) ms"
   reads=()
   for ((r = 0; r < RUNS; r++)); do
-    tmq-quantize emit "$m-5.tmesh" --stats -o /dev/null 2>emit.log
+    tmq-quantize emit "$m-5.tmesh" --stats -o discard.lp 2>emit.log
     reads+=("$(stat_of emit.log read_ms)")
   done
   size=$(stat -c %s "$m-5.tmesh")

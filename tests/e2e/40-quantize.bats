@@ -50,10 +50,10 @@ stat_of() {
 }
 
 @test "quantize emit --alpha: may raise alpha (fewer layout rows, same variables), never lower it" {
-  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --stats -o /dev/null
+  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --stats -o "$tmpdir/discard.out"
   local vars15 rows15
   vars15=$(stat_of variables) rows15=$(stat_of rows)
-  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --alpha 35 --stats -o /dev/null
+  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --alpha 35 --stats -o "$tmpdir/discard.out"
   [[ "$(stat_of variables)" == "$vars15" ]]
   (($(stat_of rows) < rows15)) || fail "alpha 35 has $(stat_of rows) rows, alpha 15 $rows15"
   run_tool 2 tmq-quantize emit "$FIX/two-cones.tmesh" --alpha 10
@@ -100,11 +100,11 @@ stat_of() {
   local f want
   for f in single-patch:3 strip-2x1:4 tjunction:14 two-cones:21 cube-like:12; do
     want=${f#*:}
-    run_tool 0 tmq-quantize solve "$FIX/${f%%:*}.tmesh" --stats -o /dev/null
+    run_tool 0 tmq-quantize solve "$FIX/${f%%:*}.tmesh" --stats -o "$tmpdir/discard.out"
     [[ "$(stat_of objective)" == "$want" ]] || fail "${f%%:*}: objective $(stat_of objective), expected $want"
   done
   # alpha 35 lets the two cones share an iso-line: one strip less
-  run_tool 0 tmq-quantize solve "$FIX/two-cones.tmesh" --alpha 35 --stats -o /dev/null
+  run_tool 0 tmq-quantize solve "$FIX/two-cones.tmesh" --alpha 35 --stats -o "$tmpdir/discard.out"
   [[ "$(stat_of objective)" == 17 ]]
 }
 
@@ -253,7 +253,7 @@ hard_lp() {
   for sub in solve baseline; do
     run_tool 0 tmq-quantize "$sub" "$tmpdir/e.tmesh" -o "$tmpdir/o.tmesh"
     [[ "$stderr" == *"no arcs: nothing to quantize"* ]] || fail "$stderr"
-    run_tool 0 tmq-quantize emit "$tmpdir/o.tmesh" -o /dev/null
+    run_tool 0 tmq-quantize emit "$tmpdir/o.tmesh" -o "$tmpdir/discard.out"
   done
 }
 
@@ -318,7 +318,7 @@ trace_and_quantize() {
     local first_arcs="" last_arcs=""
     for a in 35 15 5; do
       run_tool 0 tmq-trace --alpha "$a" "$input" -o "$tmpdir/a.tmesh"
-      run_tool 0 tmq-quantize emit "$tmpdir/a.tmesh" -o /dev/null --stats
+      run_tool 0 tmq-quantize emit "$tmpdir/a.tmesh" -o "$tmpdir/discard.out" --stats
       vars=$(stat_of variables) traces=$(stat_of traces) arcs=$(stat_of arcs)
       echo "# $(basename "$input") alpha $a: $traces traces, $arcs arcs, $vars variables" >&3
       ((vars <= 3 * traces / 2 + 4)) || fail "alpha $a: $vars variables for $traces traces (bound 3/2 n)"
