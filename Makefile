@@ -15,7 +15,7 @@ CXX    ?= g++
 OPT    ?= -O2
 CXXFLAGS ?= $(OPT) -g0
 override CXXFLAGS += -std=c++20 -Wall -Wextra -I. -I/usr/include/eigen3 -MMD -MP
-LDLIBS_ALL := -llpsolve55 -lcolamd -ldl -lpng -lgmp -lmpfr -lpthread
+LDLIBS_ALL := -lCbcSolver -lCbc -lCgl -lOsiClp -lOsi -lClp -lCoinUtils -llpsolve55 -lcolamd -ldl -lpng -lgmp -lmpfr -lpthread
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 
 TOOLS       := $(sort $(notdir $(patsubst %/,%,$(dir $(wildcard tools/*/main.cpp)))))
@@ -30,7 +30,7 @@ UNIT_OBJ    := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
 UNIT_BIN    := $(BUILD)/unit_tests
 ALL_LIBS     = -Wl,--start-group $(TOOL_LIBS) $(FORMATS_LIB) -Wl,--end-group
 
-.PHONY: all deps test unit e2e demo bench clean install help fuzz fuzz-build asan
+.PHONY: all deps test unit e2e demo bench bench-scale clean install help fuzz fuzz-build asan
 .DEFAULT_GOAL := all
 
 all: $(BINS)
@@ -41,6 +41,7 @@ help:
 	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
 	@echo "make demo       run the whole pipeline on the default model into out/demo/"
 	@echo "make bench      print timings and sizes of the pipeline's stages"
+	@echo "make bench-scale  tmq-quantize at BRAIN scale: ILP sizes, solvers side by side (scripts/bench_scale.sh)"
 	@echo "make fuzz       libFuzzer + ASan/UBSan on every reader, FUZZ_SECONDS each (default 60)"
 	@echo "make asan       build with ASan + UBSan into build-asan/, run the unit tests, Bats and the demo"
 	@echo "make install    install the tools and scripts/tmq-run into PREFIX/bin (PREFIX=$(PREFIX))"
@@ -97,6 +98,10 @@ demo: deps
 bench: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all
 	bash scripts/bench.sh
+
+bench-scale: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	bash scripts/bench_scale.sh
 
 # --- sanitizers and fuzzing (clang's libFuzzer; each in its own build folder)
 SAN_FLAGS   := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer

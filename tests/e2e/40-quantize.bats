@@ -50,10 +50,10 @@ stat_of() {
 }
 
 @test "quantize emit --alpha: may raise alpha (fewer layout rows, same variables), never lower it" {
-  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --stats -o /dev/null
+  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --stats -o "$tmpdir/discard.out"
   local vars15 rows15
   vars15=$(stat_of variables) rows15=$(stat_of rows)
-  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --alpha 35 --stats -o /dev/null
+  run_tool 0 tmq-quantize emit "$FIX/two-cones.tmesh" --alpha 35 --stats -o "$tmpdir/discard.out"
   [[ "$(stat_of variables)" == "$vars15" ]]
   (($(stat_of rows) < rows15)) || fail "alpha 35 has $(stat_of rows) rows, alpha 15 $rows15"
   run_tool 2 tmq-quantize emit "$FIX/two-cones.tmesh" --alpha 10
@@ -100,11 +100,11 @@ stat_of() {
   local f want
   for f in single-patch:3 strip-2x1:4 tjunction:14 two-cones:21 cube-like:12; do
     want=${f#*:}
-    run_tool 0 tmq-quantize solve "$FIX/${f%%:*}.tmesh" --stats -o /dev/null
+    run_tool 0 tmq-quantize solve "$FIX/${f%%:*}.tmesh" --stats -o "$tmpdir/discard.out"
     [[ "$(stat_of objective)" == "$want" ]] || fail "${f%%:*}: objective $(stat_of objective), expected $want"
   done
   # alpha 35 lets the two cones share an iso-line: one strip less
-  run_tool 0 tmq-quantize solve "$FIX/two-cones.tmesh" --alpha 35 --stats -o /dev/null
+  run_tool 0 tmq-quantize solve "$FIX/two-cones.tmesh" --alpha 35 --stats -o "$tmpdir/discard.out"
   [[ "$(stat_of objective)" == 17 ]]
 }
 
@@ -145,19 +145,27 @@ stat_of() {
   cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
 }
 
-@test "quantize solve --solver cbc: the same T-mesh as lp_solve, nothing on stdout but the T-mesh" {
-  command -v cbc >/dev/null || skip "cbc not installed (Debian coinor-cbc)"
-  local f
+@test "quantize solve: CBC library (default), lp_solve and the CBC program give the same T-mesh, nothing on stdout but it" {
+  local f s
   for f in "$FIX"/*.tmesh; do
-    run_tool 0 tmq-quantize solve "$f" --solver cbc --stats
+    run_tool 0 tmq-quantize solve "$f" --stats
     [[ "${lines[0]}" == "tmesh 1" && "${lines[-1]}" == "end" ]] || fail "stdout is not just a T-mesh for $f"
-    [[ "$(stat_of solver)" == cbc && "$(stat_of status)" == optimal ]]
+    [[ "$(stat_of solver)" == cbc && "$(stat_of status)" == optimal ]] || fail "$f: $stderr"
     echo "$output" >"$tmpdir/cbc.tmesh"
-    run_tool 0 tmq-quantize solve "$f" -o "$tmpdir/lps.tmesh"
-    cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
+    for s in lp_solve cbc-program; do
+      [[ $s == cbc-program ]] && ! command -v cbc >/dev/null && continue
+      run_tool 0 tmq-quantize solve "$f" --solver $s -o "$tmpdir/$s.tmesh"
+      cmp "$tmpdir/cbc.tmesh" "$tmpdir/$s.tmesh" || fail "$f: --solver $s differs from the default"
+    done
   done
-  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver cbc --lp "$FIX/../../../README.md"
+  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver cbc-program --lp "$FIX/../../../README.md"
   run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --solver glpk
+}
+
+@test "quantize solve: the same T-mesh twice gives the same bytes (CBC library, one thread)" {
+  run_tool 0 tmq-quantize solve "$FIX/cube-like.tmesh" -o "$tmpdir/a.tmesh"
+  run_tool 0 tmq-quantize solve "$FIX/cube-like.tmesh" -o "$tmpdir/b.tmesh"
+  cmp "$tmpdir/a.tmesh" "$tmpdir/b.tmesh"
 }
 
 @test "quantize solve --lp: parse error of a hand-edited LP -> 4 with the line" {
@@ -202,14 +210,22 @@ hard_lp() {
   hard_lp 1
   run lp_solve -S1 -parse_only "$tmpdir/hard.lp"
   [[ "$status" -eq 0 ]] || fail "test LP does not parse: $output"
-  run_tool 9 tmq-quantize solve "$FIX/single-patch.tmesh" --lp "$tmpdir/hard.lp" --time-limit 0.5 -o "$tmpdir/sub.tmesh"
-  [[ "$stderr" == *"time limit (0.5 s) reached"* ]] || fail "$stderr"
-  [[ "$stderr" == *"are no variable of this T-mesh"* ]] || fail "$stderr"
-  [[ -s "$tmpdir/sub.tmesh" ]]
-  hard_lp 0
-  run_tool 12 tmq-quantize solve "$FIX/single-patch.tmesh" --lp "$tmpdir/hard.lp" --time-limit 0.5 -o "$tmpdir/none.tmesh"
-  [[ "$stderr" == *"no feasible solution was found within the time limit"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/none.tmesh" ]]
+  local s
+  for s in cbc lp_solve; do
+    hard_lp 1
+    run_tool 9 tmq-quantize solve "$FIX/single-patch.tmesh" --solver $s --lp "$tmpdir/hard.lp" --time-limit 0.5 \
+      -o "$tmpdir/sub.tmesh"
+    [[ "$stderr" == *"time limit (0.5 s) reached"*"bound "*", gap "*"%"* ]] || fail "$s: $stderr"
+    [[ "$stderr" == *"are no variable of this T-mesh"* ]] || fail "$stderr"
+    [[ -s "$tmpdir/sub.tmesh" ]]
+    hard_lp 0
+    # (CBC may also prove 2 sum(x) = 41 infeasible at once: 10)
+    run --separate-stderr tmq-quantize solve "$FIX/single-patch.tmesh" --solver $s --lp "$tmpdir/hard.lp" \
+      --time-limit 0.5 -o "$tmpdir/none.tmesh"
+    [[ $status -eq 12 && "$stderr" == *"no feasible solution was found within the time limit"* ]] ||
+      [[ $s == cbc && $status -eq 10 ]] || fail "$s: exit $status: $stderr"
+    [[ ! -e "$tmpdir/none.tmesh" ]]
+  done
 }
 
 @test "quantize apply: solver outcomes and bad solutions" {
@@ -237,7 +253,7 @@ hard_lp() {
   for sub in solve baseline; do
     run_tool 0 tmq-quantize "$sub" "$tmpdir/e.tmesh" -o "$tmpdir/o.tmesh"
     [[ "$stderr" == *"no arcs: nothing to quantize"* ]] || fail "$stderr"
-    run_tool 0 tmq-quantize emit "$tmpdir/o.tmesh" -o /dev/null
+    run_tool 0 tmq-quantize emit "$tmpdir/o.tmesh" -o "$tmpdir/discard.out"
   done
 }
 
@@ -302,7 +318,7 @@ trace_and_quantize() {
     local first_arcs="" last_arcs=""
     for a in 35 15 5; do
       run_tool 0 tmq-trace --alpha "$a" "$input" -o "$tmpdir/a.tmesh"
-      run_tool 0 tmq-quantize emit "$tmpdir/a.tmesh" -o /dev/null --stats
+      run_tool 0 tmq-quantize emit "$tmpdir/a.tmesh" -o "$tmpdir/discard.out" --stats
       vars=$(stat_of variables) traces=$(stat_of traces) arcs=$(stat_of arcs)
       echo "# $(basename "$input") alpha $a: $traces traces, $arcs arcs, $vars variables" >&3
       ((vars <= 3 * traces / 2 + 4)) || fail "alpha $a: $vars variables for $traces traces (bound 3/2 n)"

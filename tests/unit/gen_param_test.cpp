@@ -163,7 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(Family::cube, Family::torus, Family::icosa,
                                          Family::genus2, Family::box, Family::disk,
                                          Family::feature, Family::sphere, Family::pillow,
-                                         Family::slit),
+                                         Family::slit, Family::cones),
                        ::testing::Values(WidthMode::unit, WidthMode::random)),
     [](const ::testing::TestParamInfo<GenMap::ParamType>& info) {
       return std::string(family_name(std::get<0>(info.param))) +

@@ -13,10 +13,12 @@
 //   pillow   split of each of the 12 quads      interior 2:6, 6:2
 //   fold     2n cells per block side (no --sub) interior 1:2, 2:1 (triangles, tools/gen/fold.h)
 //   slit     2n x 2n cells, slit n deep          boundary 1:6, 4:1
+//   cones    7x7-quad blocks around a torus     interior 3:2b, 5:2b (b = n max(1,n/2) blocks)
 //
 // icosa is the Catmull-Clark split of an icosahedron (sphere with f = 1);
 // sphere splits a geodesic sphere (icosahedron, each triangle into f^2) the
-// same way, giving many cones (30 f^2 + 2). genus2 is the surface of a 3 x 5
+// same way, giving many cones (30 f^2 + 2); cones scatters 3-5 cone pairs over a
+// torus grid, one per block (tools/gen/cone_scatter.h), for benches at scale. genus2 is the surface of a 3 x 5
 // block of unit cubes with two cubes removed (two holes). Every family can in
 // addition split each quad sub x sub (spheres are re-projected). pillow is the
 // Catmull-Clark split of two hexagons glued along their rim (a lens): the rim
@@ -32,7 +34,7 @@
 
 namespace tmq {
 
-enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit };
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones };
 
 // All families in a stable order, and their names.
 const std::vector<Family>& all_families();

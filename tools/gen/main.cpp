@@ -41,10 +41,13 @@ const char* kFooter =
     "           rims (triangles, not quads; no --sub/--widths/--zero-strips); 1:2 2:1\n"
     "  slit     2n x 2n cells cut from a side's middle to the centre; boundary\n"
     "           corners 1:6 and 4:1 (the tip of the cut spans 360 degrees)\n"
+    "  cones    torus of n x max(1,n/2) blocks of 7x7 quads, one rotated edge\n"
+    "           per block: 3:2b 5:2b (b blocks, 4b cones)\n"
     "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
     "Sizes: small ~100-1000 triangles (tests), medium ~10k, large ~200k (benches).\n"
     "Many cones for benches: sphere --n 2 --sub 14 (94080 triangles, 122 cones),\n"
-    "sphere --n 5 --sub 2 (12000 triangles, 752 cones), sphere --n 11 (14520, 3632).\n"
+    "sphere --n 5 --sub 2 (12000 triangles, 752 cones), sphere --n 11 (14520, 3632),\n"
+    "cones --n 21 (20580 triangles, 840 cones), cones --n 44 (94864, 3872).\n"
     "\n"
     "Examples:\n"
     "  tmq-gen cube --size small -o cube.obj\n"
@@ -72,7 +75,7 @@ int main(int argc, char** argv) {
     bool verbose = false;
     std::string from_quads;
     auto* family_opt = app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold or slit");
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit or cones");
     app.add_option("--from-quads", from_quads,
                    "instead of a family: this pure quad mesh (OBJ `v`, `f a b c d`), e.g. tmq-embed's "
                    "--quads-obj output")
