@@ -25,6 +25,18 @@ stat_of() {
   sed -n "s/^tmq-quantize: stats: $1 //p" <<<"$stderr"
 }
 
+
+# The exit code of a solve of fixture FILE: tjunction.tmesh and two-cones.tmesh
+# are drawn by hand with cones whose valence does not match the cells around
+# them (a valence-3 cone with 4), so the layout of any quantization of them
+# cannot be built; solve writes the T-mesh and says so (exit 8).
+solve_rc() {
+  case "$(basename "$1")" in
+    tjunction.tmesh | two-cones.tmesh) echo 8 ;;
+    *) echo 0 ;;
+  esac
+}
+
 @test "quantize emit: every fixture gives an LP that lp_solve parses, same bytes twice" {
   local f
   for f in "$FIX"/*.tmesh; do
@@ -63,13 +75,13 @@ stat_of() {
 @test "quantize solve: every fixture, optimal, q on every arc, stdout is only the T-mesh" {
   local f
   for f in "$FIX"/*.tmesh; do
-    run_tool 0 tmq-quantize solve "$f" --stats
+    run_tool "$(solve_rc "$f")" tmq-quantize solve "$f" --stats
     [[ "${lines[0]}" == "tmesh 1" && "${lines[-1]}" == "end" ]] || fail "stdout is not just a T-mesh for $f"
     [[ "$(stat_of status)" == optimal ]]
     echo "$output" >"$tmpdir/q.tmesh"
     ! arc_q "$tmpdir/q.tmesh" | grep -qv '^[0-9][0-9]*$' || fail "an arc of $f has no q"
     # a quantized T-mesh is valid input again (re-quantized: same result)
-    run_tool 0 tmq-quantize solve "$tmpdir/q.tmesh" -o "$tmpdir/q2.tmesh"
+    run_tool "$(solve_rc "$f")" tmq-quantize solve "$tmpdir/q.tmesh" -o "$tmpdir/q2.tmesh"
     cmp "$tmpdir/q.tmesh" "$tmpdir/q2.tmesh"
   done
 }
@@ -100,11 +112,11 @@ stat_of() {
   local f want
   for f in single-patch:3 strip-2x1:4 tjunction:14 two-cones:21 cube-like:12; do
     want=${f#*:}
-    run_tool 0 tmq-quantize solve "$FIX/${f%%:*}.tmesh" --stats -o "$tmpdir/discard.out"
+    run_tool "$(solve_rc "${f%%:*}.tmesh")" tmq-quantize solve "$FIX/${f%%:*}.tmesh" --stats -o "$tmpdir/discard.out"
     [[ "$(stat_of objective)" == "$want" ]] || fail "${f%%:*}: objective $(stat_of objective), expected $want"
   done
   # alpha 35 lets the two cones share an iso-line: one strip less
-  run_tool 0 tmq-quantize solve "$FIX/two-cones.tmesh" --alpha 35 --stats -o "$tmpdir/discard.out"
+  run_tool 8 tmq-quantize solve "$FIX/two-cones.tmesh" --alpha 35 --stats -o "$tmpdir/discard.out"
   [[ "$(stat_of objective)" == 17 ]]
 }
 
@@ -141,20 +153,20 @@ stat_of() {
   head -1 "$tmpdir/cbc.sol" | grep -q '^Optimal - objective value 14'
   run_tool 0 tmq-quantize apply "$FIX/tjunction.tmesh" "$tmpdir/cbc.sol" -o "$tmpdir/cbc.tmesh" --stats
   [[ "$(stat_of solution_format)" == cbc ]]
-  run_tool 0 tmq-quantize solve "$FIX/tjunction.tmesh" -o "$tmpdir/lps.tmesh"
+  run_tool 8 tmq-quantize solve "$FIX/tjunction.tmesh" -o "$tmpdir/lps.tmesh"
   cmp "$tmpdir/cbc.tmesh" "$tmpdir/lps.tmesh"
 }
 
 @test "quantize solve: CBC library (default), lp_solve and the CBC program give the same T-mesh, nothing on stdout but it" {
   local f s
   for f in "$FIX"/*.tmesh; do
-    run_tool 0 tmq-quantize solve "$f" --stats
+    run_tool "$(solve_rc "$f")" tmq-quantize solve "$f" --stats
     [[ "${lines[0]}" == "tmesh 1" && "${lines[-1]}" == "end" ]] || fail "stdout is not just a T-mesh for $f"
     [[ "$(stat_of solver)" == cbc && "$(stat_of status)" == optimal ]] || fail "$f: $stderr"
     echo "$output" >"$tmpdir/cbc.tmesh"
     for s in lp_solve cbc-program; do
       [[ $s == cbc-program ]] && ! command -v cbc >/dev/null && continue
-      run_tool 0 tmq-quantize solve "$f" --solver $s -o "$tmpdir/$s.tmesh"
+      run_tool "$(solve_rc "$f")" tmq-quantize solve "$f" --solver $s -o "$tmpdir/$s.tmesh"
       cmp "$tmpdir/cbc.tmesh" "$tmpdir/$s.tmesh" || fail "$f: --solver $s differs from the default"
     done
   done
