@@ -11,30 +11,13 @@
 #include "formats/tmesh.h"
 #include "tools/embed/bent_route.h"
 #include "tools/embed/patch_frames.h"
-#include "tools/gen/generate.h"
-#include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/traced_icosa.h"
 
 namespace tmq {
 namespace {
 
-struct Model {
-  SeamlessMesh mesh;
-  TMesh t;
-};
-
-Model icosa() {
-  GenerateOptions o;
-  o.family = Family::icosa;
-  o.params.n = 3;
-  TriMesh m = generate(o).mesh;
-  m.source = "test";
-  Model r{make_seamless_mesh(std::move(m)), {}};
-  trace::TraceOptions to;
-  to.alpha = 15;
-  r.t = trace::build_tmesh(r.mesh, to);
-  for (TArc& a : r.t.arcs) a.q = std::lround(a.length);
-  return r;
-}
+using Model = test::TracedModel;
+Model icosa() { return test::traced_icosa(); }
 
 TEST(EmbedBentRoute, AWaypointNextToEachConeOnTheLayoutsSide) {
   const Model md = icosa();

@@ -10,30 +10,13 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/subdivide.h"
-#include "tools/gen/generate.h"
-#include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/traced_icosa.h"
 
 namespace tmq {
 namespace {
 
-struct Model {
-  SeamlessMesh mesh;
-  TMesh t;
-};
-
-Model icosa() {
-  GenerateOptions o;
-  o.family = Family::icosa;
-  o.params.n = 3;
-  TriMesh m = generate(o).mesh;
-  m.source = "test";
-  Model r{make_seamless_mesh(std::move(m)), {}};
-  trace::TraceOptions to;
-  to.alpha = 15;
-  r.t = trace::build_tmesh(r.mesh, to);
-  for (TArc& a : r.t.arcs) a.q = std::lround(a.length);
-  return r;
-}
+using Model = test::TracedModel;
+Model icosa() { return test::traced_icosa(); }
 
 TEST(EmbedSubdivide, TheSameParametrizationOnFourTimesTheFaces) {
   const Model md = icosa();

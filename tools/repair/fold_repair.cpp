@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <array>
 
 #include "formats/predicates.h"
@@ -73,15 +72,12 @@ class Repairer {
     cur_ = m_.uvs;
     out_.uvs = input_uvs;
     fold_in_fan_.assign(m_.num_vertices(), 0);
-    for (int f = 0; f < m_.num_faces(); ++f)
-      if (sign(f, cur_) < 0)
-        for (int v : m_.faces[f]) fold_in_fan_[v] = 1;
+    for (int f : M_.folded_faces)
+      for (int v : m_.faces[f]) fold_in_fan_[v] = 1;
   }
 
   RepairResult run() {
-    std::vector<int> folded;
-    for (int f = 0; f < m_.num_faces(); ++f)
-      if (sign(f, cur_) < 0) folded.push_back(f);
+    const std::vector<int>& folded = M_.folded_faces;  // negative area, exact (make_seamless_mesh)
     out_.folded_before = static_cast<int>(folded.size());
     // groups: folded faces sharing a vertex
     UnionFind uf(m_.num_faces());
@@ -112,7 +108,6 @@ class Repairer {
   }
 
  private:
-  int sign(int f, const std::vector<Vec2>& uv) const { return orient2d(uv[3 * f], uv[3 * f + 1], uv[3 * f + 2]); }
 
   // Faces within k vertex rings of `seed`.
   std::vector<int> rings(const std::vector<int>& seed, int k) const {

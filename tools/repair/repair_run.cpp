@@ -3,7 +3,6 @@
 #include <sstream>
 
 #include "formats/errors.h"
-#include "formats/predicates.h"
 #include "formats/seamless.h"
 #include "formats/text_io.h"
 #include "formats/timing.h"
@@ -11,13 +10,6 @@
 namespace tmq::repair {
 
 namespace {
-
-int count_negative(const TriMesh& m) {
-  int n = 0;
-  for (int f = 0; f < m.num_faces(); ++f)
-    if (orient2d(m.uvs[3 * f], m.uvs[3 * f + 1], m.uvs[3 * f + 2]) < 0) ++n;
-  return n;
-}
 
 std::string face_list(const TriMesh& m, const std::vector<int>& faces) {
   std::string s;
@@ -52,8 +44,7 @@ RepairRun repair_mesh(TriMesh input, const RepairOptions& options) {
   }
   input.uvs = run.result.uvs;
   // read back as tmq-trace will: sanitized, then the exact sign of every triangle
-  SeamlessMesh back = make_seamless_mesh(input, so);
-  run.folded_after = count_negative(back.mesh);
+  run.folded_after = static_cast<int>(make_seamless_mesh(input, so).folded_faces.size());
   if (run.folded_after > 0)
     throw AlgorithmError(std::to_string(run.folded_after) +
                              " folded triangles after the repair (a bug in tmq-repair, please report); nothing written",
