@@ -358,11 +358,26 @@ TEST(MetricsQuads, LayoutReportWithQuads) {
   EXPECT_EQ(find_check(r, "no inverted quad")->status, CheckStatus::fail);
   EXPECT_EQ(find_check(r, "quads cover every patch")->status, CheckStatus::pass);
   EXPECT_EQ(r.exit_code, 7);
-  // Only the two good quads: everything passes.
-  o.quads = write_temp("good.obj", "g patch_0\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\ng patch_1\nf 1 2 3 4\n");
+  // A quad mesh whose own base complex has the layout's 2 patches (two
+  // separate squares): everything passes.
+  o.quads = write_temp("good.obj",
+                       "g patch_0\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"
+                       "g patch_1\nv 2 0 0\nv 3 0 0\nv 3 1 0\nv 2 1 0\nf 5 6 7 8\n");
   const LayoutReport r2 = make_layout_report(lay, o);
   EXPECT_EQ(r2.exit_code, 0);
   EXPECT_EQ(*r2.msj_avg, 1);
+  EXPECT_EQ(r2.quad_base_complex_patches, 2);
+  // The same square twice (the same edges in the same direction) is not a
+  // manifold: the independent count fails, naming the edge.
+  o.quads = write_temp("twice.obj", "g patch_0\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\ng patch_1\nf 1 2 3 4\n");
+  const LayoutReport r3 = make_layout_report(lay, o);
+  EXPECT_EQ(find_check(r3, "quad mesh base complex = #P")->status, CheckStatus::fail);
+  EXPECT_NE(find_check(r3, "quad mesh base complex = #P")->detail.find("edge 1-2"), std::string::npos);
+  EXPECT_EQ(r3.exit_code, 7);
+  // One quad for two patches: the base complex has 1.
+  o.quads = write_temp("one.obj", "g patch_0\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const LayoutReport r4 = make_layout_report(lay, o);
+  EXPECT_EQ(find_check(r4, "quad mesh base complex = #P")->status, CheckStatus::fail);
 }
 
 // --- #variables

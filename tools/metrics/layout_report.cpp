@@ -12,6 +12,7 @@
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
 #include "tools/metrics/json_text.h"
+#include "tools/metrics/quad_base_complex.h"
 
 namespace tmq {
 
@@ -408,6 +409,17 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
           static_cast<int>(seen.size()) == r.patches && stray == 0 ? CheckStatus::pass : CheckStatus::fail,
           std::to_string(seen.size()) + " of " + std::to_string(r.patches) + " patches have quads" +
               (stray ? ", " + std::to_string(stray) + " quads outside any patch group" : ""));
+    // The quads' own base complex: an independent count of #P.
+    const QuadBaseComplex bc = quad_base_complex(qm);
+    if (!bc.manifold) {
+      add(r, "quad mesh base complex = #P", CheckStatus::fail, "the quad mesh is not a manifold: " + bc.problem);
+    } else {
+      r.quad_base_complex_patches = bc.patches;
+      add(r, "quad mesh base complex = #P", bc.patches == r.patches ? CheckStatus::pass : CheckStatus::fail,
+          "the base complex of the " + std::to_string(bc.quads) + " quads alone (" +
+              std::to_string(bc.irregular_vertices) + " irregular vertices) has " + std::to_string(bc.patches) +
+              " patches, the layout " + std::to_string(r.patches));
+    }
   } else {
     add(r, "no inverted quad", CheckStatus::skipped, "no quad mesh given");
   }
@@ -510,6 +522,7 @@ void write_layout_report_json(std::ostream& o, const LayoutReport& r) {
   o << "  \"t_ilp_ms\": " << json_opt(r.t_ilp_ms) << ",\n";
   o << "  \"quads\": " << json_opt(r.quads) << ",\n";
   o << "  \"inverted_quads\": " << r.inverted_quads << ",\n";
+  o << "  \"quad_base_complex_patches\": " << json_opt(r.quad_base_complex_patches) << ",\n";
   o << "  \"layout_nodes\": " << r.layout_nodes << ",\n";
   o << "  \"layout_arcs\": " << r.layout_arcs << ",\n";
   o << "  \"separatrices\": " << r.separatrices << ",\n";

@@ -72,6 +72,7 @@ struct LayoutReport {
   std::optional<double> msj_avg, msj_min;
   std::optional<long> quads;
   long inverted_quads = 0;
+  std::optional<long> quad_base_complex_patches;  // patches of the quads' own base complex
   std::optional<double> t_mcg_ms, t_ilp_ms;
   // Layout counts
   int layout_nodes = 0, layout_arcs = 0, separatrices = 0, interior_separatrices = 0;
