@@ -203,6 +203,40 @@ stat_of() {
   for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h15$x" "$tmpdir/again15$x"; done
 }
 
+@test "embed: feature curves are layout arcs: an open curve that ends at regular vertices (tmq-gen belt, half its l lines) splits the sides it runs on" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  tmq-gen belt -o "$tmpdir/belt.obj"
+  # keep the first half of the belt's feature edges: a curve with two feature
+  # nodes (its ends) at regular vertices, which no cone's separatrix follows
+  awk '/^l / {n++} END {print n}' "$tmpdir/belt.obj" >"$tmpdir/nl"
+  awk -v half=$(( $(cat "$tmpdir/nl") / 2 )) '/^l / {if (++k > half) next} {print}' "$tmpdir/belt.obj" >"$tmpdir/open.obj"
+  local a
+  for a in 5 45; do
+    tmq-trace --alpha "$a" "$tmpdir/open.obj" | tmq-quantize solve - --mesh "$tmpdir/open.obj" >"$tmpdir/open.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/open.tmesh" "$tmpdir/open.obj" --prefix "$tmpdir/open" --stats
+    run_tool 0 tmq-metrics layout "$tmpdir/open.layout" "$tmpdir/open-quads.obj"
+    assert_output --regexp "check features on layout arcs +pass: all [0-9]+ feature edges lie on layout arcs"
+    assert_output --partial "all checks pass"
+    # the cube's 6 faces, the sides the curve runs on split along it
+    [[ "$output" =~ \#P\ +([0-9]+) ]] && (( BASH_REMATCH[1] > 6 )) || fail "#P: $output"
+  done
+}
+
+@test "embed: a closed feature curve that passes no node (tmq-gen belt) is traced, and tmq-embed says it cannot embed it yet (exit 7)" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  tmq-gen belt -o "$tmpdir/belt.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/belt.obj" -o "$tmpdir/belt.tmesh" --stats
+  [[ "$stderr" == *"1 feature)"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics tmesh "$tmpdir/belt.tmesh"
+  assert_output --partial "invariants            ok"
+  run_tool 0 tmq-quantize solve "$tmpdir/belt.tmesh" --max-rounds 0 -o "$tmpdir/belt.q.tmesh"
+  run_tool 7 tmq-embed "$tmpdir/belt.q.tmesh" "$tmpdir/belt.obj" -o "$tmpdir/belt.layout"
+  [[ "$stderr" == *"a closed feature curve without a cone, corner or feature node on it"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/belt.layout" ]] || fail "a layout was written"
+}
+
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {
   # Inflate the cube's zero-width strips (q = 1 on the length-0 arcs, 0 elsewhere):
   # neighbouring cones end up diagonal, 45 degrees off the iso-lines.

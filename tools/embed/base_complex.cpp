@@ -53,6 +53,13 @@ BaseComplex build_base_complex(const CoarseQuadMesh& m) {
       b.separatrices.push_back(std::move(s));
     }
   }
+  // Feature curves are separatrices: the walks above run along every one that
+  // has a node (a feature node or a singularity) on it. One without (a closed
+  // loop that only traces cross) is not embedded yet: say so.
+  for (int h = 0; h < H; ++h)
+    if (m.feature_edge[h] && b.halfedge_separatrix[h] < 0)
+      fail("a closed feature curve without a cone, corner or feature node on it (through coarse vertex " +
+           std::to_string(m.from(h)) + ") is not supported by tmq-embed yet");
   // marked edges per vertex
   std::vector<int> marked(V, 0);
   for (int h = 0; h < H; ++h)
@@ -96,7 +103,12 @@ BaseComplex build_base_complex(const CoarseQuadMesh& m) {
     if (m.vertex_halfedge[v] < 0) continue;
     LayoutNodeKind kind;
     int valence = marked[v];
-    if (singular(v)) {
+    if (singular(v) && m.vertex_feature_node[v]) {
+      // a feature node: a regular vertex with separatrices in every direction
+      kind = m.on_boundary[v] ? LayoutNodeKind::boundary : LayoutNodeKind::crossing;
+      if (marked[v] != (m.on_boundary[v] ? 3 : 4))
+        fail("feature node at vertex " + std::to_string(v) + " has " + std::to_string(marked[v]) + " separatrix edges");
+    } else if (singular(v)) {
       kind = m.on_boundary[v] ? LayoutNodeKind::corner : LayoutNodeKind::cone;
       valence = m.valence[v];
     } else if (!m.on_boundary[v] && marked[v] == 4) {

@@ -83,6 +83,7 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
   const int V = m.num_vertices;
   m.vertex_node.assign(V, -1);
   m.vertex_singular.assign(V, -1);
+  m.vertex_feature_node.assign(V, 0);
   m.node_vertex.assign(N, -1);
   for (int i = 0; i < N; ++i) {
     int v = id[i];
@@ -94,6 +95,12 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
         fail("the quantization is invalid: singular nodes " + std::to_string(m.vertex_singular[v]) + " and " +
              std::to_string(i) + " coincide (a path of quantized length 0 joins them)");
       m.vertex_singular[v] = i;
+      m.vertex_feature_node[v] = 0;
+    } else if (t.nodes[i].vertex >= 0 && m.vertex_singular[v] < 0) {
+      // a feature node (a curve ends, turns or branches at this mesh vertex):
+      // its separatrices start here like a singularity's, the vertex stays regular
+      m.vertex_singular[v] = i;
+      m.vertex_feature_node[v] = 1;
     }
   }
 
@@ -241,7 +248,7 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
     if (count != m.valence[v]) fail(describe(v) + " is non-manifold (its cells form more than one fan)");
     const int sn = m.vertex_singular[v];
     int expect = m.on_boundary[v] ? 2 : 4;
-    if (sn >= 0) {
+    if (sn >= 0 && !m.vertex_feature_node[v]) {
       const TNode& node = t.nodes[sn];
       if ((node.kind == NodeKind::cone) == static_cast<bool>(m.on_boundary[v]))
         fail(describe(v) + ": the " + std::string(to_string(node.kind)) + " node " + std::to_string(sn) + " is " +
@@ -292,6 +299,15 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
       }
       if (m.unit_halfedge[a][k] < 0)
         fail("unit " + std::to_string(k) + " of arc " + std::to_string(a) + " borders no cell");
+    }
+  }
+  // feature arcs -> feature edges
+  m.feature_edge.assign(4 * C, 0);
+  for (int a = 0; a < A; ++a) {
+    if (t.traces[t.arcs[a].trace].kind != TraceKind::feature) continue;
+    for (int h : m.unit_halfedge[a]) {
+      m.feature_edge[h] = 1;
+      if (m.twin[h] >= 0) m.feature_edge[m.twin[h]] = 1;
     }
   }
 

@@ -35,7 +35,10 @@ struct CoarseQuadMesh {
   std::vector<int> boundary_arc;       // boundary halfedges: the T-mesh boundary arc it lies on, else -1
   int num_vertices = 0;
   std::vector<int> vertex_node;        // per vertex: smallest T-mesh node in it, or -1
-  std::vector<int> vertex_singular;    // per vertex: its cone/corner node, or -1
+  std::vector<int> vertex_singular;    // per vertex: its cone/corner node, or its feature node
+                                       // (where a feature curve ends, turns or branches), or -1
+  std::vector<char> vertex_feature_node;  // per vertex: vertex_singular is a feature node (a regular vertex)
+  std::vector<char> feature_edge;      // per halfedge (both of an edge): on a T-mesh feature arc
   std::vector<int> valence;            // per vertex: incident cells
   std::vector<char> on_boundary;       // per vertex
   std::vector<int> vertex_halfedge;    // per vertex: an outgoing halfedge (boundary: the boundary one)

@@ -609,8 +609,11 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     ln.valence = bc.node_valence[n];
     const int sn = cq.vertex_singular[bc.node_vertex[n]];
     if (sn >= 0) {
-      ln.vertex = t.nodes[sn].vertex;
-      const int h = M.conn.vertex_halfedge[ln.vertex];
+      const int v = t.nodes[sn].vertex;
+      // a feature node is a crossing or boundary node at a mesh vertex: the
+      // layout names mesh vertices of cones and corners only
+      if (!cq.vertex_feature_node[bc.node_vertex[n]]) ln.vertex = v;
+      const int h = M.conn.vertex_halfedge[v];
       ln.at = corner_point(M, h / 3, h % 3);
       placed[n] = 1;
     }

@@ -183,13 +183,26 @@ void mark_all_edges_as_features(QuadMesh& m) {
     }
 }
 
+// The edges round the cube's four sides at height z: a closed feature curve
+// that passes no cone (the cube's corners are at z = -1 and 1).
+void mark_belt_as_features(QuadMesh& m, double z) {
+  auto at = [&](int v) { return std::fabs(m.positions[v].z - z) < 1e-9; };
+  std::map<std::array<int, 2>, int> seen;
+  for (const auto& q : m.quads)
+    for (int k = 0; k < 4; ++k) {
+      const int a = q[k], b = q[(k + 1) % 4];
+      if (at(a) && at(b) && seen.emplace(std::array<int, 2>{std::min(a, b), std::max(a, b)}, 0).second)
+        m.feature_edges.push_back({a, b});
+    }
+}
+
 }  // namespace
 
 const std::vector<Family>& all_families() {
   static const std::vector<Family> f = {Family::cube,  Family::torus, Family::icosa,
                                         Family::genus2, Family::box,  Family::disk,
                                         Family::feature, Family::sphere, Family::pillow,
-                                        Family::fold, Family::slit, Family::cones};
+                                        Family::fold, Family::slit, Family::cones, Family::belt};
   return f;
 }
 
@@ -207,6 +220,7 @@ const char* family_name(Family f) {
     case Family::fold: return "fold";
     case Family::slit: return "slit";
     case Family::cones: return "cones";
+    case Family::belt: return "belt";
   }
   return "?";
 }
@@ -233,7 +247,8 @@ FamilyParams size_params(Family family, Size size) {
   auto pick = [&](int s, int m, int l) { return std::array<int, 3>{s, m, l}[i]; };
   switch (family) {
     case Family::cube:
-    case Family::feature: return {pick(6, 29, 129), 1};   // 12 n^2: 432, 10092, 199692
+    case Family::feature:
+    case Family::belt: return {pick(6, 29, 129), 1};   // 12 n^2: 432, 10092, 199692
     case Family::torus: return {pick(20, 100, 448), 1};   // 2 n (n/2): 400, 10000, 200704
     case Family::icosa: return {pick(2, 9, 41), 1};       // 120 n^2: 480, 9720, 201720
     case Family::genus2: return {pick(2, 10, 45), 1};     // 100 n^2: 400, 10000, 202500
@@ -253,7 +268,8 @@ long long predicted_triangles(Family family, const FamilyParams& p) {
   const long long n = p.n, s2 = static_cast<long long>(p.sub) * p.sub;
   switch (family) {
     case Family::cube:
-    case Family::feature: return 12 * n * n * s2;
+    case Family::feature:
+    case Family::belt: return 12 * n * n * s2;
     case Family::torus: return 2 * n * torus_tube(p.n) * s2;
     case Family::icosa:
     case Family::sphere: return 120 * n * n * s2;
@@ -290,6 +306,11 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
       m = subdivide_quads(base, p.n);
       break;
     }
+    case Family::belt:
+      if (p.n < 2) throw UsageError("belt needs --n 2 or more (its belt runs between the cube's edges)");
+      m = subdivide_quads(unit_cube(false), p.n);
+      mark_belt_as_features(m, -1.0 + 2.0 * (p.n / 2) / p.n);
+      break;
     case Family::box: m = subdivide_quads(unit_cube(true), p.n); break;
     case Family::torus: m = torus_grid(p.n, torus_tube(p.n)); break;
     case Family::genus2: m = subdivide_quads(genus2_block(), p.n); break;
@@ -309,7 +330,8 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
 ExpectedCones expected_cones(Family family, const FamilyParams& p) {
   switch (family) {
     case Family::cube:
-    case Family::feature: return {{{3, 8}}, {}};
+    case Family::feature:
+    case Family::belt: return {{{3, 8}}, {}};
     case Family::torus: return {};
     case Family::icosa: return {{{3, 20}, {5, 12}}, {}};
     case Family::genus2: return {{{3, 8}, {5, 16}}, {}};

@@ -34,7 +34,7 @@
 
 namespace tmq {
 
-enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones };
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones, belt };
 
 // All families in a stable order, and their names.
 const std::vector<Family>& all_families();

@@ -34,6 +34,8 @@ const char* kFooter =
     "  box      open box (cube without top), cells per edge; 3:4, rim aligned\n"
     "  disk     L-shaped disk of three n x n blocks; boundary corners 1:5 3:1\n"
     "  feature  cube with its 12 sharp edges as feature lines (`l`); 3:8\n"
+    "  belt     cube with a closed feature line (`l`) round its middle that passes no cone\n"
+    "           (n >= 2); 3:8\n"
     "  sphere   Catmull-Clark split of a geodesic sphere of frequency n;\n"
     "           3:20n^2 5:12 6:10n^2-10 (30n^2+2 cones)\n"
     "  pillow   two hexagons glued along the rim, split, cells per quad; 2:6 6:2\n"
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
     bool verbose = false;
     std::string from_quads;
     auto* family_opt = app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit or cones");
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones or belt");
     app.add_option("--from-quads", from_quads,
                    "instead of a family: this pure quad mesh (OBJ `v`, `f a b c d`), e.g. tmq-embed's "
                    "--quads-obj output")

@@ -12,6 +12,7 @@
 #include "formats/quantization_check.h"
 #include "formats/text_io.h"
 #include "tools/metrics/json_text.h"
+#include "tools/metrics/feature_coverage.h"
 #include "tools/metrics/quad_base_complex.h"
 
 namespace tmq {
@@ -277,6 +278,7 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
   r.d_mean = r.d_mean_stored;
   r.d_max = r.d_max_stored;
   for (const LayoutSeparatrix& s : L.separatrices) r.d_values.push_back(s.d);
+  long input_feature_edges = 0;  // feature curves give layout arcs the quads alone do not show
   if (!r.input_file.empty()) {
     SeamlessOptions so;
     so.keep_going = true;
@@ -322,6 +324,17 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
           why.empty() ? "every input cone (" + std::to_string(in_cones.size()) + ") and corner (" +
                             std::to_string(in_corners.size()) + ") is a layout node of its valence, and no other"
                       : why);
+      // Feature curves: every feature edge of the input lies on a layout arc.
+      const FeatureCoverage fc = feature_edges_on_layout(m, L);
+      input_feature_edges = fc.feature_edges;
+      if (fc.feature_edges == 0)
+        add(r, "features on layout arcs", CheckStatus::skipped, "the input has no feature edges");
+      else
+        add(r, "features on layout arcs", fc.uncovered ? CheckStatus::fail : CheckStatus::pass,
+            fc.uncovered ? std::to_string(fc.uncovered) + " of " + std::to_string(fc.feature_edges) +
+                               " feature edges lie on no layout arc, e.g. the edge of vertices " +
+                               std::to_string(fc.first_uncovered[0]) + " and " + std::to_string(fc.first_uncovered[1])
+                         : "all " + std::to_string(fc.feature_edges) + " feature edges lie on layout arcs");
       // Euler characteristic: the patches are disks iff V - E + F of the layout equals the surface's.
       const int chi_layout = r.layout_nodes - r.layout_arcs + r.patches;
       const int chi_mesh = [&] {
@@ -411,7 +424,13 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
               (stray ? ", " + std::to_string(stray) + " quads outside any patch group" : ""));
     // The quads' own base complex: an independent count of #P.
     const QuadBaseComplex bc = quad_base_complex(qm);
-    if (!bc.manifold) {
+    if (bc.manifold && input_feature_edges > 0) {
+      r.quad_base_complex_patches = bc.patches;
+      add(r, "quad mesh base complex = #P", CheckStatus::skipped,
+          "the input has " + std::to_string(input_feature_edges) +
+              " feature edges, whose layout arcs the quads alone do not show (their base complex has " +
+              std::to_string(bc.patches) + " patches, the layout " + std::to_string(r.patches) + ")");
+    } else if (!bc.manifold) {
       add(r, "quad mesh base complex = #P", CheckStatus::fail, "the quad mesh is not a manifold: " + bc.problem);
     } else {
       r.quad_base_complex_patches = bc.patches;

@@ -233,6 +233,21 @@ void Tracer::apply_rule(int t, const Sym& l_self, double l_other, double l_other
   }
 }
 
+// A crossing with a trace that has no origin node (a feature loop): only the
+// safety cap can stop t there.
+void Tracer::apply_rule_no_origin(int t, const Sym& l_self, bool& t_end) {
+  Motorcycle& m = mc_[t];
+  if (l_self.value > cap_) {
+    m.stopped = true;
+    m.stop = l_self;
+    m.reason = StopReason::cap;
+    t_end = true;
+    warnings_.push_back("trace " + std::to_string(t) + " (from vertex " + std::to_string(m.vertex) +
+                        ") reached the safety cap of " + format_double(cap_) +
+                        " parametric units and was ended at its next crossing");
+  }
+}
+
 void Tracer::process(const Event& e) {
   if (e.kind == 1) {
     Hit& h = hits_[e.id];
@@ -248,6 +263,12 @@ void Tracer::process(const Event& e) {
     FeatureCross& fc = fcross_[e.id];
     if (!alive_at(fc.m, fc.lm)) return;
     fc.live = true;
+    if (features_[fc.feature].closed) {
+      // a feature loop has no origin node: crossing it counts for neither side
+      // of the stopping rule, and t goes on (up to the safety cap)
+      apply_rule_no_origin(fc.m, fc.lm, fc.t_end);
+      return;
+    }
     apply_rule(fc.m, fc.lm, fc.lf.value, features_[fc.feature].length, segs_[fc.seg].dir,
                fe_dir_[fc.he], fc.t_end);
     return;
@@ -421,6 +442,7 @@ TMesh Tracer::build(TraceStats* stats) {
   }
   for (int f = 0; f < nf; ++f) {
     const FeatureTrace& F = features_[f];
+    if (F.closed) continue;  // its nodes are its crossings, added below
     Entry e{};
     e.dist = Sym{};
     e.node = vertex_node_[F.from_vertex];
@@ -477,6 +499,33 @@ TMesh Tracer::build(TraceStats* stats) {
     z.has_rec = false;
     L.push_back(z);
   }
+  // closed feature loops: the same, from their first crossing
+  for (int f = 0; f < nf; ++f) {
+    const FeatureTrace& F = features_[f];
+    if (!F.closed) continue;
+    auto& L = E[nm + ns + f];
+    if (L.empty())
+      throw ParametrizationError("a closed feature curve without cones, corners or junctions (through vertex " +
+                                 std::to_string(M_.mesh.faces[face_of(F.hes.front())][F.hes.front() % 3]) +
+                                 ") is crossed by no trace: it cannot be part of a quad layout (e.g. a crease "
+                                 "round a cylinder without cones)");
+    std::stable_sort(L.begin(), L.end(), [](const Entry& a, const Entry& b) { return compare(a.dist, b.dist) < 0; });
+    const double l0 = L.front().dist.value;
+    for (Entry& e : L) {
+      e.dist.value -= l0;
+      e.rec.l_self -= l0;
+    }
+    L.front().dist = Sym{};  // the origin
+    L.front().has_rec = false;
+    Entry z = L.front();
+    z.dist = Sym{F.length};
+    z.out_pos = -1;
+    z.has_rec = false;
+    L.push_back(z);
+  }
+  auto closed_trace = [&](int t) {
+    return (t >= nm && t < nm + ns && sides_[t - nm].closed) || (t >= nm + ns && features_[t - nm - ns].closed);
+  };
   // arcs along every trace
   struct Slot {
     int pos;
@@ -486,7 +535,7 @@ TMesh Tracer::build(TraceStats* stats) {
   T.traces.resize(nt);
   for (int t = 0; t < nt; ++t) {
     auto& L = E[t];
-    if (!(t >= nm && t < nm + ns && sides_[t - nm].closed))
+    if (!closed_trace(t))
       std::stable_sort(L.begin(), L.end(), [](const Entry& a, const Entry& b) { return compare(a.dist, b.dist) < 0; });
     for (size_t k = 1; k < L.size(); ++k)
       if (compare(L[k - 1].dist, L[k].dist) == 0)
@@ -514,9 +563,18 @@ TMesh Tracer::build(TraceStats* stats) {
         for (int s = s0; s < s1; ++s) a.path.push_back(segs_[mc_[t].segs[s]].exit_he);
       } else if (is_f) {
         const FeatureTrace& F = features_[t - nm - ns];
-        const int i0 = L[k].seg, i1 = std::min<int>(L[k + 1].seg, static_cast<int>(F.hes.size()) - 1);
-        for (int s = i0; s <= i1; ++s) a.path.push_back(F.hes[s]);
-        if (k == 0) a.face = face_of(F.hes.front());
+        const int nh = static_cast<int>(F.hes.size());
+        const int i0 = L[k].seg, i1 = std::min<int>(L[k + 1].seg, nh - 1);
+        // the closing arc of a loop runs from its last crossing past the walk's
+        // start back to its first one
+        const bool wrap = F.closed && k + 2 == L.size();
+        if (wrap) {
+          for (int s = i0; s < nh; ++s) a.path.push_back(F.hes[s]);
+          for (int s = 0; s <= i1; ++s) a.path.push_back(F.hes[s]);
+        } else {
+          for (int s = i0; s <= i1; ++s) a.path.push_back(F.hes[s]);
+        }
+        if (k == 0 && !F.closed) a.face = face_of(F.hes.front());
       } else {
         const BoundarySide& bs = sides_[t - nm];
         const int nh = static_cast<int>(bs.hes.size());

@@ -250,14 +250,71 @@ void Tracer::start_motorcycles() {
   for (int v = 0; v < V; ++v)
     for (const NodeDir& d : node_dirs[v])
       if (d.feature_he >= 0 && fe_trace_[d.feature_he] < 0) walk_feature(v, d, node_dirs);
+  // closed feature curves without a node: loops whose nodes are the traces crossing them
   for (int e = 0; e < C.num_edges(); ++e)
-    if (M_.edge_is_feature[e] && fe_trace_[C.edge_halfedge[e]] < 0) {
-      int h = C.edge_halfedge[e];
-      throw ParametrizationError("a closed feature curve (through vertex " +
-                                     std::to_string(M_.mesh.faces[face_of(h)][h % 3]) +
-                                     ") has no cone, corner or junction on it: not supported yet",
-                                 M_.mesh.source);
+    if (M_.edge_is_feature[e] && fe_trace_[C.edge_halfedge[e]] < 0) walk_feature_loop(C.edge_halfedge[e]);
+}
+
+// Records halfedge h (and its twin) as position F.hes.size() of feature id,
+// whose origin in face(h)'s chart is O.
+void Tracer::record_feature_edge(int id, FeatureTrace& F, int h, const Vec2& O) {
+  const auto& C = M_.conn;
+  const Vec2 e = uv(next_halfedge(h)) - uv(h);
+  const int dir = dir_of_vector(e);
+  if (dir < 0) throw ParametrizationError("feature edge is not an iso-line after sanitization", M_.mesh.source);
+  const int idx = static_cast<int>(F.hes.size());
+  F.hes.push_back(h);
+  fe_trace_[h] = id; fe_index_[h] = idx; fe_dir_[h] = dir; fe_origin_[h] = O;
+  const int tw = C.twin[h];
+  if (tw >= 0) {
+    const Transition& T = M_.transition[h];
+    fe_trace_[tw] = id; fe_index_[tw] = idx; fe_dir_[tw] = (dir + T.r) % 4; fe_origin_[tw] = T.apply(O);
+  }
+  F.length += std::fabs(e.u + e.v);
+}
+
+// The feature halfedge after h, through h's end vertex (a regular vertex of
+// the curve: exactly one other feature edge), with the origin O carried into
+// its face's chart.
+int Tracer::continue_feature(int h, Vec2& O) const {
+  const auto& C = M_.conn;
+  const int edge = C.edge_of[h];
+  const int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
+  int g = next_halfedge(h);
+  for (int k = 0;; ++k) {
+    if (M_.edge_is_feature[C.edge_of[g]] && C.edge_of[g] != edge) return g;
+    const int t2 = C.twin[g];
+    if (t2 < 0 || k > 64) throw AlgorithmError("internal: feature curve lost at vertex " + std::to_string(w));
+    O = M_.transition[g].apply(O);
+    g = next_halfedge(t2);
+  }
+}
+
+// A closed feature curve with no cone, corner or junction on it (the rim of a
+// hole, a crease round a cylinder): walked once round from h0. Like a boundary
+// loop without corners, its nodes are where traces cross it; a loop no trace
+// crosses cannot be part of a layout (the T-mesh assembly says so).
+void Tracer::walk_feature_loop(int h0) {
+  const int id = static_cast<int>(features_.size());
+  FeatureTrace F;
+  F.closed = true;
+  int h = h0;
+  Vec2 O = uv(h0);
+  for (int guard = 0; guard <= M_.conn.num_edges(); ++guard) {
+    record_feature_edge(id, F, h, O);
+    const int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
+    if (feature_node_[w] || M_.vertex_kind[w] != VertexKind::regular)
+      throw AlgorithmError("internal: the feature loop from vertex " +
+                           std::to_string(M_.mesh.faces[face_of(h0)][h0 % 3]) + " meets a node at vertex " +
+                           std::to_string(w));
+    h = continue_feature(h, O);
+    if (h == h0) {
+      features_.push_back(std::move(F));
+      return;
     }
+  }
+  throw AlgorithmError("internal: the feature loop from vertex " + std::to_string(M_.mesh.faces[face_of(h0)][h0 % 3]) +
+                       " does not close");
 }
 
 void Tracer::walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeDir>>& node_dirs) {
@@ -269,18 +326,7 @@ void Tracer::walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeD
   int h = d.feature_he;
   Vec2 O = uv(h);
   for (int guard = 0; guard <= M_.conn.num_edges(); ++guard) {
-    const Vec2 e = uv(next_halfedge(h)) - uv(h);
-    const int dir = dir_of_vector(e);
-    if (dir < 0) throw ParametrizationError("feature edge is not an iso-line after sanitization", M_.mesh.source);
-    const int idx = static_cast<int>(F.hes.size());
-    F.hes.push_back(h);
-    fe_trace_[h] = id; fe_index_[h] = idx; fe_dir_[h] = dir; fe_origin_[h] = O;
-    const int tw = C.twin[h];
-    if (tw >= 0) {
-      const Transition& T = M_.transition[h];
-      fe_trace_[tw] = id; fe_index_[tw] = idx; fe_dir_[tw] = (dir + T.r) % 4; fe_origin_[tw] = T.apply(O);
-    }
-    F.length += std::fabs(e.u + e.v);
+    record_feature_edge(id, F, h, O);
     const int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
     const int edge = C.edge_of[h];
     if (feature_node_[w] || M_.vertex_kind[w] == VertexKind::cone || M_.vertex_kind[w] == VertexKind::boundary_corner) {
@@ -294,17 +340,7 @@ void Tracer::walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeD
       return;
     }
     // continue straight through the regular vertex w: its other feature edge
-    int g = next_halfedge(h);
-    Vec2 Og = O;
-    for (int k = 0;; ++k) {
-      if (M_.edge_is_feature[C.edge_of[g]] && C.edge_of[g] != edge) break;
-      const int t2 = C.twin[g];
-      if (t2 < 0 || k > 64) throw AlgorithmError("internal: feature curve lost at vertex " + std::to_string(w));
-      Og = M_.transition[g].apply(Og);
-      g = next_halfedge(t2);
-    }
-    h = g;
-    O = Og;
+    h = continue_feature(h, O);
   }
   throw AlgorithmError("internal: feature curve from vertex " + std::to_string(v) + " does not end");
 }
