@@ -12,7 +12,10 @@ embed_matrix.sh: the whole pipeline on many inputs and alphas, one table of resu
 Usage: scripts/embed_matrix.sh [options]
 
 Options:
-  -o DIR          output folder (default out/matrix); DIR/inputs keeps the inputs made
+  -o DIR          output folder (default out/matrix)
+  --inputs DIR    folder of the inputs (default DIR/inputs of -o): made where missing and
+                  reused (tmq-param outputs and integer-grid maps are kept), so that two
+                  tables (before and after a change) run on the same inputs
   -j N            runs in parallel (default 2)
   --alphas LIST   comma-separated alphas (default 5,15,25,35,45)
   --set NAME      gen (tmq-gen families only), shared (../shared seamless inputs),
@@ -20,6 +23,9 @@ Options:
                   tmq-embed's own quads), all (default: all)
   --only REGEX    only inputs whose name matches REGEX
   --time-limit S  per-run limit in seconds for each tool (default 300; a run over it is rc 124)
+  --pipeline-bin DIR  take tmq-param, tmq-trace, tmq-quantize and tmq-embed from DIR (an
+                  older build, for a table before a change); tmq-gen and tmq-metrics stay
+                  those of this build, so both tables are made and checked alike
   -h, --help      this text
 
 Per run (DIR/runs/<input>-a<alpha>/): model.tmesh, quantized.tmesh, P.layout, P-quads.obj,
@@ -42,6 +48,8 @@ ALPHAS=5,15,25,35,45
 SET=all
 ONLY=.
 LIMIT=300
+PBIN=
+IN=
 while [ $# -gt 0 ]; do
   case "$1" in
     -o) OUT=$2; shift 2 ;;
@@ -50,16 +58,22 @@ while [ $# -gt 0 ]; do
     --set) SET=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
     --time-limit) LIMIT=$2; shift 2 ;;
+    --pipeline-bin) PBIN=$2; shift 2 ;;
+    --inputs) IN=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "embed_matrix.sh: error: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$SET" in gen|shared|plain|igm|all) ;; *) echo "embed_matrix.sh: error: --set $SET (see --help)" >&2; exit 2 ;; esac
-for t in tmq-gen tmq-param tmq-trace tmq-quantize tmq-embed tmq-metrics; do
+PBIN=${PBIN:-$BIN}
+for t in tmq-gen tmq-metrics; do
   [ -x "$BIN/$t" ] || { echo "embed_matrix.sh: error: $BIN/$t missing (run make all)" >&2; exit 3; }
 done
-mkdir -p "$OUT/inputs" "$OUT/runs"
-IN=$OUT/inputs
+for t in tmq-param tmq-trace tmq-quantize tmq-embed; do
+  [ -x "$PBIN/$t" ] || { echo "embed_matrix.sh: error: $PBIN/$t missing (run make all)" >&2; exit 3; }
+done
+IN=${IN:-$OUT/inputs}
+mkdir -p "$IN" "$OUT/runs"
 want() { [ "$SET" = all ] || [ "$SET" = "$1" ]; }
 note() { echo "embed_matrix: $*" >&2; }
 
@@ -76,14 +90,18 @@ if want gen; then
     "$BIN/tmq-gen" "$fam" --zero-strips 3 --seed 2 -o "$IN/gen-$fam-zero3.obj"
   done
   "$BIN/tmq-gen" icosa --widths random --zero-strips 2 --seed 5 -o "$IN/gen-icosa-rand-zero2.obj"
+  # feature curves: a closed one that passes no cone, and half of it (two feature nodes)
+  "$BIN/tmq-gen" belt -o "$IN/gen-belt.obj"
+  awk -v half="$(( $(grep -c '^l ' "$IN/gen-belt.obj") / 2 ))" '/^l / {if (++k > half) next} {print}' \
+    "$IN/gen-belt.obj" > "$IN/gen-belt-open.obj"
 fi
 if want shared; then
   for f in spherer-param horsers-param-full-seamless_2018 horsers-param-rot-seamless_2018 \
            horsers-param-rot-seamless_2025 lilium-param duck_miq_4_param; do
     src=$SHARED/data/seamless/$f.obj
     [ -f "$src" ] || { note "skipped $f: $src not found"; continue; }
-    if ! "$BIN/tmq-metrics" input "$src" >/dev/null 2>&1; then
-      note "skipped $f: tmq-metrics input refuses it (folds: see tmq-repair)"; continue
+    if ! why=$("$BIN/tmq-metrics" input "$src" 2>&1 >/dev/null); then
+      note "skipped $f: tmq-metrics input refuses it: $(printf '%s' "$why" | head -1 | cut -c1-160)..."; continue
     fi
     ln -sf "$(cd "$(dirname "$src")" && pwd)/$f.obj" "$IN/shared-$f.obj"
   done
@@ -109,7 +127,7 @@ if want plain; then
     dst=$IN/plain-$name.obj
     if [ ! -s "$dst" ] || [ "$src" -nt "$dst" ]; then
       # shellcheck disable=SC2086
-      "$BIN/tmq-param" "$src" $opts -o "$dst" 2> "$IN/plain-$name.param.log" \
+      "$PBIN/tmq-param" "$src" $opts -o "$dst" 2> "$IN/plain-$name.param.log" \
         || { note "tmq-param failed on $name: $(tail -1 "$IN/plain-$name.param.log")"; rm -f "$dst"; }
     fi
   done <<'EOF'
@@ -129,10 +147,11 @@ if want igm; then
   for src in "$SHARED/data/seamless/spherer-param.obj" "$IN/gen-icosa-rand.obj"; do
     [ -f "$src" ] || { note "skipped igm of $src: not found"; continue; }
     base=$(basename "$src" .obj)
-    d=$OUT/inputs/igm-$base
+    d=$IN/igm-$base
+    [ -s "$IN/igm-$base.obj" ] && continue
     mkdir -p "$d"
-    if "$BIN/tmq-trace" --alpha 15 "$src" 2>/dev/null | "$BIN/tmq-quantize" solve - --mesh "$src" 2>/dev/null |
-       "$BIN/tmq-embed" - "$src" --prefix "$d/q" 2>/dev/null; then
+    if "$PBIN/tmq-trace" --alpha 15 "$src" 2>/dev/null | "$PBIN/tmq-quantize" solve - --mesh "$src" 2>/dev/null |
+       "$PBIN/tmq-embed" - "$src" --prefix "$d/q" 2>/dev/null; then
       "$BIN/tmq-gen" --from-quads "$d/q-quads.obj" -o "$IN/igm-$base.obj"
       "$BIN/tmq-gen" --from-quads "$d/q-quads.obj" --zero-strips 3 --seed 4 -o "$IN/igm-$base-zero3.obj"
     else
@@ -149,13 +168,13 @@ run_one() {  # input.obj alpha
   rm -rf "$d"; mkdir -p "$d"
   t0=$(date +%s.%N)
   stage=ok; rc=0
-  timeout "$LIMIT" "$BIN/tmq-trace" --alpha "$a" --stats "$in" -o "$d/model.tmesh" 2> "$d/trace.err" || { rc=$?; stage=trace; }
+  timeout "$LIMIT" "$PBIN/tmq-trace" --alpha "$a" --stats "$in" -o "$d/model.tmesh" 2> "$d/trace.err" || { rc=$?; stage=trace; }
   if [ $rc -eq 0 ]; then
-    timeout "$LIMIT" "$BIN/tmq-quantize" solve "$d/model.tmesh" --mesh "$in" --stats -o "$d/quantized.tmesh" \
+    timeout "$LIMIT" "$PBIN/tmq-quantize" solve "$d/model.tmesh" --mesh "$in" --stats -o "$d/quantized.tmesh" \
       2> "$d/quantize.err" || { rc=$?; stage=quantize; }
   fi
   if [ $rc -eq 0 ]; then
-    timeout "$LIMIT" "$BIN/tmq-embed" "$d/quantized.tmesh" "$in" --prefix "$d/P" --stats 2> "$d/embed.err" \
+    timeout "$LIMIT" "$PBIN/tmq-embed" "$d/quantized.tmesh" "$in" --prefix "$d/P" --stats 2> "$d/embed.err" \
       || { rc=$?; stage=embed; }
   fi
   local t1; t1=$(date +%s.%N)
@@ -171,7 +190,7 @@ run_one() {  # input.obj alpha
     checks) err=$(python3 - "$d/metrics.json" <<'PY' 2>/dev/null || tail -1 "$d/metrics.err"
 import json, sys
 r = json.load(open(sys.argv[1]))
-print("; ".join(c["name"] + ": " + c["detail"] for c in r["checks"] if c["status"] == "FAIL"))
+print("; ".join(c["name"] + ": " + c["detail"] for c in r["checks"] if c["status"].lower() == "fail"))
 PY
 ) ;;
   esac
@@ -195,7 +214,7 @@ PY
   cat "$d/row.csv"
 }
 export -f run_one
-export OUT BIN LIMIT
+export OUT BIN PBIN LIMIT
 
 ls "$IN"/*.obj 2>/dev/null | while read -r f; do
   n=$(basename "$f" .obj)
