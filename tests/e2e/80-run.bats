@@ -129,3 +129,20 @@ print(*struct.unpack(">II", d[16:24]))' "$1"
   [[ ! -e "$tmpdir/r/quads.obj" ]]
   [[ $(json_value "$tmpdir/r/metrics.json" 'd["quads"]') == null ]]
 }
+
+@test "embed_matrix.sh: the pipe on chosen inputs and alphas, one table; usage errors (exit 2)" {
+  local M="$REPO/scripts/embed_matrix.sh"
+  run_tool 0 "$M" --help
+  [[ "$output" == *"--pipeline-bin"* ]]
+  run_tool 2 "$M" --set nope
+  [[ "$stderr" == *"--set nope"* ]]
+  run_tool 2 "$M" --frobnicate
+  run_tool 0 "$M" -o "$tmpdir/m" --set gen --only '^gen-(cube|disk-rand)$' --alphas 15,45 -j 1
+  [[ "$output" == "4 of 4 runs pass every check" ]] || fail "$output"
+  run_tool 0 awk -F, 'NR > 1 {print $1, $2, $3, $4, $5, $6}' "$tmpdir/m/results.csv"
+  assert_output "gen-cube 15 0 ok 6 6
+gen-cube 45 0 ok 6 6
+gen-disk-rand 15 0 ok 3 3
+gen-disk-rand 45 0 ok 3 3"
+  [[ -s "$tmpdir/m/runs/gen-cube-a15/P-quads.obj" && -s "$tmpdir/m/results.md" ]]
+}
