@@ -1,8 +1,8 @@
 // Internal to tmq-trace: the tracing state (motorcycles, segments, crossings,
 // boundary sides, feature curves, the event queue) and the Tracer class whose
-// members are implemented in motorcycle_graph.cpp (exact geometry, the sweep,
-// T-mesh assembly) and trace_starts.cpp (boundary sides, the traces that start
-// at cones, corners and feature nodes, feature curves).
+// members are implemented in motorcycle_graph.cpp (exact geometry, the sweep),
+// trace_starts.cpp (boundary sides, the traces that start at cones, corners and
+// feature nodes, feature curves) and tmesh_assembly.cpp (the T-mesh).
 #pragma once
 #include <queue>
 #include <string>
