@@ -223,18 +223,22 @@ stat_of() {
   done
 }
 
-@test "embed: a closed feature curve that passes no node (tmq-gen belt) is traced, and tmq-embed says it cannot embed it yet (exit 7)" {
+@test "embed: a closed feature curve that passes no node (tmq-gen belt) gets a feature node and is a chain of layout arcs" {
   require_tool tmq-quantize
   require_tool tmq-metrics
-  tmq-gen belt -o "$tmpdir/belt.obj"
-  run_tool 0 tmq-trace --alpha 15 "$tmpdir/belt.obj" -o "$tmpdir/belt.tmesh" --stats
-  [[ "$stderr" == *"1 feature)"* ]] || fail "$stderr"
-  run_tool 0 tmq-metrics tmesh "$tmpdir/belt.tmesh"
-  assert_output --partial "invariants            ok"
-  run_tool 0 tmq-quantize solve "$tmpdir/belt.tmesh" --max-rounds 0 -o "$tmpdir/belt.q.tmesh"
-  run_tool 7 tmq-embed "$tmpdir/belt.q.tmesh" "$tmpdir/belt.obj" -o "$tmpdir/belt.layout"
-  [[ "$stderr" == *"a closed feature curve without a cone, corner or feature node on it"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/belt.layout" ]] || fail "a layout was written"
+  local w a
+  for w in unit random; do
+    tmq-gen belt --widths "$w" --seed 4 -o "$tmpdir/belt.obj"
+    for a in 5 45; do
+      tmq-trace --alpha "$a" "$tmpdir/belt.obj" | tmq-quantize solve - --mesh "$tmpdir/belt.obj" >"$tmpdir/belt.tmesh"
+      run_tool 0 tmq-embed "$tmpdir/belt.tmesh" "$tmpdir/belt.obj" --prefix "$tmpdir/belt"
+      run_tool 0 tmq-metrics layout "$tmpdir/belt.layout" "$tmpdir/belt-quads.obj"
+      assert_output --regexp "check features on layout arcs +pass: all 24 feature edges lie on layout arcs"
+      assert_output --partial "all checks pass"
+      # the cube's 6 faces with the 4 it runs round cut in two
+      assert_output --regexp "#P +10"$'\n'
+    done
+  done
 }
 
 @test "embed: a separatrix deviating more than alpha is exit 7 naming it, nothing written" {

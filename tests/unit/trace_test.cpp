@@ -427,30 +427,32 @@ TEST(TraceFeatures, FeatureCubeIsSixFaces) {
 }
 
 // A closed feature curve with no node on it (tmq-gen belt: round the cube's
-// middle): one closed feature trace that starts and ends at its first crossing,
-// whose arcs add up to the loop's length (8 cells round 4 sides of 2), crossed
-// by the two head-on motorcycles along each of the cube's 4 vertical edges; it
-// ends no motorcycle by the alpha rule (it has no origin node), so the T-mesh
-// is the plain cube's with each of the 8 patches it runs through cut in two.
-TEST(TraceFeatures, ClosedLoopWithoutNodes) {
+// middle) gets one at its smallest vertex: a feature node where the curve
+// passes straight, with the two motorcycles across it. The curve is one
+// feature trace from that node round to itself, of the loop's length (8 cells
+// round 4 sides of 2); the T-mesh has two more motorcycles than the plain
+// cube's and passes every invariant.
+TEST(TraceFeatures, ClosedLoopGetsANode) {
   SeamlessMesh m = make_input(Family::belt, 2);
   SeamlessMesh plain = make_input(Family::cube, 2);
   for (double alpha : {5.0, 45.0}) {
     TMesh t = trace(m, alpha);
     const TMesh c = trace(plain, alpha);
     check_tmesh(t);
-    int loops = 0;
-    for (const TTrace& tr : t.traces)
-      if (tr.kind == TraceKind::feature) {
-        ++loops;
-        EXPECT_EQ(tr.origin, tr.end);
-        EXPECT_DOUBLE_EQ(tr.length, 8.0);
-        EXPECT_EQ(tr.arcs.size(), 8u);
-        for (const TCrossing& x : tr.crossings) EXPECT_EQ(t.traces[x.other].kind, TraceKind::motorcycle);
-      }
+    int loops = 0, motorcycles = 0;
+    for (const TTrace& tr : t.traces) {
+      motorcycles += tr.kind == TraceKind::motorcycle;
+      if (tr.kind != TraceKind::feature) continue;
+      ++loops;
+      EXPECT_EQ(tr.origin, tr.end);
+      const TNode& n = t.nodes[tr.origin];
+      EXPECT_GE(n.vertex, 0);
+      EXPECT_NE(n.kind, NodeKind::cone);
+      EXPECT_EQ(m.vertex_kind[n.vertex], VertexKind::regular);
+      EXPECT_DOUBLE_EQ(tr.length, 8.0);
+    }
     EXPECT_EQ(loops, 1);
-    EXPECT_EQ(t.traces.size(), c.traces.size() + 1);
-    EXPECT_EQ(t.patches.size(), c.patches.size() + 8) << "alpha " << alpha;
+    EXPECT_EQ(motorcycles, static_cast<int>(c.traces.size()) + 2) << "alpha " << alpha;
     std::string text = to_text(t);
     EXPECT_EQ(text, to_text(read_tmesh(text, "belt.tmesh")));
   }

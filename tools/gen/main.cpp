@@ -35,7 +35,7 @@ const char* kFooter =
     "  disk     L-shaped disk of three n x n blocks; boundary corners 1:5 3:1\n"
     "  feature  cube with its 12 sharp edges as feature lines (`l`); 3:8\n"
     "  belt     cube with a closed feature line (`l`) round its middle that passes no cone\n"
-    "           (n >= 2); 3:8\n"
+    "           (n >= 2; tmq-trace gives it a feature node); 3:8\n"
     "  sphere   Catmull-Clark split of a geodesic sphere of frequency n;\n"
     "           3:20n^2 5:12 6:10n^2-10 (30n^2+2 cones)\n"
     "  pillow   two hexagons glued along the rim, split, cells per quad; 2:6 6:2\n"

@@ -233,21 +233,6 @@ void Tracer::apply_rule(int t, const Sym& l_self, double l_other, double l_other
   }
 }
 
-// A crossing with a trace that has no origin node (a feature loop): only the
-// safety cap can stop t there.
-void Tracer::apply_rule_no_origin(int t, const Sym& l_self, bool& t_end) {
-  Motorcycle& m = mc_[t];
-  if (l_self.value > cap_) {
-    m.stopped = true;
-    m.stop = l_self;
-    m.reason = StopReason::cap;
-    t_end = true;
-    warnings_.push_back("trace " + std::to_string(t) + " (from vertex " + std::to_string(m.vertex) +
-                        ") reached the safety cap of " + format_double(cap_) +
-                        " parametric units and was ended at its next crossing");
-  }
-}
-
 void Tracer::process(const Event& e) {
   if (e.kind == 1) {
     Hit& h = hits_[e.id];
@@ -263,12 +248,6 @@ void Tracer::process(const Event& e) {
     FeatureCross& fc = fcross_[e.id];
     if (!alive_at(fc.m, fc.lm)) return;
     fc.live = true;
-    if (features_[fc.feature].closed) {
-      // a feature loop has no origin node: crossing it counts for neither side
-      // of the stopping rule, and t goes on (up to the safety cap)
-      apply_rule_no_origin(fc.m, fc.lm, fc.t_end);
-      return;
-    }
     apply_rule(fc.m, fc.lm, fc.lf.value, features_[fc.feature].length, segs_[fc.seg].dir,
                fe_dir_[fc.he], fc.t_end);
     return;

@@ -1,9 +1,8 @@
 // tmq-trace: the T-mesh assembly (paper Section 3, Figure 2). After the sweep,
 // every trace's nodes (its origin, the live crossings and T-junctions on it,
 // boundary hits, its end) are sorted along it; consecutive nodes give the arcs,
-// whose paths are the halfedges the trace crossed or ran along; closed loops
-// (boundary loops without corners, feature loops without nodes) start at their
-// first node. Then the rotation systems at the nodes, the patches (faces of
+// whose paths are the halfedges the trace crossed or ran along; boundary
+// loops without corners start at their first node. Then the rotation systems at the nodes, the patches (faces of
 // the arc graph) with their four sides, and the invariants of the T-mesh.
 #include <algorithm>
 #include <array>
@@ -143,7 +142,6 @@ TMesh Tracer::build(TraceStats* stats) {
   }
   for (int f = 0; f < nf; ++f) {
     const FeatureTrace& F = features_[f];
-    if (F.closed) continue;  // its nodes are its crossings, added below
     Entry e{};
     e.dist = Sym{};
     e.node = vertex_node_[F.from_vertex];
@@ -200,32 +198,8 @@ TMesh Tracer::build(TraceStats* stats) {
     z.has_rec = false;
     L.push_back(z);
   }
-  // closed feature loops: the same, from their first crossing
-  for (int f = 0; f < nf; ++f) {
-    const FeatureTrace& F = features_[f];
-    if (!F.closed) continue;
-    auto& L = E[nm + ns + f];
-    if (L.empty())
-      throw ParametrizationError("a closed feature curve without cones, corners or junctions (through vertex " +
-                                 std::to_string(M_.mesh.faces[face_of(F.hes.front())][F.hes.front() % 3]) +
-                                 ") is crossed by no trace: it cannot be part of a quad layout (e.g. a crease "
-                                 "round a cylinder without cones)");
-    std::stable_sort(L.begin(), L.end(), [](const Entry& a, const Entry& b) { return compare(a.dist, b.dist) < 0; });
-    const double l0 = L.front().dist.value;
-    for (Entry& e : L) {
-      e.dist.value -= l0;
-      e.rec.l_self -= l0;
-    }
-    L.front().dist = Sym{};  // the origin
-    L.front().has_rec = false;
-    Entry z = L.front();
-    z.dist = Sym{F.length};
-    z.out_pos = -1;
-    z.has_rec = false;
-    L.push_back(z);
-  }
   auto closed_trace = [&](int t) {
-    return (t >= nm && t < nm + ns && sides_[t - nm].closed) || (t >= nm + ns && features_[t - nm - ns].closed);
+    return t >= nm && t < nm + ns && sides_[t - nm].closed;
   };
   // arcs along every trace
   struct Slot {
@@ -266,16 +240,8 @@ TMesh Tracer::build(TraceStats* stats) {
         const FeatureTrace& F = features_[t - nm - ns];
         const int nh = static_cast<int>(F.hes.size());
         const int i0 = L[k].seg, i1 = std::min<int>(L[k + 1].seg, nh - 1);
-        // the closing arc of a loop runs from its last crossing past the walk's
-        // start back to its first one
-        const bool wrap = F.closed && k + 2 == L.size();
-        if (wrap) {
-          for (int s = i0; s < nh; ++s) a.path.push_back(F.hes[s]);
-          for (int s = 0; s <= i1; ++s) a.path.push_back(F.hes[s]);
-        } else {
-          for (int s = i0; s <= i1; ++s) a.path.push_back(F.hes[s]);
-        }
-        if (k == 0 && !F.closed) a.face = face_of(F.hes.front());
+        for (int s = i0; s <= i1; ++s) a.path.push_back(F.hes[s]);
+        if (k == 0) a.face = face_of(F.hes.front());
       } else {
         const BoundarySide& bs = sides_[t - nm];
         const int nh = static_cast<int>(bs.hes.size());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "formats/errors.h"
+#include "formats/union_find.h"
 #include "tools/trace/tracer.h"
 
 namespace tmq::trace::detail {
@@ -187,10 +188,13 @@ void Tracer::start_motorcycles() {
       ++fdeg[M_.mesh.faces[face_of(h)][(h + 1) % 3]];
     }
   std::vector<std::vector<NodeDir>> node_dirs(V);
-  for (int v = 0; v < V; ++v) {
+  std::vector<int> straight;  // regular vertices a feature curve passes straight through
+  // Makes v a node (cone, corner or feature node) with its motorcycles; with
+  // `force`, also where a curve passes straight through v.
+  auto visit = [&](int v, bool force) {
     const VertexKind k = M_.vertex_kind[v];
     const bool cone = k == VertexKind::cone, corner = k == VertexKind::boundary_corner;
-    if (!cone && !corner && fdeg[v] == 0) continue;
+    if (!cone && !corner && fdeg[v] == 0) return;
     if (k == VertexKind::boundary && fdeg[v] > 0)
       throw ParametrizationError("a feature curve meets the boundary at vertex " + std::to_string(v) +
                                  ", which is not a boundary corner: not supported yet (end the feature at a "
@@ -215,7 +219,10 @@ void Tracer::start_motorcycles() {
         int a = -1, b = -1;
         for (size_t i = 0; i < 4; ++i)
           if (is_feat[i]) (a < 0 ? a : b) = static_cast<int>(i);
-        if (b - a == 2) continue;
+        if (b - a == 2 && !force) {
+          straight.push_back(v);
+          return;
+        }
       }
     }
     feature_node_[v] = fdeg[v] > 0;
@@ -240,6 +247,29 @@ void Tracer::start_motorcycles() {
     }
     node_kind_arcs_[v] = arcs;
     node_dirs[v] = std::move(D);
+  };
+  for (int v = 0; v < V; ++v) visit(v, false);
+  // A closed feature curve with no node on it (a crease round a cylinder, the
+  // rim of a hole) gets one at its smallest vertex: a feature node where the
+  // curve passes straight, with motorcycles in the two directions across it.
+  // The curve is then a trace from that node round to itself, which the
+  // layout embeds like any other (a loop without a node would have only the
+  // crossings of other traces to start from).
+  {
+    UnionFind<> uf(V);
+    for (int e = 0; e < C.num_edges(); ++e)
+      if (M_.edge_is_feature[e]) {
+        const int h = C.edge_halfedge[e];
+        uf.unite(M_.mesh.faces[face_of(h)][h % 3], M_.mesh.faces[face_of(h)][(h + 1) % 3]);
+      }
+    std::vector<char> has_node(V, 0);
+    for (int v = 0; v < V; ++v)
+      if (fdeg[v] > 0 && (feature_node_[v] || M_.vertex_kind[v] != VertexKind::regular)) has_node[uf.find(v)] = 1;
+    for (int v : straight)
+      if (!has_node[uf.find(v)]) {
+        has_node[uf.find(v)] = 1;
+        visit(v, true);
+      }
   }
   // feature curves between feature nodes
   const int H = 3 * M_.num_faces();
@@ -250,9 +280,11 @@ void Tracer::start_motorcycles() {
   for (int v = 0; v < V; ++v)
     for (const NodeDir& d : node_dirs[v])
       if (d.feature_he >= 0 && fe_trace_[d.feature_he] < 0) walk_feature(v, d, node_dirs);
-  // closed feature curves without a node: loops whose nodes are the traces crossing them
   for (int e = 0; e < C.num_edges(); ++e)
-    if (M_.edge_is_feature[e] && fe_trace_[C.edge_halfedge[e]] < 0) walk_feature_loop(C.edge_halfedge[e]);
+    if (M_.edge_is_feature[e] && fe_trace_[C.edge_halfedge[e]] < 0)
+      throw AlgorithmError("internal: the feature edge through vertex " +
+                           std::to_string(M_.mesh.faces[face_of(C.edge_halfedge[e])][C.edge_halfedge[e] % 3]) +
+                           " is on no feature curve");
 }
 
 // Records halfedge h (and its twin) as position F.hes.size() of feature id,
@@ -288,33 +320,6 @@ int Tracer::continue_feature(int h, Vec2& O) const {
     O = M_.transition[g].apply(O);
     g = next_halfedge(t2);
   }
-}
-
-// A closed feature curve with no cone, corner or junction on it (the rim of a
-// hole, a crease round a cylinder): walked once round from h0. Like a boundary
-// loop without corners, its nodes are where traces cross it; a loop no trace
-// crosses cannot be part of a layout (the T-mesh assembly says so).
-void Tracer::walk_feature_loop(int h0) {
-  const int id = static_cast<int>(features_.size());
-  FeatureTrace F;
-  F.closed = true;
-  int h = h0;
-  Vec2 O = uv(h0);
-  for (int guard = 0; guard <= M_.conn.num_edges(); ++guard) {
-    record_feature_edge(id, F, h, O);
-    const int w = M_.mesh.faces[face_of(h)][(h + 1) % 3];
-    if (feature_node_[w] || M_.vertex_kind[w] != VertexKind::regular)
-      throw AlgorithmError("internal: the feature loop from vertex " +
-                           std::to_string(M_.mesh.faces[face_of(h0)][h0 % 3]) + " meets a node at vertex " +
-                           std::to_string(w));
-    h = continue_feature(h, O);
-    if (h == h0) {
-      features_.push_back(std::move(F));
-      return;
-    }
-  }
-  throw AlgorithmError("internal: the feature loop from vertex " + std::to_string(M_.mesh.faces[face_of(h0)][h0 % 3]) +
-                       " does not close");
 }
 
 void Tracer::walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeDir>>& node_dirs) {

@@ -96,7 +96,6 @@ struct FeatureTrace {
   int out_slot = -1, in_slot = -1;  // slot positions at its two end nodes
   std::vector<int> hes;              // halfedges along it, in order
   double length = 0;
-  bool closed = false;               // a loop with no node on it: its nodes are the traces crossing it
 };
 
 struct FeatureCross {
@@ -167,10 +166,8 @@ class Tracer {
   std::vector<NodeDir> directions_at(int v, bool corner) const;
   int next_corner_ccw(int h, int* crossed) const;
   void walk_feature(int v, const NodeDir& d, std::vector<std::vector<NodeDir>>& node_dirs);
-  void walk_feature_loop(int h0);
   void record_feature_edge(int id, FeatureTrace& F, int h, const Vec2& O);
   int continue_feature(int h, Vec2& O) const;
-  void apply_rule_no_origin(int t, const Sym& l_self, bool& t_end);
   void apply_rule(int t, const Sym& l_self, double l_other, double l_other_len, int d_self, int d_other,
                   bool& t_end);
   void advance(int t);
