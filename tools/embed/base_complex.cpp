@@ -54,12 +54,11 @@ BaseComplex build_base_complex(const CoarseQuadMesh& m) {
     }
   }
   // Feature curves are separatrices: the walks above run along every one that
-  // has a node (a feature node or a singularity) on it; tmq-trace gives every
-  // closed curve one. A T-mesh from elsewhere may lack it: say so.
-  for (int h = 0; h < H; ++h)
-    if (m.feature_edge[h] && b.halfedge_separatrix[h] < 0)
-      fail("a closed feature curve without a cone, corner or feature node on it (through coarse vertex " +
-           std::to_string(m.from(h)) + ") is not supported by tmq-embed (tmq-trace puts a feature node on every closed curve)");
+  // has a node at a mesh vertex on it (a feature node or a singularity), and
+  // tmq-trace gives every feature curve such nodes. (A curve of a T-mesh made
+  // otherwise whose ends are no mesh vertices, as in hand-drawn fixtures, is
+  // not walked; tmq-metrics layout checks that every feature edge of the input
+  // lies on a layout arc.)
   // marked edges per vertex
   std::vector<int> marked(V, 0);
   for (int h = 0; h < H; ++h)
