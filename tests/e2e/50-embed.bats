@@ -118,7 +118,7 @@ stat_of() {
   done
 }
 
-@test "embed: shared horse, trace | quantize solve --mesh | embed at alpha 5, 15, 35: separation rows, layout checks pass" {
+@test "embed: shared horse, trace | quantize solve --mesh | embed at alpha 5, 15, 35: tmq-embed's own run checked, layout checks pass" {
   require_tool tmq-quantize
   require_tool tmq-metrics
   require_shared_data seamless/horsers-param-rot-seamless_2018.obj
@@ -127,6 +127,8 @@ stat_of() {
     tmq-trace --alpha $a "$m" -o "$tmpdir/h$a.tmesh"
     run_tool 0 tmq-quantize solve "$tmpdir/h$a.tmesh" --mesh "$m" --write-lp "$tmpdir/h$a.lp" --stats -o "$tmpdir/h$a.q.tmesh"
     [[ "$stderr" == *"stats: separation_rounds "* ]] || fail "$stderr"
+    # the last solution embeds as tmq-embed runs it (layout and quad mesh)
+    [[ "$stderr" == *"stats: embeds yes"* ]] || fail "alpha $a: $stderr"
     run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" -o "$tmpdir/h$a.layout" --quads-obj "$tmpdir/h$a-quads.obj" --stats
     p=$(stat_of patches)
     awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "alpha $a: an inverted quad"
@@ -147,9 +149,11 @@ stat_of() {
   (($(stat_of bent_separatrices) >= 1)) || fail "$stderr"
   run_tool 0 tmq-metrics layout "$tmpdir/plain15.layout" "$tmpdir/plain15-quads.obj"
   [[ "$output" == *"verdict"*"all checks pass"* && "$output" != *"fail"* ]] || fail "$output"
-  # the written LP has the separation rows and solving it again gives the same T-mesh
-  grep -q '^S0_n[0-9]*_n[0-9]*: ' "$tmpdir/h15.lp" || fail "no separation row in the LP"
-  grep -q 'no straight segment in its homotopy class' "$tmpdir/h15.lp" || fail "no provenance comment"
+  # so solve --mesh adds no row for the embedding at 15 degrees (it added rows for
+  # separatrices without a straight segment while it checked the straight embedding
+  # alone): its quantization is the ILP's own, and re-solving the written LP gives it again
+  cmp "$tmpdir/h15.q.tmesh" "$tmpdir/plain15.q.tmesh" || fail "solve --mesh changed the ILP's quantization at 15 degrees"
+  ! grep -q '^S[0-9]*_n[0-9]*_n[0-9]*: ' "$tmpdir/h15.lp" || fail "a separation row in the LP at 15 degrees"
   run_tool 0 tmq-quantize solve "$tmpdir/h15.tmesh" --lp "$tmpdir/h15.lp" -o "$tmpdir/again15.q.tmesh"
   cmp "$tmpdir/h15.q.tmesh" "$tmpdir/again15.q.tmesh" || fail "re-solving the written LP gives another quantization"
 }
@@ -174,6 +178,29 @@ stat_of() {
     [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
     [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
   done
+  # solve --mesh runs what tmq-embed runs, so it adds no rows here either: the cube
+  # (it added 2 rows for the straight embedding's reflex corners, 13 patches)
+  run_tool 0 tmq-quantize solve "$tmpdir/s45.tmesh" --mesh "$m" --stats -o "$tmpdir/m45.q.tmesh"
+  [[ "$stderr" == *"stats: separation_rows 0"*"stats: embeds yes"* ]] || fail "$stderr"
+  cmp "$tmpdir/s45.q.tmesh" "$tmpdir/m45.q.tmesh" || fail "solve --mesh changed the ILP's optimum"
+  run_tool 0 tmq-embed "$tmpdir/m45.q.tmesh" "$m" --prefix "$tmpdir/m45" --stats
+  [[ "$(stat_of patches)" == 6 ]] || fail "solve --mesh at 45: $(stat_of patches) patches, not the cube's 6"
+}
+
+@test "embed: quantize solve --mesh adds rows for the embedding only where tmq-embed refuses the solution (tmq-gen sphere, random widths, alpha 45)" {
+  require_tool tmq-quantize
+  tmq-gen sphere --widths random -o "$tmpdir/s.obj"
+  tmq-trace --alpha 45 "$tmpdir/s.obj" -o "$tmpdir/s.tmesh"
+  # the ILP alone: a cone's patch corner opened past 180 degrees on the surface by the deviation
+  tmq-quantize solve "$tmpdir/s.tmesh" --max-rounds 0 -o "$tmpdir/p.q.tmesh"
+  run_tool 7 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/p"
+  [[ "$stderr" == *"no convex quad fits there"* ]] || fail "$stderr"
+  run_tool 0 tmq-quantize solve "$tmpdir/s.tmesh" --mesh "$tmpdir/s.obj" --stats -o "$tmpdir/m.q.tmesh"
+  local rows
+  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
+  ((rows > 0)) || fail "no row for the embedding: $stderr"
+  [[ "$stderr" == *"stats: embeds yes"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/m.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/m"
 }
 
 @test "embed: shared horse integer-grid map at alpha 5 and 15 without --mesh: cones distorted on coarse triangles get split corners on the input subdivided; every layout check passes" {

@@ -14,6 +14,7 @@
 #include "tools/quantize/mps_writer.h"
 #include "tools/quantize/separation.h"
 #include "tools/embed/embed.h"
+#include "tools/embed/embed_run.h"
 #include "tools/quantize/solution_reader.h"
 
 namespace tmq {
@@ -135,7 +136,24 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
         separation_rows(t, layout, run.model, run.model.alpha, run.rounds + 1, static_cast<int>(run.separation_rows));
     run.d_max = c.d_max;
     if (c.rows.empty() && options.mesh) {
+      // First what tmq-embed runs with its default options (corner split, the subdivided retry,
+      // the quad mesh with its inverted-quad check): when that gives the layout and its quads,
+      // the quantization needs no row for the embedding. Only when it fails are the straight
+      // separatrices checked without the corner split, for the rows that separate them.
+      bool embeds = false;
       try {
+        embed::EmbedOptions full;
+        full.alpha = run.model.alpha;
+        full.split_corners = true;
+        const embed::QuadOptions quads;  // tmq-embed's default density
+        embed::run_embed(t, *options.mesh, full, &quads);
+        embeds = true;
+        run.embeds = 1;
+      } catch (const Error&) {
+        // tmq-embed would refuse this quantization: look for rows below
+      }
+      if (!embeds) run.embeds = 0;
+      if (!embeds) try {
         embed::EmbedOptions eo;
         eo.alpha = run.model.alpha;
         embed::embed_layout(t, layout, *options.mesh, eo);

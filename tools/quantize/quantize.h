@@ -38,9 +38,11 @@ struct QuantizeOptions {
   // at most max_rounds times (0: the layout is not checked at all). Not for a
   // hand-edited LP.
   int max_rounds = 50;
-  // With the seamless mesh: after the deviation rounds, tmq-embed's layout
-  // embedding is tried, and a separatrix without a straight segment in its
-  // homotopy class gets a separation row as well (tools/quantize/separation.h).
+  // With the seamless mesh: after the deviation rounds, tmq-embed's run with
+  // its default options is tried (embed_run.h: layout and quad mesh); only
+  // when it fails, a separatrix without a straight segment in its homotopy
+  // class, or one that makes a patch corner reflex, gets a separation row as
+  // well (tools/quantize/separation.h).
   const SeamlessMesh* mesh = nullptr;
 };
 
@@ -60,6 +62,9 @@ struct QuantizeRun {
   int rounds = 0;
   long separation_rows = 0;
   long embedding_rows = 0;   // of which for separatrices tmq-embed could not embed straight
+  // With the mesh: whether the last quantization checked embeds as tmq-embed runs it by default
+  // (layout and quad mesh; -1: not checked). Rows for the embedding are added only when it does not.
+  int embeds = -1;
   double d_max = -1;
   double separation_ms = 0, total_solve_ms = 0;
   // Set when the layout of the quantization could not be built for the
