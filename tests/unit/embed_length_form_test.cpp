@@ -13,6 +13,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/base_complex.h"
 #include "tools/embed/coarse_quad_mesh.h"
+#include "tools/embed/embed_run.h"
 #include "tools/embed/length_form.h"
 #include "tools/embed/patch_frames.h"
 #include "tools/embed/quantized_layout.h"
@@ -153,6 +154,48 @@ TEST(QuantizeSeparation, RowsForSeparatricesBeyondTheBound) {
     EXPECT_FALSE(row_satisfied(r, x)) << r.name;
     EXPECT_EQ(row_activity(r, x), 0) << r.name;
     EXPECT_GT(std::atan2(std::abs(r.across), r.along) * 180 / M_PI, tight) << r.name;
+  }
+}
+
+// solve --mesh asks tmq-embed's own run (embed_run.h, with the quad mesh): rows
+// for the embedding only while it refuses a solution, and the last one embeds.
+TEST(QuantizeSeparation, EmbeddingRowsOnlyWhereTmqEmbedRefuses) {
+  for (const bool refused : {false, true}) {
+    GenerateOptions o;
+    o.family = refused ? Family::sphere : Family::icosa;
+    o.widths = refused ? WidthMode::random : WidthMode::unit;
+    TriMesh m = generate(o).mesh;
+    m.source = "test";
+    const SeamlessMesh s = make_seamless_mesh(std::move(m));
+    trace::TraceOptions to;
+    to.alpha = 45;
+    const TMesh traced = trace::build_tmesh(s, to);
+    TMesh plain = traced, checked = traced;
+    QuantizeOptions qo;
+    qo.max_rounds = 0;
+    ASSERT_TRUE(run_quantize(plain, "test", qo).report.ok());
+    EmbedOptions eo;
+    eo.split_corners = true;
+    const QuadOptions quads;
+    bool embeds_plain = true;
+    try {
+      run_embed(plain, s, eo, &quads);
+    } catch (const AlgorithmError&) {
+      embeds_plain = false;
+    }
+    EXPECT_EQ(embeds_plain, !refused);
+    QuantizeOptions with_mesh;
+    with_mesh.mesh = &s;
+    const QuantizeRun run = run_quantize(checked, "test", with_mesh);
+    ASSERT_TRUE(run.report.ok());
+    EXPECT_EQ(run.embeds, 1);
+    if (refused) {
+      EXPECT_GT(run.embedding_rows, 0);
+    } else {
+      EXPECT_EQ(run.embedding_rows, 0);
+      for (size_t a = 0; a < traced.arcs.size(); ++a) EXPECT_EQ(checked.arcs[a].q, plain.arcs[a].q) << "arc " << a;
+    }
+    EXPECT_NO_THROW(run_embed(checked, s, eo, &quads));
   }
 }
 
