@@ -127,8 +127,8 @@ stat_of() {
     tmq-trace --alpha $a "$m" -o "$tmpdir/h$a.tmesh"
     run_tool 0 tmq-quantize solve "$tmpdir/h$a.tmesh" --mesh "$m" --write-lp "$tmpdir/h$a.lp" --stats -o "$tmpdir/h$a.q.tmesh"
     [[ "$stderr" == *"stats: separation_rounds "* ]] || fail "$stderr"
-    # the last solution embeds as tmq-embed runs it (layout and quad mesh)
-    [[ "$stderr" == *"stats: embeds yes"* ]] || fail "alpha $a: $stderr"
+    # the last solution embeds straight, or as tmq-embed runs it (layout and quad mesh)
+    [[ "$stderr" =~ "stats: embedding_check "(straight|tmq-embed) ]] || fail "alpha $a: $stderr"
     run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" -o "$tmpdir/h$a.layout" --quads-obj "$tmpdir/h$a-quads.obj" --stats
     p=$(stat_of patches)
     awk -v s="$(stat_of msj_min)" 'BEGIN { exit !(s > 0) }' || fail "alpha $a: an inverted quad"
@@ -181,7 +181,7 @@ stat_of() {
   # solve --mesh runs what tmq-embed runs, so it adds no rows here either: the cube
   # (it added 2 rows for the straight embedding's reflex corners, 13 patches)
   run_tool 0 tmq-quantize solve "$tmpdir/s45.tmesh" --mesh "$m" --stats -o "$tmpdir/m45.q.tmesh"
-  [[ "$stderr" == *"stats: separation_rows 0"*"stats: embeds yes"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: separation_rows 0"*"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
   cmp "$tmpdir/s45.q.tmesh" "$tmpdir/m45.q.tmesh" || fail "solve --mesh changed the ILP's optimum"
   run_tool 0 tmq-embed "$tmpdir/m45.q.tmesh" "$m" --prefix "$tmpdir/m45" --stats
   [[ "$(stat_of patches)" == 6 ]] || fail "solve --mesh at 45: $(stat_of patches) patches, not the cube's 6"
@@ -199,7 +199,7 @@ stat_of() {
   local rows
   rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
   ((rows > 0)) || fail "no row for the embedding: $stderr"
-  [[ "$stderr" == *"stats: embeds yes"* ]] || fail "$stderr"
+  [[ "$stderr" =~ "stats: embedding_check "(straight|tmq-embed) ]] || fail "$stderr"
   run_tool 0 tmq-embed "$tmpdir/m.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/m"
 }
 

@@ -188,7 +188,8 @@ TEST(QuantizeSeparation, EmbeddingRowsOnlyWhereTmqEmbedRefuses) {
     with_mesh.mesh = &s;
     const QuantizeRun run = run_quantize(checked, "test", with_mesh);
     ASSERT_TRUE(run.report.ok());
-    EXPECT_EQ(run.embeds, 1);
+    EXPECT_NE(run.embedding_check, "refused");
+    EXPECT_NE(run.embedding_check, "");
     if (refused) {
       EXPECT_GT(run.embedding_rows, 0);
     } else {

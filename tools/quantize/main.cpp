@@ -43,9 +43,9 @@ const char* kFooter =
     "                                               solve (CBC library by default) and write the\n"
     "                                               quantized T-mesh (q on every arc); then build\n"
     "                                               the solution's layout and, while a separatrix\n"
-    "                                               deviates more than alpha (with --mesh: or, when\n"
-    "                                               tmq-embed's default run fails on it, has no\n"
-    "                                               straight segment in its homotopy class), add a\n"
+    "                                               deviates more than alpha (with --mesh: or has no\n"
+    "                                               straight segment in its homotopy class, where\n"
+    "                                               tmq-embed's default run refuses it too), add a\n"
     "                                               separation row S<k>_n<from>_n<to> and solve again\n"
     "  apply IN.tmesh SOLUTION [-o OUT.tmesh]       quantize with a solution computed elsewhere:\n"
     "                                               `lp_solve -S3 FILE.lp` output, a CBC solution\n"
@@ -167,9 +167,9 @@ int main(int argc, char** argv) {
     solve->add_option("--write-lp", lp_out, "also write the solved LP text (with its separation rows) to this file");
     std::string mesh_path;
     solve->add_option("--mesh", mesh_path,
-                      "the seamless mesh the T-mesh was traced from: when tmq-embed's default run (layout and quad mesh) "
-                      "fails on a solution, also separate the ends of separatrices it cannot embed as a straight segment "
-                      "in their homotopy class");
+                      "the seamless mesh the T-mesh was traced from: also separate the ends of separatrices that "
+                      "cannot be embedded as a straight segment in their homotopy class, where tmq-embed's default run "
+                      "(layout and quad mesh) refuses the solution too");
     int max_rounds = 50;
     solve->add_option("--max-rounds", max_rounds, "at most this many separation rounds (default 50; 0: solve the paper's ILP only, the layout is not checked)")
         ->check(CLI::NonNegativeNumber);
@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
       stat("separation_rounds", std::to_string(run.rounds));
       stat("separation_rows", std::to_string(run.separation_rows));
       stat("separation_rows_embedding", std::to_string(run.embedding_rows));
-      if (run.embeds >= 0) stat("embeds", run.embeds ? "yes" : "no");
+      if (!run.embedding_check.empty()) stat("embedding_check", run.embedding_check);
       if (run.d_max >= 0) stat("separatrix_d_max", tmq::format_double(run.d_max));
       stat("separation_ms", ms(run.separation_ms));
       stat("solver", solver);

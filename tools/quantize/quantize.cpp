@@ -136,34 +136,45 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
         separation_rows(t, layout, run.model, run.model.alpha, run.rounds + 1, static_cast<int>(run.separation_rows));
     run.d_max = c.d_max;
     if (c.rows.empty() && options.mesh) {
-      // First what tmq-embed runs with its default options (corner split, the subdivided retry,
-      // the quad mesh with its inverted-quad check): when that gives the layout and its quads,
-      // the quantization needs no row for the embedding. Only when it fails are the straight
-      // separatrices checked without the corner split, for the rows that separate them.
-      bool embeds = false;
+      // The straight embedding without the corner split first (cheap, and what the rows are
+      // made from). Where it refuses the solution, what tmq-embed runs by default (corner split,
+      // the subdivided retry, the quad mesh with its inverted-quad check): when that gives the
+      // layout and its quads, the quantization needs no row for the embedding.
+      std::vector<IlpRow> rows;
+      std::string problem;
+      bool refused = false;
       try {
-        embed::EmbedOptions full;
-        full.alpha = run.model.alpha;
-        full.split_corners = true;
-        const embed::QuadOptions quads;  // tmq-embed's default density
-        embed::run_embed(t, *options.mesh, full, &quads);
-        embeds = true;
-        run.embeds = 1;
-      } catch (const Error&) {
-        // tmq-embed would refuse this quantization: look for rows below
-      }
-      if (!embeds) run.embeds = 0;
-      if (!embeds) try {
         embed::EmbedOptions eo;
         eo.alpha = run.model.alpha;
         embed::embed_layout(t, layout, *options.mesh, eo);
+        run.embedding_check = "straight";
       } catch (const embed::SeparatrixError& e) {
-        c.rows = embedding_rows(t, layout, run.model, e.separatrices, e.reason, run.rounds + 1,
-                                static_cast<int>(run.separation_rows));
-        run.embedding_rows += static_cast<long>(c.rows.size());
-        if (c.rows.empty()) run.layout_problem = e.what();
+        refused = true;
+        rows = embedding_rows(t, layout, run.model, e.separatrices, e.reason, run.rounds + 1,
+                              static_cast<int>(run.separation_rows));
+        if (rows.empty()) problem = e.what();
       } catch (const AlgorithmError& e) {
-        run.layout_problem = e.what();
+        refused = true;
+        problem = e.what();
+      }
+      if (refused) {
+        bool embeds = false;
+        try {
+          embed::EmbedOptions full;
+          full.alpha = run.model.alpha;
+          full.split_corners = true;
+          const embed::QuadOptions quads;  // tmq-embed's default density
+          embed::run_embed(t, *options.mesh, full, &quads);
+          embeds = true;
+        } catch (const Error&) {
+          // tmq-embed refuses it too: the rows (or the problem) of the straight embedding
+        }
+        run.embedding_check = embeds ? "tmq-embed" : "refused";
+        if (!embeds) {
+          run.embedding_rows += static_cast<long>(rows.size());
+          c.rows = std::move(rows);
+          if (!problem.empty()) run.layout_problem = problem;
+        }
       }
     }
     run.separation_ms += ms_since(t2);

@@ -38,11 +38,12 @@ struct QuantizeOptions {
   // at most max_rounds times (0: the layout is not checked at all). Not for a
   // hand-edited LP.
   int max_rounds = 50;
-  // With the seamless mesh: after the deviation rounds, tmq-embed's run with
-  // its default options is tried (embed_run.h: layout and quad mesh); only
-  // when it fails, a separatrix without a straight segment in its homotopy
-  // class, or one that makes a patch corner reflex, gets a separation row as
-  // well (tools/quantize/separation.h).
+  // With the seamless mesh: after the deviation rounds, the straight embedding
+  // is tried; where it refuses the solution, tmq-embed's run with its default
+  // options (embed_run.h: layout and quad mesh); only when that fails too, a
+  // separatrix without a straight segment in its homotopy class, or one that
+  // makes a patch corner reflex, gets a separation row as well
+  // (tools/quantize/separation.h).
   const SeamlessMesh* mesh = nullptr;
 };
 
@@ -62,9 +63,11 @@ struct QuantizeRun {
   int rounds = 0;
   long separation_rows = 0;
   long embedding_rows = 0;   // of which for separatrices tmq-embed could not embed straight
-  // With the mesh: whether the last quantization checked embeds as tmq-embed runs it by default
-  // (layout and quad mesh; -1: not checked). Rows for the embedding are added only when it does not.
-  int embeds = -1;
+  // With the mesh, how the last solution checked embeds: "straight" (the straight embedding
+  // without the corner split), "tmq-embed" (that one refuses it, tmq-embed's default run, layout
+  // and quad mesh, embeds it: no rows), "refused" (both refuse it: rows, or layout_problem);
+  // empty: not checked.
+  std::string embedding_check;
   double d_max = -1;
   double separation_ms = 0, total_solve_ms = 0;
   // Set when the layout of the quantization could not be built for the
