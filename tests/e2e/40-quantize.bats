@@ -275,6 +275,10 @@ hard_lp() {
   run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --time-limit -1
   run_tool 2 tmq-quantize frobnicate "$FIX/single-patch.tmesh"
   run_tool 3 tmq-quantize solve "$tmpdir/does-not-exist.tmesh"
+  # the ablation without layout rows needs the separation rounds and the emitted ILP
+  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --no-layout-rows --max-rounds 0
+  [[ "$stderr" == *"--no-layout-rows"*"--max-rounds 0"* ]] || fail "$stderr"
+  run_tool 2 tmq-quantize solve "$FIX/single-patch.tmesh" --no-layout-rows --lp "$tmpdir/x.lp"
 }
 
 # ---- with the tracer ---------------------------------------------------------
@@ -307,6 +311,25 @@ trace_and_quantize() {
       [[ "$(stat_of status)" == optimal ]] || fail "$fam $w: $(stat_of status)"
     done
   done
+}
+
+@test "trace -> quantize --no-layout-rows (ablation): validity rows only, the separation rounds keep d_max <= alpha" {
+  require_tool tmq-trace
+  require_tool tmq-gen
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  run_tool 0 tmq-gen icosa --n 3 --widths random --seed 7 -o "$tmpdir/i.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/i.obj" -o "$tmpdir/i.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/i.tmesh" --stats -o "$tmpdir/i.q.tmesh"
+  (($(stat_of rows_layout) > 0)) || fail "the paper's ILP has no layout rows here: $stderr"
+  run_tool 0 tmq-quantize solve "$tmpdir/i.tmesh" --no-layout-rows --stats -o "$tmpdir/n.q.tmesh"
+  [[ "$(stat_of rows_layout)" == 0 && "$(stat_of status)" == optimal ]] || fail "$stderr"
+  (($(stat_of rows_validity) > 0)) || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/n.q.tmesh" "$tmpdir/i.obj" -o "$tmpdir/n.layout"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/n.layout" -o "$tmpdir/n.json"
+  [[ $(json_value "$tmpdir/n.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/n.json")"
+  python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['d_max'] <= 15 else 1)" "$tmpdir/n.json" ||
+    fail "d_max above 15: $(cat "$tmpdir/n.json")"
 }
 
 @test "trace -> quantize: shared spherer and horse inputs" {

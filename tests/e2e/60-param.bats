@@ -279,6 +279,33 @@ coarse_run() {
   coarse_run "$elk" 15 1470
 }
 
+# Issue 14, diagnosis: the paper's layout rows (4) do not make the layouts dense.
+# Without them (solve --no-layout-rows: validity rows only, deviation bounded by
+# the separation rounds alone) the optimum is the same on every tmq-param output
+# measured (rocker arm 15, block 35, fertility 5/20/30, bunny 5/35, elk 5/10/15);
+# the ILP at alpha 45 without rounds (no deviation bound) reaches fewer patches
+# (block 61 of 98). What the rows enforce is what the cone positions of the input
+# require at alpha.
+@test "param: the layout rows are not what makes the shared block dense: --no-layout-rows gives the same #P at 35" {
+  require_shared_data plain/block.off
+  require_tool tmq-embed
+  local m="$SHARED_DATA/plain/block.off" kind p0 p1
+  run_tool 0 tmq-param "$m" -o "$tmpdir/b.obj"
+  run_tool 0 tmq-trace --alpha 35 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
+  for kind in paper ablation; do
+    local extra=()
+    [[ $kind == ablation ]] && extra=(--no-layout-rows)
+    run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" "${extra[@]}" -o "$tmpdir/$kind.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/$kind.q.tmesh" "$tmpdir/b.obj" -o "$tmpdir/$kind.layout"
+    run_tool 0 tmq-metrics layout --json "$tmpdir/$kind.layout" -o "$tmpdir/$kind.json"
+    [[ $(json_value "$tmpdir/$kind.json" 'd["all_pass"]') == true ]] || fail "$kind: $(cat "$tmpdir/$kind.json")"
+  done
+  p0=$(json_value "$tmpdir/paper.json" 'd["patches"]')
+  p1=$(json_value "$tmpdir/ablation.json" 'd["patches"]')
+  ((p0 == p1)) || fail "#P with the paper's rows $p0, without layout rows $p1"
+  ((p0 <= 108)) || fail "#P $p0"
+}
+
 @test "param: the fandisk features go through tmq-trace as feature traces" {
   require_tool tmq-trace
   require_tool tmq-quantize

@@ -222,6 +222,35 @@ TEST(QuantizeIlp, TwoConesAt35DegreesConnectsThem) {
   EXPECT_FALSE(bad.report.collapsed[0].through_patch());
 }
 
+// The ablation without layout rows (solve --no-layout-rows): motorcycle traces
+// keep only their validity rows, the same rows as at alpha 45; boundary traces
+// keep their alpha = 0 layout rows.
+TEST(QuantizeIlp, WithoutLayoutRowsMotorcyclesKeepValidityOnly) {
+  TwoCones c = test::two_cones(15);
+  IlpOptions o;
+  o.layout_rows = false;
+  IlpModel m = build_ilp(c.t, o, "two");
+  EXPECT_EQ(m.alpha, 15);
+  EXPECT_EQ(row_named(m, "T5_layout"), nullptr);
+  EXPECT_NE(row_named(m, "T4_valid"), nullptr);
+  EXPECT_NE(row_named(m, "T0_layout"), nullptr);
+  for (const IlpRow& r : m.rows) {
+    if (r.kind == RowKind::layout) {
+      EXPECT_NE(c.t.traces[r.trace].kind, TraceKind::motorcycle) << r.name;
+    }
+  }
+  IlpOptions o45;
+  o45.alpha = 45;
+  IlpModel m45 = build_ilp(c.t, o45, "two");
+  ASSERT_EQ(m.rows.size(), m45.rows.size());
+  for (size_t i = 0; i < m.rows.size(); ++i) {
+    EXPECT_EQ(m.rows[i].name, m45.rows[i].name);
+    EXPECT_EQ(m.rows[i].terms, m45.rows[i].terms);
+  }
+  // With the layout rows (the default) the model at 15 has more of them.
+  EXPECT_GT(build_ilp(c.t, {}, "two").count(RowKind::layout), m.count(RowKind::layout));
+}
+
 TEST(QuantizeIlp, AlphaMayOnlyBeRaised) {
   TwoCones c = test::two_cones(15);
   IlpOptions o;

@@ -115,6 +115,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
     const TTrace& tr = t.traces[j];
     const double alpha_j = tr.kind == TraceKind::motorcycle ? m.alpha : 0.0;
     const double tan_a = tan_degrees(alpha_j);
+    const bool layout = options.layout_rows || tr.kind != TraceKind::motorcycle;
     if (tr.crossings.size() > tr.arcs.size())
       throw AlgorithmError("trace " + std::to_string(j) + " has more crossing records than arcs");
     int chosen = -1;
@@ -123,7 +124,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
       if (t.arcs[tr.arcs[k]].to != c.node)
         throw AlgorithmError("trace " + std::to_string(j) + ": crossing record " + std::to_string(k) +
                              " is not at the end of its arc " + std::to_string(tr.arcs[k]));
-      const bool candidate = c.other_first || !within_alpha(c.l_self, c.l_other, tan_a);
+      const bool candidate = c.other_first || (layout && !within_alpha(c.l_self, c.l_other, tan_a));
       if (candidate) {
         chosen = static_cast<int>(k);
         break;

@@ -23,6 +23,11 @@ struct IlpOptions {
   // alpha); a lower value throws UsageError. Boundary and feature traces always
   // use 0 (Section 4.4).
   std::optional<double> alpha;
+  // false (an ablation, `solve --no-layout-rows`): motorcycle traces get only
+  // their validity row (3), as at alpha 45, not the layout rows (4) of Section
+  // 4.3; boundary and feature traces keep theirs. Only the separation rounds of
+  // `solve` (separation.h) then bound the deviation by alpha.
+  bool layout_rows = true;
 };
 
 enum class RowKind : char {

@@ -39,7 +39,7 @@ const char* kFooter =
     "Subcommands:\n"
     "  emit  IN.tmesh [-o OUT.lp] [--mps OUT.mps]   write the ILP (LP text; MPS for CBC, GLPK, ...)\n"
     "  solve IN.tmesh [-o OUT.tmesh] [--mesh MESH.obj] [--lp EDITED.lp] [--time-limit S]\n"
-    "        [--solver cbc|lp_solve|cbc-program] [--write-lp SOLVED.lp]\n"
+    "        [--solver cbc|lp_solve|cbc-program] [--write-lp SOLVED.lp] [--no-layout-rows]\n"
     "                                               solve (CBC library by default) and write the\n"
     "                                               quantized T-mesh (q on every arc); then build\n"
     "                                               the solution's layout and, while a separatrix\n"
@@ -171,6 +171,10 @@ int main(int argc, char** argv) {
     int max_rounds = 50;
     solve->add_option("--max-rounds", max_rounds, "at most this many separation rounds (default 50; 0: solve the paper's ILP only, the layout is not checked)")
         ->check(CLI::NonNegativeNumber);
+    bool no_layout_rows = false;
+    solve->add_flag("--no-layout-rows", no_layout_rows,
+                    "ablation: no layout rows (4) for motorcycle traces, only validity rows (as at alpha 45); "
+                    "only the separation rounds bound the deviation by alpha (not with --max-rounds 0 or --lp)");
     solve->add_flag("--stats", stats, "print sizes and timings on stderr");
 
     auto* apply = app.add_subcommand("apply", "write the T-mesh quantized by a solution computed elsewhere");
@@ -189,6 +193,12 @@ int main(int argc, char** argv) {
     if (input == "-" && solution == "-") throw tmq::UsageError("IN and SOLUTION cannot both be stdin");
     tmq::IlpOptions ilp;
     if (alpha > 0) ilp.alpha = alpha;
+    if (no_layout_rows) {
+      if (max_rounds == 0 || !lp_in.empty())
+        throw tmq::UsageError("--no-layout-rows leaves the deviation to the separation rounds: it needs them "
+                              "(not --max-rounds 0) and the emitted ILP (not --lp)");
+      ilp.layout_rows = false;
+    }
 
     auto t0 = Clock::now();
     tmq::TMesh t = load(input);
