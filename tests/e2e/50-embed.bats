@@ -230,3 +230,44 @@ stat_of() {
   run_tool 2 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/cube.obj" --alpha 10
   [[ "$stderr" == *"below the alpha"* ]] || fail "$stderr"
 }
+
+@test "embed: fold (cones of valence 1, 2, 1): cells with two corners identified give the layout; every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  # the one cell at a valence-1 cone has its two edges there glued: its other two corners are
+  # one vertex of the coarse quad mesh, and each patch touches itself (was exit 7 "cell (0, 0)
+  # of patch 1 has two corners identified", and tmq-quantize solve --mesh exit 8)
+  local a
+  tmq-gen fold -o "$tmpdir/fold.obj"
+  for a in 5 25 45; do
+    run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/fold.obj' | tmq-quantize solve - --mesh '$tmpdir/fold.obj' -o '$tmpdir/f$a.tmesh'"
+    run_tool 0 tmq-embed "$tmpdir/f$a.tmesh" "$tmpdir/fold.obj" -o "$tmpdir/f$a.layout" --stats
+    [[ "$(stat_of patches)" == 2 ]] || fail "alpha $a: $(stat_of patches) patches, expected the 2 folded squares"
+    run_tool 0 tmq-metrics layout "$tmpdir/f$a.layout" --tmesh "$tmpdir/f$a.tmesh"
+    assert_line --regexp '^verdict +all checks pass$'
+    assert_line --regexp '^check patches are disks +pass'
+  done
+  # its quad mesh: the one quad at a valence-1 cone has its two edges there on one arc, a
+  # quad folded onto itself (scaled Jacobian 0): refused, naming that cause
+  run_tool 7 tmq-embed "$tmpdir/f5.tmesh" "$tmpdir/fold.obj" --prefix "$tmpdir/f5"
+  [[ "$stderr" == *"is a cone of valence 1, the only quad there"* ]] || fail "stderr: $stderr"
+}
+
+@test "embed: separatrices across strips of width 0 (box --zero-strips): the pipe passes every check" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  # separatrices reach the UV point of a strip of width 0 at one vertex and leave it from the
+  # vertex across the strip: they walk along the edge of UV length 0 between them (was exit 7
+  # "separatrix 1 ... cannot find its way around mesh vertex 8")
+  local zs a
+  for zs in 2 5; do
+    tmq-gen box --zero-strips "$zs" -o "$tmpdir/box$zs.obj"
+    for a in 5 35; do
+      run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/box$zs.obj' | tmq-quantize solve - --mesh '$tmpdir/box$zs.obj' -o '$tmpdir/b$zs-$a.tmesh'"
+      run_tool 0 tmq-embed "$tmpdir/b$zs-$a.tmesh" "$tmpdir/box$zs.obj" --prefix "$tmpdir/b$zs-$a" --stats
+      [[ "$(stat_of patches)" == 5 ]] || fail "zero strips $zs, alpha $a: $(stat_of patches) patches"
+      run_tool 0 tmq-metrics layout "$tmpdir/b$zs-$a.layout" "$tmpdir/b$zs-$a-quads.obj" --tmesh "$tmpdir/b$zs-$a.tmesh"
+      assert_line --regexp '^verdict +all checks pass$'
+    done
+  done
+}

@@ -17,9 +17,12 @@
 #include "tools/embed/coarse_quad_mesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/line_tracer.h"
+#include "tools/embed/mesh_split.h"
+#include "tools/embed/patch_param.h"
 #include "tools/embed/outputs.h"
 #include "tools/embed/patch_frames.h"
 #include "tools/embed/quad_pipeline.h"
+#include "tools/embed/zero_uv_edges.h"
 #include "tools/gen/generate.h"
 #include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/test_util.h"
@@ -27,10 +30,12 @@
 namespace tmq {
 namespace {
 
-SeamlessMesh make_input(Family f, int n) {
+SeamlessMesh make_input(Family f, int n, int zero_strips = 0, std::uint64_t seed = 1) {
   GenerateOptions o;
   o.family = f;
   o.params.n = n;
+  o.zero_strips = zero_strips;
+  o.seed = seed;
   TriMesh m = generate(o).mesh;
   m.source = "test";
   return make_seamless_mesh(std::move(m));
@@ -111,6 +116,90 @@ TEST(EmbedCoarseQuadMesh, RefusesMergedSingularities) {
   }
 }
 
+TEST(EmbedCoarseQuadMesh, ValenceOneConeCellHasTwoCornersIdentified) {
+  // tmq-gen fold: cones of valence 1, 2, 1. The one cell at a valence-1 cone has its two
+  // edges there glued to each other, so the far ends of those edges (its corners 1 and 3
+  // when corner 0 is at the cone) are one vertex: a cell complex, not a simplicial one.
+  SeamlessMesh m = make_input(Family::fold, 1);
+  TMesh t = quantize_by_length(trace(m, 15));
+  embed::PatchFrames f = embed::build_patch_frames(t);
+  embed::CoarseQuadMesh cq = embed::build_coarse_quad_mesh(t, f);
+  int valence1 = 0, identified = 0;
+  for (int v = 0; v < cq.num_vertices; ++v) {
+    if (cq.vertex_singular[v] < 0 || cq.valence[v] != 1) continue;
+    ++valence1;
+    const int h = cq.vertex_halfedge[v];
+    const embed::CoarseQuadMesh::Cell& c = cq.cells[h / 4];
+    const int k = h % 4;
+    EXPECT_EQ(cq.twin[h], embed::CoarseQuadMesh::prev(h));  // its two edges at the cone are one edge
+    identified += c.v[(k + 1) % 4] == c.v[(k + 3) % 4];
+    EXPECT_NE(c.v[k], c.v[(k + 2) % 4]);
+  }
+  EXPECT_EQ(valence1, 2);
+  EXPECT_EQ(identified, 2);
+  for (int h = 0; h < 4 * cq.num_cells(); ++h) {
+    ASSERT_GE(cq.twin[h], 0);
+    EXPECT_EQ(cq.twin[cq.twin[h]], h);
+    EXPECT_EQ(cq.from(h), cq.to(cq.twin[h]));
+  }
+  // the base complex: two patches (the two folded squares), each touching itself at one vertex
+  embed::BaseComplex bc = embed::build_base_complex(cq);
+  EXPECT_EQ(bc.patches.size(), 2u);
+}
+
+TEST(EmbedPatchParam, APatchTouchingItselfIsCutAlongItsArcs) {
+  // The fold's two patches each have two corners at one node and an arc with the patch on
+  // both sides (the separatrix of the valence-1 cone): the map onto the rectangle gives that
+  // node one local vertex per corner and the arc's vertices one per side, so it is injective.
+  SeamlessMesh m = make_input(Family::fold, 1);
+  TMesh t = quantize_by_length(trace(m, 15));
+  embed::EmbedResult r = embed::embed_layout(t, m, {});
+  ASSERT_EQ(r.layout.patches.size(), 2u);
+  embed::SplitMesh split = embed::split_mesh(m, r.layout, r.arc_curves);
+  embed::SplitCharts charts = embed::split_charts(m, split);
+  for (int p = 0; p < 2; ++p) {
+    SCOPED_TRACE("patch " + std::to_string(p));
+    const LayoutPatch& P = r.layout.patches[p];
+    std::set<int> corner_nodes(P.corners.begin(), P.corners.end());
+    EXPECT_EQ(corner_nodes.size(), 3u);  // four corners, two of them one node
+    embed::PatchParam pp = embed::parametrize_patch(split, charts, r.layout, p);
+    EXPECT_EQ(pp.flipped, 0);
+    std::set<int> locals(pp.corner_local.begin(), pp.corner_local.end());
+    EXPECT_EQ(locals.size(), 4u);  // ... but four local vertices
+    const double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
+    const Vec2 corner[4] = {{0, 0}, {W, 0}, {W, H}, {0, H}};
+    for (int c = 0; c < 4; ++c) {
+      ASSERT_GE(pp.corner_local[c], 0);
+      EXPECT_EQ(pp.uv[pp.corner_local[c]], corner[c]);
+    }
+    double area = 0;
+    for (const auto& tri : pp.tris) area += 0.5 * cross(pp.uv[tri[1]] - pp.uv[tri[0]], pp.uv[tri[2]] - pp.uv[tri[0]]);
+    EXPECT_NEAR(area, W * H, 1e-9 * W * H);  // the triangles tile the rectangle once
+  }
+  // the quad mesh: the one quad at a valence-1 cone has its two edges there on one arc
+  // (scaled Jacobian 0 whatever the map), which the quad check names
+  try {
+    embed::make_quad_mesh(m, r, {}, nullptr);
+    FAIL() << "accepted";
+  } catch (const AlgorithmError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a cone of valence 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EmbedCoarseQuadMesh, FoldWithEveryArcZeroIsStillRefused) {
+  // Identified corners are allowed, merged cones are not: all arcs at 0 merge the fold's cones.
+  SeamlessMesh m = make_input(Family::fold, 1);
+  TMesh t = trace(m, 15);
+  for (TArc& a : t.arcs) a.q = 0;
+  embed::PatchFrames f = embed::build_patch_frames(t);
+  try {
+    embed::build_coarse_quad_mesh(t, f);
+    FAIL() << "accepted";
+  } catch (const AlgorithmError& e) {
+    EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EmbedLayout, CubeIsSixFacesWithStraightEdges) {
   SeamlessMesh m = make_input(Family::cube, 2);
   TMesh t = quantize_by_length(trace(m, 15));
@@ -173,6 +262,128 @@ TEST(EmbedLayout, EveryIntegerGridFamilyPassesAllChecks) {
       ADD_FAILURE() << family_name(c.f) << " --n " << c.n << " alpha " << alpha << ": " << e.what();
     }
   }
+}
+
+TEST(EmbedZeroUvEdges, ClusterAtAConeOnAStripOfWidthZero) {
+  // cube --zero-strips 2: a strip of width 0 runs past a cone, whose UV point is then shared
+  // by the vertices across the strip (joined to it by edges of UV length 0)
+  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  int tested = 0;
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (m.vertex_kind[v] != VertexKind::cone || !embed::has_zero_uv_edge(m, v)) continue;
+    const std::vector<int> cluster = embed::zero_uv_cluster(m, v);
+    ASSERT_GE(cluster.size(), 2u);
+    EXPECT_EQ(cluster.front(), v);
+    for (int w : cluster) {
+      if (w != v) EXPECT_EQ(m.vertex_kind[w], VertexKind::regular) << w;
+      std::vector<embed::ZeroEdgeStep> path;
+      ASSERT_TRUE(embed::zero_uv_path(m, v, w, &path));
+      EXPECT_EQ(path.empty(), w == v);
+      int at = v;
+      for (const embed::ZeroEdgeStep& z : path) {
+        EXPECT_EQ(m.mesh.faces[z.face][z.from_corner], at);
+        EXPECT_EQ(z.to_corner, (z.from_corner + 1) % 3);  // the halfedge leaves the step's first vertex
+        EXPECT_EQ(m.uv(3 * z.face + z.from_corner), m.uv(3 * z.face + z.to_corner));
+        at = m.mesh.faces[z.face][z.to_corner];
+      }
+      EXPECT_EQ(at, w);
+      // a face at w has a corner in v's cluster (w's, or v's own when the face has both)
+      const int h = m.conn.vertex_halfedge[w];
+      const int k = embed::cluster_corner(m, h / 3, v);
+      ASSERT_GE(k, 0);
+      EXPECT_NE(std::find(cluster.begin(), cluster.end(), m.mesh.faces[h / 3][k]), cluster.end());
+    }
+    // a vertex outside the cluster is not reached
+    const int far = m.mesh.faces[m.conn.vertex_halfedge[v] / 3][(m.conn.vertex_halfedge[v] % 3 + 1) % 3];
+    if (std::find(cluster.begin(), cluster.end(), far) == cluster.end()) {
+      EXPECT_FALSE(embed::zero_uv_path(m, v, far, nullptr));
+    }
+    ++tested;
+  }
+  EXPECT_GT(tested, 0);
+  // without zero strips every cluster is one vertex
+  SeamlessMesh plain = make_input(Family::cube, 2);
+  for (int v = 0; v < plain.num_vertices(); ++v) EXPECT_EQ(embed::zero_uv_cluster(plain, v).size(), 1u);
+}
+
+TEST(EmbedLayout, SeparatricesAcrossStripsOfWidthZeroPassAllChecks) {
+  // box --zero-strips: separatrices reach the UV point of a strip of width 0 at one vertex and
+  // go on from the vertex across the strip (joined by an edge of UV length 0): the line walks
+  // along that edge (was "cannot find its way around mesh vertex 8")
+  // (--n 2 to 5 put a strip next to the box's cone, where two of its separatrices would walk
+  // along one such edge: refused, "run along the same mesh edge")
+  for (auto [n, zs] : std::vector<std::pair<int, int>>{{1, 2}, {6, 2}, {6, 5}}) {
+    SCOPED_TRACE("box --n " + std::to_string(n) + " zero strips " + std::to_string(zs));
+    SeamlessMesh m = make_input(Family::box, n, zs);
+    for (double alpha : {5.0, 35.0}) try {
+      TMesh t = quantize_by_length(trace(m, alpha));
+      embed::EmbedResult r = embed::embed_layout(t, m, {});
+      EXPECT_EQ(r.layout.patches.size(), 5u);
+      EXPECT_EQ(r.layout.d_max(), 0);
+      int along_zero = 0;  // arc polyline steps between two points at one UV point (an edge of UV length 0)
+      for (const LayoutArc& a : r.layout.arcs)
+        for (size_t i = 1; i < a.polyline.size(); ++i) along_zero += norm(a.polyline[i].x - a.polyline[i - 1].x) > 0 &&
+                                                                     a.polyline[i].face != a.polyline[i - 1].face;
+      EXPECT_GT(along_zero, 0);
+      embed::QuadStats qs;
+      embed::make_quad_mesh(m, r, {}, &qs);
+      EXPECT_GT(qs.quads, 0);
+      EXPECT_GT(qs.msj_min, 0);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "alpha " << alpha << ": " << e.what();
+    }
+  }
+}
+
+TEST(EmbedLineTracer, WalksAlongEdgesOfUvLengthZeroToLeaveFromAnotherVertexOfTheCluster) {
+  // From a cone on a strip of width 0 along the first edge of a corner of a vertex w across the
+  // strip (at the cone's UV point): the line walks from the cone to w along the edges of UV
+  // length 0, then along that edge to its other end.
+  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  int tested = 0;
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (m.vertex_kind[v] != VertexKind::cone || !embed::has_zero_uv_edge(m, v)) continue;
+    for (int w : embed::zero_uv_cluster(m, v)) {
+      if (w == v) continue;
+      const int h = m.conn.vertex_halfedge[w];
+      const int f = h / 3, c = h % 3;
+      const Vec2 e1 = m.uv(3 * f + (c + 1) % 3) - m.uv(h);
+      if (e1 == Vec2{}) continue;
+      std::vector<embed::ZeroEdgeStep> path;
+      ASSERT_TRUE(embed::zero_uv_path(m, v, w, &path));
+      embed::LineStart st;
+      st.vertex = v;
+      st.halfedge = h;
+      st.direction = e1;
+      st.rotate = 1;
+      st.target = m.mesh.faces[f][(c + 1) % 3];
+      const embed::TracedLine l = embed::trace_line(m, st, "test line");
+      ASSERT_EQ(l.segments.size(), path.size() + 1);
+      EXPECT_EQ(l.points.front().vertex, v);
+      for (size_t i = 0; i < path.size(); ++i) {
+        EXPECT_TRUE(l.segments[i].along_edge);
+        EXPECT_EQ(l.segments[i].face, path[i].face);
+        EXPECT_EQ(m.uv(3 * l.segments[i].face + l.segments[i].from_corner),
+                  m.uv(3 * l.segments[i].face + l.segments[i].to_corner));
+      }
+      EXPECT_EQ(l.points[path.size()].vertex, w);
+      EXPECT_TRUE(l.segments.back().along_edge);
+      EXPECT_EQ(l.points.back().vertex, st.target);
+      // and back: to the cone as its target from w's neighbour, ending along the same edges
+      embed::LineStart back;
+      back.vertex = st.target;
+      back.halfedge = 3 * f + (c + 1) % 3;  // its corner in face f
+      back.direction = -1.0 * e1;
+      back.rotate = 1;
+      back.target = v;
+      const embed::TracedLine b = embed::trace_line(m, back, "test line back");
+      // (the target's edges in direction -e1 may reach the cone's UV point at w or at v itself)
+      EXPECT_EQ(b.points.back().vertex, v);
+      for (const embed::CurveSegment& g : b.segments) EXPECT_TRUE(g.along_edge);
+      ++tested;
+    }
+  }
+  EXPECT_GT(tested, 0);
 }
 
 TEST(EmbedLayout, DeviationAboveAlphaIsRefusedNamingTheSeparatrix) {

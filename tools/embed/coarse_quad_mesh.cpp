@@ -106,12 +106,12 @@ CoarseQuadMesh build_coarse_quad_mesh(const TMesh& t, const PatchFrames& f) {
       for (long j = 0; j < f.hq[p]; ++j) {
         CoarseQuadMesh::Cell c;
         c.patch = p, c.i = i, c.j = j;
+        // Two corners of a cell may be one vertex (a cell complex, not a simplicial one): the
+        // cell of a valence-1 cone has its two edges at the cone glued, so their other ends
+        // coincide, and a patch may touch itself next to a cone of valence 1 or 2. What makes
+        // an identification invalid is checked below on edges and fans (manifold, orientation,
+        // one fan per vertex, valences) and on the Euler characteristic.
         c.v = {id[grid(p, i, j)], id[grid(p, i + 1, j)], id[grid(p, i + 1, j + 1)], id[grid(p, i, j + 1)]};
-        for (int a = 0; a < 4; ++a)
-          for (int b = a + 1; b < 4; ++b)
-            if (c.v[a] == c.v[b])
-              fail("cell (" + std::to_string(i) + ", " + std::to_string(j) + ") of patch " + std::to_string(p) +
-                   " has two corners identified (vertex " + std::to_string(c.v[a]) + ")");
         m.cells.push_back(c);
       }
   }

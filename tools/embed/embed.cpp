@@ -18,6 +18,7 @@
 #include "tools/embed/separatrix_displacement.h"
 #include "tools/embed/separatrix_meetings.h"
 #include "tools/embed/vertex_wedges.h"
+#include "tools/embed/zero_uv_edges.h"
 
 namespace tmq::embed {
 namespace {
@@ -106,15 +107,22 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       std::map<int, std::pair<double, Vec2>> face_angle;  // face -> (angle at its first edge, first edge)
       double total = 0;
       {
-        int h = M.conn.vertex_halfedge[mv];
+        // round the UV point of the node, as tmq-trace starts its traces: across a UV edge of
+        // length 0 (a strip of width 0) on round the vertex at its other end, in the same face
+        // (zero_uv_edges.h); corners with such an edge span no angle in the chart
+        const int h0 = M.conn.vertex_halfedge[mv];
+        int h = h0;
         double acc = 0;
-        for (int steps = 0; steps < 1000 && h >= 0; ++steps) {
+        for (int steps = 0; steps < 4 * M.num_faces() + 1000 && h >= 0; ++steps) {
           const int f = h / 3, c = h % 3;
           const Vec2 e1 = M.uv(3 * f + (c + 1) % 3) - M.uv(h), e2 = M.uv(3 * f + (c + 2) % 3) - M.uv(h);
-          face_angle[f] = {acc, e1};
-          acc += angle_of(e1, e2);
-          h = M.conn.twin[prev_halfedge(h)];
-          if (h == M.conn.vertex_halfedge[mv]) break;
+          if (!(e1 == Vec2{} || e2 == Vec2{})) {
+            face_angle[f] = {acc, e1};
+            acc += angle_of(e1, e2);
+          }
+          const int p = prev_halfedge(h);
+          h = M.uv(p) == M.uv(h) ? p : M.conn.twin[p];
+          if (h == h0) break;
         }
         total = acc;
       }
@@ -224,7 +232,8 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       LineStart piece;
       if (w == 0) {  // from the start vertex along to - pa in the development
         piece.vertex = R.start_vertex;
-        piece.halfedge = 3 * R.start_face + corner_of(M.mesh, R.start_face, R.start_vertex);
+        // (the start face may be at another vertex at the start's UV point: zero_uv_edges.h)
+        piece.halfedge = 3 * R.start_face + cluster_corner(M, R.start_face, R.start_vertex);
         piece.direction = rotate(to - R.pa, R.r);
         // which way round the start vertex the direction lies from the start face's first edge
         const double ang = R.start_angle + signed_angle(direction_vector(R.start_dir), piece.direction);
@@ -393,6 +402,9 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       if (kind == SeparatrixKind::interior && is_cone(lines[s].points.back().vertex)) cones[lines[s].points.back().vertex] = 1;
     }
     for (const auto& [v, unused] : cones) {
+      // a cone on a strip of width 0 shares its iso-directions with the vertices at its UV point,
+      // whose separatrices leave it along UV edges of length 0: not split (no chart angle there)
+      if (has_zero_uv_edge(M, v)) continue;
       std::vector<SeparatrixEnd> ends;
       for (int s = 0; s < S; ++s) {
         const SeparatrixKind kind = bc.separatrices[s].kind;

@@ -5,6 +5,7 @@
 
 #include "formats/errors.h"
 #include "formats/predicates.h"
+#include "tools/embed/zero_uv_edges.h"
 
 namespace tmq::embed {
 namespace {
@@ -59,7 +60,41 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
     out.points.push_back(q);
   };
 
-  push_vertex_point();
+  // A walk along UV edges of length 0 (zero_uv_edges.h), as segments along those edges.
+  auto push_steps = [&](const std::vector<ZeroEdgeStep>& steps, bool reversed) {
+    for (size_t i = 0; i < steps.size(); ++i) {
+      const ZeroEdgeStep& z = steps[reversed ? steps.size() - 1 - i : i];
+      const int from = reversed ? z.to_corner : z.from_corner, to = reversed ? z.from_corner : z.to_corner;
+      const Vec2 at = M.uv(3 * z.face + to);
+      out.segments.push_back(CurveSegment{z.face, true, from, to, at, at});
+      CurvePoint q;
+      q.kind = CurvePoint::Kind::vertex, q.vertex = M.mesh.faces[z.face][to], q.at = corner_point(M, z.face, to);
+      out.points.push_back(q);
+    }
+  };
+  // Singular vertices at the UV point of v other than `except` (its cluster, zero_uv_edges.h).
+  auto singular_in_cluster = [&](int v, int except) {
+    if (!has_zero_uv_edge(M, v)) return -1;
+    for (int w : zero_uv_cluster(M, v)) {
+      const VertexKind k = M.vertex_kind[w];
+      if (w != except && w != v && (k == VertexKind::cone || k == VertexKind::boundary_corner)) return w;
+    }
+    return -1;
+  };
+
+  if (start.vertex >= 0 && start.vertex != vert(c)) {
+    // the start face is at another vertex of the start's cluster: along the UV edges of length 0 there first
+    std::vector<ZeroEdgeStep> steps;
+    if (!zero_uv_path(M, start.vertex, vert(c), &steps))
+      fail("its start face " + std::to_string(f) + " is not at its start vertex " + std::to_string(start.vertex));
+    CurvePoint q;
+    q.kind = CurvePoint::Kind::vertex, q.vertex = start.vertex,
+    q.at = corner_point(M, steps.front().face, steps.front().from_corner);
+    out.points.push_back(q);
+    push_steps(steps, false);
+  } else {
+    push_vertex_point();
+  }
 
   enum { AT_VERTEX, FROM_VERTEX, FROM_EDGE } state = AT_VERTEX;
   int rotate = start.rotate;
@@ -70,13 +105,25 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
       const int v = vert(c);
       if (!first_vertex) {
         if (uvk(c) == p1 && start.target >= 0) {
-          if (v != start.target) fail("ends at mesh vertex " + std::to_string(v) + ", not at its target vertex " + std::to_string(start.target));
+          if (v != start.target) {
+            // at another vertex of the target's cluster: on along the UV edges of length 0
+            std::vector<ZeroEdgeStep> steps;
+            if (!zero_uv_path(M, start.target, v, &steps))
+              fail("ends at mesh vertex " + std::to_string(v) + ", not at its target vertex " + std::to_string(start.target));
+            push_steps(steps, true);
+          }
           return out;
         }
         VertexKind vk = M.vertex_kind[v];
+        int sv = v;
+        if (vk != VertexKind::cone && vk != VertexKind::boundary_corner) {
+          sv = singular_in_cluster(v, start.vertex);
+          if (sv >= 0) vk = M.vertex_kind[sv];
+        }
         if (vk == VertexKind::cone || vk == VertexKind::boundary_corner)
           fail("runs into the " + std::string(vk == VertexKind::cone ? "cone" : "boundary corner") + " at mesh vertex " +
-               std::to_string(v) + " on its way (a separatrix may meet singularities only at its ends)");
+               std::to_string(sv) + (sv != v ? " (at its UV point: mesh vertex " + std::to_string(v) + ", joined by UV edges of length 0)" : "") +
+               " on its way (a separatrix may meet singularities only at its ends)");
       }
       // find the face (or edge) around v containing direction d
       bool boundary_vertex = M.conn.vertex_on_boundary[v];
@@ -85,13 +132,24 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
       int way = rotate != 0 ? rotate : 1;
       const int f0 = f, c0 = c;
       const Vec2 s0 = p0, s1 = p1, sd = d;
+      // Round the UV point of v: across UV edges of length 0 the rotation goes on round the
+      // vertex at their other end, in the same face (zero_uv_edges.h); when the direction is
+      // found at another vertex, the line walks there along those edges first.
+      auto detour = [&] {
+        if (vert(c) == v) return;
+        std::vector<ZeroEdgeStep> steps;
+        if (!zero_uv_path(M, v, vert(c), &steps)) fail("cannot find its way around mesh vertex " + std::to_string(v));
+        push_steps(steps, false);
+      };
+      const int max_tries = 4 * 64 + 8 + (has_zero_uv_edge(M, v) ? 4 * M.num_faces() : 0);
       while (!found) {
-        if (++tries > 4 * 64 + 8) fail("cannot find its way around mesh vertex " + std::to_string(v));
+        if (++tries > max_tries) fail("cannot find its way around mesh vertex " + std::to_string(v));
         const Vec2 e1 = uvk(c + 1) - uvk(c), e2 = uvk(c + 2) - uvk(c);
         const int o1 = sgn_cross(e1, d), o2 = sgn_cross(d, e2);
         const int h = 3 * f + c;
         const bool along_next = o1 == 0 && dot(e1, d) > 0;  // along edge c -> c+1
         if (along_next || (o2 == 0 && dot(e2, d) > 0 && twin[3 * f + (c + 2) % 3] < 0)) {  // or boundary edge c -> c+2
+          detour();
           const int to = (c + (along_next ? 1 : 2)) % 3;
           out.segments.push_back(CurveSegment{f, true, c, to, p0, p1});
           c = to;
@@ -101,6 +159,7 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
           break;
         }
         if (o1 > 0 && o2 > 0) {
+          detour();
           state = FROM_VERTEX;
           found = true;
           break;
@@ -108,6 +167,14 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
         // rotate
         if (rotate == 0 && !boundary_vertex) way = 1;
         int g;
+        if (way > 0 && uvk(c + 2) == uvk(c)) {  // the edge to cross has UV length 0
+          c = (c + 2) % 3;
+          continue;
+        }
+        if (way < 0 && uvk(c + 1) == uvk(c)) {
+          c = (c + 1) % 3;
+          continue;
+        }
         if (way > 0) {
           int hp = 3 * f + (c + 2) % 3;  // arrives at v
           g = twin[hp];

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <string>
 
 #include "formats/errors.h"
@@ -75,28 +76,70 @@ SplitCharts split_charts(const SeamlessMesh& M, const SplitMesh& S) {
 PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch) {
   PatchParam out;
   const LayoutPatch& P = L.patches[patch];
-  std::map<int, int> local;
-  auto loc = [&](int g) {
-    auto it = local.find(g);
-    if (it != local.end()) return it->second;
-    const int id = static_cast<int>(out.pos.size());
-    local[g] = id;
-    out.pos.push_back(S.mesh.positions[g]);
-    out.global.push_back(g);
-    return id;
+  // ---- local vertices: one per split-mesh vertex and sheet of the patch there. A patch may
+  // touch itself (next to a cone of valence 1 or 2 two of its corners are one node, and an arc
+  // can have the patch on both sides): its triangles are cut along every arc of its sides, so
+  // that it is a disk whose boundary runs once round the rectangle. The corners of the
+  // triangles at one vertex are one local vertex where they are joined across edges that are
+  // no arc edge.
+  const auto& PF = S.patch_faces[patch];
+  const int T = static_cast<int>(PF.size());
+  std::map<std::pair<int, int>, int> tri_at;  // directed edge (global) -> local triangle
+  for (int t = 0; t < T; ++t)
+    for (int k = 0; k < 3; ++k) tri_at[{S.mesh.faces[PF[t]][k], S.mesh.faces[PF[t]][(k + 1) % 3]}] = t;
+  std::set<std::pair<int, int>> arc_edge;  // undirected
+  for (int s = 0; s < 4; ++s)
+    for (const LayoutHalfArc& h : P.sides[s]) {
+      const std::vector<int>& vs = S.arc_vertices[h.arc];
+      for (size_t i = 1; i < vs.size(); ++i) arc_edge.insert(std::minmax(vs[i - 1], vs[i]));
+    }
+  std::vector<int> root(3 * T);
+  for (int i = 0; i < 3 * T; ++i) root[i] = i;
+  auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
   };
-  for (const int f : S.patch_faces[patch]) {
-    const auto& fv = S.mesh.faces[f];
-    out.tris.push_back({loc(fv[0]), loc(fv[1]), loc(fv[2])});
-    out.tri_origin.push_back(S.face_origin[f]);
-    out.tri_chart.push_back(C.face_uv[f]);
+  auto corner_at = [&](int t, int g) {
+    for (int k = 0; k < 3; ++k)
+      if (S.mesh.faces[PF[t]][k] == g) return 3 * t + k;
+    return -1;
+  };
+  for (int t = 0; t < T; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = S.mesh.faces[PF[t]][k], b = S.mesh.faces[PF[t]][(k + 1) % 3];
+      if (arc_edge.count(std::minmax(a, b))) continue;
+      auto it = tri_at.find({b, a});
+      if (it == tri_at.end()) continue;
+      for (int g : {a, b}) {
+        const int x = find(3 * t + (g == a ? k : (k + 1) % 3)), y = find(corner_at(it->second, g));
+        if (x != y) root[std::max(x, y)] = std::min(x, y);
+      }
+    }
+  std::vector<int> local_of(3 * T, -1);  // per corner 3t+k: its local vertex
+  for (int i = 0; i < 3 * T; ++i) {
+    const int r = find(i);
+    if (local_of[r] < 0) {
+      local_of[r] = static_cast<int>(out.pos.size());
+      const int g = S.mesh.faces[PF[i / 3]][i % 3];
+      out.pos.push_back(S.mesh.positions[g]);
+      out.global.push_back(g);
+    }
+    local_of[i] = local_of[r];
+  }
+  for (int t = 0; t < T; ++t) {
+    out.tris.push_back({local_of[3 * t], local_of[3 * t + 1], local_of[3 * t + 2]});
+    out.tri_origin.push_back(S.face_origin[PF[t]]);
+    out.tri_chart.push_back(C.face_uv[PF[t]]);
   }
   const int n0 = static_cast<int>(out.pos.size());
-  // ---- boundary on the rectangle
+  // ---- boundary on the rectangle: walked counter-clockwise (the patch on the left), so every
+  // boundary edge a -> b is an edge of one of its triangles in that direction, which names the
+  // sheets of a and b
   std::vector<char> fixed(n0, 0);
   out.uv.assign(n0, Vec2{0, 0});
   const double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
   const Vec2 corner[4] = {{0, 0}, {W, 0}, {W, H}, {0, H}};
+  out.corner_local.fill(-1);
   for (int s = 0; s < 4; ++s) {
     const Vec2 e = direction_vector(s);
     double off = 0;
@@ -104,14 +147,29 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
       const std::vector<int>& vs = S.arc_vertices[h.arc];
       const std::vector<double>& acc = C.arc_length[h.arc];
       const double len = static_cast<double>(L.arcs[h.arc].length);
-      for (size_t i = 0; i < vs.size(); ++i) {
-        auto it = local.find(vs[i]);
-        if (it == local.end()) fail(patch, "arc " + std::to_string(h.arc) + " on its side is not on its triangles");
-        const double r = acc[i] / acc.back();  // exact 0 and 1 at the ends
-        const double t = h.forward ? r : 1 - r;
-        out.uv[it->second] = corner[s] + (off + t * len) * e;
-        fixed[it->second] = 1;
+      const int m = static_cast<int>(vs.size());
+      // per position along the side (j = 0 .. m-1): its local vertex
+      std::vector<int> at(m, -1);
+      auto idx = [&](int j) { return h.forward ? j : m - 1 - j; };
+      for (int j = 0; j + 1 < m; ++j) {
+        const int a = vs[idx(j)], b = vs[idx(j + 1)];
+        if (a == b) continue;
+        auto it = tri_at.find({a, b});
+        if (it == tri_at.end()) fail(patch, "arc " + std::to_string(h.arc) + " on its side is not on its triangles");
+        at[j] = local_of[corner_at(it->second, a)], at[j + 1] = local_of[corner_at(it->second, b)];
       }
+      for (int j = 1; j < m; ++j)
+        if (at[j] < 0) at[j] = at[j - 1];
+      for (int j = m - 2; j >= 0; --j)
+        if (at[j] < 0) at[j] = at[j + 1];
+      for (int j = 0; j < m; ++j) {
+        if (at[j] < 0) fail(patch, "arc " + std::to_string(h.arc) + " on its side is not on its triangles");
+        const double r = acc[idx(j)] / acc.back();  // exact 0 and 1 at the ends
+        const double t = h.forward ? r : 1 - r;
+        out.uv[at[j]] = corner[s] + (off + t * len) * e;
+        fixed[at[j]] = 1;
+      }
+      if (off == 0 && out.corner_local[s] < 0) out.corner_local[s] = at[0];
       off += len;
     }
   }
@@ -218,11 +276,12 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
 std::array<CornerAngle, 4> patch_corner_angles(const PatchParam& pp, const SplitMesh& S, const LayoutPatch& P) {
   std::array<CornerAngle, 4> out{};
   for (int c = 0; c < 4; ++c) {
-    const int g = S.node_vertex[P.corners[c]];
+    // the corner's own sheet (a patch touching itself has the node at another corner too)
+    const int g = S.node_vertex[P.corners[c]], lc = pp.corner_local[c];
     for (size_t t = 0; t < pp.tris.size(); ++t)
       for (int k = 0; k < 3; ++k) {
         const auto& T = pp.tris[t];
-        if (pp.global[T[k]] != g) continue;
+        if (lc >= 0 ? T[k] != lc : pp.global[T[k]] != g) continue;
         const Vec3 a = pp.pos[T[(k + 1) % 3]] - pp.pos[T[k]], b = pp.pos[T[(k + 2) % 3]] - pp.pos[T[k]];
         const Vec2 x = pp.tri_chart[t][(k + 1) % 3] - pp.tri_chart[t][k], y = pp.tri_chart[t][(k + 2) % 3] - pp.tri_chart[t][k];
         out[c].surface += std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / M_PI;

@@ -12,7 +12,10 @@
 //    regular (flat) vertex of the parametrization the weights reproduce affine
 //    maps: a patch that is a parallelogram in the chart maps affinely.
 // Interior edges joining two boundary vertices are split first (else their
-// triangles would be flat on a straight side).
+// triangles would be flat on a straight side). A patch that touches itself (two
+// of its corners one node, or an arc with the patch on both sides, next to cones
+// of valence 1 and 2) is cut along its arcs first: a vertex gets one local copy
+// per sheet of the patch there.
 #pragma once
 #include <array>
 #include <vector>
@@ -40,7 +43,9 @@ SplitCharts split_charts(const SeamlessMesh& mesh, const SplitMesh& split);
 struct PatchParam {
   std::vector<Vec3> pos;                 // local vertices: 3D
   std::vector<Vec2> uv;                  // local vertices: position in [0,W] x [0,H]
-  std::vector<int> global;               // local vertex -> split-mesh vertex (-1: added by an edge split)
+  std::vector<int> global;               // local vertex -> split-mesh vertex (-1: added by an edge split);
+                                         // a vertex where the patch touches itself has one local vertex per sheet
+  std::array<int, 4> corner_local{-1, -1, -1, -1};  // local vertex of each patch corner
   std::vector<std::array<int, 3>> tris;  // local triangles, ccw
   std::vector<int> tri_origin;           // per triangle: input face
   std::vector<std::array<Vec2, 3>> tri_chart;  // per triangle: corners in the chart of its input face

@@ -46,6 +46,20 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
       const LayoutPatch& P = L.patches[p];
       const auto angles = patch_corner_angles(params[p], out.split, P);
       std::string why;
+      {  // a quad at a cone of valence 1 has its two edges there on one separatrix
+        const long WK = P.width * k, HK = P.height * k;
+        const long ci = q.quad_cell[i][0], cj = q.quad_cell[i][1];
+        const bool at_corner[4] = {ci == 0 && cj == 0, ci == WK - 1 && cj == 0, ci == WK - 1 && cj == HK - 1,
+                                   ci == 0 && cj == HK - 1};
+        for (int c = 0; c < 4 && why.empty(); ++c) {
+          const LayoutNode& N = L.nodes[P.corners[c]];
+          if (at_corner[c] && N.kind == LayoutNodeKind::cone && N.valence == 1)
+            why = "; its corner at node " + std::to_string(P.corners[c]) +
+                  " is a cone of valence 1, the only quad there, whose two edges at the cone are one edge (a "
+                  "quad folded onto itself: scaled Jacobian 0 at that corner in every embedding; the layout "
+                  "itself is written with -o alone)";
+        }
+      }
       for (int c = 0; c < 4 && why.empty(); ++c)
         if (angles[c].surface > 180) {
           const int node = P.corners[c];
