@@ -275,7 +275,9 @@ TEST(EmbedZeroUvEdges, ClusterAtAConeOnAStripOfWidthZero) {
     ASSERT_GE(cluster.size(), 2u);
     EXPECT_EQ(cluster.front(), v);
     for (int w : cluster) {
-      if (w != v) EXPECT_EQ(m.vertex_kind[w], VertexKind::regular) << w;
+      if (w != v) {
+        EXPECT_EQ(m.vertex_kind[w], VertexKind::regular) << w;
+      }
       std::vector<embed::ZeroEdgeStep> path;
       ASSERT_TRUE(embed::zero_uv_path(m, v, w, &path));
       EXPECT_EQ(path.empty(), w == v);
