@@ -277,6 +277,58 @@ hard_lp() {
   run_tool 3 tmq-quantize solve "$tmpdir/does-not-exist.tmesh"
 }
 
+@test "quantize --objective qgp: LP parses, no layout rows, lp_solve, CBC and the MPS agree, same bytes" {
+  # the fixture's layout rows: 3 of motorcycles, 3 of boundary traces (kept by qgp: alpha 0)
+  run_tool 0 tmq-quantize emit "$FIX/tjunction.tmesh" --stats -o "$tmpdir/paper.lp"
+  [[ "$(stat_of rows_layout)" == 6 ]] || fail "$stderr"
+  run_tool 0 tmq-quantize emit "$FIX/tjunction.tmesh" --objective qgp --edge-length 0.4 --stats -o "$tmpdir/q.lp" \
+    --mps "$tmpdir/q.mps"
+  [[ "$(stat_of rows_layout)" == 3 && "$(stat_of objective_kind)" == qgp && "$(stat_of edge_length)" == 0.4 ]] ||
+    fail "$stderr"
+  ! grep -A1 'motorcycle from' "$tmpdir/q.lp" | grep -q '_layout:' || fail "a motorcycle has a layout row"
+  [[ "$(stat_of deviation_columns)" -gt 0 ]]
+  run lp_solve -S1 -parse_only "$tmpdir/q.lp"
+  [[ "$status" -eq 0 ]] || fail "lp_solve -parse_only rejects the QGP LP: $output"
+  grep -q '^E_a0_lo: +e_a0 -q_a0 >= -' "$tmpdir/q.lp"
+  grep -q '^E_a0_hi: +e_a0 +q_a0 >= ' "$tmpdir/q.lp"
+  run_tool 0 tmq-quantize emit "$FIX/tjunction.tmesh" --objective qgp --edge-length 0.4 -o "$tmpdir/q2.lp"
+  cmp "$tmpdir/q.lp" "$tmpdir/q2.lp"
+  # the objective: CBC library, lp_solve and the MPS through lp_solve
+  run_tool 8 tmq-quantize solve "$FIX/tjunction.tmesh" --objective qgp --edge-length 0.4 --stats -o "$tmpdir/cbc.tmesh"
+  local obj
+  obj=$(stat_of objective)
+  run_tool 8 tmq-quantize solve "$FIX/tjunction.tmesh" --objective qgp --edge-length 0.4 --solver lp_solve \
+    -o "$tmpdir/lps.tmesh" --stats
+  [[ "$(stat_of objective)" == "$obj" ]] || fail "lp_solve: $(stat_of objective), CBC: $obj"
+  run lp_solve -S3 -fmps "$tmpdir/q.mps"
+  [[ "$output" == *"Value of objective function: "* ]] || fail "$output"
+  awk -v want="$obj" '/Value of objective function:/ { got = $NF } END { d = got - want; exit !(d * d < 1e-12) }' \
+    <<<"$output" || fail "MPS objective differs from $obj: $output"
+  # apply takes the lp_solve output with its e_a<k> columns silently
+  lp_solve -S4 "$tmpdir/q.lp" >"$tmpdir/q.sol"
+  run_tool 0 tmq-quantize apply "$FIX/tjunction.tmesh" "$tmpdir/q.sol" --objective qgp --edge-length 0.4 --stats \
+    -o "$tmpdir/apply.tmesh"
+  [[ "$stderr" != *"no variable of this T-mesh"* ]] || fail "$stderr"
+  [[ "$(stat_of objective)" == "$obj" ]] || fail "apply: $(stat_of objective), solve: $obj"
+}
+
+@test "quantize --objective qgp: a finer edge length gives larger q; usage errors" {
+  run_tool 0 tmq-quantize solve "$FIX/cube-like.tmesh" --objective qgp --edge-length 2 -o "$tmpdir/coarse.tmesh"
+  run_tool 0 tmq-quantize solve "$FIX/cube-like.tmesh" --objective qgp --edge-length 0.25 -o "$tmpdir/fine.tmesh"
+  local c f
+  c=$(arc_q "$tmpdir/coarse.tmesh" | awk '{ s += $1 } END { print s }')
+  f=$(arc_q "$tmpdir/fine.tmesh" | awk '{ s += $1 } END { print s }')
+  ((f > c)) || fail "sum of q: $f at L 0.25, $c at L 2"
+  run_tool 2 tmq-quantize solve "$FIX/cube-like.tmesh" --objective qgp
+  run_tool 2 tmq-quantize solve "$FIX/cube-like.tmesh" --edge-length 1
+  run_tool 2 tmq-quantize solve "$FIX/cube-like.tmesh" --objective qgp --edge-length 0
+  run_tool 2 tmq-quantize solve "$FIX/cube-like.tmesh" --objective qgp --edge-length 1e-300
+  assert_stderr_contains() { [[ "$stderr" == *"$1"* ]] || fail "stderr lacks '$1': $stderr"; }
+  assert_stderr_contains "choose a larger edge length"
+  run_tool 2 tmq-quantize solve "$FIX/cube-like.tmesh" --objective qgp --edge-length 1 --alpha 30
+  run_tool 2 tmq-quantize solve "$FIX/cube-like.tmesh" --objective frobnicate --edge-length 1
+}
+
 # ---- with the tracer ---------------------------------------------------------
 
 # trace_and_quantize NAME OBJ ALPHA: traces OBJ, checks emit/parse_only and

@@ -5,6 +5,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "tools/quantize/qgp_objective.h"
 
 namespace tmq {
 
@@ -18,6 +19,8 @@ const char* to_string(RowKind k) {
   }
   return "?";
 }
+
+const char* to_string(Objective o) { return o == Objective::qgp ? "qgp" : "paper"; }
 
 long IlpModel::count(RowKind k) const {
   return std::count_if(rows.begin(), rows.end(), [k](const IlpRow& r) { return r.kind == k; });
@@ -48,8 +51,11 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
       throw UsageError("--alpha " + format_double(a) + " is below the alpha the T-mesh was traced with (" +
                        format_double(t.alpha) + "): its traces are too short for a smaller bound; re-trace with "
                        "tmq-trace --alpha " + format_double(a));
+    if (options.objective == Objective::qgp)
+      throw UsageError("--alpha has no effect with --objective qgp (it has no layout rows): leave it out");
     m.alpha = a;
   }
+  m.objective = options.objective;
   const int A = static_cast<int>(t.arcs.size());
   m.n_arcs = A;
   m.n_traces = static_cast<int>(t.traces.size());
@@ -123,7 +129,12 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
       if (t.arcs[tr.arcs[k]].to != c.node)
         throw AlgorithmError("trace " + std::to_string(j) + ": crossing record " + std::to_string(k) +
                              " is not at the end of its arc " + std::to_string(tr.arcs[k]));
-      const bool candidate = c.other_first || !within_alpha(c.l_self, c.l_other, tan_a);
+      // qgp: no layout rows for motorcycles (Section 7.1); boundary and
+      // feature traces keep theirs (alpha 0: the layout follows them, as QGP's
+      // feature constraints make it)
+      const bool layout = (m.objective == Objective::paper || tr.kind != TraceKind::motorcycle) &&
+                          !within_alpha(c.l_self, c.l_other, tan_a);
+      const bool candidate = c.other_first || layout;
       if (candidate) {
         chosen = static_cast<int>(k);
         break;
@@ -160,6 +171,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
     row.rhs = 1;
     m.rows.push_back(std::move(row));
   }
+  if (m.objective == Objective::qgp) add_qgp_objective(t, options.edge_length, m);
   return m;
 }
 
@@ -182,6 +194,7 @@ std::vector<int> violated_rows(const IlpModel& m, const std::vector<long>& x) {
 }
 
 double objective_value(const IlpModel& m, const std::vector<long>& x) {
+  if (m.objective == Objective::qgp) return qgp_objective_value(m, x);
   double s = 0;
   for (size_t v = 0; v < m.vars.size(); ++v) s += m.vars[v].cost * static_cast<double>(x[v]);
   return s;

@@ -6,7 +6,10 @@
 //     cancelling identical variables (rows that become 0 = 0 are dropped);
 //   - at most one ">= 1" row per trace: the shortest candidate prefix among
 //     the validity prefix S_j* (3) and the layout prefixes (4);
-//   - objective (5): sum over arcs of l_perp * q, grouped by variable.
+//   - objective (5): sum over arcs of l_perp * q, grouped by variable;
+//     or, with Objective::qgp, the baseline of the paper's Section 7.1
+//     (tools/quantize/qgp_objective.h): no layout rows, and the deviation of
+//     q from the parametric arc lengths for a target edge length.
 // Lower bounds q >= 0 (1) are implicit (every solver's default).
 #pragma once
 #include <optional>
@@ -17,12 +20,22 @@
 
 namespace tmq {
 
+// paper: Equation (5), sum of l_perp * q, with the layout rows (4).
+// qgp: the comparison of the paper's Section 7.1 (QGP [CBK15]): minimise the
+// sum over arcs of |q - length / edge_length|, with the same consistency and
+// validity rows and no layout rows (no alpha).
+enum class Objective : char { paper, qgp };
+const char* to_string(Objective o);
+
 struct IlpOptions {
   // The angle bound for motorcycle traces in degrees; unset = the T-mesh's
   // alpha. It may only raise it (a T-mesh traced with alpha serves alpha' >=
   // alpha); a lower value throws UsageError. Boundary and feature traces always
   // use 0 (Section 4.4).
   std::optional<double> alpha;
+  Objective objective = Objective::paper;
+  // qgp: the target edge length in parametric units (> 0); unused otherwise.
+  double edge_length = 0;
 };
 
 enum class RowKind : char {
@@ -69,6 +82,19 @@ struct IlpVariable {
   double cost = 0;         // sum of the arcs' l_perp
 };
 
+// qgp: e_a<arc> >= |q_v - target| for the arcs of one class that have one
+// parametric length (a class is all of one length, but nothing relies on it):
+// rows E_a<arc>_lo (e - q >= -target) and E_a<arc>_hi (e + q >= target), the
+// continuous column e_a<arc> with cost `weight` in the objective.
+struct DeviationTerm {
+  int var = -1;         // the class's variable
+  int arc = -1;         // its smallest arc of this length (names e_a<arc>, E_a<arc>_*)
+  double length = 0;    // parametric length of those arcs
+  double target = 0;    // length / edge_length
+  long weight = 0;      // how many arcs of the class have this length
+  std::string name;     // "e_a<arc>"
+};
+
 struct IlpModel {
   std::string source;          // the T-mesh's file name (for comments)
   double traced_alpha = 0;     // the T-mesh's alpha
@@ -80,6 +106,9 @@ struct IlpModel {
   std::vector<IlpRow> rows;          // consistency rows (by patch), then trace rows (by trace)
   long dropped_consistency = 0;      // multi-arc side pairs whose row cancelled to 0 = 0
   long traces_without_row = 0;
+  Objective objective = Objective::paper;
+  double edge_length = 0;              // qgp only
+  std::vector<DeviationTerm> deviation;  // qgp only, ordered by variable, then arc
 
   long count(RowKind k) const;
 };
@@ -94,7 +123,7 @@ long row_activity(const IlpRow& row, const std::vector<long>& x);
 bool row_satisfied(const IlpRow& row, const std::vector<long>& x);
 // Indices of the rows x violates (and of nothing else: x >= 0 is not checked).
 std::vector<int> violated_rows(const IlpModel& m, const std::vector<long>& x);
-// Objective value of x.
+// Objective value of x (for qgp: sum of weight * |x - target|).
 double objective_value(const IlpModel& m, const std::vector<long>& x);
 
 }  // namespace tmq

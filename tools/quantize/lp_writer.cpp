@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "formats/text_io.h"
+#include "tools/quantize/qgp_objective.h"
 
 namespace tmq {
 
@@ -97,15 +98,27 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
   if (m.count(RowKind::separation) > 0)
     o << "         " << m.count(RowKind::separation)
       << " separation (S<k>_n<from>_n<to>), added by tmq-quantize solve for separatrices deviating more than alpha\n";
+  if (m.objective == Objective::qgp)
+    o << "         " << 3 * m.deviation.size() << " QGP deviation (E_a<k>_lo, E_a<k>_hi, E_a<k>_mid) with " << m.deviation.size()
+      << " continuous columns e_a<k>; motorcycles have no layout rows (--objective qgp)\n";
   o
     << "   bounds: none written; lp_solve's default lower bound 0 is constraint (1), q >= 0.\n"
     << "   Solve: lp_solve -S4 FILE.lp > FILE.sol; tmq-quantize apply IN.tmesh FILE.sol -o OUT.tmesh */\n\n";
 
-  o << "/* Objective (5): minimize the sum over arcs of l_perp * q (a variable's cost is the sum over its arcs) */\n";
+  if (m.objective == Objective::qgp)
+    o << "/* Objective (QGP baseline, --objective qgp --edge-length " << format_double(m.edge_length)
+      << "; paper Section 7.1, [CBK15]):\n"
+      << "   minimize the sum over arcs of |q - length / " << format_double(m.edge_length)
+      << "|, as sum of weight * e_a<k> where e_a<k> >= |q - target|\n"
+      << "   (rows E_a<k>_lo, E_a<k>_hi, E_a<k>_mid; weight: the arcs of the class with that length). The q's are listed with\n"
+      << "   cost 0 so that the columns keep the model's order. No layout rows (4) for motorcycle traces. */\n";
+  else
+    o << "/* Objective (5): minimize the sum over arcs of l_perp * q (a variable's cost is the sum over its arcs) */\n";
   o << "min: ";
   {
     std::vector<std::string> terms;
     for (const IlpVariable& v : m.vars) terms.push_back(cost_term(v.cost, v.name));
+    for (const DeviationTerm& d : m.deviation) terms.push_back(cost_term(static_cast<double>(d.weight), d.name));
     write_terms(o, terms);
   }
   o << ";\n";
@@ -150,6 +163,25 @@ void write_lp_text(std::ostream& o, const IlpModel& m, const TMesh& t) {
                    " along, " + format_double(r.across) + " across (" + degrees(std::abs(r.across), r.along) + " deg" +
                    (r.embedding.empty() ? std::string() : "; " + r.embedding) + ")";
           });
+
+  if (!m.deviation.empty()) {
+    o << "\n/* QGP deviation: e_a<k> >= |q - length / " << format_double(m.edge_length)
+      << "| for the arcs of a class with one length (k: the first of them); e_a<k> are continuous, >= 0;\n"
+      << "   _lo, _hi: e >= -(q - t), e >= q - t; _mid: the chord through the integers floor(t), floor(t) + 1\n"
+      << "   (holds for every integer q with e = |q - t|; it makes the LP relaxation tight) */\n";
+    for (const DeviationTerm& d : m.deviation) {
+      const std::string& q = m.vars[d.var].name;
+      o << "/* " << q << ": " << d.weight << (d.weight == 1 ? " arc" : " arcs") << " of length "
+        << format_double(d.length) << ", target " << format_double(d.target) << " */\n";
+      for (const DeviationRow& r : deviation_rows(d)) {
+        o << r.name << ": +" << d.name;
+        if (r.q_coef == 1) o << " +" << q;
+        else if (r.q_coef == -1) o << " -" << q;
+        else if (r.q_coef != 0) o << " " << (r.q_coef > 0 ? "+" : "") << format_double(r.q_coef) << " " << q;
+        o << " >= " << format_double(r.rhs) << ";\n";
+      }
+    }
+  }
 
   if (!m.vars.empty()) {
     o << "\n/* Variables: q_a<r> is the quantization of every arc of its class (r = its smallest arc id) */\n";

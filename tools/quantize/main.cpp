@@ -33,7 +33,9 @@ const char* kDescription =
     "One integer variable per class of arcs that consistency forces equal, consistency\n"
     "rows where a patch side has several arcs, one >= 1 row per trace (its shortest\n"
     "validity/layout prefix; alpha = 0 for boundary and feature traces), objective\n"
-    "sum of l_perp * q. The LP file is lp_solve's LP format, readable and editable.\n";
+    "sum of l_perp * q. The LP file is lp_solve's LP format, readable and editable.\n"
+    "--objective qgp --edge-length L: the QGP baseline of the paper's Section 7.1\n"
+    "instead (minimise the sum over arcs of |q - length / L|, no layout rows).\n";
 
 const char* kFooter =
     "Subcommands:\n"
@@ -58,7 +60,8 @@ const char* kFooter =
     "  tmq-trace --alpha 15 cube.obj | tmq-quantize solve - --mesh cube.obj -o cube.q.tmesh\n"
     "  tmq-quantize emit cube.tmesh -o cube.lp        # edit cube.lp by hand, then:\n"
     "  lp_solve -S3 cube.lp > cube.sol && tmq-quantize apply cube.tmesh cube.sol -o cube.q.tmesh\n"
-    "  tmq-quantize emit cube.tmesh --mps cube.mps -o /dev/null\n"
+    "  tmq-quantize emit cube.tmesh --mps cube.mps -o cube.lp\n"
+    "  tmq-quantize solve cube.tmesh --objective qgp --edge-length 0.5 -o cube.qgp.tmesh\n"
     "  cbc cube.mps solve solu cube.sol && tmq-quantize apply cube.tmesh cube.sol -o cube.q.tmesh\n"
     "\n"
     "Every output is checked (formats/quantization_check.h): opposite patch sides have equal\n"
@@ -89,6 +92,11 @@ void model_stats(const tmq::IlpModel& m) {
   stat("traces", std::to_string(m.n_traces));
   stat("patches", std::to_string(m.n_patches));
   stat("alpha", tmq::format_double(m.alpha));
+  stat("objective_kind", tmq::to_string(m.objective));
+  if (m.objective == tmq::Objective::qgp) {
+    stat("edge_length", tmq::format_double(m.edge_length));
+    stat("deviation_columns", std::to_string(m.deviation.size()));
+  }
   stat("variables", std::to_string(m.vars.size()));
   stat("rows", std::to_string(m.rows.size()));
   stat("rows_consistency", std::to_string(m.count(RowKind::consistency)));
@@ -185,10 +193,29 @@ int main(int argc, char** argv) {
     base->add_option("-o,--output", output, "quantized T-mesh to write, - for stdout (default)");
     base->add_flag("--stats", stats, "print sizes and timings on stderr");
 
+    std::string objective = "paper";
+    double edge_length = 0;
+    for (CLI::App* sub : {emit, solve, apply}) {
+      sub->add_option("--objective", objective,
+                      "paper (Equation 5 with the layout rows, default) or qgp (the QGP baseline of Section 7.1: "
+                      "minimise the sum over arcs of |q - length / L|, no layout rows for motorcycles; needs "
+                      "--edge-length)")
+          ->check(CLI::IsMember({"paper", "qgp"}));
+      sub->add_option("--edge-length", edge_length, "qgp: the target edge length L in parametric units (> 0)")
+          ->check(CLI::PositiveNumber);
+    }
+
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     if (input == "-" && solution == "-") throw tmq::UsageError("IN and SOLUTION cannot both be stdin");
     tmq::IlpOptions ilp;
     if (alpha > 0) ilp.alpha = alpha;
+    if (objective == "qgp") {
+      if (edge_length <= 0) throw tmq::UsageError("--objective qgp needs --edge-length L (parametric units, > 0)");
+      ilp.objective = tmq::Objective::qgp;
+      ilp.edge_length = edge_length;
+    } else if (edge_length > 0) {
+      throw tmq::UsageError("--edge-length is for --objective qgp only");
+    }
 
     auto t0 = Clock::now();
     tmq::TMesh t = load(input);

@@ -131,13 +131,17 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       run.layout_problem = e.what();
       break;
     }
-    SeparationCheck c =
-        separation_rows(t, layout, run.model, run.model.alpha, run.rounds + 1, static_cast<int>(run.separation_rows));
+    // qgp bounds no deviation: only separatrices deviating more than 45
+    // degrees from their quantized direction (which no layout can embed) and
+    // what tmq-embed cannot embed are separated; d_max is measured all the same
+    const bool qgp = run.model.objective == Objective::qgp;
+    SeparationCheck c = separation_rows(t, layout, run.model, qgp ? kAlphaMax : run.model.alpha, run.rounds + 1,
+                                        static_cast<int>(run.separation_rows));
     run.d_max = c.d_max;
     if (c.rows.empty() && options.mesh) {
       try {
         embed::EmbedOptions eo;
-        eo.alpha = run.model.alpha;
+        eo.alpha = qgp ? kAlphaMax : run.model.alpha;
         embed::embed_layout(t, layout, *options.mesh, eo);
       } catch (const embed::SeparatrixError& e) {
         c.rows = embedding_rows(t, layout, run.model, e.separatrices, e.reason, run.rounds + 1,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <string_view>
 
 #include "formats/errors.h"
@@ -183,8 +184,12 @@ std::vector<long> variable_values(const IlpModel& m, const std::vector<NamedValu
     if (arcs.size() > 8) s += " ...";
     return s;
   };
+  // qgp: the deviation columns e_a<k> are the model's, but no quantization
+  std::set<std::string> auxiliary;
+  for (const DeviationTerm& d : m.deviation) auxiliary.insert(d.name);
   for (const NamedValue& nv : values) {
     auto it = index.find(nv.name);
+    if (it == index.end() && auxiliary.count(nv.name)) continue;
     if (it == index.end()) {
       if (unknown) unknown->push_back(nv.name + where(nv.line));
       continue;
