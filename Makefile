@@ -30,7 +30,7 @@ UNIT_OBJ    := $(UNIT_SRC:%.cpp=$(BUILD)/%.o)
 UNIT_BIN    := $(BUILD)/unit_tests
 ALL_LIBS     = -Wl,--start-group $(TOOL_LIBS) $(FORMATS_LIB) -Wl,--end-group
 
-.PHONY: all deps test unit e2e demo bench bench-scale clean install help fuzz fuzz-build asan
+.PHONY: all deps test unit e2e demo bench bench-quick bench-scale clean install help fuzz fuzz-build asan
 .DEFAULT_GOAL := all
 
 all: $(BINS)
@@ -40,7 +40,8 @@ help:
 	@echo "make deps       install missing Debian packages (apt-get; idempotent)"
 	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
 	@echo "make demo       run the whole pipeline on the default model into out/demo/"
-	@echo "make bench      print timings and sizes of the pipeline's stages"
+	@echo "make bench      the paper's Tables 1 and 2 (with the QGP baseline), solvers, scaling into out/bench/ (< 30 min)"
+	@echo "make bench-quick  the same on a small set of models (< 3 min)"
 	@echo "make bench-scale  tmq-quantize at BRAIN scale: ILP sizes, solvers side by side (scripts/bench_scale.sh)"
 	@echo "make fuzz       libFuzzer + ASan/UBSan on every reader, FUZZ_SECONDS each (default 60)"
 	@echo "make asan       build with ASan + UBSan into build-asan/, run the unit tests, Bats and the demo"
@@ -96,10 +97,17 @@ demo: deps
 	bash scripts/demo.sh
 
 bench: deps
+	@bash scripts/deps.sh bench
 	@$(MAKE) --no-print-directory -j$(JOBS) all
 	bash scripts/bench.sh
 
+bench-quick: deps
+	@bash scripts/deps.sh bench
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	BENCH_QUICK=1 BENCH_OUT=$(CURDIR)/out/bench-quick bash scripts/bench.sh
+
 bench-scale: deps
+	@bash scripts/deps.sh bench
 	@$(MAKE) --no-print-directory -j$(JOBS) all
 	bash scripts/bench_scale.sh
 
