@@ -5,6 +5,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "tools/quantize/qgp_objective.h"
 
 namespace tmq {
 
@@ -18,6 +19,8 @@ const char* to_string(RowKind k) {
   }
   return "?";
 }
+
+const char* to_string(Objective o) { return o == Objective::qgp ? "qgp" : "paper"; }
 
 long IlpModel::count(RowKind k) const {
   return std::count_if(rows.begin(), rows.end(), [k](const IlpRow& r) { return r.kind == k; });
@@ -48,8 +51,11 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
       throw UsageError("--alpha " + format_double(a) + " is below the alpha the T-mesh was traced with (" +
                        format_double(t.alpha) + "): its traces are too short for a smaller bound; re-trace with "
                        "tmq-trace --alpha " + format_double(a));
+    if (options.objective == Objective::qgp)
+      throw UsageError("--alpha has no effect with --objective qgp (it has no layout rows): leave it out");
     m.alpha = a;
   }
+  m.objective = options.objective;
   const int A = static_cast<int>(t.arcs.size());
   m.n_arcs = A;
   m.n_traces = static_cast<int>(t.traces.size());
@@ -115,7 +121,12 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
     const TTrace& tr = t.traces[j];
     const double alpha_j = tr.kind == TraceKind::motorcycle ? m.alpha : 0.0;
     const double tan_a = tan_degrees(alpha_j);
-    const bool layout = options.layout_rows || tr.kind != TraceKind::motorcycle;
+    // Layout rows (4) for every trace, except: with --no-layout-rows (an
+    // ablation) and with the QGP objective (Section 7.1), motorcycle traces get
+    // none; boundary and feature traces keep theirs (alpha 0: the layout
+    // follows them, as QGP's feature constraints make it).
+    const bool layout =
+        (options.layout_rows && m.objective == Objective::paper) || tr.kind != TraceKind::motorcycle;
     if (tr.crossings.size() > tr.arcs.size())
       throw AlgorithmError("trace " + std::to_string(j) + " has more crossing records than arcs");
     int chosen = -1;
@@ -161,6 +172,7 @@ IlpModel build_ilp(const TMesh& t, const IlpOptions& options, const std::string&
     row.rhs = 1;
     m.rows.push_back(std::move(row));
   }
+  if (m.objective == Objective::qgp) add_qgp_objective(t, options.edge_length, m);
   return m;
 }
 
@@ -183,6 +195,7 @@ std::vector<int> violated_rows(const IlpModel& m, const std::vector<long>& x) {
 }
 
 double objective_value(const IlpModel& m, const std::vector<long>& x) {
+  if (m.objective == Objective::qgp) return qgp_objective_value(m, x);
   double s = 0;
   for (size_t v = 0; v < m.vars.size(); ++v) s += m.vars[v].cost * static_cast<double>(x[v]);
   return s;
