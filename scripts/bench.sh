@@ -19,8 +19,8 @@
 #
 # Environment: TMQ_BIN (default <repo>/bin), BENCH_OUT, BENCH_QUICK (1: the
 # small set of make bench-quick), BENCH_RUNS (default 5, quick 3),
-# SHARED_DATA (default <repo>/../shared/data), CGAL_MESHES (default
-# /tmp/coarse/data/meshes, then libcgal-demo's folder), BENCH_SECTIONS (default
+# SHARED_DATA (default <repo>/../shared/data), CGAL_MESHES (default: extracted from
+# libcgal-dev's /usr/share/doc/libcgal-dev/data.tar.gz into BENCH_OUT/cgal), BENCH_SECTIONS (default
 # "table1 table2 solvers scaling"), BENCH_QGP_LIMIT (seconds per QGP solve,
 # default 30: then the best solution found, exit 9, is used and reported),
 # BENCH_STAGE_LIMIT (seconds, default 240: a stage still running then is
@@ -150,11 +150,20 @@ MODELS=()
 add_model() { MODELS+=("$1"); SRC[$1]=$2; KIND[$1]=$3; }
 seamless="$SHARED_DATA/seamless"
 plain="$SHARED_DATA/plain"
-CGAL_MESHES="${CGAL_MESHES:-/tmp/coarse/data/meshes}"
+# The libcgal-demo meshes (elk, eight, fandisk, lion) ship in libcgal-dev's data
+# archive: extracted once into the output folder.
+CGAL_DATA=/usr/share/doc/libcgal-dev/data.tar.gz
+if [[ -z "${CGAL_MESHES:-}" ]]; then
+  CGAL_MESHES="$OUT/cgal/data/meshes"
+  if [[ -f $CGAL_DATA && ! -d $CGAL_MESHES ]]; then
+    mkdir -p "$OUT/cgal"
+    tar -xzf "$CGAL_DATA" -C "$OUT/cgal" data/meshes/elk.off data/meshes/eight.off data/meshes/fandisk.off \
+      data/meshes/lion.off 2>/dev/null || true
+  fi
+fi
 cgal_mesh() {
   local f
-  for f in "$CGAL_MESHES/$1.off" /usr/share/doc/libcgal-demo/examples/*/data/"$1".off \
-           /usr/share/cgal/data/meshes/"$1".off /usr/share/doc/libcgal-demo/data/meshes/"$1".off; do
+  for f in "$CGAL_MESHES/$1.off"; do
     [[ -f $f ]] && { echo "$f"; return 0; }
   done
   return 1
@@ -213,7 +222,7 @@ for m in "${MODELS[@]}"; do
   else
     rc=$?
     if ((rc == 3)) && [[ ${KIND[$m]} != gen ]]; then
-      note "input $m: not found (${SRC[$m]:-no file in $CGAL_MESHES or the folders of libcgal-demo}): skipped"
+      note "input $m: not found (${SRC[$m]:-no file in $CGAL_MESHES, from libcgal-dev's data archive}): skipped"
     else
       note "input $m: ${KIND[$m]} failed (exit $rc): $(cut -f5 "$OUT/inputs/$m/stages.tsv" | tail -1)"
       printf '%s\t%s\t%s\n' "$m" "$rc" "$(cut -f5 "$OUT/inputs/$m/stages.tsv" | tail -1)" >>"$OUT/inputs/failed.tsv"
