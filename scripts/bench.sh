@@ -222,7 +222,7 @@ for m in "${MODELS[@]}"; do
   else
     rc=$?
     if ((rc == 3)) && [[ ${KIND[$m]} != gen ]]; then
-      note "input $m: not found (${SRC[$m]:-no file in $CGAL_MESHES, from libcgal-dev's data archive}): skipped"
+      note "input $m: not found (${SRC[$m]:-no file in $CGAL_MESHES, from the libcgal-dev data archive}): skipped"
     else
       note "input $m: ${KIND[$m]} failed (exit $rc): $(cut -f5 "$OUT/inputs/$m/stages.tsv" | tail -1)"
       printf '%s\t%s\t%s\n' "$m" "$rc" "$(cut -f5 "$OUT/inputs/$m/stages.tsv" | tail -1)" >>"$OUT/inputs/failed.tsv"
