@@ -94,12 +94,9 @@ TEST(EmbedCoarseQuadMesh, RefusesAnInconsistentQuantization) {
   TMesh t = quantize_by_length(trace(m, 15));
   for (TArc& a : t.arcs)
     if (a.q > 0) { a.q += 1; break; }
-  try {
-    embed::build_patch_frames(t);
-    FAIL() << "accepted";
-  } catch (const AlgorithmError& e) {
-    EXPECT_NE(std::string(e.what()).find("inconsistent quantization"), std::string::npos) << e.what();
-  }
+  const Error e = test::catch_error([&] { embed::build_patch_frames(t); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
+  EXPECT_NE(std::string(e.what()).find("inconsistent quantization"), std::string::npos) << e.what();
 }
 
 TEST(EmbedCoarseQuadMesh, RefusesMergedSingularities) {
@@ -108,12 +105,9 @@ TEST(EmbedCoarseQuadMesh, RefusesMergedSingularities) {
   TMesh t = trace(m, 15);
   for (TArc& a : t.arcs) a.q = 0;
   embed::PatchFrames f = embed::build_patch_frames(t);
-  try {
-    embed::build_coarse_quad_mesh(t, f);
-    FAIL() << "accepted";
-  } catch (const AlgorithmError& e) {
-    EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
-  }
+  const Error e = test::catch_error([&] { embed::build_coarse_quad_mesh(t, f); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
+  EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
 }
 
 TEST(EmbedCoarseQuadMesh, ValenceOneConeCellHasTwoCornersIdentified) {
@@ -178,12 +172,9 @@ TEST(EmbedPatchParam, APatchTouchingItselfIsCutAlongItsArcs) {
   }
   // the quad mesh: the one quad at a valence-1 cone has its two edges there on one arc
   // (scaled Jacobian 0 whatever the map), which the quad check names
-  try {
-    embed::make_quad_mesh(m, r, {}, nullptr);
-    FAIL() << "accepted";
-  } catch (const AlgorithmError& e) {
-    EXPECT_NE(std::string(e.what()).find("is a cone of valence 1"), std::string::npos) << e.what();
-  }
+  const Error e = test::catch_error([&] { embed::make_quad_mesh(m, r, {}, nullptr); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
+  EXPECT_NE(std::string(e.what()).find("is a cone of valence 1"), std::string::npos) << e.what();
 }
 
 TEST(EmbedCoarseQuadMesh, FoldWithEveryArcZeroIsStillRefused) {
@@ -192,12 +183,9 @@ TEST(EmbedCoarseQuadMesh, FoldWithEveryArcZeroIsStillRefused) {
   TMesh t = trace(m, 15);
   for (TArc& a : t.arcs) a.q = 0;
   embed::PatchFrames f = embed::build_patch_frames(t);
-  try {
-    embed::build_coarse_quad_mesh(t, f);
-    FAIL() << "accepted";
-  } catch (const AlgorithmError& e) {
-    EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
-  }
+  const Error e = test::catch_error([&] { embed::build_coarse_quad_mesh(t, f); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
+  EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
 }
 
 TEST(EmbedLayout, CubeIsSixFacesWithStraightEdges) {
