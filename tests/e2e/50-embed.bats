@@ -336,3 +336,19 @@ stat_of() {
     done
   done
 }
+
+@test "solve --stats: one round_<k> line per checked solve, saying what its rows are for" {
+  # without layout rows only the separation rounds bound d: round 0 needs deviation rows
+  run --separate-stderr bash -c "'$TMQ_BIN/tmq-gen' icosa --widths random --seed 3 > '$BATS_TEST_TMPDIR/i.obj' &&
+    '$TMQ_BIN/tmq-trace' --alpha 15 '$BATS_TEST_TMPDIR/i.obj' |
+    '$TMQ_BIN/tmq-quantize' solve - --no-layout-rows --stats -o '$BATS_TEST_TMPDIR/i.q.tmesh'"
+  assert_success
+  rounds=$(sed -n 's/^tmq-quantize: stats: separation_rounds //p' <<<"$stderr")
+  [ "$rounds" -ge 1 ] || fail "expected separation rounds: $stderr"
+  lines=$(grep -c '^tmq-quantize: stats: round_[0-9]* objective ' <<<"$stderr")
+  [ "$lines" -eq $((rounds + 1)) ] || fail "$rounds rounds, $lines round lines: $stderr"
+  grep -Eq '^tmq-quantize: stats: round_0 objective [0-9.]+, d_max [0-9.]+, solve_ms [0-9.]+, check_ms [0-9.]+, rows [1-9][0-9]* \(deviation, S0_n[0-9]+_n[0-9]+' <<<"$stderr" ||
+    fail "round_0 names its deviation rows: $stderr"
+  last=$(grep '^tmq-quantize: stats: round_' <<<"$stderr" | tail -1)
+  [[ "$last" == *", rows 0" ]] || fail "the last round adds no row: $last"
+}

@@ -15,11 +15,17 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <cstdint>
+#include <cstring>
+#include <csignal>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "formats/timing.h"
+#include "tools/quantize/isolated_call.h"
 
 namespace tmq {
 
@@ -125,8 +131,8 @@ class SilenceStdout {
 
 }  // namespace
 
-SolveResult solve_with_cbc_library(const LinearProgram& lp, const SolveOptions& options,
-                                   const std::vector<double>& start) {
+SolveResult solve_cbc_in_process(const LinearProgram& lp, const SolveOptions& options, const std::vector<double>& start,
+                             const std::vector<std::string>& extra) {
   SolveResult r;
   const int ncols = lp.num_cols(), nrows = lp.num_rows();
   r.n_rows = nrows;
@@ -168,6 +174,7 @@ SolveResult solve_with_cbc_library(const LinearProgram& lp, const SolveOptions& 
   // CBC's standard solve (presolve, cuts, heuristics) on one thread: no
   // threads means the same model gives the same solution every time.
   std::vector<std::string> args{"tmq-quantize", "-threads", "0", "-log", "0"};
+  args.insert(args.end(), extra.begin(), extra.end());
   if (options.time_limit > 0) {
     for (const char* a : {"-timeMode", "elapsed", "-sec"}) args.push_back(a);
     args.push_back(format_double(options.time_limit));
@@ -219,6 +226,161 @@ SolveResult solve_with_cbc_library(const LinearProgram& lp, const SolveOptions& 
       if (std::fabs(b) < 1e50) r.bound = b;
     }
   }
+  return r;
+}
+
+namespace {
+
+// SolveResult through the child's pipe (run_isolated): the fields a solve
+// sets, doubles bit for bit.
+class Bytes {
+ public:
+  void put(const void* p, size_t n) { s_.append(static_cast<const char*>(p), n); }
+  template <class T> void put(T v) { put(&v, sizeof v); }
+  void put_string(const std::string& v) {
+    put<uint64_t>(v.size());
+    put(v.data(), v.size());
+  }
+  std::string str() const { return s_; }
+  explicit Bytes(std::string s = {}) : s_(std::move(s)) {}
+  void get(void* p, size_t n) {
+    if (at_ + n > s_.size()) throw Error(ExitCode::internal, "the CBC child process sent a truncated result: a bug, please report");
+    std::memcpy(p, s_.data() + at_, n);
+    at_ += n;
+  }
+  template <class T> T get() {
+    T v;
+    get(&v, sizeof v);
+    return v;
+  }
+  std::string get_string() {
+    std::string v(get<uint64_t>(), '\0');
+    get(v.data(), v.size());
+    return v;
+  }
+
+ private:
+  std::string s_;
+  size_t at_ = 0;
+};
+
+std::string encode(const SolveResult& r) {
+  Bytes b;
+  b.put<int>(static_cast<int>(r.status));
+  b.put<int>(r.lp_status);
+  b.put_string(r.lp_status_text);
+  b.put<double>(r.objective);
+  b.put<double>(r.bound);
+  b.put<long>(r.nodes);
+  b.put<double>(r.solve_ms);
+  b.put<uint64_t>(r.values.size());
+  b.put(r.values.data(), r.values.size() * sizeof(double));
+  b.put<uint64_t>(r.probe_violations.size());
+  for (const std::string& v : r.probe_violations) b.put_string(v);
+  return b.str();
+}
+
+SolveResult decode(const std::string& bytes) {
+  Bytes b(bytes);
+  SolveResult r;
+  r.status = static_cast<SolveStatus>(b.get<int>());
+  r.lp_status = b.get<int>();
+  r.lp_status_text = b.get_string();
+  r.objective = b.get<double>();
+  r.bound = b.get<double>();
+  r.nodes = b.get<long>();
+  r.solve_ms = b.get<double>();
+  r.values.resize(b.get<uint64_t>());
+  b.get(r.values.data(), r.values.size() * sizeof(double));
+  r.probe_violations.resize(b.get<uint64_t>());
+  for (std::string& v : r.probe_violations) v = b.get_string();
+  return r;
+}
+
+std::string strategy_name(const std::vector<std::string>& extra) {
+  if (extra.empty()) return "with its default strategy";
+  std::string s = "with";
+  for (const std::string& a : extra) s += " " + a;
+  return s;
+}
+
+}  // namespace
+
+const std::vector<std::vector<std::string>>& cbc_strategies() {
+  static const std::vector<std::vector<std::string>> s{
+      {}, {"-preprocess", "off"}, {"-preprocess", "off", "-presolve", "off", "-cuts", "off"}};
+  return s;
+}
+
+SolveResult solve_with_cbc_library(const LinearProgram& lp, const SolveOptions& options,
+                                   const std::vector<double>& start) {
+  return solve_with_cbc_strategies(lp, options, cbc_strategies(),
+                                   [&](const SolveOptions& o, const std::vector<std::string>& extra) {
+                                     return solve_cbc_in_process(lp, o, start, extra);
+                                   });
+}
+
+SolveResult solve_with_cbc_strategies(const LinearProgram& lp, const SolveOptions& options,
+                                      const std::vector<std::vector<std::string>>& strategies,
+                                      const CbcAttempt& attempt) {
+  std::string aborts;
+  double spent_ms = 0;
+  for (const std::vector<std::string>& extra : strategies) {
+    SolveOptions o = options;
+    if (options.time_limit > 0) {
+      o.time_limit = options.time_limit - spent_ms / 1000;
+      if (o.time_limit <= 0) break;
+    }
+    const auto t0 = Clock::now();
+    // Progress comes from the child as messages and is reported here.
+    const IsolatedResult child = run_isolated(
+        [&](const IsolatedSend& send) {
+          SolveOptions in_child = o;
+          if (options.progress)
+            in_child.progress = [&send](const SolveProgress& p) {
+              Bytes b;
+              b.put(p);
+              send(b.str());
+            };
+          return encode(attempt(in_child, extra));
+        },
+        [&](const std::string& m) {
+          if (options.progress) options.progress(Bytes(m).get<SolveProgress>());
+        });
+    spent_ms += ms_since(t0);
+    if (child.outcome == IsolatedResult::Outcome::failed) {
+      // No child process (fork or pipe failed): solve here, unprotected.
+      SolveResult r = attempt(o, extra);
+      r.solver_note = aborts;
+      return r;
+    }
+    if (child.outcome == IsolatedResult::Outcome::threw)
+      throw Error(ExitCode::internal, "the CBC library failed: " + child.message);
+    if (child.ok()) {
+      SolveResult r = decode(child.bytes);
+      const int ncols = lp.num_cols();
+      if (r.has_values() && static_cast<int>(r.values.size()) != ncols)
+        throw Error(ExitCode::internal, "the CBC child process sent " + std::to_string(r.values.size()) +
+                                            " values for " + std::to_string(ncols) + " columns: a bug, please report");
+      r.n_rows = lp.num_rows();
+      r.names = lp.col_names;
+      r.solve_ms = spent_ms;
+      r.solver_note = aborts;
+      if (!aborts.empty()) r.solver_note += "; solved " + strategy_name(extra) + " instead";
+      return r;
+    }
+    aborts += (aborts.empty() ? "" : "; ") + std::string("CBC aborted ") + strategy_name(extra) + " (" + child.message +
+              (child.signal == SIGABRT ? ": an assertion inside CBC/Clp" : "") + ")";
+  }
+  SolveResult r;
+  r.n_rows = lp.num_rows();
+  r.names = lp.col_names;
+  r.solve_ms = spent_ms;
+  // Every strategy aborted, or the time limit ran out before the next one.
+  const bool out_of_time = options.time_limit > 0 && spent_ms / 1000 >= options.time_limit;
+  r.status = aborts.empty() ? SolveStatus::no_solution : SolveStatus::numerical;
+  r.lp_status_text = aborts.empty() ? "stopped on time" : aborts + (out_of_time ? "; no time left to try another strategy" : "");
+  r.solver_note = aborts;
   return r;
 }
 

@@ -59,6 +59,10 @@ struct SolveResult {
   std::vector<double> values;      // their values (optimal / suboptimal only)
   int n_rows = 0;
   double parse_ms = 0, solve_ms = 0;
+  // CBC library: how the solve went where a strategy aborted (an assertion
+  // inside CBC/Clp ends the child process it runs in) and another solved it;
+  // empty when the first strategy did. Printed as a warning.
+  std::string solver_note;
   std::vector<std::string> probe_violations;  // infeasible only: rows/bounds the probe violates
   bool has_values() const { return status == SolveStatus::optimal || status == SolveStatus::suboptimal; }
 };

@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
     solve->add_option("--lp", lp_in, "solve this (hand-edited) LP file instead of the emitted one");
     std::string solver = "cbc";
     solve->add_option("--solver", solver,
-                      "cbc (the CBC library in-process, default), lp_solve (the lp_solve library; slow on "
+                      "cbc (the CBC library, default; in a child process, solved again without preprocessing if CBC aborts), lp_solve (the lp_solve library; slow on "
                       "large T-meshes) or cbc-program (runs the cbc program on the MPS export); all solve the "
                       "same LP text")
         ->check(CLI::IsMember({"cbc", "lp_solve", "cbc-program"}));
@@ -327,6 +327,7 @@ int main(int argc, char** argv) {
     std::string edited;
     if (!lp_in.empty()) edited = tmq::read_text_file(lp_in);
     tmq::QuantizeRun run = tmq::run_quantize(t, input, qo, lp_in.empty() ? nullptr : &edited, lp_in);
+    for (const std::string& note : run.solver_notes) tmq::warn(kTool, note);
     // --write-lp and -o are committed together; when the solve fails, the LP
     // that failed is still written (the thing to inspect), and no T-mesh.
     tmq::OutputSet out;
@@ -344,6 +345,14 @@ int main(int argc, char** argv) {
       if (!run.embedding_check.empty()) stat("embedding_check", run.embedding_check);
       if (run.d_max >= 0) stat("separatrix_d_max", tmq::format_double(run.d_max));
       stat("separation_ms", ms(run.separation_ms));
+      for (size_t k = 0; k < run.round_log.size(); ++k) {
+        const tmq::SeparationRound& r = run.round_log[k];
+        stat("round_" + std::to_string(k),
+             "objective " + tmq::format_double(r.objective) + ", d_max " + tmq::format_double(r.d_max) + ", solve_ms " +
+                 ms(r.solve_ms) + ", check_ms " + ms(r.check_ms) + ", rows " + std::to_string(r.rows) +
+                 (r.rows ? std::string(r.embedding ? " (embedding, " : " (deviation, ") + r.first_row + (r.rows > 1 ? ", ...)" : ")")
+                         : std::string()));
+      }
       stat("solver", solver);
       stat("status", tmq::to_string(run.result.status));
       if (run.applied) stat("objective", tmq::format_double(tmq::objective_value(run.model, tmq::values_of(t, run.model))));

@@ -112,6 +112,9 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       run.result = solve_lp_text(run.lp_text, run.lp_name, so);
     }
     run.total_solve_ms += run.result.solve_ms;
+    if (!run.result.solver_note.empty())
+      run.solver_notes.push_back((run.rounds > 0 ? "separation round " + std::to_string(run.rounds) + ": " : std::string()) +
+                                 run.result.solver_note);
     if (!run.result.has_values()) return false;
     std::vector<long> x = variable_values(run.model, named_values(run.result), run.lp_name, &run.unknown_columns);
     run.violated_model_rows = violated_rows(run.model, x);
@@ -182,6 +185,17 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       }
     }
     run.separation_ms += ms_since(t2);
+    {
+      SeparationRound log;
+      log.objective = run.result.objective;
+      log.solve_ms = run.result.solve_ms;
+      log.check_ms = ms_since(t2);
+      log.d_max = c.d_max;
+      log.rows = static_cast<long>(c.rows.size());
+      log.embedding = !c.rows.empty() && !c.rows[0].embedding.empty();
+      if (!c.rows.empty()) log.first_row = c.rows[0].name;
+      run.round_log.push_back(log);
+    }
     if (c.rows.empty()) break;
     if (run.rounds >= options.max_rounds)
       throw AlgorithmError("after " + std::to_string(run.rounds) + " separation rounds (" +

@@ -47,12 +47,26 @@ struct QuantizeOptions {
   const SeamlessMesh* mesh = nullptr;
 };
 
+// One solve of `tmq-quantize solve` and the layout check after it.
+struct SeparationRound {
+  double objective = 0;            // of the solve
+  double solve_ms = 0, check_ms = 0;  // the solve; building and checking its layout (and embedding it, with a mesh)
+  double d_max = 0;                // the layout's largest separatrix deviation, degrees
+  long rows = 0;                   // separation rows this check added (0: the last round)
+  bool embedding = false;          // they are for the embedding (tmq-embed refused), not for deviation
+  std::string first_row;           // the first of them
+};
+
 struct QuantizeRun {
   IlpModel model;
   std::string lp_text;        // what was solved (empty when not needed: QuantizeOptions::lp_text)
   std::string lp_name;        // its name in messages ("(emitted)" or the file)
   bool edited = false;        // lp_text came from the caller (hand-edited LP)
   SolveResult result;
+  // What the solver said about how it got there (SolveResult::solver_note:
+  // a CBC strategy aborted and another one solved), per solve; warnings.
+  std::vector<std::string> solver_notes;
+  std::vector<SeparationRound> round_log;  // per solve, when the layout was checked
   bool applied = false;       // q was written into the T-mesh
   std::vector<std::string> unknown_columns;  // LP columns that are no variable of the model
   std::vector<int> violated_model_rows;      // rows of the emitted model the solution violates
