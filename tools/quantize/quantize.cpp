@@ -198,10 +198,14 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
     }
     if (c.rows.empty()) break;
     if (run.rounds >= options.max_rounds)
-      throw AlgorithmError("after " + std::to_string(run.rounds) + " separation rounds (" +
-                           std::to_string(run.separation_rows) + " rows) a separatrix still needs one (" +
-                           c.rows[0].name + " would be the next row; alpha = " + format_double(run.model.alpha) +
-                           "); allow more with --max-rounds; no output written");
+      throw AlgorithmError(
+          "after " + std::to_string(run.rounds) + " separation rounds (" + std::to_string(run.separation_rows) +
+          " rows, " + std::to_string(run.embedding_rows) +
+          " of them for separatrices tmq-embed could not embed) a separatrix still needs one (" + c.rows[0].name +
+          " would be the next row" + (c.rows[0].embedding.empty() ? "" : ", again for the embedding") +
+          "; alpha = " + format_double(run.model.alpha) + "; the objective rose from " +
+          format_double(run.round_log.front().objective) + " to " + format_double(run.round_log.back().objective) +
+          "); allow more with --max-rounds; no output written");
     ++run.rounds;
     run.separation_rows += static_cast<long>(c.rows.size());
     for (IlpRow& r : c.rows) run.model.rows.push_back(std::move(r));
