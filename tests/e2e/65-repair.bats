@@ -1,9 +1,10 @@
 #!/usr/bin/env bats
 # tmq-repair end to end: folds injected into exact tmq-gen inputs
 # (tests/tools/inject_folds.py) are removed locally, the result passes the
-# independent checker with 0 flips and the whole pipeline; the shared duck's
-# folds at cones are refused, naming the cones and faces; nothing to repair is
-# a no-op.
+# independent checker with 0 flips and the whole pipeline; so are folds that
+# tmq-gen --fold-cones injects beside cones; the shared duck's folds, among
+# cones, are untangled; a region too small is refused, naming faces and cones;
+# nothing to repair is a no-op.
 
 load helpers
 
@@ -57,13 +58,63 @@ setup() {
   [[ "$(sed 's/"file": "[^"]*"//' <<<"$output")" == "$want" ]] || fail "a no-op repair changed the mesh"
 }
 
-@test "repair: folds at the shared duck's cones are refused (exit 6), naming the cones and the faces" {
+@test "repair: folds beside cones (tmq-gen --fold-cones) are removed; checker 0 flips; the pipeline passes at alpha 15" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  local spec
+  for spec in "cones --n 2" "cube --n 6" "icosa --n 2"; do
+    local name=${spec%% *}
+    run_tool 0 tmq-gen $spec --fold-cones 2 --seed 3 -v -o "$tmpdir/$name-f.obj"
+    [[ "$stderr" == *"folds injected: "*" folded triangles; cone (vertices pushed over it): "* ]] || fail "$name: $stderr"
+    run_tool 6 tmq-trace --alpha 15 "$tmpdir/$name-f.obj" -o "$tmpdir/x.tmesh"
+    [[ "$stderr" == *"folded UV triangles"*"tmq-repair"* ]] || fail "$name: $stderr"
+    run_tool 0 tmq-repair "$tmpdir/$name-f.obj" -o "$tmpdir/$name-r.obj" --stats
+    [[ "$stderr" == *"region 1: "*"cones in it (kept, valence before>after): "* ]] || fail "$name: $stderr"
+    [[ "$stderr" == *"stats: folded_after 0"* ]] || fail "$name: $stderr"
+    if [[ -f "$CHECK_SEAMLESS" ]]; then
+      run python3 "$CHECK_SEAMLESS" --weld "$tmpdir/$name-r.obj"
+      [[ "$output" == *"n_flipped_uv                       0"* ]] || fail "$name: checker: $output"
+    fi
+    # the cones are the exact map's again
+    run_tool 0 tmq-metrics input "$tmpdir/$name-r.obj"
+    local want
+    want=$(tmq-gen $spec | tmq-metrics input - | grep '^cones ')
+    [[ "$(grep '^cones ' <<<"$output")" == "$want" ]] || fail "$name: cones changed: $output"
+    run_tool 0 bash -c "tmq-trace --alpha 15 '$tmpdir/$name-r.obj' | tmq-quantize solve - --mesh '$tmpdir/$name-r.obj' | tmq-embed - '$tmpdir/$name-r.obj' --prefix '$tmpdir/$name'"
+    run_tool 0 tmq-metrics layout "$tmpdir/$name.layout" "$tmpdir/$name-quads.obj"
+  done
+  # too few cones two rings apart: a usage error naming the option
+  run_tool 2 tmq-gen cube --n 2 --fold-cones 8 -o "$tmpdir/no.obj"
+  [[ "$stderr" == *"--fold-cones 8: only "* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/no.obj" ]]
+}
+
+@test "repair: a region kept too small is refused (exit 6) with its faces; nothing written" {
+  tmq-gen cones --n 2 --fold-cones 1 -o "$tmpdir/f.obj"
+  run_tool 6 tmq-repair "$tmpdir/f.obj" --max-region-faces 6 -o "$tmpdir/r.obj"
+  [[ "$stderr" == *"groups of folded triangles cannot be repaired locally: [face "*"(at most 6) without a fold-free solution"* ]] || fail "$stderr"
+  [[ ! -e "$tmpdir/r.obj" ]]
+}
+
+@test "repair: the shared duck's 18 folds among cones are untangled; checker passes; tmq-trace accepts it" {
   require_shared_data seamless/duck_miq_4_param.obj
-  run_tool 6 tmq-repair "$SHARED_DATA/seamless/duck_miq_4_param.obj" --max-rings 8 -o "$tmpdir/duck.obj"
-  [[ "$stderr" == *"groups of folded triangles cannot be repaired locally"* ]] || fail "$stderr"
-  [[ "$stderr" == *"the fold stays at the cone at vertex 99 (valence 1 in the input"* ]] || fail "$stderr"
-  [[ "$stderr" == *"face 8140 (line 77164)"* ]] || fail "$stderr"
-  [[ ! -e "$tmpdir/duck.obj" ]]
+  local duck="$SHARED_DATA/seamless/duck_miq_4_param.obj"
+  run_tool 6 tmq-trace --alpha 15 "$duck" -o "$tmpdir/x.tmesh"
+  run_tool 0 tmq-repair "$duck" -o "$tmpdir/duck.obj" --stats
+  [[ "$stderr" == *"stats: folded_before 18"* && "$stderr" == *"stats: folded_after 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"untangled ("*"cones in it (kept, valence before>after): 3618 (1>5)"* ]] || fail "$stderr"
+  if [[ -f "$CHECK_SEAMLESS" ]]; then
+    run python3 "$CHECK_SEAMLESS" --weld "$tmpdir/duck.obj"
+    [[ "$output" == *"n_flipped_uv                       0"* ]] || fail "checker: $output"
+    [[ "$output" == *"seamless                           True"* ]] || fail "checker: $output"
+  fi
+  run_tool 0 tmq-metrics input "$tmpdir/duck.obj"
+  [[ "$output" == *"poincare-hopf         8 (expected 4 x chi = 8)"* ]] || fail "$output"
+  # only the regions changed: the same repair twice gives the same bytes
+  run_tool 0 tmq-repair "$duck" -o "$tmpdir/duck2.obj"
+  cmp "$tmpdir/duck.obj" "$tmpdir/duck2.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/duck.obj" -o "$tmpdir/duck.tmesh"
 }
 
 @test "repair: input without UVs is exit 6; usage errors exit 2" {

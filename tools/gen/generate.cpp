@@ -29,7 +29,8 @@ std::string describe_options(const GenerateOptions& o) {
   s
     << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
   if (o.zero_strips > 0) s << " zero-strips=" << o.zero_strips;
-  if (o.widths == WidthMode::random || o.zero_strips > 0) s << " seed=" << o.seed;
+  if (o.fold_cones > 0) s << " fold-cones=" << o.fold_cones;
+  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.fold_cones > 0) s << " seed=" << o.seed;
   return s.str();
 }
 
@@ -45,6 +46,14 @@ std::string describe_stats(const GenerateStats& st) {
     << " feature edges\n"
     << "cones by valence: " << format_histogram(st.cones.interior_cones) << "\n"
     << "boundary corners by valence: " << format_histogram(st.cones.boundary_corners);
+  if (!st.cone_folds.empty()) {
+    s << "\nfolds injected: " << st.num_folded << " folded triangles; cone (vertices pushed over it):";
+    for (const ConeFold& c : st.cone_folds) {
+      s << " " << c.cone << " (";
+      for (size_t i = 0; i < c.vertices.size(); ++i) s << (i ? " " : "") << c.vertices[i];
+      s << ")";
+    }
+  }
   return s.str();
 }
 
@@ -78,7 +87,8 @@ GenerateResult generate_fold(const GenerateOptions& o) {
 
 }  // namespace
 
-GenerateResult generate(const GenerateOptions& o) {
+// The exact map, checked (expected cones, Poincare-Hopf).
+static GenerateResult generate_exact(const GenerateOptions& o) {
   const bool from_file = !o.quads_file.empty();
   if (!from_file && o.family == Family::fold) return generate_fold(o);
   const QuadMesh quads = from_file ? read_quad_obj(o.quads_file) : build_family(o.family, o.params);
@@ -125,6 +135,19 @@ GenerateResult generate(const GenerateOptions& o) {
                          " / boundary " + format_histogram(st.cones.boundary_corners) +
                          ", expected " + format_histogram(want.interior) + " / " +
                          format_histogram(want.boundary));
+  return r;
+}
+
+GenerateResult generate(const GenerateOptions& o) {
+  GenerateResult r = generate_exact(o);
+  if (o.fold_cones > 0) {
+    r.stats.cone_folds = inject_cone_folds(r.mesh, o.fold_cones, o.seed);
+    SeamlessOptions so;
+    so.allow_folds = true;
+    r.stats.num_folded = static_cast<int>(make_seamless_mesh(r.mesh, so).folded_faces.size());
+    if (r.stats.num_folded == 0)
+      throw AlgorithmError(describe_options(o) + ": --fold-cones folded no triangle");
+  }
   return r;
 }
 

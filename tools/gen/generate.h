@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "formats/mesh.h"
 #include "tools/gen/families.h"
+#include "tools/gen/fold_inject.h"
 #include "tools/gen/quad_strips.h"
 
 namespace tmq {
@@ -20,6 +22,7 @@ struct GenerateOptions {
   std::uint64_t seed = 1;
   int zero_strips = 0;  // strips of width 0 (zero-area UV triangles), see zero_some_strips
   std::string quads_file;  // non-empty: this quad mesh (read_quad_obj) instead of `family`
+  int fold_cones = 0;      // folds injected next to this many cones (fold_inject.h), after the checks
 };
 
 struct GenerateStats {
@@ -34,7 +37,9 @@ struct GenerateStats {
   int euler_characteristic = 0; // of the surface (same for quads and triangles)
   double min_width = 0, max_width = 0;
   int num_zero_strips = 0;      // strips given width 0 (<= the requested number)
-  ValenceHistogram cones;       // valence histograms and index sum
+  ValenceHistogram cones;       // valence histograms and index sum (of the exact map)
+  std::vector<ConeFold> cone_folds;  // --fold-cones: the cones and the vertices pushed over them
+  int num_folded = 0;           // folded UV triangles of the output (0 without --fold-cones)
 };
 
 struct GenerateResult {

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0, zero_strips = 0;
+    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
     std::string from_quads;
@@ -95,6 +95,10 @@ int main(int argc, char** argv) {
     app.add_option("--zero-strips", zero_strips,
                    "give up to K strips width 0 (zero-area UV triangles; default 0)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--fold-cones", fold_cones,
+                   "fold the map next to K cones: a regular neighbour of each pushed over it (chosen "
+                   "from --seed; the output has folds, for tmq-repair; default 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
@@ -115,6 +119,7 @@ int main(int argc, char** argv) {
     opt.widths = widths == "random" ? tmq::WidthMode::random : tmq::WidthMode::unit;
     opt.seed = seed;
     opt.zero_strips = zero_strips;
+    opt.fold_cones = fold_cones;
 
     const tmq::GenerateResult result = tmq::generate(opt);
     const std::string summary = tmq::describe_stats(result.stats);

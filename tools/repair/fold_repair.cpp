@@ -10,7 +10,9 @@
 #include <array>
 
 #include "formats/predicates.h"
+#include "formats/timing.h"
 #include "formats/union_find.h"
+#include "tools/repair/untangle.h"
 
 namespace tmq::repair {
 
@@ -249,10 +251,72 @@ class Repairer {
     return ok;
   }
 
+  // The region's triangles for the untangler (untangle.h): free corners in
+  // their vertex's reference chart carried by from_ref, the rest fixed.
+  std::vector<UntangleTriangle> untangle_triangles(const Region& R) const {
+    std::vector<UntangleTriangle> tris;
+    tris.reserve(R.faces.size());
+    for (int f : R.faces) {
+      UntangleTriangle t;
+      for (int k = 0; k < 3; ++k) {
+        const int c = 3 * f + k, v = m_.faces[f][k];
+        t.rest[k] = m_.positions[v];
+        if (R.free_index[v] >= 0)
+          t.corner[k] = {R.free_index[v], R.from_ref[c].r, R.from_ref[c].t};
+        else
+          t.corner[k] = {-1, 0, cur_[c]};
+      }
+      tris.push_back(t);
+    }
+    return tris;
+  }
+
+  // A free vertex whose charts close up (no holonomy) must span 2 pi once its
+  // triangles are positive, not 4 pi or more (a branch point: a new cone).
+  // The first such vertex, or -1.
+  int branched_vertex(const Region& R) const {
+    for (int v : R.free_vertices) {
+      double sum = 0;
+      for (int f : vf_[v]) {
+        const int k = corner_of(m_, f, v);
+        const Vec2 p = corner_uv(R, 3 * f + k);
+        sum += angle_between(corner_uv(R, 3 * f + (k + 1) % 3) - p, corner_uv(R, 3 * f + (k + 2) % 3) - p);
+      }
+      if (sum > 3 * kPi) return v;
+    }
+    return -1;
+  }
+
+  // UV angle sum of v's fan now, in quarter turns (rounded; unsigned angles,
+  // as the seamless reader counts them).
+  int valence_now(int v) const {
+    double sum = 0;
+    for (int f : vf_[v]) {
+      const int k = corner_of(m_, f, v);
+      const Vec2 p = cur_[3 * f + k];
+      sum += angle_between(cur_[3 * f + (k + 1) % 3] - p, cur_[3 * f + (k + 2) % 3] - p);
+    }
+    return static_cast<int>(std::lround(sum / (kPi / 2)));
+  }
+
+  // Fixed cones of the region (their UV stays, their holonomy stays).
+  std::vector<int> cones_inside(const Region& R) const {
+    std::vector<int> cones;
+    std::vector<char> seen(m_.num_vertices(), 0);
+    for (int f : R.faces)
+      for (int v : m_.faces[f]) {
+        if (seen[v]) continue;
+        seen[v] = 1;
+        if (M_.vertex_kind[v] == VertexKind::cone && R.free_index[v] < 0) cones.push_back(v);
+      }
+    std::sort(cones.begin(), cones.end());
+    return cones;
+  }
+
   void repair_group(std::vector<int> seed, const std::vector<int>& group_of, const std::vector<std::vector<int>>& groups,
                     std::vector<char>& done) {
     std::string why = "no region up to " + std::to_string(opt_.max_rings) + " rings removes it";
-    for (int k = 1; k <= opt_.max_rings; ++k) {
+    for (int k = std::min(opt_.min_rings, opt_.max_rings); k <= opt_.max_rings; ++k) {
       std::vector<int> faces = rings(seed, k);
       // folds of other groups inside the region are repaired with this one
       bool grew = true;
@@ -278,23 +342,49 @@ class Repairer {
         continue;
       }
       const double before = angle_distortion(m_, cur_, faces);
+      const auto t0 = Clock::now();
+      const std::vector<Vec2> start = R.x;  // the input's positions (folded)
       int bad_cone = -1;
+      bool untangled = false;
+      UntangleResult U;
       if (!solve(R, bad_cone)) {
-        why = "no region up to " + std::to_string(k) + " rings has a fold-free convex-combination solution";
-        if (bad_cone >= 0)
-          why += "; the fold stays at the cone at vertex " + std::to_string(bad_cone) + " (valence " +
-                 std::to_string(M_.vertex_valence[bad_cone]) + " in the input, " +
-                 std::to_string(((4 - M_.fan_rotation[bad_cone]) % 4 + 4) % 4) +
-                 " mod 4 by its transitions), which tmq-repair keeps where it is: the input's angle sum at "
-                 "that cone is wrong (a cone misplaced by the input)";
-        continue;
+        // mean-value placement is a Tutte map: not bijective with cones inside
+        // or a non-convex boundary; untangle from the folded start instead
+        U = untangle(untangle_triangles(R), start, opt_.untangle);
+        if (U.ok) R.x = U.x;
+        const int branched = U.ok ? branched_vertex(R) : -1;
+        if (!U.ok || branched >= 0) {
+          why = "no region up to " + std::to_string(k) + " rings could be untangled (" +
+                (U.ok ? "vertex " + std::to_string(branched) + " would span 4 pi: a new cone" : U.reason) + ")";
+          const std::vector<int> cones = cones_inside(R);
+          if (!cones.empty()) {
+            why += "; cones kept fixed in the region of " + std::to_string(faces.size()) + " faces:";
+            for (size_t i = 0; i < cones.size() && i < 8; ++i)
+              why += " vertex " + std::to_string(cones[i]) + " (valence " + std::to_string(M_.vertex_valence[cones[i]]) +
+                     " in the input, " + std::to_string(((4 - M_.fan_rotation[cones[i]]) % 4 + 4) % 4) +
+                     " mod 4 by its transitions)";
+            if (cones.size() > 8) why += " ...";
+            why += ": their positions are fixed by the transitions around them, so where no fold-free placement "
+                   "exists around them the input misplaced a cone";
+          } else if (bad_cone >= 0) {
+            why += "; the fold stays at the cone at vertex " + std::to_string(bad_cone);
+          }
+          continue;
+        }
+        untangled = true;
       }
+      const double ms = ms_since(t0);
       RegionReport rep;
       std::sort(seed.begin(), seed.end());
       rep.folded_faces = seed;
       rep.rings = k;
       rep.faces_changed = static_cast<int>(faces.size());
       rep.vertices_moved = static_cast<int>(R.free_vertices.size());
+      rep.untangled = untangled;
+      rep.untangle_iterations = U.iterations;
+      rep.smooth_iterations = U.smooth_iterations;
+      rep.cones_inside = cones_inside(R);
+      rep.ms = ms;
       for (int f : faces)
         for (int c = 3 * f; c < 3 * f + 3; ++c) {
           if (R.free_index[m_.faces[f][c % 3]] < 0) continue;
@@ -305,6 +395,10 @@ class Repairer {
         }
       rep.angle_distortion_before = before;
       rep.angle_distortion_after = angle_distortion(m_, cur_, faces);
+      for (int c : rep.cones_inside) {
+        rep.cone_valence_before.push_back(M_.vertex_valence[c]);
+        rep.cone_valence_after.push_back(valence_now(c));
+      }
       out_.regions.push_back(std::move(rep));
       return;
     }

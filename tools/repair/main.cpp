@@ -46,12 +46,24 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", output, "repaired OBJ, - for stdout (default)");
     app.add_option("--max-rings", opt.max_rings, "largest region tried, in vertex rings around a fold (default 24)")
         ->check(CLI::Range(1, 1000));
+    app.add_option("--min-rings", opt.min_rings, "smallest region tried, in vertex rings around a fold (default 1)")
+        ->check(CLI::Range(1, 1000));
     app.add_option("--max-region-faces", opt.max_region_faces,
                    "largest region tried, in faces (default 20000)")
         ->check(CLI::Range(1, 100000000));
+    std::string smooth = "conformal";
+    app.add_option("--smooth", smooth,
+                   "after untangling a region: conformal (default), dirichlet (symmetric Dirichlet) or none")
+        ->check(CLI::IsMember({"conformal", "dirichlet", "none"}));
+    app.add_option("--smooth-iterations", opt.untangle.smooth_iterations,
+                   "iterations of that smoothing per region (default 300)")
+        ->check(CLI::Range(0, 1000000));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
     app.add_flag("--stats", stats, "print counts and the time on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
+    opt.untangle.smoothing = smooth == "none"        ? tmq::repair::Smoothing::none
+                             : smooth == "dirichlet" ? tmq::repair::Smoothing::symmetric_dirichlet
+                                                     : tmq::repair::Smoothing::conformal;
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;
     const tmq::repair::RepairRun run = tmq::repair::repair_mesh(tmq::read_mesh_file(input, ro), opt);

@@ -64,7 +64,15 @@ std::string describe_regions(const RepairResult& r) {
     s << "), " << g.rings << " ring" << (g.rings == 1 ? "" : "s") << ", " << g.faces_changed << " faces changed, "
       << g.vertices_moved << " vertices moved, largest UV change " << format_double(g.max_uv_change)
       << ", angle distortion " << format_tenths(g.angle_distortion_before) << " -> "
-      << format_tenths(g.angle_distortion_after) << " degrees\n";
+      << format_tenths(g.angle_distortion_after) << " degrees, "
+      << (g.untangled ? "untangled (" + std::to_string(g.untangle_iterations) + " iterations, smoothed " + std::to_string(g.smooth_iterations) + ")" : std::string("mean-value"));
+    if (!g.cones_inside.empty()) {
+      s << ", cones in it (kept, valence before>after):";
+      for (size_t k = 0; k < g.cones_inside.size() && k < 8; ++k)
+        s << " " << g.cones_inside[k] << " (" << g.cone_valence_before[k] << ">" << g.cone_valence_after[k] << ")";
+      if (g.cones_inside.size() > 8) s << " ...";
+    }
+    s << ", " << format_tenths(g.ms) << " ms\n";
   }
   return s.str();
 }
