@@ -114,7 +114,10 @@ setup() {
   # only the regions changed: the same repair twice gives the same bytes
   run_tool 0 tmq-repair "$duck" -o "$tmpdir/duck2.obj"
   cmp "$tmpdir/duck.obj" "$tmpdir/duck2.obj"
-  run_tool 0 tmq-trace --alpha 15 "$tmpdir/duck.obj" -o "$tmpdir/duck.tmesh"
+  # the layout (no quad mesh: see formats/FORMATS.md, tmq-repair) passes every check
+  run_tool 0 bash -c "tmq-trace --alpha 15 '$tmpdir/duck.obj' | tmq-quantize solve - --mesh '$tmpdir/duck.obj' | tmq-embed - '$tmpdir/duck.obj' -o '$tmpdir/duck.layout'"
+  run_tool 0 tmq-metrics layout "$tmpdir/duck.layout"
+  [[ "$output" == *"check singularities                     pass: every input cone (36)"* ]] || fail "$output"
 }
 
 @test "repair: input without UVs is exit 6; usage errors exit 2" {

@@ -17,11 +17,15 @@ const char* kDescription =
     "tmq-repair: removes the folded UV triangles (negative signed area) of a seamless\n"
     "parametrization so that tmq-trace accepts it. Each group of folds is re-solved in a\n"
     "small region around it, grown ring by ring until a fold-free solution exists: the\n"
-    "region is unfolded into one chart through the input's own transitions, its interior\n"
-    "vertices are placed by mean-value weights of the 3D triangles with its boundary\n"
-    "fixed, and each triangle's sign is checked exactly. Cones, transitions, seams,\n"
-    "boundaries and feature curves are kept; nothing outside the regions changes.\n"
-    "One line per region on stderr: faces changed, largest UV change, angle distortion.\n";
+    "region's interior vertices are placed by mean-value weights of the 3D triangles, each\n"
+    "neighbour carried into the vertex's chart by the input's transitions, with the region's\n"
+    "boundary fixed; where that still folds (cones inside the region), the region is\n"
+    "untangled from its folded start (total lifted content, then a fold-free smoothing,\n"
+    "--smooth); each triangle's sign is checked exactly. Cones (their UV and holonomy),\n"
+    "transitions, seams, boundaries and feature curves are kept; nothing outside the\n"
+    "regions changes. One line per region on stderr: faces changed, largest UV change,\n"
+    "angle distortion before and after, method, the cones in it (valence before>after),\n"
+    "time.\n";
 
 const char* kFooter =
     "Examples:\n"
