@@ -17,11 +17,15 @@ const char* kDescription =
     "tmq-repair: removes the folded UV triangles (negative signed area) of a seamless\n"
     "parametrization so that tmq-trace accepts it. Each group of folds is re-solved in a\n"
     "small region around it, grown ring by ring until a fold-free solution exists: the\n"
-    "region is unfolded into one chart through the input's own transitions, its interior\n"
-    "vertices are placed by mean-value weights of the 3D triangles with its boundary\n"
-    "fixed, and each triangle's sign is checked exactly. Cones, transitions, seams,\n"
-    "boundaries and feature curves are kept; nothing outside the regions changes.\n"
-    "One line per region on stderr: faces changed, largest UV change, angle distortion.\n";
+    "region's interior vertices are placed by mean-value weights of the 3D triangles, each\n"
+    "neighbour carried into the vertex's chart by the input's transitions, with the region's\n"
+    "boundary fixed; where that still folds (cones inside the region), the region is\n"
+    "untangled from its folded start (total lifted content, then a fold-free smoothing,\n"
+    "--smooth); each triangle's sign is checked exactly. Cones (their UV and holonomy),\n"
+    "transitions, seams, boundaries and feature curves are kept; nothing outside the\n"
+    "regions changes. One line per region on stderr: faces changed, largest UV change,\n"
+    "angle distortion before and after, method, the cones in it (valence before>after),\n"
+    "time.\n";
 
 const char* kFooter =
     "Examples:\n"
@@ -46,12 +50,24 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", output, "repaired OBJ, - for stdout (default)");
     app.add_option("--max-rings", opt.max_rings, "largest region tried, in vertex rings around a fold (default 24)")
         ->check(CLI::Range(1, 1000));
+    app.add_option("--min-rings", opt.min_rings, "smallest region tried, in vertex rings around a fold (default 1)")
+        ->check(CLI::Range(1, 1000));
     app.add_option("--max-region-faces", opt.max_region_faces,
                    "largest region tried, in faces (default 20000)")
         ->check(CLI::Range(1, 100000000));
+    std::string smooth = "conformal";
+    app.add_option("--smooth", smooth,
+                   "after untangling a region: conformal (default), dirichlet (symmetric Dirichlet) or none")
+        ->check(CLI::IsMember({"conformal", "dirichlet", "none"}));
+    app.add_option("--smooth-iterations", opt.untangle.smooth_iterations,
+                   "iterations of that smoothing per region (default 300)")
+        ->check(CLI::Range(0, 1000000));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
     app.add_flag("--stats", stats, "print counts and the time on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
+    opt.untangle.smoothing = smooth == "none"        ? tmq::repair::Smoothing::none
+                             : smooth == "dirichlet" ? tmq::repair::Smoothing::symmetric_dirichlet
+                                                     : tmq::repair::Smoothing::conformal;
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;
     const tmq::repair::RepairRun run = tmq::repair::repair_mesh(tmq::read_mesh_file(input, ro), opt);
