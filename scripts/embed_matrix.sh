@@ -18,7 +18,8 @@ Options:
                   tables (before and after a change) run on the same inputs
   -j N            runs in parallel (default 2)
   --alphas LIST   comma-separated alphas (default 5,15,25,35,45)
-  --set NAME      gen (tmq-gen families only), shared (../shared seamless inputs),
+  --set NAME      gen (tmq-gen families only), shared (../shared seamless inputs; a
+                  folded one repaired by tmq-repair first),
                   plain (plain meshes through tmq-param), igm (integer-grid maps from
                   tmq-embed's own quads), all (default: all)
   --only REGEX    only inputs whose name matches REGEX
@@ -101,7 +102,13 @@ if want shared; then
     src=$SHARED/data/seamless/$f.obj
     [ -f "$src" ] || { note "skipped $f: $src not found"; continue; }
     if ! why=$("$BIN/tmq-metrics" input "$src" 2>&1 >/dev/null); then
-      note "skipped $f: tmq-metrics input refuses it: $(printf '%s' "$why" | head -1 | cut -c1-160)..."; continue
+      # A folded input goes in repaired (tmq-repair), as a user would run it.
+      if [ -s "$IN/shared-$f-repaired.obj" ] ||
+         "$BIN/tmq-repair" "$src" -o "$IN/shared-$f-repaired.obj" 2> "$IN/shared-$f-repaired.log"; then
+        continue
+      fi
+      rm -f "$IN/shared-$f-repaired.obj"
+      note "skipped $f: tmq-metrics input refuses it ($(printf '%s' "$why" | head -1 | cut -c1-120)...) and tmq-repair: $(tail -1 "$IN/shared-$f-repaired.log" | cut -c1-120)"; continue
     fi
     ln -sf "$(cd "$(dirname "$src")" && pwd)/$f.obj" "$IN/shared-$f.obj"
   done
