@@ -154,48 +154,72 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
       return uv;
     };
     std::vector<std::vector<int>> polys{boundary};
-    for (const auto& chain : face_chords[f]) {
-      size_t i = 0;
-      while (i + 1 < chain.size()) {
-        const int u = chain[i];
-        // the polygon the piece u -> chain[i+1] enters
-        const Vec2 pu = position(u), pn = position(chain[i + 1]);
-        const Vec2 mid = 0.5 * (pu + pn);
-        int pi = -1;
-        bool along = false;
-        for (size_t q = 0; q < polys.size() && pi < 0; ++q) {
-          const auto& P = polys[q];
-          auto it = std::find(P.begin(), P.end(), u);
-          if (it == P.end()) continue;
-          const size_t iu = it - P.begin();
-          if (P[(iu + 1) % P.size()] == chain[i + 1] || P[(iu + P.size() - 1) % P.size()] == chain[i + 1]) {
-            along = true;
+    // A chord that ends inside the face on another chord (a T-junction of the T-mesh, split
+    // along by the re-parametrization route: tmesh_integration.h) waits until that chord is in;
+    // chords that go in at once keep their order.
+    std::vector<std::pair<const std::vector<int>*, size_t>> waiting;
+    for (const auto& ch : face_chords[f]) waiting.push_back({&ch, 0});
+    while (!waiting.empty()) {
+      std::vector<std::pair<const std::vector<int>*, size_t>> later;
+      bool progress = false;
+      for (auto [chain_ptr, i] : waiting) {
+        const auto& chain = *chain_ptr;
+        const size_t i0 = i;
+        bool wait = false;
+        while (i + 1 < chain.size()) {
+          const int u = chain[i];
+          bool placed = false;  // u is a vertex of a polygon (else it lies on a chord not in yet)
+          for (const auto& P : polys) placed = placed || std::find(P.begin(), P.end(), u) != P.end();
+          if (!placed) {
+            wait = true;
             break;
           }
-          std::vector<Vec2> pts;
-          for (int v : P) pts.push_back(position(v));
-          if (inside_convex(pts, mid)) pi = static_cast<int>(q);
+          // the polygon the piece u -> chain[i+1] enters
+          const Vec2 pu = position(u), pn = position(chain[i + 1]);
+          const Vec2 mid = 0.5 * (pu + pn);
+          int pi = -1;
+          bool along = false;
+          for (size_t q = 0; q < polys.size() && pi < 0; ++q) {
+            const auto& P = polys[q];
+            auto it = std::find(P.begin(), P.end(), u);
+            if (it == P.end()) continue;
+            const size_t iu = it - P.begin();
+            if (P[(iu + 1) % P.size()] == chain[i + 1] || P[(iu + P.size() - 1) % P.size()] == chain[i + 1]) {
+              along = true;
+              break;
+            }
+            std::vector<Vec2> pts;
+            for (int v : P) pts.push_back(position(v));
+            if (inside_convex(pts, mid)) pi = static_cast<int>(q);
+          }
+          if (along) { ++i; continue; }
+          if (pi < 0) fail("a layout arc cannot be inserted into face " + std::to_string(f));
+          std::vector<int> P = polys[pi];
+          size_t j = i + 1;
+          std::vector<int> inter;
+          while (j < chain.size() && std::find(P.begin(), P.end(), chain[j]) == P.end()) inter.push_back(chain[j++]);
+          if (j == chain.size()) {
+            wait = true;
+            break;
+          }
+          const int w = chain[j];
+          const size_t n = P.size();
+          const size_t iu = std::find(P.begin(), P.end(), u) - P.begin();
+          const size_t iw = std::find(P.begin(), P.end(), w) - P.begin();
+          std::vector<int> P1, P2;
+          for (size_t k = iu;; k = (k + 1) % n) { P1.push_back(P[k]); if (k == iw) break; }
+          for (auto it = inter.rbegin(); it != inter.rend(); ++it) P1.push_back(*it);
+          for (size_t k = iw;; k = (k + 1) % n) { P2.push_back(P[k]); if (k == iu) break; }
+          for (int v : inter) P2.push_back(v);
+          polys[pi] = P1;
+          polys.push_back(P2);
+          i = j;
         }
-        if (along) { ++i; continue; }
-        if (pi < 0) fail("a layout arc cannot be inserted into face " + std::to_string(f));
-        std::vector<int> P = polys[pi];
-        size_t j = i + 1;
-        std::vector<int> inter;
-        while (j < chain.size() && std::find(P.begin(), P.end(), chain[j]) == P.end()) inter.push_back(chain[j++]);
-        if (j == chain.size()) fail("a layout arc ends inside face " + std::to_string(f));
-        const int w = chain[j];
-        const size_t n = P.size();
-        const size_t iu = std::find(P.begin(), P.end(), u) - P.begin();
-        const size_t iw = std::find(P.begin(), P.end(), w) - P.begin();
-        std::vector<int> P1, P2;
-        for (size_t k = iu;; k = (k + 1) % n) { P1.push_back(P[k]); if (k == iw) break; }
-        for (auto it = inter.rbegin(); it != inter.rend(); ++it) P1.push_back(*it);
-        for (size_t k = iw;; k = (k + 1) % n) { P2.push_back(P[k]); if (k == iu) break; }
-        for (int v : inter) P2.push_back(v);
-        polys[pi] = P1;
-        polys.push_back(P2);
-        i = j;
+        if (wait) later.push_back({chain_ptr, i});
+        progress = progress || !wait || i != i0;
       }
+      if (!progress) fail("a layout arc ends inside face " + std::to_string(f));
+      waiting = std::move(later);
     }
     for (const auto& P : polys) {
       if (P.size() < 3) fail("a degenerate piece in face " + std::to_string(f));

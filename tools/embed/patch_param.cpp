@@ -73,7 +73,8 @@ SplitCharts split_charts(const SeamlessMesh& M, const SplitMesh& S) {
   return c;
 }
 
-PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch) {
+PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch,
+                             const std::vector<double>* arc_lengths) {
   PatchParam out;
   const LayoutPatch& P = L.patches[patch];
   // ---- local vertices: one per split-mesh vertex and sheet of the patch there. A patch may
@@ -137,7 +138,13 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
   // sheets of a and b
   std::vector<char> fixed(n0, 0);
   out.uv.assign(n0, Vec2{0, 0});
-  const double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
+  auto arc_len = [&](int a) { return arc_lengths ? (*arc_lengths)[a] : static_cast<double>(L.arcs[a].length); };
+  double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
+  if (arc_lengths) {
+    W = H = 0;
+    for (const LayoutHalfArc& h : P.sides[0]) W += arc_len(h.arc);
+    for (const LayoutHalfArc& h : P.sides[1]) H += arc_len(h.arc);
+  }
   const Vec2 corner[4] = {{0, 0}, {W, 0}, {W, H}, {0, H}};
   out.corner_local.fill(-1);
   for (int s = 0; s < 4; ++s) {
@@ -146,7 +153,7 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
     for (const LayoutHalfArc& h : P.sides[s]) {
       const std::vector<int>& vs = S.arc_vertices[h.arc];
       const std::vector<double>& acc = C.arc_length[h.arc];
-      const double len = static_cast<double>(L.arcs[h.arc].length);
+      const double len = arc_len(h.arc);
       const int m = static_cast<int>(vs.size());
       // per position along the side (j = 0 .. m-1): its local vertex
       std::vector<int> at(m, -1);
