@@ -17,6 +17,7 @@
 #include "tools/gen/generate.h"
 #include "tools/quantize/quantize.h"
 #include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/test_util.h"
 
 namespace tmq {
 namespace {
@@ -137,6 +138,32 @@ TEST(EmbedFaceMaps, RandomWidthsInputsMapEveryPatchBijectivelyAndSeamlessly) {
       SCOPED_TRACE(std::string(family_name(f)) + " alpha " + std::to_string(alpha));
       check_face_maps(quantized(f, 3, WidthMode::random, alpha));
     }
+}
+
+TEST(EmbedFaceMaps, ArcsOfQuantizationZeroBecomeThinStrips) {
+  // the disk's sides are single arcs, so a whole class of arcs set to 0 stays consistent; the
+  // patches across it get q-width 0 and new width eps * l > 0, and their maps stay bijective
+  Model m = quantized(Family::disk, 3, WidthMode::random, 15);
+  const std::vector<int> cls = arc_classes(m.t);
+  for (const TPatch& p : m.t.patches) ASSERT_EQ(p.sides[1].size(), 1u);
+  const int root = cls[m.t.patches[0].sides[1][0].arc];
+  for (size_t a = 0; a < m.t.arcs.size(); ++a)
+    if (cls[a] == root) m.t.arcs[a].q = 0;
+  EXPECT_GT(check_face_maps(m), 0);
+  const embed::FaceMaps fm = embed::map_tmesh_faces(m.t, m.mesh);
+  const double H = fm.arc_length[m.t.patches[0].sides[1][0].arc];
+  EXPECT_GT(H, 0);
+  EXPECT_LE(H, 1e-3 * m.t.patches[0].height);
+}
+
+TEST(EmbedFaceMaps, ArcsOfLengthZeroAreRefusedNamingTheArc) {
+  // the cube's cones share iso-lines: traces run head-on and end next to cones (arcs of
+  // parametric length 0), which the integration does not split (tmesh_integration.h)
+  const Model m = quantized(Family::cube, 3, WidthMode::random, 15);
+  const Error e = test::catch_error([&] { embed::map_tmesh_faces(m.t, m.mesh); });
+  EXPECT_EQ(e.code(), ExitCode::algorithm);
+  EXPECT_NE(std::string(e.what()).find("has parametric length 0"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("arc "), std::string::npos) << e.what();
 }
 
 TEST(EmbedFaceMaps, UnquantizedTMeshIsRefused) {
