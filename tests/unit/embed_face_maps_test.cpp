@@ -52,9 +52,9 @@ int check_face_maps(const Model& m) {
   EXPECT_EQ(fm.faces.size(), m.t.patches.size());
   // every split face in exactly one T-mesh patch, every patch a nonempty region
   size_t faces = 0;
-  for (const auto& pf : fm.split.patch_faces) {
-    EXPECT_FALSE(pf.empty());
-    faces += pf.size();
+  for (size_t p = 0; p < fm.split.patch_faces.size(); ++p) {
+    EXPECT_EQ(fm.split.patch_faces[p].empty(), static_cast<bool>(fm.on_surface.degenerate[p])) << "patch " << p;
+    faces += fm.split.patch_faces[p].size();
   }
   EXPECT_EQ(faces, fm.split.mesh.faces.size());
   // per arc and patch side: the offsets of its split vertices along the arc, from its `from`
@@ -64,6 +64,11 @@ int check_face_maps(const Model& m) {
   for (size_t p = 0; p < fm.faces.size(); ++p) {
     const embed::PatchParam& pp = fm.faces[p];
     const TPatch& P = m.t.patches[p];
+    if (fm.on_surface.degenerate[p]) {  // no area on the surface: no faces, no map
+      EXPECT_TRUE(fm.split.patch_faces[p].empty());
+      EXPECT_TRUE(pp.tris.empty());
+      continue;
+    }
     double W = 0, H = 0;
     for (const HalfArc& h : P.sides[0]) W += fm.arc_length[h.arc];
     for (const HalfArc& h : P.sides[1]) H += fm.arc_length[h.arc];
@@ -129,6 +134,21 @@ int check_face_maps(const Model& m) {
       EXPECT_NEAR(l->second[i], r->second[i], 1e-9 * (1 + fm.arc_length[a])) << "arc " << a << " vertex " << i;
     for (size_t i = 1; i < l->second.size(); ++i) EXPECT_LE(l->second[i - 1], l->second[i]);
   }
+  // seamless, locally: every split edge between two patches has the same length in both maps
+  // (the transitions between the new charts are rigid)
+  std::map<std::pair<int, int>, std::vector<double>> edge_length;  // undirected split edge -> lengths
+  for (size_t p = 0; p < fm.faces.size(); ++p) {
+    const embed::PatchParam& pp = fm.faces[p];
+    for (const auto& tri : pp.tris)
+      for (int k = 0; k < 3; ++k) {
+        const int a = pp.global[tri[k]], b = pp.global[tri[(k + 1) % 3]];
+        if (a < 0 || b < 0) continue;
+        auto& v = edge_length[std::minmax(a, b)];
+        v.push_back(norm(pp.uv[tri[(k + 1) % 3]] - pp.uv[tri[k]]));
+      }
+  }
+  for (const auto& [e, v] : edge_length)
+    for (size_t i = 1; i < v.size(); ++i) EXPECT_NEAR(v[i], v[0], 1e-9 * (1 + v[0])) << "split edge " << e.first << "-" << e.second;
   return zero;
 }
 
@@ -156,14 +176,29 @@ TEST(EmbedFaceMaps, ArcsOfQuantizationZeroBecomeThinStrips) {
   EXPECT_LE(H, 1e-3 * m.t.patches[0].height);
 }
 
-TEST(EmbedFaceMaps, ArcsOfLengthZeroAreRefusedNamingTheArc) {
-  // the cube's cones share iso-lines: traces run head-on and end next to cones (arcs of
-  // parametric length 0), which the integration does not split (tmesh_integration.h)
-  const Model m = quantized(Family::cube, 3, WidthMode::random, 15);
+TEST(EmbedFaceMaps, DegenerateTMeshesOfConesOnSharedIsoLines) {
+  // cones on one iso-line: traces run head-on along it (patches of width 0 between them, no
+  // faces) and end next to cones (arcs of length 0: one vertex); integer-grid maps (unit) have
+  // every trace along mesh edges, random widths through faces
+  for (Family f : {Family::cube, Family::icosa, Family::box})
+    for (WidthMode w : {WidthMode::unit, WidthMode::random})
+      for (double alpha : {15.0, 45.0}) {
+        SCOPED_TRACE(std::string(family_name(f)) + (w == WidthMode::unit ? " unit" : " random") + " alpha " + std::to_string(alpha));
+        const Model m = quantized(f, 3, w, alpha);
+        int degenerate = 0;
+        for (const TPatch& p : m.t.patches) degenerate += !(p.width > 0) || !(p.height > 0);
+        EXPECT_GT(degenerate, 0);
+        check_face_maps(m);
+      }
+}
+
+TEST(EmbedFaceMaps, ShearedStripOfWidthZeroIsRefused) {
+  // tmq-gen cones at alpha 45: coinciding traces quantized differently along the patch of
+  // width 0 between them; no seamless map with that strip collapsed exists
+  const Model m = quantized(Family::cones, 3, WidthMode::unit, 45);
   const Error e = test::catch_error([&] { embed::map_tmesh_faces(m.t, m.mesh); });
   EXPECT_EQ(e.code(), ExitCode::algorithm);
-  EXPECT_NE(std::string(e.what()).find("has parametric length 0"), std::string::npos) << e.what();
-  EXPECT_NE(std::string(e.what()).find("arc "), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("not seamless"), std::string::npos) << e.what();
 }
 
 TEST(EmbedFaceMaps, UnquantizedTMeshIsRefused) {

@@ -37,9 +37,14 @@ struct FaceMaps {
 double default_eps(const TMesh& t);
 
 // eps <= 0: default_eps(t). Throws AlgorithmError naming the element when the
-// T-mesh is not quantized, the integration or split fails, or a face map has
-// a triangle of area <= 0 (not expected: the map is bijective in exact
-// arithmetic; it would be rounding in a sliver).
+// T-mesh is not quantized, the integration or split fails, a face map has a
+// triangle of area <= 0 (not expected: the map is bijective in exact
+// arithmetic; it would be rounding in a sliver), or the maps are not seamless:
+// a patch of width 0 (no faces) between two coinciding traces whose arcs are
+// quantized differently along it (a node of one at another offset than on the
+// other) would need that strip to shear, and it has no area to do so.
+// Measured: tmq-gen cones at alpha 45 (the cube, icosa and box at 15 and 45 are
+// seamless).
 FaceMaps map_tmesh_faces(const TMesh& t, const SeamlessMesh& mesh, double eps = 0);
 
 }  // namespace tmq::embed

@@ -155,6 +155,11 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
       const std::vector<double>& acc = C.arc_length[h.arc];
       const double len = arc_len(h.arc);
       const int m = static_cast<int>(vs.size());
+      if (std::all_of(vs.begin(), vs.end(), [&](int v) { return v == vs[0]; })) {
+        // an arc of one point (a T-mesh arc of length 0, face_maps.h): its neighbours on the side place it
+        if (len != 0) fail(patch, "arc " + std::to_string(h.arc) + " is one point of the surface but has length " + std::to_string(len));
+        continue;
+      }
       // per position along the side (j = 0 .. m-1): its local vertex
       std::vector<int> at(m, -1);
       auto idx = [&](int j) { return h.forward ? j : m - 1 - j; };

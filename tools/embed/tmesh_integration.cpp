@@ -6,6 +6,7 @@
 
 #include "formats/errors.h"
 #include "formats/predicates.h"
+#include "formats/union_find.h"
 
 namespace tmq::embed {
 namespace {
@@ -77,13 +78,73 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
     ln.at = face_point(M, n.face, n.uv);
     L.nodes.push_back(ln);
   }
-  // which trace uses which iso-line in which face: (face, fixed axis, iso value) -> trace
-  std::map<std::tuple<int, int, double>, int> line_owner;
+  // nodes joined by arcs of parametric length 0 are one point of the surface
+  UnionFind<int> node_class(static_cast<int>(t.nodes.size()));
+  for (const TArc& a : t.arcs)
+    if (!(a.length > 0)) node_class.unite(a.from, a.to);
+  // point ids (SplitOptions::point_ids): a point on a mesh edge is named by the edge and the
+  // iso-line through it in the chart of the edge's canonical halfedge, a node by its class; the
+  // ids of names that turn out to be one point are joined
+  std::map<std::tuple<int, int, double>, int> edge_name;  // (edge, fixed axis, iso value) -> id
+  std::map<int, int> node_name;                           // node class -> id
+  std::vector<int> id_parent;
+  auto find_id = [&](int x) {
+    while (id_parent[x] != x) x = id_parent[x] = id_parent[id_parent[x]];
+    return x;
+  };
+  auto name_point = [&](const std::tuple<int, int, double>* edge, int node) {
+    int id = -1;
+    auto join = [&](int other) {
+      if (id < 0) id = find_id(other);
+      else if (find_id(other) != id) id_parent[std::max(id, find_id(other))] = std::min(id, find_id(other)), id = find_id(id);
+    };
+    std::map<std::tuple<int, int, double>, int>::iterator ei;
+    std::map<int, int>::iterator ni;
+    if (edge && (ei = edge_name.find(*edge)) != edge_name.end()) join(ei->second);
+    if (node >= 0 && (ni = node_name.find(node_class.find(node))) != node_name.end()) join(ni->second);
+    if (id < 0) {
+      id = static_cast<int>(id_parent.size());
+      id_parent.push_back(id);
+    }
+    if (edge) edge_name[*edge] = id;
+    if (node >= 0) node_name[node_class.find(node)] = id;
+    return id;
+  };
+  // the name of a point on halfedge h of face f on the iso-line `fixed` = iso of f's chart, in
+  // the chart of the edge's canonical halfedge; the point itself with that halfedge and lambda
+  auto edge_point = [&](int h, int fixed, double iso, std::tuple<int, int, double>* name) {
+    const int e = M.conn.edge_of[h];
+    const int c = M.conn.edge_halfedge[e];
+    if (c != h) {
+      const Transition& T = M.transition[h];
+      Vec2 on;  // a point of the line, carried over
+      on[fixed] = iso;
+      on[1 - fixed] = 0;
+      const Vec2 along = T.apply_vector(direction_vector(1 - fixed));
+      fixed = along.u != 0 ? 1 : 0;
+      iso = T.apply(on)[fixed];
+    }
+    *name = std::make_tuple(e, fixed, iso);
+    const int cf = c / 3;
+    const Vec2 A = M.uv(c), B = M.uv(3 * cf + (c % 3 + 1) % 3);
+    CurvePoint x;
+    const double lam = (iso - A[fixed]) / (B[fixed] - A[fixed]);
+    if (!(lam > 0 && lam < 1)) return x;  // kind vertex, no vertex: the caller's error
+    Vec2 xu = A + lam * (B - A);
+    xu[fixed] = iso;
+    x.kind = CurvePoint::Kind::edge;
+    x.halfedge = c;
+    x.lambda = lam;
+    x.at = face_point(M, cf, xu);
+    return x;
+  };
+  std::vector<std::vector<int>> ids(t.arcs.size());
   out.curves.resize(t.arcs.size());
   for (size_t ai = 0; ai < t.arcs.size(); ++ai) {
     const int arc = static_cast<int>(ai);
     const TArc& a = t.arcs[ai];
     ArcCurve& c = out.curves[ai];
+    std::vector<int>& id = ids[ai];
     LayoutArc la;
     la.from = a.from;
     la.to = a.to;
@@ -92,37 +153,34 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
     L.arcs.push_back(la);
     const TNode& from = t.nodes[a.from];
     const TNode& to = t.nodes[a.to];
-    if (!(a.length > 0)) fail_arc(arc, "has parametric length 0 (its two nodes are one point of the surface)");
     for (int h : a.path)
       if (h < 0 || h >= 3 * F) throw ParseError("arc " + std::to_string(arc) + ": halfedge out of range", M.mesh.source);
+    // a node's point: its name joins the node's class (and the edge it lies on)
+    auto push_node = [&](const CurvePoint& p, int node, int fixed, double iso) {
+      std::tuple<int, int, double> name;
+      const std::tuple<int, int, double>* en = nullptr;
+      if (p.kind == CurvePoint::Kind::edge && fixed >= 0) {  // on the arc's iso-line
+        edge_point(p.halfedge, fixed, iso, &name);
+        en = &name;
+      }
+      c.points.push_back(p);
+      id.push_back(p.kind == CurvePoint::Kind::vertex ? -1 : name_point(en, node));
+    };
     if (t.traces[a.trace].kind == TraceKind::motorcycle) {
       int f = a.face, dir = a.dir;
       if (f < 0 || f >= F) throw ParseError("arc " + std::to_string(arc) + ": start face out of range", M.mesh.source);
       Vec2 p0 = a.uv;  // the arc's start, carried into the chart of the current face
-      // the start: at the node's vertex, else where the start frame puts it
-      CurvePoint start = classify(M, f, p0);
-      if (from.vertex >= 0 && (from.kind == NodeKind::cone || from.kind == NodeKind::corner)) {
-        const int k = corner_at(M, f, from.vertex);
-        if (k < 0 || !(M.uv(3 * f + k) == p0)) fail_arc(arc, "does not start at its node's vertex");
-      }
-      c.points.push_back(start);
-      Vec2 last = p0;  // the last point, in the current face's chart
-      auto add = [&](const CurvePoint& p, Vec2 x) {
-        if (same_point(c.points.back(), p)) return;
+      auto add = [&](const CurvePoint& p, int pid) {
+        const CurvePoint& q = c.points.back();
+        if (q.kind == CurvePoint::Kind::vertex && p.kind == CurvePoint::Kind::vertex && q.vertex == p.vertex) return;
         CurveSegment g;
         g.face = f;
-        const CurvePoint& q = c.points.back();
         const int fixed = 1 - dir % 2;
         if (q.kind == CurvePoint::Kind::vertex && p.kind == CurvePoint::Kind::vertex) {
           g.along_edge = true;
           g.from_corner = corner_at(M, f, q.vertex);
           g.to_corner = corner_at(M, f, p.vertex);
           if (g.from_corner < 0 || g.to_corner < 0) fail_arc(arc, "leaves its face between two vertices");
-        } else {
-          auto [it, fresh] = line_owner.emplace(std::make_tuple(f, fixed, p0[fixed]), a.trace);
-          if (!fresh && it->second != a.trace)
-            fail_arc(arc, "runs on one iso-line with trace " + std::to_string(it->second) + " through face " +
-                              std::to_string(f) + " (a patch of width 0 between them)");
         }
         Vec2 base;
         base[fixed] = p0[fixed];
@@ -131,8 +189,21 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
         g.p1 = base + direction_vector(dir % 2);
         c.segments.push_back(g);
         c.points.push_back(p);
-        last = x;
+        id.push_back(pid);
       };
+      // the start: at the node's vertex, else where the start frame puts it
+      const CurvePoint start = classify(M, f, p0);
+      if (from.vertex >= 0 && (from.kind == NodeKind::cone || from.kind == NodeKind::corner)) {
+        const int k = corner_at(M, f, from.vertex);
+        if (k < 0 || !(M.uv(3 * f + k) == p0)) fail_arc(arc, "does not start at its node's vertex");
+      }
+      push_node(start, a.from, 1 - dir % 2, p0[1 - dir % 2]);
+      if (!(a.length > 0)) {  // one point of the surface
+        c.segments.push_back(CurveSegment{f, true, -1, -1, {}, {}});
+        c.points.push_back(start);
+        id.push_back(id.back());
+        continue;
+      }
       for (size_t i = 0; i < a.path.size(); ++i) {
         const int h = a.path[i];
         if (h / 3 != f) throw ParseError("arc " + std::to_string(arc) + ": halfedge " + std::to_string(h) +
@@ -141,24 +212,16 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
         const double iso = p0[fixed];
         const int k = h % 3, k1 = (k + 1) % 3;
         const Vec2 A = M.uv(3 * f + k), B = M.uv(3 * f + k1);
-        CurvePoint x;
-        Vec2 xu;
         if (A[fixed] == iso) {
-          xu = A, x = classify(M, f, A);
+          add(classify(M, f, A), -1);
         } else if (B[fixed] == iso) {
-          xu = B, x = classify(M, f, B);
+          add(classify(M, f, B), -1);
         } else {
-          const double den = B[fixed] - A[fixed];
-          const double s = (iso - A[fixed]) / den;
-          if (!(s > 0 && s < 1)) fail_arc(arc, "does not cross halfedge " + std::to_string(h) + " of its path");
-          xu = A + s * (B - A);
-          xu[fixed] = iso;
-          x.kind = CurvePoint::Kind::edge;
-          x.halfedge = h;
-          x.lambda = s;
-          x.at = face_point(M, f, xu);
+          std::tuple<int, int, double> name;
+          const CurvePoint x = edge_point(h, fixed, iso, &name);
+          if (x.kind != CurvePoint::Kind::edge) fail_arc(arc, "does not cross halfedge " + std::to_string(h) + " of its path");
+          add(x, name_point(&name, -1));
         }
-        add(x, xu);
         const int g = M.conn.twin[h];
         if (g < 0) {
           if (i + 1 == a.path.size()) break;  // ends on the boundary here
@@ -166,12 +229,12 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
         }
         const Transition& T = M.transition[h];
         p0 = T.apply(p0);
-        last = T.apply(last);
         dir = (dir + T.r) % 4;
         f = g / 3;
       }
       // the end: at the arc's length from its start
       const Vec2 e = p0 + a.length * direction_vector(dir);
+      const int fixed = 1 - dir % 2;
       CurvePoint end;
       if (to.vertex >= 0 && (to.kind == NodeKind::cone || to.kind == NodeKind::corner)) {
         const int k = corner_at(M, f, to.vertex);
@@ -179,10 +242,23 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
         end.kind = CurvePoint::Kind::vertex;
         end.vertex = to.vertex;
         end.at = corner_point(M, f, k);
-        add(end, M.uv(3 * f + k));
       } else {
         end = classify(M, f, e);
-        if (!same_point(c.points.back(), end) || c.points.size() == 1) add(end, e);
+      }
+      const CurvePoint& last = c.points.back();
+      if (last.kind == CurvePoint::Kind::vertex && end.kind == CurvePoint::Kind::vertex && last.vertex == end.vertex &&
+          c.points.size() > 1) {
+        // the end is the last point passed: name it as the node too (nothing to do for a vertex)
+      } else {
+        std::tuple<int, int, double> name;
+        int pid = -1;
+        if (end.kind == CurvePoint::Kind::edge) {
+          edge_point(end.halfedge, fixed, e[fixed], &name);
+          pid = name_point(&name, a.to);
+        } else if (end.kind == CurvePoint::Kind::inside) {
+          pid = name_point(nullptr, a.to);
+        }
+        add(end, pid);
       }
       if (c.points.size() < 2) fail_arc(arc, "has no extent on the surface");
     } else {
@@ -240,7 +316,7 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
         p.at = face_point(M, h / 3, (1 - p.lambda) * M.uv(h) + p.lambda * M.uv(3 * (h / 3) + (h % 3 + 1) % 3));
         return p;
       };
-      c.points.push_back(node_point(from, a.path[0], 0));
+      push_node(node_point(from, a.path[0], 0), a.from, -1, 0);
       for (int i = 0; i < m; ++i) {
         const int h = a.path[i];
         CurveSegment g;
@@ -256,8 +332,9 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
           p.vertex = vs[i + 1];
           p.at = corner_point(M, h / 3, g.to_corner);
           c.points.push_back(p);
+          id.push_back(-1);
         } else {
-          c.points.push_back(node_point(to, h, m));
+          push_node(node_point(to, h, m), a.to, -1, 0);
         }
       }
     }
@@ -271,7 +348,12 @@ TMeshOnSurface tmesh_on_surface(const TMesh& t, const SeamlessMesh& M) {
     for (const HalfArc& h : p.sides[0]) lp.width += t.arcs[h.arc].q > 0 ? t.arcs[h.arc].q : 0;
     for (const HalfArc& h : p.sides[1]) lp.height += t.arcs[h.arc].q > 0 ? t.arcs[h.arc].q : 0;
     L.patches.push_back(lp);
+    out.degenerate.push_back(!(p.width > 0) || !(p.height > 0));
   }
+  for (auto& v : ids)
+    for (int& x : v)
+      if (x >= 0) x = find_id(x);
+  out.point_ids = std::move(ids);
   return out;
 }
 

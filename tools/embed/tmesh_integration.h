@@ -12,11 +12,11 @@
 // run along their mesh edges. Every decision is an exact comparison of the
 // (sanitized, dyadic) chart coordinates.
 //
-// Not handled (refused with AlgorithmError naming the arc, for the caller to
-// fall back or report): arcs of parametric length 0 (two nodes at one point of
-// the surface) and two traces on one iso-line through the same face (a patch of
-// width 0 between them): both need a strip of zero-area triangles that the
-// split does not make.
+// Degenerate T-meshes (the normal case where cones share iso-lines): nodes
+// joined by arcs of parametric length 0 are one point (one vertex of the split),
+// two traces on one iso-line (a patch of width 0 between them) one curve, and a
+// patch of width or height 0 has no faces (point_ids and degenerate below, for
+// SplitOptions).
 #pragma once
 #include <vector>
 
@@ -34,6 +34,10 @@ struct TMeshOnSurface {
   // nodes, W x H the quantized sizes); no separatrices.
   Layout layout;
   std::vector<ArcCurve> curves;  // per arc, from its `from` node to its `to` node
+  // for split_mesh (SplitOptions): per arc, per curve point, its id (-1 at a mesh vertex), and
+  // per patch whether it has no area on the surface (exact width or height 0)
+  std::vector<std::vector<int>> point_ids;
+  std::vector<char> degenerate;
 };
 
 // Throws ParseError when the T-mesh was not traced from this mesh, AlgorithmError
