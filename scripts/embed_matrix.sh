@@ -55,6 +55,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     -o) OUT=$2; shift 2 ;;
     -j) JOBS=$2; shift 2 ;;
+    -j[0-9]*) JOBS=${1#-j}; shift ;;
     --alphas) ALPHAS=$2; shift 2 ;;
     --set) SET=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
@@ -226,6 +227,8 @@ export OUT BIN PBIN LIMIT
 ls "$IN"/*.obj 2>/dev/null | while read -r f; do
   n=$(basename "$f" .obj)
   [[ "$n" =~ $ONLY ]] || continue
+  # only the inputs of --set (named by the set they come from: gen-, shared-, plain-, igm-)
+  want "${n%%-*}" || continue
   for a in ${ALPHAS//,/ }; do echo "$f $a"; done
 done > "$OUT/jobs.txt"
 note "$(wc -l < "$OUT/jobs.txt") runs, $JOBS at a time"
