@@ -229,14 +229,17 @@ EOF
   done
 }
 
-# coarse_run MESH ALPHA MAX_P: tmq-param (defaults) and the pipeline at ALPHA; the
-# layout passes every check, d_max <= ALPHA and #P <= MAX_P (issue 14: measured
-# with the curvature-aligned default field; the smoothest field, --curvature-weight 0,
-# gave rocker arm 887, block 214, fertility 440, bunny 467, elk 2486 patches).
+# coarse_run MESH ALPHA MAX_P [PARAM OPTIONS]: tmq-param (defaults) and the pipeline
+# at ALPHA; the layout passes every check, d_max <= ALPHA and #P <= MAX_P (issue 14:
+# measured with the default field: curvature at the scale of one target edge length,
+# cone pairs within 2 cancelled: rocker arm 153, block 76, fertility 142, bunny 149,
+# elk 852; before them, --curvature-scale 0 --cancel-cones 0: 274, 98, 137, 234, 1335;
+# the smoothest field, --curvature-weight 0, gave 887, 214, 440, 467, 2486).
 coarse_run() {
   local m=$1 a=$2 max=$3 n p
+  shift 3
   n=$(basename "$m")
-  run_tool 0 tmq-param "$m" -o "$tmpdir/$n.obj"
+  run_tool 0 tmq-param "$@" "$m" -o "$tmpdir/$n.obj"
   run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
@@ -246,37 +249,66 @@ coarse_run() {
     fail "$n: d_max above $a"
   p=$(json_value "$tmpdir/$n.json" 'd["patches"]')
   ((p <= max)) || fail "$n at alpha $a: $p patches, more than $max"
+  COARSE_P=$p
 }
 
-@test "param: as coarse as measured: the shared rocker arm at alpha 15, #P <= 300 (paper 159)" {
+@test "param: as coarse as measured: the shared rocker arm at alpha 15, #P <= 170 (paper 159)" {
   require_shared_data plain/rocker-arm.obj
   require_tool tmq-embed
-  coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 300
+  coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 170
 }
 
-@test "param: as coarse as measured: the shared block at alpha 35, #P <= 108 (paper 76)" {
+@test "param: as coarse as measured: the shared block at alpha 35, #P <= 84 (paper 76)" {
   require_shared_data plain/block.off
   require_tool tmq-embed
-  coarse_run "$SHARED_DATA/plain/block.off" 35 108
+  coarse_run "$SHARED_DATA/plain/block.off" 35 84
 }
 
-@test "param: as coarse as measured: the shared fertility at alpha 30, #P <= 150 (paper 105)" {
+@test "param: as coarse as measured: the shared fertility at alpha 30, #P <= 156 (paper 105)" {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed
-  coarse_run "$SHARED_DATA/plain/fertility.obj" 30 150
+  coarse_run "$SHARED_DATA/plain/fertility.obj" 30 156
 }
 
-@test "param: as coarse as measured: the shared bunny at alpha 35, #P <= 280 (paper 148 at 20-35)" {
+@test "param: as coarse as measured: the shared bunny at alpha 35, #P <= 165 (paper 148 at 20-35)" {
   require_shared_data plain/bunny.off
   require_tool tmq-embed
-  coarse_run "$SHARED_DATA/plain/bunny.off" 35 280
+  coarse_run "$SHARED_DATA/plain/bunny.off" 35 165
 }
 
-@test "param: as coarse as measured: elk (libcgal-demo) at alpha 15, #P <= 1470 (paper 134)" {
+@test "param: as coarse as measured: elk (libcgal-demo) at alpha 15, #P <= 940 (paper 134)" {
   require_tool tmq-embed
   local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
-  coarse_run "$elk" 15 1470
+  coarse_run "$elk" 15 940
+}
+
+@test "param: the default field is coarser than the former one: the shared bunny at alpha 35, cone pairs cancelled" {
+  require_shared_data plain/bunny.off
+  require_tool tmq-embed
+  local m="$SHARED_DATA/plain/bunny.off" now before
+  run_tool 0 tmq-param --stats "$m" -o "$tmpdir/now.obj"
+  [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] || fail "$stderr"
+  ((BASH_REMATCH[1] > 0)) || fail "no cone pair cancelled"
+  coarse_run "$m" 35 165
+  now=$COARSE_P
+  coarse_run "$m" 35 1000 --curvature-scale 0 --cancel-cones 0
+  before=$COARSE_P
+  ((now < before)) || fail "#P $now with the default field, $before before"
+}
+
+@test "param: --cancel-cones 0 keeps every cone of the field; bad values are usage errors" {
+  require_shared_data plain/bunny.off
+  run_tool 0 tmq-param --stats --cancel-cones 0 "$SHARED_DATA/plain/bunny.off" -o "$tmpdir/a.obj"
+  [[ "$stderr" == *"stats: cancelled_cone_pairs 0"* ]] || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]]
+  local all=${BASH_REMATCH[1]}
+  run_tool 0 tmq-param --stats "$SHARED_DATA/plain/bunny.off" -o "$tmpdir/b.obj"
+  [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]]
+  ((BASH_REMATCH[1] < all)) || fail "cones ${BASH_REMATCH[1]} with cancellation, $all without"
+  run_tool 2 tmq-param --cancel-cones -1 x.obj
+  run_tool 2 tmq-param --cancel-smoothing 2 x.obj
+  run_tool 2 tmq-param --curvature-scale -1 x.obj
 }
 
 # Issue 14, diagnosis: the paper's layout rows (4) do not make the layouts dense.
@@ -284,7 +316,7 @@ coarse_run() {
 # the separation rounds alone) the optimum is the same on every tmq-param output
 # measured (rocker arm 15, block 35, fertility 5/20/30, bunny 5/35, elk 5/10/15);
 # the ILP at alpha 45 without rounds (no deviation bound) reaches fewer patches
-# (block 61 of 98). What the rows enforce is what the cone positions of the input
+# (block 61 of 98 with the former field). What the rows enforce is what the cone positions of the input
 # require at alpha.
 @test "param: the layout rows are not what makes the shared block dense: --no-layout-rows gives the same #P at 35" {
   require_shared_data plain/block.off
@@ -303,7 +335,7 @@ coarse_run() {
   p0=$(json_value "$tmpdir/paper.json" 'd["patches"]')
   p1=$(json_value "$tmpdir/ablation.json" 'd["patches"]')
   ((p0 == p1)) || fail "#P with the paper's rows $p0, without layout rows $p1"
-  ((p0 <= 108)) || fail "#P $p0"
+  ((p0 <= 84)) || fail "#P $p0"
 }
 
 @test "param: the fandisk features go through tmq-trace as feature traces" {

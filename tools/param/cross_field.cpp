@@ -14,14 +14,15 @@
 
 namespace tmq {
 
-namespace {
-
-
-double edge_weight(const FaceFrames& fr, int h, int t) {
+double power_field_edge_weight(const FaceFrames& fr, int h, int t) {
   const int f = face_of(h);
   const Vec2 d = fr.corner_xy[f][(h % 3 + 1) % 3] - fr.corner_xy[f][h % 3];
   return 3 * dot(d, d) / (fr.area[f] + fr.area[face_of(t)]);
 }
+
+namespace {
+
+double edge_weight(const FaceFrames& fr, int h, int t) { return power_field_edge_weight(fr, h, t); }
 
 // Deterministic pseudo-random value in [-1, 1) (splitmix64 of the index).
 double hash_unit(uint64_t i) {
@@ -101,7 +102,7 @@ CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
   }
   const double kappa = trace_m > 0 ? trace_a / trace_m : 1.0;
   std::vector<std::complex<double>> q;
-  if (options.curvature_weight > 0) q = principal_direction_field(mesh, conn, frames);
+  if (options.curvature_weight > 0) q = principal_direction_field(mesh, conn, frames, options.curvature);
   // A flat mesh has no principal directions (q = 0): the smoothest field then.
   const bool curvature = std::any_of(q.begin(), q.end(), [](std::complex<double> z) { return z != 0.0; });
   const bool eigen = constraints.num_fixed == 0 && !curvature;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "formats/mesh.h"
+#include "tools/param/curvature.h"
 #include "tools/param/features.h"
 #include "tools/param/frames.h"
 
@@ -25,6 +26,7 @@ namespace tmq {
 
 struct CrossFieldOptions {
   double curvature_weight = 0;  // c above; 0 = pure smoothness
+  CurvatureOptions curvature;   // how q is estimated (curvature.h)
   int max_iterations = 50;      // inverse power iterations (eigen case); they stop
                                 // earlier when the M-norm change is below 1e-6
 };
@@ -42,6 +44,9 @@ struct CrossField {
 CrossField compute_cross_field(const TriMesh& mesh, const Connectivity& conn,
                                const FaceFrames& frames, const FieldConstraints& constraints,
                                const CrossFieldOptions& options = {});
+
+// w_e above, of the edge of interior halfedge h (t = its twin).
+double power_field_edge_weight(const FaceFrames& frames, int h, int t);
 
 // E(u) (see above) of a given field of unit crosses.
 double cross_field_energy(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,

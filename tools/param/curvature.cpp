@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <queue>
+#include <utility>
 
 namespace tmq {
 
@@ -21,11 +24,60 @@ double quad(const Sym3& t, Vec3 a, Vec3 b) {
          a.y * (t[1] * b.x + t[3] * b.y + t[4] * b.z) +
          a.z * (t[2] * b.x + t[4] * b.y + t[5] * b.z);
 }
+// Replaces every vertex's tensor and area by the sums over the vertices within
+// geodesic distance `radius` (Dijkstra along edges; the vertex itself always).
+void average_over_balls(const TriMesh& mesh, const Connectivity& conn, double radius,
+                        std::vector<Sym3>& vt, std::vector<double>& varea) {
+  const int nv = mesh.num_vertices();
+  // Vertex adjacency with edge lengths, in halfedge order (deterministic).
+  std::vector<std::vector<std::pair<int, double>>> adj(nv);
+  for (int e = 0; e < conn.num_edges(); ++e) {
+    const int h = conn.edge_halfedge[e];
+    const int a = mesh.faces[face_of(h)][h % 3], b = mesh.faces[face_of(h)][(h % 3 + 1) % 3];
+    const double len = norm(mesh.positions[b] - mesh.positions[a]);
+    adj[a].push_back({b, len});
+    adj[b].push_back({a, len});
+  }
+  std::vector<Sym3> out(nv, Sym3{0, 0, 0, 0, 0, 0});
+  std::vector<double> out_area(nv, 0.0);
+  std::vector<double> dist(nv, -1.0);
+  std::vector<int> touched;
+  using Item = std::pair<double, int>;
+  for (int v = 0; v < nv; ++v) {
+    if (adj[v].empty()) continue;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    heap.push({0.0, v});
+    dist[v] = 0;
+    touched.push_back(v);
+    while (!heap.empty()) {
+      const auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist[u]) continue;
+      for (int i = 0; i < 6; ++i) out[v][i] += vt[u][i];
+      out_area[v] += varea[u];
+      for (auto [w, len] : adj[u]) {
+        const double nd = d + len;
+        if (nd > radius) continue;
+        if (dist[w] < 0 || nd < dist[w]) {
+          if (dist[w] < 0) touched.push_back(w);
+          dist[w] = nd;
+          heap.push({nd, w});
+        }
+      }
+    }
+    for (int u : touched) dist[u] = -1;
+    touched.clear();
+  }
+  vt = std::move(out);
+  varea = std::move(out_area);
+}
+
 }  // namespace
 
 std::vector<std::complex<double>> principal_direction_field(const TriMesh& mesh,
                                                             const Connectivity& conn,
-                                                            const FaceFrames& frames) {
+                                                            const FaceFrames& frames,
+                                                            const CurvatureOptions& options) {
   const int nf = mesh.num_faces(), nv = mesh.num_vertices();
   std::vector<Sym3> vt(nv, Sym3{0, 0, 0, 0, 0, 0});
   std::vector<double> varea(nv, 0.0);
@@ -47,6 +99,7 @@ std::vector<std::complex<double>> principal_direction_field(const TriMesh& mesh,
     add_outer(vt[a], d, 0.5 * beta * len);
     add_outer(vt[b], d, 0.5 * beta * len);
   }
+  if (options.radius > 0) average_over_balls(mesh, conn, options.radius, vt, varea);
   std::vector<std::complex<double>> q(nf);
   double sum_abs = 0, sum_area = 0;
   for (int f = 0; f < nf; ++f) {
@@ -61,8 +114,9 @@ std::vector<std::complex<double>> principal_direction_field(const TriMesh& mesh,
     const double s22 = quad(t, frames.e2[f], frames.e2[f]);
     const double aniso = std::hypot(s11 - s22, 2 * s12);
     const double phi = 0.5 * std::atan2(2 * s12, s11 - s22);
-    q[f] = std::polar(aniso, 4 * phi);
-    sum_abs += frames.area[f] * aniso;
+    const double weight = options.exponent == 1 ? aniso : std::pow(aniso, options.exponent);
+    q[f] = std::polar(weight, 4 * phi);
+    sum_abs += frames.area[f] * weight;
     sum_area += frames.area[f];
   }
   if (sum_abs > 0)

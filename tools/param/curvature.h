@@ -13,10 +13,21 @@
 
 namespace tmq {
 
+struct CurvatureOptions {
+  // Scale of the estimate: every vertex's tensor (and area) is summed over the
+  // vertices within this geodesic distance (along mesh edges) before the
+  // face averages; 0 = the vertex's own edges only.
+  double radius = 0;
+  // |q_f| = |k1 - k2|^exponent (before the normalization): above 1 the
+  // alignment concentrates where the curvature is strongly anisotropic.
+  double exponent = 1;
+};
+
 // Output: per face q_f (see above), scaled so that the area-weighted mean of
 // |q_f| is 1 (all zeros for a flat mesh).
 std::vector<std::complex<double>> principal_direction_field(const TriMesh& mesh,
                                                             const Connectivity& conn,
-                                                            const FaceFrames& frames);
+                                                            const FaceFrames& frames,
+                                                            const CurvatureOptions& options = {});
 
 }  // namespace tmq

@@ -21,10 +21,13 @@ const char* kDescription =
     "that tmq-trace accepts. Per connected component: a smooth cross field\n"
     "(power field, aligned to the boundary and to feature edges; on closed components\n"
     "without feature edges softly to the principal curvature directions, so that\n"
-    "iso-lines close round cylinder-like parts instead of winding round them), its\n"
-    "cones, a cut graph, and the MIQ Poisson energy with exact seamless constraints (rotations\n"
-    "from the field, translations continuous: seamless, not integer), boundary and\n"
-    "feature edges on iso-lines, flips reduced by local stiffening.\n";
+    "iso-lines close round cylinder-like parts instead of winding round them; the\n"
+    "curvature measured over a ball of one target edge length), its cones (on closed\n"
+    "components nearby pairs of opposite index cancelled, the field recomputed with\n"
+    "the other cones prescribed), a cut graph, and the MIQ Poisson energy with exact\n"
+    "seamless constraints (rotations from the field, translations continuous:\n"
+    "seamless, not integer), boundary and feature edges on iso-lines, flips reduced\n"
+    "by local stiffening.\n";
 
 const char* kFooter =
     "Scale: the UV unit is the target edge length (default 2.5% of the bounding-box\n"
@@ -68,6 +71,22 @@ int main(int argc, char** argv) {
                        tmq::format_double(tmq::kDefaultCurvatureWeight) +
                        " on closed components without feature edges, else 0; 0 = the smoothest field only)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--curvature-scale", opt.curvature_scale,
+                   "radius of the curvature estimate in target edge lengths (default " +
+                       tmq::format_double(tmq::kDefaultCurvatureScale) + "; 0 = per vertex)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--curvature-exponent", opt.curvature_exponent,
+                   "alignment weight |k1 - k2|^P (default 1)")
+        ->check(CLI::Range(0.0, 10.0));
+    app.add_option("--cancel-cones", opt.cancel_cones,
+                   "on closed components without feature edges, cancel pairs of cones of "
+                   "opposite index within this many target edge lengths (default " +
+                       tmq::format_double(tmq::kDefaultCancelCones) + "; 0 = off)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--cancel-smoothing", opt.cancel_smoothing,
+                   "after a cancellation, 1 = the smoothest field with the remaining cones, "
+                   "0 = the one closest to the field before (default 1)")
+        ->check(CLI::Range(0.0, 1.0));
     app.add_option("--feature-angle", opt.feature_angle_deg,
                    "dihedral angle in degrees above which an edge is a sharp feature "
                    "(default 0 = off)")

@@ -12,6 +12,7 @@
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "tools/param/comb.h"
+#include "tools/param/cone_cancel.h"
 #include "tools/param/cones.h"
 #include "tools/param/cross_field.h"
 #include "tools/param/cut_graph.h"
@@ -94,11 +95,28 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
   cfo.curvature_weight = options.curvature_weight >= 0 ? options.curvature_weight
                          : constraints.num_fixed == 0 ? kDefaultCurvatureWeight
                                                       : 0.0;
-  const CrossField field = compute_cross_field(mesh, conn, frames, constraints, cfo);
-  stats.field_energy += field.energy;
+  cfo.curvature.radius = options.curvature_scale / h;
+  cfo.curvature.exponent = options.curvature_exponent;
+  CrossField field = compute_cross_field(mesh, conn, frames, constraints, cfo);
   stats.field_iterations = std::max(stats.field_iterations, field.iterations);
   clock.lap("cross field");
-  const ConeSet cones = compute_cones(mesh, conn, frames, field.angle);
+  ConeSet cones = compute_cones(mesh, conn, frames, field.angle);
+  bool closed = true;
+  for (int t : conn.twin) closed = closed && t >= 0;
+  if (options.cancel_cones > 0 && closed && constraints.num_fixed == 0) {
+    const std::vector<std::array<int, 2>> pairs =
+        nearby_cone_pairs(mesh, conn, cones, options.cancel_cones / h);
+    if (!pairs.empty()) {
+      std::vector<int> target = cones.valence;
+      for (auto [a, b] : pairs) target[a] = target[b] = 4;
+      field.angle =
+          field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing).angle;
+      field.energy = cross_field_energy(mesh, conn, frames, field.angle);
+      cones = compute_cones(mesh, conn, frames, field.angle);
+      stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
+    }
+  }
+  stats.field_energy += field.energy;
   clock.lap("cones");
   const IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, field.angle, constraints, feature);
   stats.released_features += static_cast<int>(relaxed.released.size());
@@ -213,6 +231,12 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
     throw UsageError("--edge-length and --scale must be positive numbers");
   if (options.edge_length > 0 && options.scale > 0)
     throw UsageError("give either --edge-length or --scale, not both");
+  if (!(options.cancel_cones >= 0) || !std::isfinite(options.cancel_cones) ||
+      !(options.cancel_smoothing >= 0 && options.cancel_smoothing <= 1))
+    throw UsageError("--cancel-cones must be >= 0 and --cancel-smoothing in [0, 1]");
+  if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
+      !(options.curvature_exponent >= 0) || !std::isfinite(options.curvature_exponent))
+    throw UsageError("--curvature-scale and --curvature-exponent must be finite numbers >= 0");
   if (!std::isfinite(options.curvature_weight))
     throw UsageError("--curvature-weight must be a finite number >= 0");
   if (options.feature_angle_deg < 0 || options.feature_angle_deg >= 180)
@@ -328,6 +352,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("components", std::to_string(s.components));
   line("cones", std::to_string(count(s.cones)));
   for (auto [k, c] : s.cones) line("cones_valence_" + std::to_string(k), std::to_string(c));
+  line("cancelled_cone_pairs", std::to_string(s.cancelled_cone_pairs));
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
   line("released_features", std::to_string(s.released_features));
@@ -375,7 +400,8 @@ std::string format_param_stats(const ParamStats& s) {
   o << "  cross field: " << s.fixed_faces << " fixed faces, energy " << format_double(s.field_energy)
     << ", " << s.field_iterations << " inverse iterations\n";
   o << "  cones " << ncones << " by valence {" << hist(s.cones) << "}, boundary corners "
-    << ncorners << " by valence {" << hist(s.boundary_corners) << "}\n";
+    << ncorners << " by valence {" << hist(s.boundary_corners) << "}, "
+    << s.cancelled_cone_pairs << " cone pairs cancelled\n";
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
     << " feature edges released (they would fold), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";

@@ -1,6 +1,7 @@
 // tmq-param's driver: a seamless parametrization of a plain triangle mesh,
 // following /work/shared/design/seamless-param.md, per connected component:
-//   frames -> features -> power cross field -> cones -> cut graph -> comb ->
+//   frames -> features -> power cross field -> cones (nearby pairs cancelled,
+//   cone_cancel.h) -> cut graph -> comb ->
 //   Poisson energy with exact seamless + iso-line constraints -> stiffening.
 #pragma once
 #include <map>
@@ -23,6 +24,14 @@ constexpr double kDefaultEdgeLengthFraction = 0.025;
 // edge); where boundary or feature edges fix faces, they align the field and
 // the default adds no curvature term.
 constexpr double kDefaultCurvatureWeight = 0.001;
+// Default radius of the curvature estimate, in target edge lengths: principal
+// directions at the scale of the quads rather than of the mesh's noise.
+constexpr double kDefaultCurvatureScale = 1.0;
+// Default radius of the cone-pair cancellation, in target edge lengths
+// (cone_cancel.h): the smoothest field's nearby 3-5 pairs cost the layout
+// long separatrices and extra patches (issue 14; measured on the shared
+// models in formats/FORMATS.md "tmq-param").
+constexpr double kDefaultCancelCones = 2.0;
 
 struct ParamOptions {
   double edge_length = 0;       // target edge length (model units); 0 = default
@@ -30,6 +39,13 @@ struct ParamOptions {
   double curvature_weight = -1;  // alignment to principal curvature directions; 0 = off;
                                  // < 0 (default) = kDefaultCurvatureWeight on components
                                  // without boundary or feature edges, else 0
+  double curvature_scale = kDefaultCurvatureScale;  // radius of the curvature estimate,
+                                // in target edge lengths (0 = per vertex; curvature.h)
+  double curvature_exponent = 1;  // |q| = |k1 - k2|^exponent (curvature.h)
+  double cancel_cones = kDefaultCancelCones;  // cancel cone pairs of opposite index within
+                                // this many target edge lengths (0 = off; cone_cancel.h)
+  double cancel_smoothing = 1;  // after a cancellation: 1 = the smoothest field with the
+                                // remaining cones, 0 = the one closest to the field before
   double feature_angle_deg = 0; // dihedral angle above which an edge is a feature; 0 = off
   bool use_feature_lines = true;  // OBJ `l` lines are features
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
@@ -42,6 +58,7 @@ struct ParamStats {
   // no triangle is flipped):
   std::map<int, int> cones;             // valence -> count (interior, valence != 4)
   std::map<int, int> boundary_corners;  // valence -> count (boundary, valence != 2)
+  int cancelled_cone_pairs = 0;         // cone_cancel.h
   double field_energy = 0;              // sum over components of the power-field energy
   int field_iterations = 0;             // inverse power iterations (max over components)
   int cut_edges = 0, chains = 0, wedges = 0;

@@ -1,0 +1,50 @@
+// Cone-pair cancellation: nearby cones of opposite index (a valence-3 and a
+// valence-5 cone a few target edge lengths apart, typical of the smoothest
+// field on a noisy or bumpy surface) are removed, and the cross field is
+// recomputed with the remaining cones prescribed.
+//
+// The new field is the one closest to the old in the sense of trivial
+// connections (Crane et al. 2010): its rotation against parallel transport
+// across interior halfedge h is delta_h + x_h (delta_h as in cones.h), with
+// x (one value per edge, antisymmetric) minimizing sum_e w_e x_e^2, w_e the
+// power field's edge weight (cross_field.h), subject to
+//   * around every vertex v: sum over its fan of x = (valence_old - valence_new) pi/2,
+//     so that exactly the prescribed cones remain;
+//   * along each of the 2g homology generators (dual loops of a tree-cotree
+//     decomposition): sum of x = 0, so that the holonomy of every handle loop,
+//     and with it the field's alignment round the handle, is unchanged.
+// The field is then integrated along a dual spanning tree. Only for closed
+// components without fixed faces (no boundary, no feature edge).
+#pragma once
+#include <array>
+#include <vector>
+
+#include "formats/mesh.h"
+#include "tools/param/cones.h"
+#include "tools/param/frames.h"
+
+namespace tmq {
+
+// Pairs of cones (vertex ids, the one of positive index first) of opposite
+// index (valence 4 - k and 4 + k) within geodesic distance `radius` along
+// mesh edges, matched greedily by increasing distance (ties: smaller ids
+// first); every cone is in at most one pair.
+std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Connectivity& conn,
+                                                  const ConeSet& cones, double radius);
+
+struct FieldWithCones {
+  std::vector<double> angle;  // per face, as CrossField::angle
+  double max_change = 0;      // max |x_e| (radians)
+};
+
+// Input: one closed connected mesh (no boundary), the field angles, the
+// target valence per vertex (4 = regular; the sum of 4 - valence must be
+// 4 chi). Throws AlgorithmError when the mesh has a boundary or is not
+// connected, when the targets do not sum to 4 chi, when the solve fails, or
+// when the new field's cones are not the targets (its rotation against
+// transport leaves (-pi/4, pi/4] across an edge).
+FieldWithCones field_with_cones(const TriMesh& mesh, const Connectivity& conn,
+                                const FaceFrames& frames, const std::vector<double>& angle,
+                                const std::vector<int>& target_valence, double smoothing = 0);
+
+}  // namespace tmq
