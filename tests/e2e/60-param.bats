@@ -311,6 +311,13 @@ coarse_run() {
   run_tool 2 tmq-param --curvature-scale -1 x.obj
 }
 
+@test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {
+  require_shared_data plain/fertility.obj
+  require_tool tmq-embed
+  coarse_run "$SHARED_DATA/plain/fertility.obj" 20 172 --realign 1
+  run_tool 2 tmq-param --realign -1 x.obj
+}
+
 # Issue 14, diagnosis: the paper's layout rows (4) do not make the layouts dense.
 # Without them (solve --no-layout-rows: validity rows only, deviation bounded by
 # the separation rounds alone) the optimum is the same on every tmq-param output

@@ -9,6 +9,7 @@
 #include "tools/param/cone_cancel.h"
 #include "tools/param/cones.h"
 #include "tools/param/cross_field.h"
+#include "tools/param/curvature.h"
 #include "tools/param/features.h"
 #include "tools/param/frames.h"
 
@@ -143,6 +144,40 @@ TEST(ParamConeCancel, SmoothingLowersTheEnergyOfTheSameCones) {
   EXPECT_EQ(compute_cones(t.mesh, t.conn, t.frames, smooth.angle).num_cones, 0);
   EXPECT_LE(cross_field_energy(t.mesh, t.conn, t.frames, smooth.angle),
             cross_field_energy(t.mesh, t.conn, t.frames, t.field.angle) + 1e-9);
+}
+
+// Area- and |q|-weighted mean squared angle from the field to the nearest
+// principal direction.
+double misalignment(const Torus& t, const std::vector<double>& angle,
+                    const std::vector<std::complex<double>>& q) {
+  double s = 0, w = 0;
+  for (int f = 0; f < t.mesh.num_faces(); ++f) {
+    double a = std::arg(q[f]) / 4 - angle[f];
+    a -= M_PI / 2 * std::round(a / (M_PI / 2));
+    s += t.frames.area[f] * std::abs(q[f]) * a * a;
+    w += t.frames.area[f] * std::abs(q[f]);
+  }
+  return s / w;
+}
+
+TEST(ParamConeCancel, RealignmentKeepsTheConesAndFollowsThePrincipalDirections) {
+  // The curvature-aligned torus field turned by a smooth wave round the ring
+  // (no cone appears) is re-aligned to the parallels, with no cone added.
+  const Torus t = make_torus(24, 8, 1.0);
+  std::vector<double> turned = t.field.angle;
+  for (int f = 0; f < t.mesh.num_faces(); ++f)
+    turned[f] += 0.3 * std::sin(2 * M_PI * (f / (2 * t.m)) / t.n);
+  ASSERT_EQ(compute_cones(t.mesh, t.conn, t.frames, turned).num_cones, 0);
+  const auto q = principal_direction_field(t.mesh, t.conn, t.frames);
+  const std::vector<double> aligned = align_with_cones(t.mesh, t.conn, t.frames, turned, q, 1.0);
+  EXPECT_EQ(compute_cones(t.mesh, t.conn, t.frames, aligned).num_cones, 0);
+  const double before = misalignment(t, turned, q), after = misalignment(t, aligned, q);
+  EXPECT_GT(before, 1e-2);
+  EXPECT_LT(after, 0.25 * before);
+  // Weight 0: the smoothest field with the same jumps, smoother than the wave.
+  const std::vector<double> smooth = align_with_cones(t.mesh, t.conn, t.frames, turned, q, 0.0);
+  EXPECT_LT(cross_field_energy(t.mesh, t.conn, t.frames, smooth),
+            cross_field_energy(t.mesh, t.conn, t.frames, turned));
 }
 
 TEST(ParamConeCancel, RefusesOpenMeshesAndTargetsThatBreakPoincareHopf) {

@@ -5,6 +5,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <complex>
 #include <cstdio>
 #include <cmath>
 #include <functional>
@@ -263,6 +264,53 @@ FieldWithCones field_with_cones(const TriMesh& mesh, const Connectivity& conn,
                                std::to_string(wrong) + " vertices wrong)",
                            mesh.source);
   }
+  return out;
+}
+
+std::vector<double> align_with_cones(const TriMesh& mesh, const Connectivity& conn,
+                                     const FaceFrames& frames, const std::vector<double>& angle,
+                                     const std::vector<std::complex<double>>& q, double weight) {
+  const int nf = mesh.num_faces();
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
+  double trace_a = 0, trace_m = 0;
+  for (int h = 0; h < 3 * nf; ++h) {
+    const int t = conn.twin[h];
+    if (t < h) continue;
+    const int f = face_of(h), g = face_of(t);
+    const double w = power_field_edge_weight(frames, h, t);
+    const double d = field_delta(frames, conn, angle, h);
+    trip.emplace_back(f, f, w);
+    trip.emplace_back(g, g, w);
+    trip.emplace_back(f, g, -w);
+    trip.emplace_back(g, f, -w);
+    rhs[f] += w * d;
+    rhs[g] -= w * d;
+    trace_a += 2 * w;
+  }
+  for (int f = 0; f < nf; ++f) trace_m += frames.area[f];
+  const double kappa = trace_m > 0 ? trace_a / trace_m : 1.0;
+  for (int f = 0; f < nf; ++f) {
+    // (plus a tiny pull to 0 where q = 0, so that the system is never singular)
+    const double s = kappa * frames.area[f] * (weight * std::abs(q[f]) + 1e-12);
+    const double phi = std::arg(q[f]) / 4;
+    double a = phi - angle[f];
+    a -= (M_PI / 2) * std::round(a / (M_PI / 2));
+    trip.emplace_back(f, f, s);
+    rhs[f] += kappa * frames.area[f] * weight * std::abs(q[f]) * a;
+  }
+  Eigen::SparseMatrix<double> A(nf, nf);
+  A.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  solver.compute(A);
+  if (solver.info() != Eigen::Success) return angle;
+  const Eigen::VectorXd eta = solver.solve(rhs);
+  if (!eta.allFinite()) return angle;
+  std::vector<double> out(angle);
+  for (int f = 0; f < nf; ++f) out[f] += eta[f];
+  const ConeSet before = compute_cones(mesh, conn, frames, angle);
+  const ConeSet after = compute_cones(mesh, conn, frames, out);
+  if (before.valence != after.valence) return angle;
   return out;
 }
 

@@ -17,6 +17,7 @@
 // components without fixed faces (no boundary, no feature edge).
 #pragma once
 #include <array>
+#include <complex>
 #include <vector>
 
 #include "formats/mesh.h"
@@ -46,5 +47,18 @@ struct FieldWithCones {
 FieldWithCones field_with_cones(const TriMesh& mesh, const Connectivity& conn,
                                 const FaceFrames& frames, const std::vector<double>& angle,
                                 const std::vector<int>& target_valence, double smoothing = 0);
+
+// After a cancellation with smoothing 1 the field no longer follows the
+// principal directions. This re-aligns it with its cones kept: per face a
+// rotation eta_f minimizing
+//   sum_e w_e (delta_e + eta_g - eta_f)^2 + c kappa sum_f A_f |q_f| (eta_f - a_f)^2,
+// a_f the angle from the field to the nearest principal direction (q as in
+// curvature.h, kappa = trace(A) / trace(M) as in cross_field.h): the MIQ
+// energy with the period jumps fixed, one sparse solve. Returns the input
+// unchanged when the new field's cones differ (a rotation of more than pi/4
+// against transport across some edge) or the solve fails.
+std::vector<double> align_with_cones(const TriMesh& mesh, const Connectivity& conn,
+                                     const FaceFrames& frames, const std::vector<double>& angle,
+                                     const std::vector<std::complex<double>>& q, double weight);
 
 }  // namespace tmq

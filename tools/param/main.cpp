@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
                    "after a cancellation, 1 = the smoothest field with the remaining cones, "
                    "0 = the one closest to the field before (default 1)")
         ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--realign", opt.realign,
+                   "after a cancellation, re-align the field to the principal directions "
+                   "with its cones kept, at this multiple of the curvature weight (default 0 = off)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--feature-angle", opt.feature_angle_deg,
                    "dihedral angle in degrees above which an edge is a sharp feature "
                    "(default 0 = off)")

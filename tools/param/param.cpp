@@ -15,6 +15,7 @@
 #include "tools/param/cone_cancel.h"
 #include "tools/param/cones.h"
 #include "tools/param/cross_field.h"
+#include "tools/param/curvature.h"
 #include "tools/param/cut_graph.h"
 #include "tools/param/features.h"
 #include "tools/param/flips.h"
@@ -111,6 +112,11 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
       for (auto [a, b] : pairs) target[a] = target[b] = 4;
       field.angle =
           field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing).angle;
+      if (options.realign > 0 && cfo.curvature_weight > 0) {
+        const auto q = principal_direction_field(mesh, conn, frames, cfo.curvature);
+        field.angle = align_with_cones(mesh, conn, frames, field.angle, q,
+                                       options.realign * cfo.curvature_weight);
+      }
       field.energy = cross_field_energy(mesh, conn, frames, field.angle);
       cones = compute_cones(mesh, conn, frames, field.angle);
       stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
@@ -234,6 +240,8 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   if (!(options.cancel_cones >= 0) || !std::isfinite(options.cancel_cones) ||
       !(options.cancel_smoothing >= 0 && options.cancel_smoothing <= 1))
     throw UsageError("--cancel-cones must be >= 0 and --cancel-smoothing in [0, 1]");
+  if (!(options.realign >= 0) || !std::isfinite(options.realign))
+    throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
       !(options.curvature_exponent >= 0) || !std::isfinite(options.curvature_exponent))
     throw UsageError("--curvature-scale and --curvature-exponent must be finite numbers >= 0");

@@ -46,6 +46,9 @@ struct ParamOptions {
                                 // this many target edge lengths (0 = off; cone_cancel.h)
   double cancel_smoothing = 1;  // after a cancellation: 1 = the smoothest field with the
                                 // remaining cones, 0 = the one closest to the field before
+  double realign = 0;           // after a cancellation: re-align the field to the principal
+                                // directions with its cones kept, at this multiple of the
+                                // curvature weight (0 = off; cone_cancel.h align_with_cones)
   double feature_angle_deg = 0; // dihedral angle above which an edge is a feature; 0 = off
   bool use_feature_lines = true;  // OBJ `l` lines are features
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
