@@ -336,3 +336,27 @@ stat_of() {
     done
   done
 }
+
+@test "embed: cones next to strips of width 0 (tmq-gen --zero-strips): the README pipe passes every check, #P of the ILP's first solve" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  # a strip of width 0 runs past a cone: a separatrix along the strip left the cone across it
+  # (along an edge of UV length 0) where a perpendicular one has to cross it, and both walked
+  # that edge (was exit 8 at every alpha: "separatrix 1 ... and separatrix 7 ... run along the
+  # same mesh edge"); now it takes the cone's own edge along the strip
+  local spec name a
+  for spec in "cube --zero-strips 3 --seed 2:5 25 45" "genus2 --zero-strips 3 --seed 2:5 25 45" \
+              "icosa --zero-strips 3 --seed 2:5 25" "icosa --widths random --zero-strips 2 --seed 5:5 25"; do
+    name=${spec%%:*}
+    name=${name// /}
+    tmq-gen ${spec%%:*} -o "$tmpdir/$name.obj"
+    for a in ${spec#*:}; do
+      run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/$name.obj' | tmq-quantize solve - --mesh '$tmpdir/$name.obj' --stats -o '$tmpdir/$name-$a.tmesh'"
+      [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$name alpha $a: separation rounds: $stderr"
+      run_tool 0 tmq-embed "$tmpdir/$name-$a.tmesh" "$tmpdir/$name.obj" --prefix "$tmpdir/$name-$a"
+      run_tool 0 tmq-metrics layout "$tmpdir/$name-$a.layout" "$tmpdir/$name-$a-quads.obj" --tmesh "$tmpdir/$name-$a.tmesh"
+      assert_line --regexp '^verdict +all checks pass$'
+      assert_line --regexp '^check quad mesh base complex = #P +pass'
+    done
+  done
+}

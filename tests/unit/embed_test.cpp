@@ -325,12 +325,78 @@ TEST(EmbedLayout, SeparatricesAcrossStripsOfWidthZeroPassAllChecks) {
   }
 }
 
-TEST(EmbedLineTracer, WalksAlongEdgesOfUvLengthZeroToLeaveFromAnotherVertexOfTheCluster) {
-  // From a cone on a strip of width 0 along the first edge of a corner of a vertex w across the
-  // strip (at the cone's UV point): the line walks from the cone to w along the edges of UV
-  // length 0, then along that edge to its other end.
+TEST(EmbedZeroUvEdges, EdgesAlongADirectionAreTheRunRoundTheUvPoint) {
+  // cube --zero-strips 2: along a strip of width 0 one direction of the charts is that of several
+  // mesh edges round the strip's UV points (its two sides, its diagonals), at several vertices of
+  // the cluster; without zero strips it is one edge
+  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  int runs = 0, corners = 0;
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const Vec2 d = m.uv(3 * f + (c + 1) % 3) - m.uv(3 * f + c);
+      if (d == Vec2{}) continue;
+      ++corners;
+      const int v = m.mesh.faces[f][c];
+      const std::vector<int> cluster = embed::zero_uv_cluster(m, v);
+      const std::vector<embed::EdgeAlong> run = embed::edges_along(m, f, c, d);
+      ASSERT_FALSE(run.empty());
+      EXPECT_EQ(run[0].face, f);
+      EXPECT_EQ(run[0].corner, c);
+      EXPECT_TRUE(run[0].to_face.is_identity());
+      std::set<std::pair<int, int>> seen;
+      for (const embed::EdgeAlong& x : run) {
+        EXPECT_TRUE(seen.insert({x.face, x.corner}).second) << "twice: face " << x.face;
+        // at a vertex of v's cluster, at the same UV point, its first edge along d
+        const int w = m.mesh.faces[x.face][x.corner];
+        EXPECT_NE(std::find(cluster.begin(), cluster.end(), w), cluster.end()) << w;
+        EXPECT_EQ(m.uv(3 * x.face + x.corner), x.to_face.apply(m.uv(3 * f + c)));
+        const Vec2 dd = x.to_face.apply_vector(d);
+        const Vec2 e1 = m.uv(3 * x.face + (x.corner + 1) % 3) - m.uv(3 * x.face + x.corner);
+        EXPECT_EQ(cross(dd, e1), 0);
+        EXPECT_GT(dot(dd, e1), 0);
+      }
+      runs += run.size() > 1;
+    }
+  EXPECT_GT(corners, 0);
+  EXPECT_GT(runs, 0);
+  SeamlessMesh plain = make_input(Family::cube, 2);
+  for (int f = 0; f < plain.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const Vec2 d = plain.uv(3 * f + (c + 1) % 3) - plain.uv(3 * f + c);
+      EXPECT_EQ(embed::edges_along(plain, f, c, d).size(), 1u);
+    }
+}
+
+TEST(EmbedZeroUvEdges, DistanceCountsTheEdgesOfUvLengthZeroWalked) {
   SeamlessMesh m = make_input(Family::cube, 2, 2);
   int tested = 0;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int w : embed::zero_uv_cluster(m, v)) {
+      std::vector<embed::ZeroEdgeStep> path;
+      ASSERT_TRUE(embed::zero_uv_path(m, v, w, &path));
+      EXPECT_EQ(embed::zero_uv_distance(m, v, w), static_cast<int>(path.size()));
+      tested += w != v;
+    }
+  EXPECT_GT(tested, 0);
+  const int h = m.conn.vertex_halfedge[0];
+  const int far = m.mesh.faces[h / 3][(h % 3 + 1) % 3];
+  if (m.uv(h) != m.uv(3 * (h / 3) + (h % 3 + 1) % 3)) EXPECT_EQ(embed::zero_uv_distance(m, 0, far), -1);
+}
+
+TEST(EmbedLineTracer, LeavesAStripOfWidthZeroByTheEdgeWithFewestEdgesOfUvLengthZero) {
+  // From a cone on a strip of width 0 along the first edge of a corner of a vertex w of its
+  // cluster (at the cone's UV point): of the mesh edges along that direction round the point (the
+  // strip's sides and diagonals), the line takes the one it reaches with the fewest edges of UV
+  // length 0 walked (from the cone, and at the target's UV point to the target), never more than
+  // the walk to w; it ends at the target, along edges only, and back the same way.
+  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  int tested = 0, from_the_cone = 0;
+  auto zero_steps = [&](const embed::TracedLine& l) {
+    int n = 0;
+    for (const embed::CurveSegment& g : l.segments)
+      n += g.along_edge && m.uv(3 * g.face + g.from_corner) == m.uv(3 * g.face + g.to_corner);
+    return n;
+  };
   for (int v = 0; v < m.num_vertices(); ++v) {
     if (m.vertex_kind[v] != VertexKind::cone || !embed::has_zero_uv_edge(m, v)) continue;
     for (int w : embed::zero_uv_cluster(m, v)) {
@@ -339,8 +405,6 @@ TEST(EmbedLineTracer, WalksAlongEdgesOfUvLengthZeroToLeaveFromAnotherVertexOfThe
       const int f = h / 3, c = h % 3;
       const Vec2 e1 = m.uv(3 * f + (c + 1) % 3) - m.uv(h);
       if (e1 == Vec2{}) continue;
-      std::vector<embed::ZeroEdgeStep> path;
-      ASSERT_TRUE(embed::zero_uv_path(m, v, w, &path));
       embed::LineStart st;
       st.vertex = v;
       st.halfedge = h;
@@ -348,18 +412,22 @@ TEST(EmbedLineTracer, WalksAlongEdgesOfUvLengthZeroToLeaveFromAnotherVertexOfThe
       st.rotate = 1;
       st.target = m.mesh.faces[f][(c + 1) % 3];
       const embed::TracedLine l = embed::trace_line(m, st, "test line");
-      ASSERT_EQ(l.segments.size(), path.size() + 1);
       EXPECT_EQ(l.points.front().vertex, v);
-      for (size_t i = 0; i < path.size(); ++i) {
-        EXPECT_TRUE(l.segments[i].along_edge);
-        EXPECT_EQ(l.segments[i].face, path[i].face);
-        EXPECT_EQ(m.uv(3 * l.segments[i].face + l.segments[i].from_corner),
-                  m.uv(3 * l.segments[i].face + l.segments[i].to_corner));
-      }
-      EXPECT_EQ(l.points[path.size()].vertex, w);
-      EXPECT_TRUE(l.segments.back().along_edge);
       EXPECT_EQ(l.points.back().vertex, st.target);
-      // and back: to the cone as its target from w's neighbour, ending along the same edges
+      for (const embed::CurveSegment& g : l.segments) EXPECT_TRUE(g.along_edge);
+      // the fewest: over the edges along e1 round the point, zero edges before and (twice) after
+      int best = -1;
+      for (const embed::EdgeAlong& x : embed::edges_along(m, f, c, e1)) {
+        const int a = m.mesh.faces[x.face][x.corner], b = m.mesh.faces[x.face][(x.corner + 1) % 3];
+        const int before = embed::zero_uv_distance(m, v, a), after = embed::zero_uv_distance(m, b, st.target);
+        if (before < 0 || after < 0) continue;
+        if (best < 0 || before + 2 * after < best) best = before + 2 * after;
+      }
+      EXPECT_GE(best, 0);
+      EXPECT_LE(zero_steps(l), embed::zero_uv_distance(m, v, w));
+      from_the_cone += m.uv(3 * l.segments.front().face + l.segments.front().from_corner) !=
+                       m.uv(3 * l.segments.front().face + l.segments.front().to_corner);
+      // and back: to the cone as its target from w's neighbour
       embed::LineStart back;
       back.vertex = st.target;
       back.halfedge = 3 * f + (c + 1) % 3;  // its corner in face f
@@ -367,13 +435,53 @@ TEST(EmbedLineTracer, WalksAlongEdgesOfUvLengthZeroToLeaveFromAnotherVertexOfThe
       back.rotate = 1;
       back.target = v;
       const embed::TracedLine b = embed::trace_line(m, back, "test line back");
-      // (the target's edges in direction -e1 may reach the cone's UV point at w or at v itself)
       EXPECT_EQ(b.points.back().vertex, v);
       for (const embed::CurveSegment& g : b.segments) EXPECT_TRUE(g.along_edge);
+      EXPECT_LE(zero_steps(b), embed::zero_uv_distance(m, v, w));
       ++tested;
     }
   }
   EXPECT_GT(tested, 0);
+  EXPECT_GT(from_the_cone, 0);  // the cone has an edge along some of those directions itself
+}
+
+TEST(EmbedLayout, ConesNextToStripsOfWidthZeroEmbedWithoutSharingEdges) {
+  // tmq-gen {cube, genus2, icosa} --zero-strips 3 --seed 2: a strip of width 0 runs past cones; a separatrix along the strip
+  // could leave the cone across it (along an edge of UV length 0) as well as along its near side,
+  // and one perpendicular to it has to cross it there: they walked the same edge of UV length 0
+  // ("run along the same mesh edge", at every alpha), now the along one leaves by the cone's own
+  // edge
+  struct Case {
+    Family f;
+    int n, zero;
+    std::uint64_t seed;
+    WidthMode widths;
+    size_t patches;
+  };
+  for (const Case& c : {Case{Family::cube, 6, 3, 2, WidthMode::unit, 6}, Case{Family::genus2, 2, 3, 2, WidthMode::unit, 50},
+                        Case{Family::icosa, 2, 3, 2, WidthMode::unit, 60}}) {
+    SCOPED_TRACE(family_name(c.f));
+    GenerateOptions o;
+    o.family = c.f;
+    o.params.n = c.n;
+    o.zero_strips = c.zero;
+    o.seed = c.seed;
+    o.widths = c.widths;
+    TriMesh tm = generate(o).mesh;
+    tm.source = "test";
+    SeamlessMesh m = make_seamless_mesh(std::move(tm));
+    for (double alpha : {5.0, 25.0}) try {
+      TMesh t = quantize_by_length(trace(m, alpha));
+      embed::EmbedResult r = embed::embed_layout(t, m, {});
+      EXPECT_EQ(r.layout.patches.size(), c.patches) << "alpha " << alpha;
+      EXPECT_EQ(r.layout.d_max(), 0);
+      embed::QuadStats qs;
+      embed::make_quad_mesh(m, r, {}, &qs);
+      EXPECT_GT(qs.msj_min, 0);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "alpha " << alpha << ": " << e.what();
+    }
+  }
 }
 
 TEST(EmbedLayout, DeviationAboveAlphaIsRefusedNamingTheSeparatrix) {

@@ -82,16 +82,17 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
     return -1;
   };
 
+  // the vertex the line is at: its start (the start face may be at another vertex of the start's
+  // cluster, zero_uv_edges.h: the line walks there along UV edges of length 0 when it leaves)
+  int origin = vert(c);
   if (start.vertex >= 0 && start.vertex != vert(c)) {
-    // the start face is at another vertex of the start's cluster: along the UV edges of length 0 there first
-    std::vector<ZeroEdgeStep> steps;
-    if (!zero_uv_path(M, start.vertex, vert(c), &steps))
+    if (zero_uv_distance(M, start.vertex, vert(c)) < 0)
       fail("its start face " + std::to_string(f) + " is not at its start vertex " + std::to_string(start.vertex));
+    origin = start.vertex;
+    const int h = M.conn.vertex_halfedge[origin];
     CurvePoint q;
-    q.kind = CurvePoint::Kind::vertex, q.vertex = start.vertex,
-    q.at = corner_point(M, steps.front().face, steps.front().from_corner);
+    q.kind = CurvePoint::Kind::vertex, q.vertex = origin, q.at = corner_point(M, h / 3, h % 3);
     out.points.push_back(q);
-    push_steps(steps, false);
   } else {
     push_vertex_point();
   }
@@ -135,11 +136,42 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
       // Round the UV point of v: across UV edges of length 0 the rotation goes on round the
       // vertex at their other end, in the same face (zero_uv_edges.h); when the direction is
       // found at another vertex, the line walks there along those edges first.
+      if (!first_vertex) origin = v;
       auto detour = [&] {
-        if (vert(c) == v) return;
+        if (vert(c) == origin) return;
         std::vector<ZeroEdgeStep> steps;
-        if (!zero_uv_path(M, v, vert(c), &steps)) fail("cannot find its way around mesh vertex " + std::to_string(v));
+        if (!zero_uv_path(M, origin, vert(c), &steps)) fail("cannot find its way around mesh vertex " + std::to_string(v));
         push_steps(steps, false);
+      };
+      // Of the mesh edges along d round the UV point (zero_uv_edges.h: the sides of a strip of
+      // width 0 along d and its diagonals), the one the line reaches with the fewest UV edges of
+      // length 0 walked, before it (from the vertex it is at) and after it (at its target's UV
+      // point, counted twice: the cone there has others of its separatrices crossing to its
+      // cluster's vertices, while away from the cones such an edge is crossed by a separatrix at
+      // most); on a tie the first in rotation order from the one found. Two separatrices that
+      // walk one such edge overlap (separatrix_meetings.h): the line keeps off them where it can.
+      auto choose_edge = [&] {
+        const std::vector<EdgeAlong> run = edges_along(M, f, c, d);
+        if (run.size() < 2) return;
+        long best_cost = -1;
+        size_t best = 0;
+        for (size_t i = 0; i < run.size(); ++i) {
+          const EdgeAlong& x = run[i];
+          const int w = M.mesh.faces[x.face][x.corner], y = M.mesh.faces[x.face][(x.corner + 1) % 3];
+          const int before = zero_uv_distance(M, origin, w);
+          if (before < 0) continue;
+          int after = 0;
+          if (start.target >= 0 && M.uv(3 * x.face + (x.corner + 1) % 3) == x.to_face.apply(p1)) {
+            after = zero_uv_distance(M, y, start.target);
+            if (after < 0) continue;
+          }
+          const long cost = before + 2L * after;
+          if (best_cost < 0 || cost < best_cost) best_cost = cost, best = i;
+        }
+        if (best_cost < 0 || best == 0) return;
+        const EdgeAlong& x = run[best];
+        p0 = x.to_face.apply(p0), p1 = x.to_face.apply(p1), d = x.to_face.apply_vector(d);
+        f = x.face, c = x.corner;
       };
       const int max_tries = 4 * 64 + 8 + (has_zero_uv_edge(M, v) ? 4 * M.num_faces() : 0);
       while (!found) {
@@ -149,6 +181,7 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
         const int h = 3 * f + c;
         const bool along_next = o1 == 0 && dot(e1, d) > 0;  // along edge c -> c+1
         if (along_next || (o2 == 0 && dot(e2, d) > 0 && twin[3 * f + (c + 2) % 3] < 0)) {  // or boundary edge c -> c+2
+          if (along_next) choose_edge();
           detour();
           const int to = (c + (along_next ? 1 : 2)) % 3;
           out.segments.push_back(CurveSegment{f, true, c, to, p0, p1});

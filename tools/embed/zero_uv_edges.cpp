@@ -4,6 +4,8 @@
 #include <deque>
 #include <map>
 
+#include "formats/predicates.h"
+
 namespace tmq::embed {
 namespace {
 
@@ -68,6 +70,66 @@ bool zero_uv_path(const SeamlessMesh& M, int a, int b, std::vector<ZeroEdgeStep>
     std::reverse(path->begin(), path->end());
   }
   return true;
+}
+
+int zero_uv_distance(const SeamlessMesh& M, int a, int b) {
+  std::vector<ZeroEdgeStep> path;
+  if (!zero_uv_path(M, a, b, &path)) return -1;
+  return static_cast<int>(path.size());
+}
+
+std::vector<EdgeAlong> edges_along(const SeamlessMesh& M, int f0, int c0, Vec2 d) {
+  std::vector<EdgeAlong> out{{f0, c0, Transition{}}};
+  const Vec2 origin{0, 0};
+  auto uv = [&](int f, int k) { return M.uv(3 * f + k % 3); };
+  // d along the chart vector e: the same direction (exactly), not zero
+  auto along = [&](Vec2 dd, Vec2 e) { return !(e == origin) && orient2d(origin, dd, e) == 0 && dot(dd, e) > 0; };
+  const int limit = 4 * M.num_faces() + 8;
+  // clockwise: into the face across the first edge (its second edge there is this first edge), or,
+  // when the first edge has UV length 0, on round the vertex at its other end
+  {
+    int f = f0, c = c0, steps = 0;
+    Transition T;
+    for (; steps < limit; ++steps) {
+      const int h = 3 * f + c;
+      if (uv(f, c + 1) == uv(f, c)) {
+        c = (c + 1) % 3;
+      } else {
+        const int g = M.conn.twin[h];
+        if (g < 0) break;
+        T = T.then(M.transition[h]);
+        f = g / 3, c = (g % 3 + 1) % 3;
+      }
+      if (f == f0 && c == c0) break;  // round the whole point (no corner of positive angle)
+      const Vec2 dd = T.apply_vector(d), e1 = uv(f, c + 1) - uv(f, c);
+      if (along(dd, e1)) out.push_back({f, c, T});
+      else if (!(e1 == origin)) break;  // a corner of positive angle: the run ends
+    }
+  }
+  // counter-clockwise: while the corner's second edge runs along d or has UV length 0
+  {
+    int f = f0, c = c0, steps = 0;
+    Transition T;
+    for (; steps < limit; ++steps) {
+      const Vec2 dd = T.apply_vector(d), e2 = uv(f, c + 2) - uv(f, c);
+      if (e2 == origin) {
+        c = (c + 2) % 3;
+        continue;
+      }
+      if (!along(dd, e2)) break;
+      const int hp = 3 * f + (c + 2) % 3;  // arrives at the vertex
+      const int g = M.conn.twin[hp];
+      if (g < 0) break;
+      T = T.then(M.transition[hp]);
+      f = g / 3, c = g % 3;
+      if (f == f0 && c == c0) break;
+      bool seen = false;
+      for (const EdgeAlong& x : out) seen = seen || (x.face == f && x.corner == c);
+      if (seen) break;
+      out.push_back({f, c, T});
+    }
+  }
+  return out;
 }
 
 int cluster_corner(const SeamlessMesh& M, int f, int v) {

@@ -36,4 +36,28 @@ bool zero_uv_path(const SeamlessMesh& mesh, int a, int b, std::vector<ZeroEdgeSt
 // face f has no corner in the cluster.
 int cluster_corner(const SeamlessMesh& mesh, int f, int v);
 
+// The number of UV edges of length 0 on the shortest path from a to b (0 when
+// a == b), -1 when b is not in a's cluster.
+int zero_uv_distance(const SeamlessMesh& mesh, int a, int b);
+
+// A mesh edge along which a curve can leave a UV point in a given direction:
+// the first edge (corner -> corner + 1) of `corner` of `face`; `to_face` maps
+// the chart the direction was given in onto the face's chart.
+struct EdgeAlong {
+  int face = -1, corner = -1;
+  Transition to_face;
+};
+
+// Every mesh edge that leaves the UV point of corner c of face f along direction
+// d (in f's chart), given the first: the first edge of that corner runs along d.
+// Round a UV point where strips of width 0 meet, one direction of the charts is
+// that of several mesh edges, at several vertices of the cluster (the two sides
+// of a strip along it, its diagonals), separated by corners of angle 0 in the
+// charts (zero-area triangles) and edges of UV length 0: the run of them round
+// the point (zero_uv_edges.h's rotation: across an edge of UV length 0 on round
+// the vertex at its other end). In rotation order from the given one: the given
+// edge first, then those clockwise from it, then those counter-clockwise; just
+// the given one where the charts have no such run.
+std::vector<EdgeAlong> edges_along(const SeamlessMesh& mesh, int f, int c, Vec2 d);
+
 }  // namespace tmq::embed
