@@ -343,10 +343,13 @@ stat_of() {
   # a strip of width 0 runs past a cone: a separatrix along the strip left the cone across it
   # (along an edge of UV length 0) where a perpendicular one has to cross it, and both walked
   # that edge (was exit 8 at every alpha: "separatrix 1 ... and separatrix 7 ... run along the
-  # same mesh edge"); now it takes the cone's own edge along the strip
+  # same mesh edge"); now it takes the cone's own edge along the strip. On the sphere a patch
+  # corner at such a cone then spanned 242.6 degrees on the surface (an inverted quad): ends move
+  # onto the strip's other edges along their directions
   local spec name a
   for spec in "cube --zero-strips 3 --seed 2:5 25 45" "genus2 --zero-strips 3 --seed 2:5 25 45" \
-              "icosa --zero-strips 3 --seed 2:5 25" "icosa --widths random --zero-strips 2 --seed 5:5 25"; do
+              "icosa --zero-strips 3 --seed 2:5 25" "icosa --widths random --zero-strips 2 --seed 5:5 25" \
+              "sphere --zero-strips 3 --seed 2:5 45"; do
     name=${spec%%:*}
     name=${name// /}
     tmq-gen ${spec%%:*} -o "$tmpdir/$name.obj"

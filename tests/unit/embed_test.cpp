@@ -23,6 +23,8 @@
 #include "tools/embed/patch_frames.h"
 #include "tools/embed/quad_pipeline.h"
 #include "tools/embed/zero_uv_edges.h"
+#include "tools/embed/embed_run.h"
+#include "tools/embed/strip_corners.h"
 #include "tools/gen/generate.h"
 #include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/test_util.h"
@@ -380,7 +382,9 @@ TEST(EmbedZeroUvEdges, DistanceCountsTheEdgesOfUvLengthZeroWalked) {
   EXPECT_GT(tested, 0);
   const int h = m.conn.vertex_halfedge[0];
   const int far = m.mesh.faces[h / 3][(h % 3 + 1) % 3];
-  if (m.uv(h) != m.uv(3 * (h / 3) + (h % 3 + 1) % 3)) EXPECT_EQ(embed::zero_uv_distance(m, 0, far), -1);
+  if (m.uv(h) != m.uv(3 * (h / 3) + (h % 3 + 1) % 3)) {
+    EXPECT_EQ(embed::zero_uv_distance(m, 0, far), -1);
+  }
 }
 
 TEST(EmbedLineTracer, LeavesAStripOfWidthZeroByTheEdgeWithFewestEdgesOfUvLengthZero) {
@@ -443,6 +447,107 @@ TEST(EmbedLineTracer, LeavesAStripOfWidthZeroByTheEdgeWithFewestEdgesOfUvLengthZ
   }
   EXPECT_GT(tested, 0);
   EXPECT_GT(from_the_cone, 0);  // the cone has an edge along some of those directions itself
+}
+
+TEST(EmbedLineTracer, ReversedIsTheSameCurveTheOtherWay) {
+  // lines from the cones of cube --zero-strips 2 along their edges (some across edges of UV
+  // length 0, some through faces): reversed, the same points and segments backwards; every
+  // point at a face of the segment arriving at it; twice reversed, the line itself
+  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  int tested = 0;
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (m.vertex_kind[v] != VertexKind::cone) continue;
+    const int h = m.conn.vertex_halfedge[v];
+    const Vec2 e1 = m.uv(3 * (h / 3) + (h % 3 + 1) % 3) - m.uv(h), e2 = m.uv(3 * (h / 3) + (h % 3 + 2) % 3) - m.uv(h);
+    if (e1 == Vec2{} || e2 == Vec2{}) continue;
+    // to the vertex across the quad of the corner's first two edges, through its faces
+    const int g = m.conn.twin[3 * (h / 3) + (h % 3 + 1) % 3];
+    if (g < 0) continue;
+    const int k3 = 3 * (g / 3) + (g % 3 + 2) % 3;  // the far corner of the face across
+    embed::LineStart st;
+    st.vertex = v;
+    st.halfedge = h;
+    st.direction = m.transition[g].apply(m.uv(k3)) - m.uv(h);
+    st.rotate = 1;
+    st.target = m.mesh.faces[g / 3][k3 % 3];
+    embed::TracedLine l;
+    try {
+      l = embed::trace_line(m, st, "test line");
+    } catch (const AlgorithmError&) {
+      continue;  // that way runs into a cone
+    }
+    if (l.points.size() < 3) continue;
+    const embed::TracedLine r = embed::reversed(m, l);
+    ASSERT_EQ(r.points.size(), l.points.size());
+    ASSERT_EQ(r.segments.size(), l.segments.size());
+    const size_t n = l.points.size();
+    for (size_t i = 0; i < n; ++i) {
+      const embed::CurvePoint &a = l.points[i], &b = r.points[n - 1 - i];
+      EXPECT_EQ(a.kind, b.kind);
+      EXPECT_EQ(a.vertex, b.vertex);
+      EXPECT_EQ(norm(a.at.x - b.at.x), 0);
+      if (a.kind == embed::CurvePoint::Kind::edge && m.conn.twin[a.halfedge] >= 0) {
+        EXPECT_EQ(b.halfedge, m.conn.twin[a.halfedge]);
+        EXPECT_EQ(b.lambda, 1 - a.lambda);
+      }
+      if (i > 0) {  // at a face of the segment arriving at it
+        const int f = r.segments[i - 1].face;
+        EXPECT_EQ(r.points[i].at.face, f) << i;
+      }
+    }
+    for (size_t i = 0; i < l.segments.size(); ++i) {
+      const embed::CurveSegment &a = l.segments[i], &b = r.segments[l.segments.size() - 1 - i];
+      EXPECT_EQ(a.face, b.face);
+      EXPECT_EQ(a.along_edge, b.along_edge);
+      EXPECT_EQ(a.p0, b.p1);
+      EXPECT_EQ(a.p1, b.p0);
+      if (a.along_edge) {
+        EXPECT_EQ(a.from_corner, b.to_corner);
+        EXPECT_EQ(a.to_corner, b.from_corner);
+      }
+    }
+    const embed::TracedLine rr = embed::reversed(m, r);
+    for (size_t i = 0; i < n; ++i) {
+      EXPECT_EQ(rr.points[i].vertex, l.points[i].vertex);
+      EXPECT_EQ(rr.points[i].halfedge, l.points[i].halfedge);
+      EXPECT_EQ(rr.points[i].lambda, l.points[i].lambda);
+    }
+    ++tested;
+  }
+  EXPECT_GT(tested, 0);
+}
+
+TEST(EmbedStripCorners, WideCornersAtConesOnStripsOfWidthZeroAreSplitAcrossTheStrip) {
+  // tmq-gen sphere --zero-strips 3 --seed 2: at a valence-3 cone next to a strip the two ends
+  // along the strip took the cone's own edges, leaving a patch corner of 242.6 degrees on the
+  // surface (90 in the charts: the strip's faces have no area there) and an inverted quad. The
+  // ends move onto the strip's other edges along their directions (strip_corners.h): every quad
+  // valid, the same #P.
+  GenerateOptions o;
+  o.family = Family::sphere;
+  o.params.n = 2;
+  o.zero_strips = 3;
+  o.seed = 2;
+  TriMesh tm = generate(o).mesh;
+  tm.source = "test";
+  SeamlessMesh m = make_seamless_mesh(std::move(tm));
+  TMesh t = quantize_by_length(trace(m, 5));
+  embed::EmbedOptions opt;
+  opt.split_corners = true;
+  embed::QuadOptions qo;
+  try {
+    const embed::EmbedRun r = embed::run_embed(t, m, opt, &qo);
+    EXPECT_EQ(r.embedded.layout.patches.size(), 204u);
+    EXPECT_GT(r.stats.split_ends, 0);
+    EXPECT_GT(r.quad_stats.msj_min, 0);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  // nothing is moved where no corner is that wide
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (m.vertex_kind[v] != VertexKind::cone || !embed::has_zero_uv_edge(m, v)) continue;
+    EXPECT_TRUE(embed::split_strip_cone_corners(m, v, {}, 170, "test").empty());
+  }
 }
 
 TEST(EmbedLayout, ConesNextToStripsOfWidthZeroEmbedWithoutSharingEdges) {

@@ -17,6 +17,7 @@
 #include "tools/embed/patch_frames.h"
 #include "tools/embed/separatrix_displacement.h"
 #include "tools/embed/separatrix_meetings.h"
+#include "tools/embed/strip_corners.h"
 #include "tools/embed/vertex_wedges.h"
 #include "tools/embed/zero_uv_edges.h"
 
@@ -392,6 +393,59 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     std::array<double, 2> turn{};
   };
   std::vector<Unsplit> unsplit(S);
+  std::vector<char> strip_moved(S, 0);  // per separatrix: an end moved at a cone on a strip of width 0
+  // The ends at cone v on a strip of width 0 (straight routes, moved nowhere yet), each as a line
+  // from the cone: a separatrix that ends there traced back from it; moved ends get the lines
+  // retraced along other edges of their runs (strip_corners.h).
+  auto split_strip_cone = [&](int v) {
+    std::vector<StripConeEnd> ends;
+    std::vector<std::pair<int, bool>> which;  // (separatrix, at its start)
+    for (int s = 0; s < S; ++s) {
+      const SeparatrixKind kind = bc.separatrices[s].kind;
+      const TracedLine& Lt = lines[s];
+      if (kind == SeparatrixKind::boundary || Lt.segments.empty() || !routes[s].way.empty() || split_moves[s] > 0) continue;
+      const Route& R = routes[s];
+      const bool at_start = Lt.points.front().vertex == v;
+      const bool at_end = kind == SeparatrixKind::interior && Lt.points.back().vertex == v;
+      if (at_start == at_end) continue;  // not at v, or a loop at v
+      StripConeEnd e;
+      if (at_start) {
+        e.start.vertex = R.start_vertex;
+        e.start.halfedge = 3 * R.start_face + cluster_corner(M, R.start_face, R.start_vertex);
+        e.start.direction = rotate(R.pb - R.pa, R.r);
+        const double ang = R.start_angle + signed_angle(direction_vector(R.start_dir), e.start.direction);
+        e.start.rotate = ang < 0 ? -1 : 1;
+        e.start.target = R.target;
+        e.line = Lt;
+      } else if (!strip_end_back(M, v, Lt, R.start_vertex, &e)) {
+        continue;
+      }
+      ends.push_back(std::move(e));
+      which.push_back({s, at_start});
+    }
+    const std::vector<StripEndMove> moves =
+        split_strip_cone_corners(M, v, ends, kSplitCornersFrom, "a separatrix at cone vertex " + std::to_string(v));
+    if (moves.empty()) return;
+    // kept only when no moved line runs along a mesh edge that another line runs along
+    std::vector<std::pair<int, TracedLine>> before;
+    for (const StripEndMove& m : moves) {
+      const auto [s, at_start] = which[m.end];
+      before.push_back({s, lines[s]});
+      lines[s] = at_start ? m.line : reversed(M, m.line);
+    }
+    bool shared = false;
+    for (const auto& [s, unused] : before) shared = shared || shares_an_edge(M, lines, s);
+    if (shared) {
+      for (auto& [s, line] : before) lines[s] = std::move(line);
+      return;
+    }
+    for (auto& [s, line] : before) {
+      if (split_moves[s] == 0) unsplit[s] = {std::move(line), routes[s].way, iso_turn[s]};
+      strip_moved[s] = 1;
+      ++split_moves[s];
+      ++split_ends;
+    }
+  };
   if (opt.split_corners) {
     auto is_cone = [&](int v) { return M.vertex_kind[v] == VertexKind::cone && !M.conn.vertex_on_boundary[v]; };
     std::map<int, char> cones;
@@ -403,8 +457,12 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
     }
     for (const auto& [v, unused] : cones) {
       // a cone on a strip of width 0 shares its iso-directions with the vertices at its UV point,
-      // whose separatrices leave it along UV edges of length 0: not split (no chart angle there)
-      if (has_zero_uv_edge(M, v)) continue;
+      // whose separatrices leave it along UV edges of length 0: no waypoints, but the ends may take
+      // other edges along their directions there (strip_corners.h)
+      if (has_zero_uv_edge(M, v)) {
+        split_strip_cone(v);
+        continue;
+      }
       std::vector<SeparatrixEnd> ends;
       for (int s = 0; s < S; ++s) {
         const SeparatrixKind kind = bc.separatrices[s].kind;
@@ -522,7 +580,24 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   };
   for (bool again = true; again;) {
     again = false;
-    meetings = find_meetings(M, lines, sep_name);
+    try {
+      meetings = find_meetings(M, lines, sep_name);
+    } catch (const AlgorithmError&) {
+      // two lines overlap: with ends moved at cones on strips of width 0 (checked against the
+      // lines of then, not against the routes some got back since), all of those routes back
+      if (std::find(strip_moved.begin(), strip_moved.end(), 1) == strip_moved.end()) throw;
+      for (int u = 0; u < S; ++u) {
+        if (!strip_moved[u]) continue;
+        lines[u] = unsplit[u].line;
+        routes[u].way = unsplit[u].way;
+        iso_turn[u] = unsplit[u].turn;
+        split_ends -= split_moves[u];
+        split_moves[u] = 0;
+        strip_moved[u] = 0;
+      }
+      again = true;
+      continue;
+    }
     along.assign(S, {});
     for (int m = 0; m < static_cast<int>(meetings.size()); ++m)
       for (int k = 0; k < 2; ++k) along[meetings[m].s[k]].push_back({meetings[m].pos[k], {m, k}});
@@ -559,6 +634,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
           iso_turn[u] = unsplit[u].turn;
           split_ends -= split_moves[u];
           split_moves[u] = 0;
+          strip_moved[u] = 0;
         }
         again = true;
         continue;

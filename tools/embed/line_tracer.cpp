@@ -39,7 +39,60 @@ SurfacePoint face_point(const SeamlessMesh& M, int f, Vec2 uv) {
   return p;
 }
 
+// Each vertex point at the face of the segment arriving at it (the first: of the one leaving it),
+// as trace_line places them: tmq-metrics develops the polylines from face to face.
+void place_vertex_points(const SeamlessMesh& M, TracedLine& L) {
+  for (size_t i = 0; i < L.points.size() && !L.segments.empty(); ++i) {
+    CurvePoint& p = L.points[i];
+    if (p.kind != CurvePoint::Kind::vertex) continue;
+    const int f = L.segments[i == 0 ? 0 : i - 1].face;
+    const int k = corner_of(M.mesh, f, p.vertex);
+    if (k >= 0) p.at = corner_point(M, f, k);
+  }
+}
+
+TracedLine reversed(const SeamlessMesh& M, const TracedLine& L) {
+  TracedLine out;
+  out.hit_boundary = L.hit_boundary;
+  out.points.assign(L.points.rbegin(), L.points.rend());
+  for (CurvePoint& p : out.points)
+    if (p.kind == CurvePoint::Kind::edge) {
+      const int g = M.conn.twin[p.halfedge];
+      if (g >= 0) {  // the face it now leaves, which the segment arriving at it runs through
+        p.halfedge = g;
+        p.lambda = 1 - p.lambda;
+        const int f = g / 3, k = g % 3;
+        p.at.face = f;
+        p.at.bary = {0, 0, 0};
+        p.at.bary[k] = 1 - p.lambda;
+        p.at.bary[(k + 1) % 3] = p.lambda;
+      }
+    }
+  out.segments.assign(L.segments.rbegin(), L.segments.rend());
+  for (CurveSegment& g : out.segments) {
+    std::swap(g.p0, g.p1);
+    if (g.along_edge) std::swap(g.from_corner, g.to_corner);
+  }
+  place_vertex_points(M, out);
+  return out;
+}
+
+namespace {
+TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const std::string& name);
+}  // namespace
+
 TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::string& name) {
+  TracedLine out = trace_line_from(M, start, name);
+  // the start point at a face of the first segment (it was placed before that was known)
+  if (!out.segments.empty() && out.points.front().kind == CurvePoint::Kind::vertex) {
+    const int f = out.segments.front().face, k = corner_of(M.mesh, f, out.points.front().vertex);
+    if (k >= 0) out.points.front().at = corner_point(M, f, k);
+  }
+  return out;
+}
+
+namespace {
+TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const std::string& name) {
   const auto& twin = M.conn.twin;
   auto fail = [&](const std::string& m) -> void { throw AlgorithmError(name + ": " + m); };
   TracedLine out;
@@ -155,7 +208,11 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
         if (run.size() < 2) return;
         long best_cost = -1;
         size_t best = 0;
-        for (size_t i = 0; i < run.size(); ++i) {
+        bool forced = false;
+        if (first_vertex && start.first_face >= 0)
+          for (size_t i = 0; i < run.size(); ++i)
+            if (run[i].face == start.first_face && run[i].corner == start.first_corner) forced = true, best_cost = 0, best = i;
+        for (size_t i = 0; !forced && i < run.size(); ++i) {
           const EdgeAlong& x = run[i];
           const int w = M.mesh.faces[x.face][x.corner], y = M.mesh.faces[x.face][(x.corner + 1) % 3];
           const int before = zero_uv_distance(M, origin, w);
@@ -289,5 +346,7 @@ TracedLine trace_line(const SeamlessMesh& M, const LineStart& start, const std::
   fail("does not end (more than " + std::to_string(limit) + " steps)");
   return out;
 }
+
+}  // namespace
 
 }  // namespace tmq::embed

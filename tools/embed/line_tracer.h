@@ -45,12 +45,20 @@ struct LineStart {
   int rotate = 0;       // +1 / -1: look for the direction counter-clockwise / clockwise from face f
                         // (at a cone the way round matters); 0: either
   int target = -1;      // target vertex at start + direction, or -1: trace until the boundary
+  // When the line leaves its start along a mesh edge: along the first edge of this corner of
+  // this face, if that is one of the edges along the direction round the start's UV point
+  // (zero_uv_edges.h, edges_along); -1: the one with the fewest edges of UV length 0 walked.
+  int first_face = -1, first_corner = -1;
 };
 
 // Throws AlgorithmError (`name` names the curve) when the line runs into a
 // cone or corner other than its target, does not end exactly at its target,
 // leaves through the boundary when it has a target, or does not end.
 TracedLine trace_line(const SeamlessMesh& mesh, const LineStart& start, const std::string& name);
+
+// The same curve the other way round (points and segments reversed, each edge point
+// named by the halfedge of the face it now leaves).
+TracedLine reversed(const SeamlessMesh& mesh, const TracedLine& line);
 
 // Surface point of corner k of face f / of a chart point inside face f.
 SurfacePoint corner_point(const SeamlessMesh& mesh, int face, int k);
