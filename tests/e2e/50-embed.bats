@@ -351,6 +351,7 @@ stat_of() {
     fail "round_0 names its deviation rows: $stderr"
   last=$(grep '^tmq-quantize: stats: round_' <<<"$stderr" | tail -1)
   [[ "$last" == *", rows 0" ]] || fail "the last round adds no row: $last"
+}
 
 @test "embed: cones next to strips of width 0 (tmq-gen --zero-strips): the README pipe passes every check, #P of the ILP's first solve" {
   require_tool tmq-quantize
