@@ -187,20 +187,22 @@ stat_of() {
   [[ "$(stat_of patches)" == 6 ]] || fail "solve --mesh at 45: $(stat_of patches) patches, not the cube's 6"
 }
 
-@test "embed: quantize solve --mesh adds rows for the embedding only where tmq-embed refuses the solution (tmq-gen sphere, random widths, alpha 45)" {
+@test "embed: the ILP's optimum is embedded as it is where the quad mesh mends its inverted quads, so solve --mesh adds no rows (tmq-gen sphere, random widths, alpha 45)" {
   require_tool tmq-quantize
+  require_tool tmq-metrics
   tmq-gen sphere --widths random -o "$tmpdir/s.obj"
   tmq-trace --alpha 45 "$tmpdir/s.obj" -o "$tmpdir/s.tmesh"
-  # the ILP alone: a cone's patch corner opened past 180 degrees on the surface by the deviation
+  # the ILP alone: cones' patch corners opened past 180 degrees on the surface by the deviation
+  # are split on the input subdivided; 21 quads inverted as sampled are mended on the surface
   tmq-quantize solve "$tmpdir/s.tmesh" --max-rounds 0 -o "$tmpdir/p.q.tmesh"
-  run_tool 7 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/p"
-  [[ "$stderr" == *"no convex quad fits there"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/p" --stats
+  (($(stat_of mended_vertices) >= 1)) || fail "nothing mended: $stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/p.layout" "$tmpdir/p-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  # solve --mesh runs what tmq-embed runs: no row for the embedding, the same solution
   run_tool 0 tmq-quantize solve "$tmpdir/s.tmesh" --mesh "$tmpdir/s.obj" --stats -o "$tmpdir/m.q.tmesh"
-  local rows
-  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-  ((rows > 0)) || fail "no row for the embedding: $stderr"
-  [[ "$stderr" =~ "stats: embedding_check "(straight|tmq-embed) ]] || fail "$stderr"
-  run_tool 0 tmq-embed "$tmpdir/m.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/m"
+  [[ "$stderr" == *"stats: separation_rows_embedding 0"*"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
+  cmp "$tmpdir/p.q.tmesh" "$tmpdir/m.q.tmesh" || fail "solve --mesh changed the ILP's optimum"
 }
 
 @test "embed: shared horse integer-grid map at alpha 5 and 15 without --mesh: cones distorted on coarse triangles get split corners on the input subdivided; every layout check passes" {

@@ -12,7 +12,9 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/patch_param.h"
+#include "tools/embed/quad_mend.h"
 #include "tools/embed/quad_pipeline.h"
+#include "tools/metrics/quad_quality.h"
 #include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/test_util.h"
 
@@ -163,6 +165,87 @@ TEST(EmbedPatchParam, AReflexCornerIsRefusedNamingItsAngle) {
   EXPECT_NE(w.find("node 0 (corner, valence 1) spans 270 degrees on the surface (90 in the parametrization)"),
             std::string::npos) << w;
   EXPECT_NE(w.find("the parametrization's distortion"), std::string::npos) << w;
+}
+
+// The unit square folded by phi along the line x - y = c (mesh edges for n = 10, c = 0.3: the
+// squares there are split along (0,0)-(1,1)): the part x - y > c turned about the line.
+Vec3 folded_square(double u, double v, double c, double phi) {
+  const Vec3 p{u, v, 0}, o{c, 0, 0}, d{M_SQRT1_2, M_SQRT1_2, 0};
+  if (u - v <= c) return p;
+  const Vec3 r = p - o;
+  const Vec3 rot = std::cos(phi) * r + std::sin(phi) * cross(d, r) + (dot(d, r) * (1 - std::cos(phi))) * d;
+  return o + rot;
+}
+
+// distance of x from the folded square (its two flat halves)
+double off_folded_square(Vec3 x, double c, double phi) {
+  const Vec3 o{c, 0, 0}, d{M_SQRT1_2, M_SQRT1_2, 0};
+  // flat half: z = 0, x - y <= c; the other: the image of the half x - y >= c
+  const double flat = std::fabs(x.z) + std::max(0.0, (x.x - x.y) - c);
+  const Vec3 r = x - o;  // turn back by -phi
+  const Vec3 back = std::cos(-phi) * r + std::sin(-phi) * cross(d, r) + (dot(d, r) * (1 - std::cos(-phi))) * d;
+  const Vec3 y = o + back;
+  const double other = std::fabs(y.z) + std::max(0.0, c - (y.x - y.y));
+  return std::min(flat, other);
+}
+
+TEST(EmbedQuadMend, AQuadWhoseCornerASharpCreaseCutsOffIsMendedOnTheSurface) {
+  // folded by 160 degrees (a 20 degree wedge) along x - y = 0.3, oblique to the quad grid: at two
+  // quads per unit the crease cuts the corner (1, 0) off quad (1, 0), which is inverted as
+  // sampled (a crease cutting a corner off is inverted at every resolution, see quad_mend.h)
+  const double c = 0.3, phi = 160 * M_PI / 180;
+  SeamlessMesh m = rectangle(1, 1, 10, [&](double u, double v) { return folded_square(u, v, c, phi); });
+  embed::EmbedResult r = one_patch_layout(m);
+  ASSERT_EQ(r.layout.patches[0].width * r.layout.patches[0].height, 1);
+  embed::SplitMesh split = embed::split_mesh(m, r.layout, r.arc_curves);
+  embed::SplitCharts charts = embed::split_charts(m, split);
+  std::vector<embed::PatchParam> params{embed::parametrize_patch(split, charts, r.layout, 0)};
+  embed::QuadMesh q = embed::sample_quads(m, r.layout, split, charts, params, 2);
+  ASSERT_EQ(q.quads.size(), 4u);
+  int inverted = 0;
+  for (double s : q.min_scaled_jacobian) inverted += s > 0 ? 0 : 1;
+  EXPECT_GE(inverted, 1);
+  const std::vector<Vec3> before = q.positions;
+  const embed::MendStats ms = embed::mend_quads(q, m, r.layout, split, charts, params);
+  EXPECT_EQ(ms.inverted_before, inverted);
+  EXPECT_GE(ms.moved_vertices, 1);
+  for (size_t i = 0; i < q.quads.size(); ++i) {
+    EXPECT_GT(q.min_scaled_jacobian[i], 0) << "quad " << i;
+    // and as tmq-metrics measures it, from the positions alone
+    std::array<Vec3, 4> x;
+    for (int k = 0; k < 4; ++k) x[k] = q.positions[q.quads[i][k]];
+    EXPECT_GT(quad_min_scaled_jacobian(x), 0) << "quad " << i;
+  }
+  // nodes stay; every vertex is on the surface; the connectivity is the sampled one
+  for (size_t n = 0; n < r.layout.nodes.size(); ++n) EXPECT_EQ(norm(q.positions[n] - before[n]), 0) << "node " << n;
+  for (const Vec3& x : q.positions) EXPECT_LT(off_folded_square(x, c, phi), 1e-9);
+  // the whole step (sample, mend, check) at the asked resolution, deterministic
+  embed::QuadOptions qo;
+  qo.target_quads = 4;
+  embed::QuadStats st;
+  embed::QuadOutputs a = embed::make_quad_mesh(m, r, qo, &st);
+  EXPECT_EQ(st.k, 2);
+  EXPECT_EQ(st.inverted_sampled, inverted);
+  EXPECT_GE(st.mended_vertices, 1);
+  EXPECT_GT(st.msj_min, 0);
+  embed::QuadOutputs b = embed::make_quad_mesh(m, r, qo, nullptr);
+  ASSERT_EQ(a.quads.positions.size(), b.quads.positions.size());
+  for (size_t i = 0; i < a.quads.positions.size(); ++i) EXPECT_EQ(norm(a.quads.positions[i] - b.quads.positions[i]), 0);
+}
+
+TEST(EmbedQuadMend, NodesNeverMoveSoAOneQuadPatchOverTheCreaseRaisesTheResolution) {
+  // the same fold at one quad per unit: its one quad has only nodes for corners
+  const double c = 0.3, phi = 160 * M_PI / 180;
+  SeamlessMesh m = rectangle(1, 1, 10, [&](double u, double v) { return folded_square(u, v, c, phi); });
+  embed::EmbedResult r = one_patch_layout(m);
+  embed::QuadOptions qo;
+  qo.target_quads = 1;
+  embed::QuadStats st;
+  embed::make_quad_mesh(m, r, qo, &st);
+  EXPECT_EQ(st.k_asked, 1);
+  EXPECT_EQ(st.k, 2);
+  EXPECT_NE(st.raised_because.find("the surface under it folds"), std::string::npos) << st.raised_because;
+  EXPECT_GT(st.msj_min, 0);
 }
 
 }  // namespace

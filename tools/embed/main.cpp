@@ -48,9 +48,9 @@ int main(int argc, char** argv) {
   app.add_option("--prefix", prefix,
                  "write PREFIX.layout, PREFIX-curves.obj, PREFIX-quads.obj and PREFIX-split.ply "
                  "(each unless given explicitly)");
-  auto* oq = app.add_option("--quads", quads, "quad mesh density: about N quads (default: half the input's triangles; finer, with a warning, where a quad would be inverted)")
+  auto* oq = app.add_option("--quads", quads, "quad mesh density: about N quads (default: half the input's triangles; a quad inverted as sampled is mended by moving its corners on the surface, and finer, with a warning, where that fails)")
                  ->check(CLI::PositiveNumber);
-  app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length (finer, with a warning, where a quad would be inverted)")
+  app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length (inverted quads mended, else finer, as for --quads)")
       ->check(CLI::PositiveNumber)
       ->excludes(oq);
   app.add_option("--alpha", alpha, "bound for d_max in degrees, in [1, 45] (default: the T-mesh's alpha)")
@@ -137,6 +137,8 @@ int main(int argc, char** argv) {
                   << "tmq-embed: stats: msj_avg " << D(qs.msj_avg) << "\n"
                   << "tmq-embed: stats: msj_min " << D(qs.msj_min) << "\n"
                   << "tmq-embed: stats: flipped_map_triangles " << qs.flipped_triangles << "\n"
+                  << "tmq-embed: stats: inverted_sampled " << qs.inverted_sampled << "\n"
+                  << "tmq-embed: stats: mended_vertices " << qs.mended_vertices << "\n"
                   << "tmq-embed: stats: split_ms " << D(qs.split_ms) << "\n"
                   << "tmq-embed: stats: param_ms " << D(qs.param_ms) << "\n"
                   << "tmq-embed: stats: sample_ms " << D(qs.sample_ms) << "\n";

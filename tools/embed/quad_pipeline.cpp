@@ -8,6 +8,7 @@
 #include "formats/text_io.h"
 #include "formats/timing.h"
 #include "tools/embed/patch_param.h"
+#include "tools/embed/quad_mend.h"
 
 namespace tmq::embed {
 QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const QuadOptions& opt, QuadStats* stats) {
@@ -95,9 +96,12 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   // distorted patch can be non-convex where finer ones are not)
   const int k_last = k0 + std::max(k0, kMaxExtraResolution);
   int k = k0;
+  int mended = 0, inverted_sampled = 0;
   std::string first_problem;
   for (;; ++k) {
     out.quads = sample_quads(M, L, out.split, charts, params, k);
+    const MendStats ms = mend_quads(out.quads, M, L, out.split, charts, params);
+    mended = ms.moved_vertices, inverted_sampled = ms.inverted_before;
     const std::string problem = first_inverted(out.quads, k);
     if (problem.empty()) break;
     if (first_problem.empty()) first_problem = problem;
@@ -122,6 +126,8 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
     stats->msj_avg = q.quads.empty() ? 0 : sum / static_cast<double>(q.quads.size());
     stats->msj_min = mn;
     stats->flipped_triangles = flipped;
+    stats->mended_vertices = mended;
+    stats->inverted_sampled = inverted_sampled;
     stats->split_ms = split_ms;
     stats->param_ms = param_ms;
     stats->sample_ms = ms_since(t0);

@@ -1,6 +1,7 @@
 // From the embedded layout to the layout-aligned quad mesh: split the mesh
 // along the arcs (mesh_split), map every patch onto its W x H rectangle
-// (patch_param), sample k x k quads per unit (quad_sampling), and check that no
+// (patch_param), sample k x k quads per unit (quad_sampling), mend inverted ones
+// by moving their corners on the surface (quad_mend), and check that no
 // quad is inverted (scaled Jacobian > 0 at every corner, in 3D).
 #pragma once
 #include <string>
@@ -28,6 +29,8 @@ struct QuadStats {
   long quads = 0, vertices = 0, split_faces = 0;
   double msj_avg = 0, msj_min = 0;
   int flipped_triangles = 0;   // triangles of the patch maps with area <= 0 (expected 0)
+  int inverted_sampled = 0;    // at k: quads inverted as sampled, before mend_quads (quad_mend.h)
+  int mended_vertices = 0;     // at k: vertices mend_quads moved to mend them
   double split_ms = 0, param_ms = 0, sample_ms = 0;
 };
 
@@ -36,7 +39,8 @@ struct QuadOutputs {
   QuadMesh quads;
 };
 
-// The resolution k (samples per unit) comes from the options; when a quad is
+// The resolution k (samples per unit) comes from the options; quads inverted as
+// sampled are mended on the surface first (quad_mend.h); when a quad is still
 // inverted at it, the next finer resolutions are tried, up to
 // k + max(k, kMaxExtraResolution) (a coarse quad spanning a strongly curved or
 // distorted part of a patch can be non-convex where finer ones are not).

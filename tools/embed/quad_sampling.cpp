@@ -51,13 +51,43 @@ int resolution_for_edge_length(const Layout& L, double h) {
   return static_cast<int>(std::clamp(std::round(len / static_cast<double>(units) / h), 1.0, 1e6));
 }
 
+double quad_scaled_jacobian(const std::array<Vec3, 4>& x, const std::array<Vec3, 4>& normals, int* worst) {
+  // the quad's normal (of its diagonals), oriented as the surface under its corners
+  Vec3 n = cross(x[2] - x[0], x[3] - x[1]);
+  const Vec3 below = normals[0] + normals[1] + normals[2] + normals[3];
+  const double ln = norm(n);
+  if (worst) *worst = 0;
+  if (!(ln > 0)) return 0;
+  n = (dot(n, below) < 0 ? -1 / ln : 1 / ln) * n;
+  double msj = 2;
+  for (int c = 0; c < 4; ++c) {
+    const Vec3 e1 = x[(c + 1) % 4] - x[c], e2 = x[(c + 3) % 4] - x[c];
+    const double d = norm(e1) * norm(e2);
+    const double sj = d > 0 ? dot(cross(e1, e2), n) / d : 0;
+    if (sj < msj) {
+      msj = sj;
+      if (worst) *worst = c;
+    }
+  }
+  return msj;
+}
+
+double normals_spread(const std::array<Vec3, 4>& nm) {
+  double bend = 0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) bend = std::max(bend, std::atan2(norm(cross(nm[a], nm[b])), dot(nm[a], nm[b])));
+  return bend * 180 / M_PI;
+}
+
 QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S, const SplitCharts& C,
                       const std::vector<PatchParam>& params, int k) {
   QuadMesh q;
+  q.k = k;
   // shared samples: nodes, then arc-interior samples
   const int NN = static_cast<int>(L.nodes.size());
   for (int n = 0; n < NN; ++n) q.positions.push_back(S.mesh.positions[S.node_vertex[n]]);
-  std::vector<long> arc_first(L.arcs.size());
+  std::vector<long>& arc_first = q.arc_first;
+  arc_first.resize(L.arcs.size());
   for (size_t a = 0; a < L.arcs.size(); ++a) {
     const auto& vs = S.arc_vertices[a];
     std::vector<Vec3> pts;
@@ -92,6 +122,8 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
           if (mn > best[s]) best[s] = mn, tri[s] = static_cast<int>(t), bary[s] = {l0, l1, l2};
         }
     }
+    q.patch_first_vertex.push_back(static_cast<long>(q.positions.size()));
+    q.patch_first_quad.push_back(static_cast<long>(q.quads.size()));
     // sample ids
     auto boundary_id = [&](int side, long o) -> long {  // o in [0, side length * k]
       long off = 0;
@@ -132,34 +164,20 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
       for (long j = 0; j < HK; ++j) {
         const long s[4] = {i * (HK + 1) + j, (i + 1) * (HK + 1) + j, (i + 1) * (HK + 1) + j + 1, i * (HK + 1) + j + 1};
         std::array<int, 4> quad;
-        for (int c = 0; c < 4; ++c) quad[c] = static_cast<int>(id[s[c]]);
-        // the quad's normal (of its diagonals), oriented as the surface under its corners
-        Vec3 n = cross(q.positions[quad[2]] - q.positions[quad[0]], q.positions[quad[3]] - q.positions[quad[1]]);
-        const Vec3 below = normal[s[0]] + normal[s[1]] + normal[s[2]] + normal[s[3]];
-        const double ln = norm(n);
-        double msj = ln > 0 ? 2 : 0;
-        int worst = 0;
-        if (ln > 0) {
-          n = (dot(n, below) < 0 ? -1 / ln : 1 / ln) * n;
-          for (int c = 0; c < 4; ++c) {
-            const Vec3 x = q.positions[quad[c]];
-            const Vec3 e1 = q.positions[quad[(c + 1) % 4]] - x, e2 = q.positions[quad[(c + 3) % 4]] - x;
-            const double d = norm(e1) * norm(e2);
-            const double sj = d > 0 ? dot(cross(e1, e2), n) / d : 0;
-            if (sj < msj) msj = sj, worst = c;
-          }
+        std::array<Vec3, 4> x, nm;
+        for (int c = 0; c < 4; ++c) {
+          quad[c] = static_cast<int>(id[s[c]]);
+          x[c] = q.positions[quad[c]];
+          nm[c] = normal[s[c]];
         }
+        int worst = 0;
+        const double msj = quad_scaled_jacobian(x, nm, &worst);
         q.quads.push_back(quad);
         q.quad_patch.push_back(static_cast<int>(p));
         q.min_scaled_jacobian.push_back(msj);
         q.quad_cell.push_back({i, j});
         q.worst_corner.push_back(worst);
-        double bend = 0;  // only for the message about an inverted quad
-        if (!(msj > 0))
-          for (int a = 0; a < 4; ++a)
-            for (int b = a + 1; b < 4; ++b)
-              bend = std::max(bend, std::atan2(norm(cross(normal[s[a]], normal[s[b]])), dot(normal[s[a]], normal[s[b]])));
-        q.bend.push_back(bend * 180 / M_PI);
+        q.bend.push_back(msj > 0 ? 0 : normals_spread(nm));  // only for the message about an inverted quad
       }
   }
   return q;

@@ -30,7 +30,21 @@ struct QuadMesh {
   std::vector<std::array<long, 2>> quad_cell;  // per quad: (i, j) in its patch's (W k) x (H k) grid
   std::vector<int> worst_corner;            // per quad: the corner (0..3) of that minimum
   std::vector<double> bend;                 // per inverted quad (else 0): largest angle (degrees) between the normals of the input faces its corners lie in
+  // Where the samples lie (for mend_quads, quad_mend.h): nodes are vertices 0 .. #nodes-1, then the
+  // samples inside each arc a from arc_first[a] on (j = 1 .. length*k - 1, at the fraction
+  // j / (length*k) of its parametric length), then per patch p from patch_first_vertex[p] on its
+  // inner grid points (i, j), 0 < i < W k, 0 < j < H k, j fastest; the quads of patch p from
+  // patch_first_quad[p] on, cell (i, j) at patch_first_quad[p] + i H k + j.
+  std::vector<long> arc_first, patch_first_vertex, patch_first_quad;
+  int k = 0;
 };
+
+// The check of one quad (see above): the minimum scaled Jacobian over its
+// corners, oriented by the sum of its corners' input-face normals; *worst its
+// corner (0..3). 0 for a quad with zero-length diagonals' cross product.
+double quad_scaled_jacobian(const std::array<Vec3, 4>& corners, const std::array<Vec3, 4>& normals, int* worst = nullptr);
+// The largest angle (degrees) between two of the four normals.
+double normals_spread(const std::array<Vec3, 4>& normals);
 
 // k: samples per unit of the quantization (>= 1).
 int resolution_for_quads(const Layout& layout, long target_quads);
