@@ -338,3 +338,21 @@ stat_of() {
     done
   done
 }
+
+@test "embed: a sharp crease oblique to the iso-lines under a patch (tmq-gen crease, 160 degrees): the quads it cuts a corner off are mended on the surface; every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  local a
+  # random widths: the crease (a line of triangle diagonals) is oblique to the quad grid and
+  # cuts corners off quads at every resolution (tmq-embed before quad_mend: exit 7 here)
+  tmq-gen crease --widths random -o "$tmpdir/c.obj"
+  for a in 5 25 45; do
+    tmq-trace --alpha $a "$tmpdir/c.obj" | tmq-quantize solve - --mesh "$tmpdir/c.obj" -o "$tmpdir/c$a.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/c$a.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c$a" --stats
+    (($(stat_of inverted_sampled) >= 1)) || fail "alpha $a: no quad inverted as sampled: $stderr"
+    (($(stat_of mended_vertices) >= 1)) || fail "alpha $a: nothing mended: $stderr"
+    [[ "$(stat_of quad_resolution)" == "$(stat_of quad_resolution_asked)" ]] || fail "alpha $a: resolution raised: $stderr"
+    run_tool 0 tmq-metrics layout "$tmpdir/c$a.layout" "$tmpdir/c$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+  done
+}

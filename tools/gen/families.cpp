@@ -88,6 +88,27 @@ QuadMesh l_disk() {
   return m;
 }
 
+QuadMesh square_grid(int n) {
+  QuadMesh m;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) m.positions.push_back({static_cast<double>(i), static_cast<double>(j), 0});
+  auto id = [&](int i, int j) { return i * (n + 1) + j; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) m.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  return m;
+}
+
+// Turns the part x - y > c of the plane z = 0 about the line x - y = c by deg degrees.
+void fold_along_diagonal(QuadMesh& m, double c, double deg) {
+  const double phi = deg * std::acos(-1.0) / 180, h = std::sqrt(0.5);
+  const Vec3 o{c, 0, 0}, d{h, h, 0};
+  for (Vec3& p : m.positions) {
+    if (!(p.x - p.y > c)) continue;
+    const Vec3 r = p - o;
+    p = o + std::cos(phi) * r + std::sin(phi) * cross(d, r) + (dot(d, r) * (1 - std::cos(phi))) * d;
+  }
+}
+
 QuadMesh torus_grid(int n, int m) {
   QuadMesh t;
   const double R = 2.0, r = 1.0;
@@ -202,7 +223,8 @@ const std::vector<Family>& all_families() {
   static const std::vector<Family> f = {Family::cube,  Family::torus, Family::icosa,
                                         Family::genus2, Family::box,  Family::disk,
                                         Family::feature, Family::sphere, Family::pillow,
-                                        Family::fold, Family::slit, Family::cones, Family::belt};
+                                        Family::fold, Family::slit, Family::cones, Family::belt,
+                                        Family::crease};
   return f;
 }
 
@@ -221,6 +243,7 @@ const char* family_name(Family f) {
     case Family::slit: return "slit";
     case Family::cones: return "cones";
     case Family::belt: return "belt";
+    case Family::crease: return "crease";
   }
   return "?";
 }
@@ -260,6 +283,7 @@ FamilyParams size_params(Family family, Size size) {
     case Family::sphere:                                  // 120 f^2 sub^2
       return {pick(2, 5, 10), pick(1, 2, 4)};             // 480, 12000, 192000
     case Family::cones: return {pick(3, 14, 62), 1};      // 98 n max(1,n/2): 294, 9604, 188356
+    case Family::crease: return {pick(12, 71, 316), 1};   // 2 n^2: 288, 10082, 199712
   }
   return {};
 }
@@ -281,6 +305,7 @@ long long predicted_triangles(Family family, const FamilyParams& p) {
     case Family::slit: return 8 * n * n * s2;
     case Family::cones:
       return 2LL * kConeScatterBlock * kConeScatterBlock * n * cone_scatter_tube(p.n) * s2;
+    case Family::crease: return 2 * n * n * s2;
   }
   return 0;
 }
@@ -323,6 +348,10 @@ QuadMesh build_family(Family family, const FamilyParams& p) {
     case Family::icosa: return split_sphere(1, p.n * p.sub);
     case Family::sphere: return split_sphere(p.n, p.sub);
     case Family::cones: m = cone_scatter_torus(p.n); break;
+    case Family::crease:  // folded after the split, so that the crease stays a line of edges
+      m = subdivide_quads(square_grid(p.n), p.sub);
+      fold_along_diagonal(m, static_cast<double>(p.n / 3), kCreaseDegrees);
+      return m;
   }
   return subdivide_quads(m, p.sub);
 }
@@ -340,6 +369,7 @@ ExpectedCones expected_cones(Family family, const FamilyParams& p) {
     case Family::pillow: return {{{2, 6}, {6, 2}}, {}};
     case Family::fold: return {{{1, 2}, {2, 1}}, {}};
     case Family::slit: return {{}, {{1, 6}, {4, 1}}};
+    case Family::crease: return {{}, {{1, 4}}};
     case Family::sphere: {
       const int f2 = p.n * p.n;
       if (p.n == 1) return {{{3, 20}, {5, 12}}, {}};
@@ -360,7 +390,8 @@ int family_euler_characteristic(Family family) {
     case Family::genus2: return -2;
     case Family::box:
     case Family::disk:
-    case Family::slit: return 1;
+    case Family::slit:
+    case Family::crease: return 1;
     default: return 2;
   }
 }

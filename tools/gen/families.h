@@ -14,6 +14,7 @@
 //   fold     2n cells per block side (no --sub) interior 1:2, 2:1 (triangles, tools/gen/fold.h)
 //   slit     2n x 2n cells, slit n deep          boundary 1:6, 4:1
 //   cones    7x7-quad blocks around a torus     interior 3:2b, 5:2b (b = n max(1,n/2) blocks)
+//   crease   n x n cells of a square, folded    boundary 1:4
 //
 // icosa is the Catmull-Clark split of an icosahedron (sphere with f = 1);
 // sphere splits a geodesic sphere (icosahedron, each triangle into f^2) the
@@ -25,6 +26,10 @@
 // vertices lie in 2 quads (valence-2 cones), the two centres in 6. slit is a
 // square with a cut from the middle of one side to the centre: the tip is a
 // boundary corner of valence 4 (angle 2 pi), the cut's mouth two of valence 1.
+// crease is a flat square folded in 3D by kCreaseDegrees along the line of
+// triangle diagonals x - y = floor(n/3) (in cells; after the --sub split, so
+// the crease is sharp): a sharp fold oblique to the parametrization's iso-lines
+// under its one layout patch (the class of inverted quads tools/embed/quad_mend.h mends).
 #pragma once
 #include <map>
 #include <string>
@@ -34,7 +39,10 @@
 
 namespace tmq {
 
-enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones, belt };
+enum class Family { cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones, belt, crease };
+
+// crease's fold: the angle between the normals of its two halves (a 20 degree wedge).
+constexpr double kCreaseDegrees = 160;
 
 // All families in a stable order, and their names.
 const std::vector<Family>& all_families();

@@ -43,6 +43,9 @@ const char* kFooter =
     "           rims (triangles, not quads; no --sub/--widths/--zero-strips); 1:2 2:1\n"
     "  slit     2n x 2n cells cut from a side's middle to the centre; boundary\n"
     "           corners 1:6 and 4:1 (the tip of the cut spans 360 degrees)\n"
+    "  crease   n x n cells of a flat square folded by 160 degrees along the diagonal\n"
+    "           line of triangle edges x - y = floor(n/3) (a sharp fold oblique to the\n"
+    "           iso-lines under its one patch); boundary corners 1:4\n"
     "  cones    torus of n x max(1,n/2) blocks of 7x7 quads, one rotated edge\n"
     "           per block: 3:2b 5:2b (b blocks, 4b cones)\n"
     "--sub K additionally splits every quad K x K (same cones, K^2 more faces).\n"
@@ -77,7 +80,7 @@ int main(int argc, char** argv) {
     bool verbose = false;
     std::string from_quads;
     auto* family_opt = app.add_option("FAMILY", family,
-                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones or belt");
+                   "cube, torus, icosa, genus2, box, disk, feature, sphere, pillow, fold, slit, cones, belt or crease");
     app.add_option("--from-quads", from_quads,
                    "instead of a family: this pure quad mesh (OBJ `v`, `f a b c d`), e.g. tmq-embed's "
                    "--quads-obj output")
