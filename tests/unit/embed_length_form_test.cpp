@@ -159,11 +159,13 @@ TEST(QuantizeSeparation, RowsForSeparatricesBeyondTheBound) {
 
 // solve --mesh asks tmq-embed's own run (embed_run.h, with the quad mesh): rows
 // for the embedding only while it refuses a solution, and the last one embeds.
-TEST(QuantizeSeparation, EmbeddingRowsOnlyWhereTmqEmbedRefuses) {
-  for (const bool refused : {false, true}) {
+// (The sphere with random widths at alpha 45 was refused until tmq-embed mended
+// its quads inverted as sampled, quad_mend.h: now its ILP optimum embeds as it is.)
+TEST(QuantizeSeparation, NoEmbeddingRowWhereTmqEmbedEmbedsTheOptimum) {
+  for (const bool sphere : {false, true}) {
     GenerateOptions o;
-    o.family = refused ? Family::sphere : Family::icosa;
-    o.widths = refused ? WidthMode::random : WidthMode::unit;
+    o.family = sphere ? Family::sphere : Family::icosa;
+    o.widths = sphere ? WidthMode::random : WidthMode::unit;
     TriMesh m = generate(o).mesh;
     m.source = "test";
     const SeamlessMesh s = make_seamless_mesh(std::move(m));
@@ -183,19 +185,15 @@ TEST(QuantizeSeparation, EmbeddingRowsOnlyWhereTmqEmbedRefuses) {
     } catch (const AlgorithmError&) {
       embeds_plain = false;
     }
-    EXPECT_EQ(embeds_plain, !refused);
+    EXPECT_TRUE(embeds_plain);
     QuantizeOptions with_mesh;
     with_mesh.mesh = &s;
     const QuantizeRun run = run_quantize(checked, "test", with_mesh);
     ASSERT_TRUE(run.report.ok());
     EXPECT_NE(run.embedding_check, "refused");
     EXPECT_NE(run.embedding_check, "");
-    if (refused) {
-      EXPECT_GT(run.embedding_rows, 0);
-    } else {
-      EXPECT_EQ(run.embedding_rows, 0);
-      for (size_t a = 0; a < traced.arcs.size(); ++a) EXPECT_EQ(checked.arcs[a].q, plain.arcs[a].q) << "arc " << a;
-    }
+    EXPECT_EQ(run.embedding_rows, 0);
+    for (size_t a = 0; a < traced.arcs.size(); ++a) EXPECT_EQ(checked.arcs[a].q, plain.arcs[a].q) << "arc " << a;
     EXPECT_NO_THROW(run_embed(checked, s, eo, &quads));
   }
 }
