@@ -18,7 +18,8 @@ Options:
                   tables (before and after a change) run on the same inputs
   -j N            runs in parallel (default 2)
   --alphas LIST   comma-separated alphas (default 5,15,25,35,45)
-  --set NAME      gen (tmq-gen families only), shared (../shared seamless inputs),
+  --set NAME      gen (tmq-gen families only), shared (../shared seamless inputs; a
+                  folded one repaired by tmq-repair first),
                   plain (plain meshes through tmq-param), igm (integer-grid maps from
                   tmq-embed's own quads), all (default: all)
   --only REGEX    only inputs whose name matches REGEX
@@ -54,6 +55,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     -o) OUT=$2; shift 2 ;;
     -j) JOBS=$2; shift 2 ;;
+    -j[0-9]*) JOBS=${1#-j}; shift ;;
     --alphas) ALPHAS=$2; shift 2 ;;
     --set) SET=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
@@ -101,7 +103,13 @@ if want shared; then
     src=$SHARED/data/seamless/$f.obj
     [ -f "$src" ] || { note "skipped $f: $src not found"; continue; }
     if ! why=$("$BIN/tmq-metrics" input "$src" 2>&1 >/dev/null); then
-      note "skipped $f: tmq-metrics input refuses it: $(printf '%s' "$why" | head -1 | cut -c1-160)..."; continue
+      # A folded input goes in repaired (tmq-repair), as a user would run it.
+      if [ -s "$IN/shared-$f-repaired.obj" ] ||
+         "$BIN/tmq-repair" "$src" -o "$IN/shared-$f-repaired.obj" 2> "$IN/shared-$f-repaired.log"; then
+        continue
+      fi
+      rm -f "$IN/shared-$f-repaired.obj"
+      note "skipped $f: tmq-metrics input refuses it ($(printf '%s' "$why" | head -1 | cut -c1-120)...) and tmq-repair: $(tail -1 "$IN/shared-$f-repaired.log" | cut -c1-120)"; continue
     fi
     ln -sf "$(cd "$(dirname "$src")" && pwd)/$f.obj" "$IN/shared-$f.obj"
   done
@@ -219,6 +227,8 @@ export OUT BIN PBIN LIMIT
 ls "$IN"/*.obj 2>/dev/null | while read -r f; do
   n=$(basename "$f" .obj)
   [[ "$n" =~ $ONLY ]] || continue
+  # only the inputs of --set (named by the set they come from: gen-, shared-, plain-, igm-)
+  want "${n%%-*}" || continue
   for a in ${ALPHAS//,/ }; do echo "$f $a"; done
 done > "$OUT/jobs.txt"
 note "$(wc -l < "$OUT/jobs.txt") runs, $JOBS at a time"

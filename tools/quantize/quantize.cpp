@@ -112,6 +112,9 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       run.result = solve_lp_text(run.lp_text, run.lp_name, so);
     }
     run.total_solve_ms += run.result.solve_ms;
+    if (!run.result.solver_note.empty())
+      run.solver_notes.push_back((run.rounds > 0 ? "separation round " + std::to_string(run.rounds) + ": " : std::string()) +
+                                 run.result.solver_note);
     if (!run.result.has_values()) return false;
     std::vector<long> x = variable_values(run.model, named_values(run.result), run.lp_name, &run.unknown_columns);
     run.violated_model_rows = violated_rows(run.model, x);
@@ -182,12 +185,27 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       }
     }
     run.separation_ms += ms_since(t2);
+    {
+      SeparationRound log;
+      log.objective = run.result.objective;
+      log.solve_ms = run.result.solve_ms;
+      log.check_ms = ms_since(t2);
+      log.d_max = c.d_max;
+      log.rows = static_cast<long>(c.rows.size());
+      log.embedding = !c.rows.empty() && !c.rows[0].embedding.empty();
+      if (!c.rows.empty()) log.first_row = c.rows[0].name;
+      run.round_log.push_back(log);
+    }
     if (c.rows.empty()) break;
     if (run.rounds >= options.max_rounds)
-      throw AlgorithmError("after " + std::to_string(run.rounds) + " separation rounds (" +
-                           std::to_string(run.separation_rows) + " rows) a separatrix still needs one (" +
-                           c.rows[0].name + " would be the next row; alpha = " + format_double(run.model.alpha) +
-                           "); allow more with --max-rounds; no output written");
+      throw AlgorithmError(
+          "after " + std::to_string(run.rounds) + " separation rounds (" + std::to_string(run.separation_rows) +
+          " rows, " + std::to_string(run.embedding_rows) +
+          " of them for separatrices tmq-embed could not embed) a separatrix still needs one (" + c.rows[0].name +
+          " would be the next row" + (c.rows[0].embedding.empty() ? "" : ", again for the embedding") +
+          "; alpha = " + format_double(run.model.alpha) + "; the objective rose from " +
+          format_double(run.round_log.front().objective) + " to " + format_double(run.round_log.back().objective) +
+          "); allow more with --max-rounds; no output written");
     ++run.rounds;
     run.separation_rows += static_cast<long>(c.rows.size());
     for (IlpRow& r : c.rows) run.model.rows.push_back(std::move(r));
