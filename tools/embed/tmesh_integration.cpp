@@ -39,12 +39,6 @@ CurvePoint classify(const SeamlessMesh& M, int f, Vec2 x) {
   return p;
 }
 
-bool same_point(const CurvePoint& a, const CurvePoint& b) {
-  if (a.kind != b.kind) return false;
-  if (a.kind == CurvePoint::Kind::vertex) return a.vertex == b.vertex;
-  return false;  // distinct crossings of one line are distinct points
-}
-
 // The corner of face f at vertex v, or -1.
 int corner_at(const SeamlessMesh& M, int f, int v) {
   for (int k = 0; k < 3; ++k)
