@@ -82,7 +82,7 @@ note() { echo "embed_matrix: $*" >&2; }
 # --- Inputs -------------------------------------------------------------------
 if want gen; then
   # (torus: no cones and no boundary, refused by tmq-trace by design: a layout needs a node)
-  for fam in cube icosa genus2 box disk feature sphere pillow fold slit; do
+  for fam in cube icosa genus2 box disk feature sphere pillow fold slit crease; do
     "$BIN/tmq-gen" "$fam" -o "$IN/gen-$fam.obj"
     case "$fam" in fold) continue ;; esac
     "$BIN/tmq-gen" "$fam" --widths random --seed 3 -o "$IN/gen-$fam-rand.obj"
