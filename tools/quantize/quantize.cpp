@@ -142,6 +142,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
     SeparationCheck c = separation_rows(t, layout, run.model, qgp ? kAlphaMax : run.model.alpha, run.rounds + 1,
                                         static_cast<int>(run.separation_rows));
     run.d_max = c.d_max;
+    long pending_embedding_rows = 0;  // of c.rows, for the embedding (counted once they are added)
     if (c.rows.empty() && options.mesh) {
       // The straight embedding without the corner split first (cheap, and what the rows are
       // made from). Where it refuses the solution, what tmq-embed runs by default (corner split,
@@ -178,7 +179,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
         }
         run.embedding_check = embeds ? "tmq-embed" : "refused";
         if (!embeds) {
-          run.embedding_rows += static_cast<long>(rows.size());
+          pending_embedding_rows = static_cast<long>(rows.size());
           c.rows = std::move(rows);
           if (!problem.empty()) run.layout_problem = problem;
         }
@@ -208,6 +209,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
           "); allow more with --max-rounds; no output written");
     ++run.rounds;
     run.separation_rows += static_cast<long>(c.rows.size());
+    run.embedding_rows += pending_embedding_rows;
     for (IlpRow& r : c.rows) run.model.rows.push_back(std::move(r));
     write_text();
     if (!solve_once()) return run;
