@@ -16,6 +16,7 @@
 
 #include "formats/errors.h"
 #include "tools/param/cross_field.h"
+#include "tools/param/geodesic_ball.h"
 
 namespace tmq {
 
@@ -23,7 +24,6 @@ namespace {
 
 constexpr int kMaxSteps = 8;
 
-int start_vertex(const TriMesh& mesh, int h) { return mesh.faces[face_of(h)][h % 3]; }
 int end_vertex(const TriMesh& mesh, int h) { return mesh.faces[face_of(h)][(h % 3 + 1) % 3]; }
 
 // Coefficient of x_e (stored along edge_halfedge[e]) when a path crosses
@@ -37,42 +37,14 @@ double crossing_sign(const Connectivity& conn, int h) {
 std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Connectivity& conn,
                                                   const ConeSet& cones, double radius) {
   const int nv = mesh.num_vertices();
-  std::vector<std::vector<std::pair<int, double>>> adj(nv);
-  for (int e = 0; e < conn.num_edges(); ++e) {
-    const int h = conn.edge_halfedge[e];
-    const int a = start_vertex(mesh, h), b = end_vertex(mesh, h);
-    const double len = norm(mesh.positions[b] - mesh.positions[a]);
-    adj[a].push_back({b, len});
-    adj[b].push_back({a, len});
-  }
+  EdgeBalls balls(mesh, conn);
   std::vector<std::tuple<double, int, int>> candidates;  // (distance, positive cone, negative)
-  std::vector<double> dist(nv, -1.0);
-  std::vector<int> touched;
-  using Item = std::pair<double, int>;
   for (int c = 0; c < nv; ++c) {
     if (!cones.is_cone[c] || cones.valence[c] >= 4) continue;  // positive index: valence < 4
     const int want = 8 - cones.valence[c];                     // index -(4 - valence)
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    heap.push({0.0, c});
-    dist[c] = 0;
-    touched.push_back(c);
-    while (!heap.empty()) {
-      const auto [d, u] = heap.top();
-      heap.pop();
-      if (d > dist[u]) continue;
+    balls.visit(c, radius, [&](int u, double d) {
       if (u != c && cones.is_cone[u] && cones.valence[u] == want) candidates.emplace_back(d, c, u);
-      for (auto [w, len] : adj[u]) {
-        const double nd = d + len;
-        if (nd > radius) continue;
-        if (dist[w] < 0 || nd < dist[w]) {
-          if (dist[w] < 0) touched.push_back(w);
-          dist[w] = nd;
-          heap.push({nd, w});
-        }
-      }
-    }
-    for (int u : touched) dist[u] = -1;
-    touched.clear();
+    });
   }
   std::sort(candidates.begin(), candidates.end());
   std::vector<char> used(nv, 0);

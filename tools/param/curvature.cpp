@@ -1,5 +1,7 @@
 #include "tools/param/curvature.h"
 
+#include "tools/param/geodesic_ball.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,44 +31,15 @@ double quad(const Sym3& t, Vec3 a, Vec3 b) {
 void average_over_balls(const TriMesh& mesh, const Connectivity& conn, double radius,
                         std::vector<Sym3>& vt, std::vector<double>& varea) {
   const int nv = mesh.num_vertices();
-  // Vertex adjacency with edge lengths, in halfedge order (deterministic).
-  std::vector<std::vector<std::pair<int, double>>> adj(nv);
-  for (int e = 0; e < conn.num_edges(); ++e) {
-    const int h = conn.edge_halfedge[e];
-    const int a = mesh.faces[face_of(h)][h % 3], b = mesh.faces[face_of(h)][(h % 3 + 1) % 3];
-    const double len = norm(mesh.positions[b] - mesh.positions[a]);
-    adj[a].push_back({b, len});
-    adj[b].push_back({a, len});
-  }
+  EdgeBalls balls(mesh, conn);
   std::vector<Sym3> out(nv, Sym3{0, 0, 0, 0, 0, 0});
   std::vector<double> out_area(nv, 0.0);
-  std::vector<double> dist(nv, -1.0);
-  std::vector<int> touched;
-  using Item = std::pair<double, int>;
   for (int v = 0; v < nv; ++v) {
-    if (adj[v].empty()) continue;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    heap.push({0.0, v});
-    dist[v] = 0;
-    touched.push_back(v);
-    while (!heap.empty()) {
-      const auto [d, u] = heap.top();
-      heap.pop();
-      if (d > dist[u]) continue;
+    if (balls.isolated(v)) continue;
+    balls.visit(v, radius, [&](int u, double) {
       for (int i = 0; i < 6; ++i) out[v][i] += vt[u][i];
       out_area[v] += varea[u];
-      for (auto [w, len] : adj[u]) {
-        const double nd = d + len;
-        if (nd > radius) continue;
-        if (dist[w] < 0 || nd < dist[w]) {
-          if (dist[w] < 0) touched.push_back(w);
-          dist[w] = nd;
-          heap.push({nd, w});
-        }
-      }
-    }
-    for (int u : touched) dist[u] = -1;
-    touched.clear();
+    });
   }
   vt = std::move(out);
   varea = std::move(out_area);
