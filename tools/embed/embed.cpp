@@ -394,6 +394,15 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   };
   std::vector<Unsplit> unsplit(S);
   std::vector<char> strip_moved(S, 0);  // per separatrix: an end moved at a cone on a strip of width 0
+  // Separatrix u back on its route from before its ends were moved.
+  auto restore_route = [&](int u) {
+    lines[u] = unsplit[u].line;
+    routes[u].way = unsplit[u].way;
+    iso_turn[u] = unsplit[u].turn;
+    split_ends -= split_moves[u];
+    split_moves[u] = 0;
+    strip_moved[u] = 0;
+  };
   // The ends at cone v on a strip of width 0 (straight routes, moved nowhere yet), each as a line
   // from the cone: a separatrix that ends there traced back from it; moved ends get the lines
   // retraced along other edges of their runs (strip_corners.h).
@@ -586,15 +595,8 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       // two lines overlap: with ends moved at cones on strips of width 0 (checked against the
       // lines of then, not against the routes some got back since), all of those routes back
       if (std::find(strip_moved.begin(), strip_moved.end(), 1) == strip_moved.end()) throw;
-      for (int u = 0; u < S; ++u) {
-        if (!strip_moved[u]) continue;
-        lines[u] = unsplit[u].line;
-        routes[u].way = unsplit[u].way;
-        iso_turn[u] = unsplit[u].turn;
-        split_ends -= split_moves[u];
-        split_moves[u] = 0;
-        strip_moved[u] = 0;
-      }
+      for (int u = 0; u < S; ++u)
+        if (strip_moved[u]) restore_route(u);
       again = true;
       continue;
     }
@@ -628,14 +630,7 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
       for (size_t i = 0; undo.empty() && i < exp.size(); ++i)
         if (split_moves[exp[i].second] > 0) undo.push_back(exp[i].second);
       if (!undo.empty()) {
-        for (int u : undo) {
-          lines[u] = unsplit[u].line;
-          routes[u].way = unsplit[u].way;
-          iso_turn[u] = unsplit[u].turn;
-          split_ends -= split_moves[u];
-          split_moves[u] = 0;
-          strip_moved[u] = 0;
-        }
+        for (int u : undo) restore_route(u);
         again = true;
         continue;
       }

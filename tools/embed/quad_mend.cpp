@@ -11,13 +11,6 @@ namespace {
 
 constexpr double kNone = -std::numeric_limits<double>::infinity();
 
-Vec3 face_normal(const SeamlessMesh& M, int f) {
-  const auto& v = M.mesh.faces[f];
-  const Vec3 n = cross(M.mesh.positions[v[1]] - M.mesh.positions[v[0]], M.mesh.positions[v[2]] - M.mesh.positions[v[0]]);
-  const double l = norm(n);
-  return l > 0 ? (1 / l) * n : n;
-}
-
 // Point location in one patch map: a bucket grid over its triangles' bounding boxes.
 struct Locator {
   const PatchParam* pp = nullptr;
@@ -66,16 +59,6 @@ struct Locator {
     return out;
   }
 };
-
-Vec3 along(const std::vector<Vec3>& pts, const std::vector<double>& acc, double t) {
-  const double s = t * acc.back();
-  size_t i = std::upper_bound(acc.begin(), acc.end(), s) - acc.begin();
-  if (i == 0) return pts.front();
-  if (i >= acc.size()) return pts.back();
-  const double seg = acc[i] - acc[i - 1];
-  const double u = seg > 0 ? (s - acc[i - 1]) / seg : 0;
-  return (1 - u) * pts[i - 1] + u * pts[i];
-}
 
 struct Mender {
   QuadMesh& q;
@@ -321,7 +304,7 @@ struct Mender {
       double best = current, best_t = t0;
       Vec3 best_pos = q.positions[v];
       for (double t : cand) {
-        const Vec3 pos = along(pts, acc, t);
+        const Vec3 pos = point_along(pts, acc, t);
         const double o = objective(qs, v, pos, Vec2{}, t);
         if (o > best + 1e-12) best = o, best_t = t, best_pos = pos;
       }

@@ -12,6 +12,8 @@ namespace {
 
 [[noreturn]] void fail(const std::string& m) { throw AlgorithmError("sampling the quad mesh: " + m); }
 
+}  // namespace
+
 Vec3 face_normal(const SeamlessMesh& M, int f) {
   const auto& v = M.mesh.faces[f];
   const Vec3 n = cross(M.mesh.positions[v[1]] - M.mesh.positions[v[0]], M.mesh.positions[v[2]] - M.mesh.positions[v[0]]);
@@ -19,8 +21,7 @@ Vec3 face_normal(const SeamlessMesh& M, int f) {
   return l > 0 ? (1 / l) * n : n;
 }
 
-// Point at fraction t of a polyline's length, acc: cumulative length per point.
-Vec3 along(const std::vector<Vec3>& pts, const std::vector<double>& acc, double t) {
+Vec3 point_along(const std::vector<Vec3>& pts, const std::vector<double>& acc, double t) {
   const double s = t * acc.back();
   size_t i = std::upper_bound(acc.begin(), acc.end(), s) - acc.begin();
   if (i == 0) return pts.front();
@@ -29,8 +30,6 @@ Vec3 along(const std::vector<Vec3>& pts, const std::vector<double>& acc, double 
   const double u = seg > 0 ? (s - acc[i - 1]) / seg : 0;
   return (1 - u) * pts[i - 1] + u * pts[i];
 }
-
-}  // namespace
 
 int resolution_for_quads(const Layout& L, long target) {
   long area = 0;
@@ -95,7 +94,7 @@ QuadMesh sample_quads(const SeamlessMesh& M, const Layout& L, const SplitMesh& S
     const std::vector<double>& acc = C.arc_length[a];
     arc_first[a] = static_cast<long>(q.positions.size());
     const long m = L.arcs[a].length * k;
-    for (long j = 1; j < m; ++j) q.positions.push_back(along(pts, acc, static_cast<double>(j) / static_cast<double>(m)));
+    for (long j = 1; j < m; ++j) q.positions.push_back(point_along(pts, acc, static_cast<double>(j) / static_cast<double>(m)));
   }
   for (size_t p = 0; p < L.patches.size(); ++p) {
     const LayoutPatch& P = L.patches[p];

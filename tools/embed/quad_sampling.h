@@ -45,6 +45,12 @@ struct QuadMesh {
 double quad_scaled_jacobian(const std::array<Vec3, 4>& corners, const std::array<Vec3, 4>& normals, int* worst = nullptr);
 // The largest angle (degrees) between two of the four normals.
 double normals_spread(const std::array<Vec3, 4>& normals);
+// The unit normal of input face f (0 for a face of zero area): what the quad
+// check orients quads by.
+Vec3 face_normal(const SeamlessMesh& M, int f);
+// The point at fraction t in [0, 1] of a polyline's length; acc: the
+// cumulative length at each point (acc[0] = 0).
+Vec3 point_along(const std::vector<Vec3>& pts, const std::vector<double>& acc, double t);
 
 // k: samples per unit of the quantization (>= 1).
 int resolution_for_quads(const Layout& layout, long target_quads);
