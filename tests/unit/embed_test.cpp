@@ -101,9 +101,10 @@ TEST(EmbedCoarseQuadMesh, RefusesAnInconsistentQuantization) {
   EXPECT_NE(std::string(e.what()).find("inconsistent quantization"), std::string::npos) << e.what();
 }
 
-TEST(EmbedCoarseQuadMesh, RefusesMergedSingularities) {
-  // Everything quantized to 0 except nothing: all nodes collapse onto one point.
-  SeamlessMesh m = make_input(Family::cube, 2);
+// Every arc quantized to 0: the singular nodes of `family` collapse onto one
+// point, which the coarse quad mesh refuses ("coincide").
+void expect_every_arc_zero_refused(Family family, int sub) {
+  SeamlessMesh m = make_input(family, sub);
   TMesh t = trace(m, 15);
   for (TArc& a : t.arcs) a.q = 0;
   embed::PatchFrames f = embed::build_patch_frames(t);
@@ -111,6 +112,8 @@ TEST(EmbedCoarseQuadMesh, RefusesMergedSingularities) {
   EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
   EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
 }
+
+TEST(EmbedCoarseQuadMesh, RefusesMergedSingularities) { expect_every_arc_zero_refused(Family::cube, 2); }
 
 TEST(EmbedCoarseQuadMesh, ValenceOneConeCellHasTwoCornersIdentified) {
   // tmq-gen fold: cones of valence 1, 2, 1. The one cell at a valence-1 cone has its two
@@ -181,13 +184,7 @@ TEST(EmbedPatchParam, APatchTouchingItselfIsCutAlongItsArcs) {
 
 TEST(EmbedCoarseQuadMesh, FoldWithEveryArcZeroIsStillRefused) {
   // Identified corners are allowed, merged cones are not: all arcs at 0 merge the fold's cones.
-  SeamlessMesh m = make_input(Family::fold, 1);
-  TMesh t = trace(m, 15);
-  for (TArc& a : t.arcs) a.q = 0;
-  embed::PatchFrames f = embed::build_patch_frames(t);
-  const Error e = test::catch_error([&] { embed::build_coarse_quad_mesh(t, f); });
-  EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
-  EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
+  expect_every_arc_zero_refused(Family::fold, 1);
 }
 
 TEST(EmbedLayout, CubeIsSixFacesWithStraightEdges) {
