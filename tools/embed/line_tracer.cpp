@@ -39,6 +39,26 @@ SurfacePoint face_point(const SeamlessMesh& M, int f, Vec2 uv) {
   return p;
 }
 
+CurvePoint edge_point(const SeamlessMesh& M, int h, double lambda) {
+  const int f = h / 3, k = h % 3;
+  CurvePoint q;
+  q.kind = CurvePoint::Kind::edge;
+  q.halfedge = h;
+  q.lambda = lambda;
+  q.at.face = f;
+  q.at.bary = {0, 0, 0};
+  q.at.bary[k] = 1 - lambda;
+  q.at.bary[(k + 1) % 3] = lambda;
+  q.at.x = lerp(M.mesh.positions[M.mesh.faces[f][k]], M.mesh.positions[M.mesh.faces[f][(k + 1) % 3]], lambda);
+  return q;
+}
+
+double lambda_on(const SeamlessMesh& M, int h, Vec2 p) {
+  const Vec2 a = M.uv(h), b = M.uv(3 * (h / 3) + (h % 3 + 1) % 3);
+  const Vec2 e = b - a;
+  return std::clamp(dot(p - a, e) / dot(e, e), 0.0, 1.0);
+}
+
 // Each vertex point at the face of the segment arriving at it (the first: of the one leaving it),
 // as trace_line places them: tmq-metrics develops the polylines from face to face.
 void place_vertex_points(const SeamlessMesh& M, TracedLine& L) {
@@ -96,8 +116,10 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
   const auto& twin = M.conn.twin;
   auto fail = [&](const std::string& m) -> void { throw AlgorithmError(name + ": " + m); };
   TracedLine out;
-  int f = start.halfedge / 3, c = start.halfedge % 3;
-  Vec2 p0 = M.uv(3 * f + c);
+  const bool edge_start = start.vertex < 0 && start.edge >= 0;
+  const bool has_target = start.target >= 0 || start.target_edge >= 0;
+  int f = (edge_start ? start.edge : start.halfedge) / 3, c = (edge_start ? start.edge : start.halfedge) % 3;
+  Vec2 p0 = edge_start ? start.at : M.uv(3 * f + c);
   Vec2 p1 = p0 + start.direction;
   Vec2 d = start.direction;  // rotated along with the charts below
   auto move = [&](int h) {  // into the chart of face(twin h)
@@ -138,7 +160,16 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
   // the vertex the line is at: its start (the start face may be at another vertex of the start's
   // cluster, zero_uv_edges.h: the line walks there along UV edges of length 0 when it leaves)
   int origin = vert(c);
-  if (start.vertex >= 0 && start.vertex != vert(c)) {
+  if (edge_start) {
+    // strictly inside its edge (exactly), the direction into face f
+    const Vec2 a = uvk(c), b = uvk(c + 1);
+    if (orient2d(a, b, p0) != 0 || !(dot(p0 - a, b - a) > 0) || !(dot(p0 - b, a - b) > 0))
+      fail("its start point is not inside the edge of halfedge " + std::to_string(start.edge));
+    if (orient2d(a, b, p1) <= 0) fail("its direction does not enter face " + std::to_string(f) + " from its start edge");
+    const int g = twin[start.edge];
+    const double l = lambda_on(M, start.edge, p0);
+    out.points.push_back(g >= 0 ? edge_point(M, g, 1 - l) : edge_point(M, start.edge, l));
+  } else if (start.vertex >= 0 && start.vertex != vert(c)) {
     if (zero_uv_distance(M, start.vertex, vert(c)) < 0)
       fail("its start face " + std::to_string(f) + " is not at its start vertex " + std::to_string(start.vertex));
     origin = start.vertex;
@@ -150,10 +181,10 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
     push_vertex_point();
   }
 
-  enum { AT_VERTEX, FROM_VERTEX, FROM_EDGE } state = AT_VERTEX;
+  enum { AT_VERTEX, FROM_VERTEX, FROM_EDGE } state = edge_start ? FROM_EDGE : AT_VERTEX;
   int rotate = start.rotate;
   const long limit = 40L * M.num_faces() + 100;
-  bool first_vertex = true;
+  bool first_vertex = !edge_start;
   for (long steps = 0; steps < limit; ++steps) {
     if (state == AT_VERTEX) {
       const int v = vert(c);
@@ -280,7 +311,7 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
             continue;
           }
           // the direction leaves the surface here
-          if (start.target >= 0 || first_vertex) fail("leaves the surface at boundary vertex " + std::to_string(v));
+          if (has_target || first_vertex) fail("leaves the surface at boundary vertex " + std::to_string(v));
           out.hit_boundary = true;
           return out;
         }
@@ -291,11 +322,19 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
     }
     if (state == FROM_VERTEX || state == FROM_EDGE) {
       // target inside this face but not at a vertex?
-      if (start.target >= 0) {
+      if (has_target) {
         int a0 = orient2d(uvk(0), uvk(1), p1), a1 = orient2d(uvk(1), uvk(2), p1), a2 = orient2d(uvk(2), uvk(0), p1);
-        if (a0 >= 0 && a1 >= 0 && a2 >= 0 && !(uvk(0) == p1 || uvk(1) == p1 || uvk(2) == p1))
-          fail("does not end at a mesh vertex (its parametric end point lies in face " + std::to_string(f) +
-               "): the developed displacement does not match its target vertex " + std::to_string(start.target));
+        // (an edge-point target on an edge of this face: where the line leaves it, below)
+        bool on_target_edge = false;
+        for (int k = 0; k < 3 && start.target_edge >= 0; ++k)
+          if (M.conn.edge_of[3 * f + k] == M.conn.edge_of[start.target_edge] && (k == 0 ? a0 : k == 1 ? a1 : a2) == 0)
+            on_target_edge = true;
+        if (a0 >= 0 && a1 >= 0 && a2 >= 0 && !(uvk(0) == p1 || uvk(1) == p1 || uvk(2) == p1) && !on_target_edge)
+          fail(start.target >= 0 ? "does not end at a mesh vertex (its parametric end point lies in face " + std::to_string(f) +
+                                       "): the developed displacement does not match its target vertex " +
+                                       std::to_string(start.target)
+                                 : "does not end on the edge of halfedge " + std::to_string(start.target_edge) +
+                                       " (its parametric end point lies in face " + std::to_string(f) + ")");
       }
       int exit_h = -1, exit_vertex_corner = -1;
       if (state == FROM_VERTEX) {
@@ -319,6 +358,12 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
         continue;
       }
       const int k = exit_h % 3;
+      if (start.target_edge >= 0 && M.conn.edge_of[exit_h] == M.conn.edge_of[start.target_edge] &&
+          orient2d(uvk(k), uvk(k + 1), p1) == 0) {  // at its edge-point target (the line meets the edge there only)
+        if (uvk(k) == p1 || uvk(k + 1) == p1) fail("its edge-point target is a vertex of its edge");
+        out.points.push_back(edge_point(M, exit_h, lambda_on(M, exit_h, p1)));
+        return out;
+      }
       const double sa = approx_side(p0, p1, uvk(k)), sb = approx_side(p0, p1, uvk(k + 1));
       double lambda = sa == sb ? 0.5 : sa / (sa - sb);
       lambda = std::clamp(lambda, 0.0, 1.0);
@@ -334,7 +379,7 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
       out.points.push_back(q);
       const int g = twin[exit_h];
       if (g < 0) {
-        if (start.target >= 0) fail("leaves the surface through a boundary edge of face " + std::to_string(f));
+        if (has_target) fail("leaves the surface through a boundary edge of face " + std::to_string(f));
         out.hit_boundary = true;
         return out;
       }

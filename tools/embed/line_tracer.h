@@ -39,7 +39,7 @@ struct TracedLine {
 };
 
 struct LineStart {
-  int vertex = -1;      // start vertex
+  int vertex = -1;      // start vertex (-1: the start is an edge point, `edge`)
   int halfedge = -1;    // an outgoing halfedge 3f+c of the vertex: `direction` is in face f's chart
   Vec2 direction;       // exact; for a target: the exact displacement to it
   int rotate = 0;       // +1 / -1: look for the direction counter-clockwise / clockwise from face f
@@ -49,11 +49,23 @@ struct LineStart {
   // this face, if that is one of the edges along the direction round the start's UV point
   // (zero_uv_edges.h, edges_along); -1: the one with the fewest edges of UV length 0 walked.
   int first_face = -1, first_corner = -1;
+  // An edge point as the start (vertex -1): the point `at` (exact, in the chart of face edge / 3)
+  // strictly inside the mesh edge of halfedge `edge`; the line leaves it into that face, and
+  // `direction` is in that face's chart. The line's first point is that edge point, named by the
+  // other halfedge of the edge (the face a curve arriving there leaves) where there is one.
+  int edge = -1;
+  Vec2 at;
+  // An edge point as the end (target -1): the line ends where it reaches the mesh edge of
+  // halfedge `target_edge` (either of its two), which must be exactly at start + direction,
+  // strictly inside the edge.
+  int target_edge = -1;
 };
 
 // Throws AlgorithmError (`name` names the curve) when the line runs into a
-// cone or corner other than its target, does not end exactly at its target,
-// leaves through the boundary when it has a target, or does not end.
+// cone or corner other than its target, does not end exactly at its target
+// (vertex or edge point), leaves through the boundary when it has a target, or
+// does not end; and when an edge-point start is not inside its edge or its
+// direction does not enter the face.
 TracedLine trace_line(const SeamlessMesh& mesh, const LineStart& start, const std::string& name);
 
 // The same curve the other way round (points and segments reversed, each edge point
@@ -62,6 +74,10 @@ TracedLine reversed(const SeamlessMesh& mesh, const TracedLine& line);
 
 // Surface point of corner k of face f / of a chart point inside face f.
 SurfacePoint corner_point(const SeamlessMesh& mesh, int face, int k);
+// The curve point on halfedge h (3f+k) at lambda from its start (kind edge, in face f).
+CurvePoint edge_point(const SeamlessMesh& mesh, int h, double lambda);
+// Where the chart point p (of face h / 3) lies along halfedge h: 0 at its start, 1 at its end.
+double lambda_on(const SeamlessMesh& mesh, int h, Vec2 p);
 SurfacePoint face_point(const SeamlessMesh& mesh, int face, Vec2 uv);
 
 }  // namespace tmq::embed
