@@ -339,6 +339,25 @@ stat_of() {
   done
 }
 
+@test "embed: three separatrices of a cone on a strip of width 0 reach it through the vertex across (icosa --zero-strips 3): they leave it apart, every check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  # at alpha 35 and 45 the ILP's layout has separatrices of 26.6 degrees whose directions at a
+  # valence-3 cone next to the strip all lie in the corners of the vertex across it: they all
+  # walked the one edge of UV length 0 to the cone (was: tmq-quantize exit 8 "... run along the
+  # same mesh edge; tmq-embed will refuse this T-mesh")
+  local a
+  tmq-gen icosa --zero-strips 3 --seed 2 -o "$tmpdir/iz.obj"
+  for a in 35 45; do
+    run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/iz.obj' | tmq-quantize solve - --mesh '$tmpdir/iz.obj' -o '$tmpdir/iz$a.tmesh'"
+    run_tool 0 tmq-embed "$tmpdir/iz$a.tmesh" "$tmpdir/iz.obj" --prefix "$tmpdir/iz$a" --stats
+    [[ "$(stat_of split_corner_ends)" -gt 0 ]] || fail "alpha $a: no end moved"
+    run_tool 0 tmq-metrics layout "$tmpdir/iz$a.layout" "$tmpdir/iz$a-quads.obj" --tmesh "$tmpdir/iz$a.tmesh"
+    assert_line --regexp '^verdict +all checks pass$'
+    assert_line --regexp '^d_max +26\.57 deg'
+  done
+}
+
 @test "embed: a sharp crease oblique to the iso-lines under a patch (tmq-gen crease, 160 degrees): the quads it cuts a corner off are mended on the surface; every layout check passes" {
   require_tool tmq-quantize
   require_tool tmq-metrics

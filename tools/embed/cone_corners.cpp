@@ -9,6 +9,7 @@
 #include "tools/embed/corner_split.h"
 #include "tools/embed/embed_stages.h"
 #include "tools/embed/strip_corners.h"
+#include "tools/embed/strip_separation.h"
 #include "tools/embed/vertex_wedges.h"
 #include "tools/embed/zero_uv_edges.h"
 
@@ -169,10 +170,12 @@ void Embedding::check_corners() {
     if (kind == SeparatrixKind::boundary || Lt.segments.empty()) continue;
     const double turn = iso_turn[s][0], turn_end = iso_turn[s][1];
     turn_of[2 * s] = turn;
-    ends[Lt.points.front().vertex].push_back({2 * s, Lt.segments.front().face, end_direction(s, true), turn});
+    ends[Lt.points.front().vertex].push_back(
+        {2 * s, Lt.segments.front().face, end_direction(s, true), turn, zero_area_chord_direction(M, Lt, true)});
     if (kind != SeparatrixKind::interior) continue;
     turn_of[2 * s + 1] = turn_end;
-    ends[Lt.points.back().vertex].push_back({2 * s + 1, Lt.segments.back().face, end_direction(s, false), turn_end});
+    ends[Lt.points.back().vertex].push_back(
+        {2 * s + 1, Lt.segments.back().face, end_direction(s, false), turn_end, zero_area_chord_direction(M, Lt, false)});
   }
   std::vector<int> blamed;
   std::string first;

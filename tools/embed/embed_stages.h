@@ -136,6 +136,10 @@ class Embedding {
   Vec2 end_direction(int s, bool at_start) const;
   // separatrix u back on its route from before its ends were moved
   void restore_route(int u);
+  // Ends at cones on strips of width 0 that share the cone's edge of UV length 0, moved apart
+  // onto the strip's sides (strip_separation.h; straight routes only, recorded as strip moves);
+  // false when none moves. strip_ends_stage.cpp.
+  bool separate_strip_ends();
 
   [[noreturn]] static void fail(const std::string& message);
 

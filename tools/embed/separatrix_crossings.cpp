@@ -25,16 +25,22 @@ void Embedding::match_crossings() {
   auto other = [&](const std::pair<Pos, std::pair<int, int>>& x) {
     return meetings[x.second.first].s[1 - x.second.second];
   };
+  bool separated = false;  // ends sharing a cone's edge of UV length 0 were moved apart (once)
   for (bool again = true; again;) {
     again = false;
     try {
       meetings = find_meetings(M, lines, [this](int u) { return sep_name(u); });
     } catch (const AlgorithmError&) {
       // two lines overlap: with ends moved at cones on strips of width 0 (checked against the
-      // lines of then, not against the routes some got back since), all of those routes back
-      if (std::find(strip_moved.begin(), strip_moved.end(), 1) == strip_moved.end()) throw;
-      for (int u = 0; u < S; ++u)
-        if (strip_moved[u]) restore_route(u);
+      // lines of then, not against the routes some got back since), all of those routes back;
+      // else (with the corner split) ends that share a cone's edge of UV length 0 moved apart
+      if (std::find(strip_moved.begin(), strip_moved.end(), 1) != strip_moved.end()) {
+        for (int u = 0; u < S; ++u)
+          if (strip_moved[u]) restore_route(u);
+      } else if (!opt.split_corners || separated || !separate_strip_ends()) {
+        throw;
+      }
+      separated = separated || std::find(strip_moved.begin(), strip_moved.end(), 1) != strip_moved.end();
       again = true;
       continue;
     }

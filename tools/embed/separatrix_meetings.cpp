@@ -2,6 +2,7 @@
 
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -71,12 +72,33 @@ std::vector<Meeting> find_meetings(const SeamlessMesh& M, const std::vector<Trac
       for (size_t b = a + 1; b < hits.size(); ++b)
         add(hits[a].first, {2L * hits[a].second, 0}, hits[b].first, {2L * hits[b].second, 0},
             lines[hits[a].first].points[hits[a].second].at);
+  // The line of separatrix s through its point j on the edge of in_halfedge, in the chart of
+  // face(in_halfedge): that of the segment arriving there, or, where that one runs along the edge
+  // (a part of an edge, or a chord through a face of zero area in the charts: an end moved across a
+  // strip of width 0, strip_separation.h), that of the segment leaving it.
   auto hit_line = [&](int s, int j, int in_halfedge, Vec2& q0, Vec2& q1) {
     const CurvePoint& p = lines[s].points[j];
-    const CurveSegment& g = lines[s].segments[j - 1];
-    q0 = g.p0, q1 = g.p1;
-    if (p.halfedge != in_halfedge) {  // the twin: into the chart of face(in_halfedge)
-      const Transition& T = M.transition[p.halfedge];
+    const CurveSegment* g = &lines[s].segments[j - 1];
+    const int e = M.conn.edge_of[p.halfedge];
+    auto in_face = [&](int f) {  // the halfedge of the edge in face f (-1: none)
+      for (int k = 0; k < 3; ++k)
+        if (M.conn.edge_of[3 * f + k] == e) return 3 * f + k;
+      return -1;
+    };
+    int h = g->face == p.halfedge / 3 ? p.halfedge : in_face(g->face);
+    auto on_edge = [&](const CurveSegment& x, int hx) {
+      if (hx < 0) return false;
+      const Vec2 a = M.uv(hx), b = M.uv(3 * (hx / 3) + (hx % 3 + 1) % 3);
+      return x.along_edge || (orient2d(a, b, x.p0) == 0 && orient2d(a, b, x.p1) == 0);
+    };
+    if (on_edge(*g, h) && static_cast<size_t>(j) < lines[s].segments.size()) {
+      const CurveSegment* n = &lines[s].segments[j];
+      const int hn = in_face(n->face);
+      if (hn >= 0 && !on_edge(*n, hn)) g = n, h = hn;
+    }
+    q0 = g->p0, q1 = g->p1;
+    if (h >= 0 && h != in_halfedge) {  // the twin: into the chart of face(in_halfedge)
+      const Transition& T = M.transition[h];
       q0 = T.apply(q0), q1 = T.apply(q1);
     }
   };
@@ -106,8 +128,17 @@ std::vector<Meeting> find_meetings(const SeamlessMesh& M, const std::vector<Trac
         const CurveSegment& g = lines[s1].segments[i1];
         const CurvePoint& p = lines[s2].points[j2];
         const int va = M.mesh.faces[g.face][g.from_corner];
-        const int hv = M.mesh.faces[p.halfedge / 3][p.halfedge % 3];
-        const double mu = hv == va ? p.lambda : 1 - p.lambda;
+        auto mu_of = [&](const CurvePoint& q) {
+          const int hv = M.mesh.faces[q.halfedge / 3][q.halfedge % 3];
+          return hv == va ? q.lambda : 1 - q.lambda;
+        };
+        const double mu = mu_of(p);
+        // a segment along part of the edge (from or to a point on it, strip_separation.h): the
+        // points on the edge beyond it, and its own ends, are not on it
+        if (s1 == s2 && (j2 == i1 || j2 == i1 + 1)) continue;
+        const CurvePoint &q0 = lines[s1].points[i1], &q1 = lines[s1].points[i1 + 1];
+        const double lo = q0.kind == CurvePoint::Kind::edge ? mu_of(q0) : 0, hi = q1.kind == CurvePoint::Kind::edge ? mu_of(q1) : 1;
+        if (mu < std::min(lo, hi) || mu > std::max(lo, hi)) continue;
         add(s1, {2L * i1 + 1, mu}, s2, {2L * j2, 0}, p.at);
       }
   }

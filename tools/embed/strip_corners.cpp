@@ -6,6 +6,7 @@
 
 #include "formats/errors.h"
 #include "tools/embed/corner_split.h"
+#include "tools/embed/strip_separation.h"
 #include "tools/embed/vertex_wedges.h"
 #include "tools/embed/zero_uv_edges.h"
 
@@ -15,24 +16,6 @@ namespace {
 constexpr double kDeg = M_PI / 180;
 // No need to move ends once every corner is this narrow (as corner_split.cpp).
 constexpr double kGoodWedge = 150 * kDeg;
-
-// The end's curve leaving the cone: its first segment's face and direction there; along an edge,
-// the face whose first edge at the cone it is (an edge of UV length 0 has no direction in the
-// charts: the end is at the start of that face's corner, vertex_wedges.h)
-CurveEnd first_end(const SeamlessMesh& M, int id, const TracedLine& L) {
-  const CurveSegment& g = L.segments.front();
-  if (!g.along_edge) return {id, g.face, g.p1 - g.p0, 0};
-  int f = g.face;
-  Vec2 d = M.uv(3 * g.face + g.to_corner) - M.uv(3 * g.face + g.from_corner);
-  if (g.to_corner != (g.from_corner + 1) % 3) {
-    const int t = M.conn.twin[3 * g.face + g.to_corner];  // the edge from the cone, in the face across it
-    if (t >= 0) {
-      f = t / 3;
-      d = M.uv(3 * f + (t % 3 + 1) % 3) - M.uv(t);
-    }
-  }
-  return {id, f, d, 0};
-}
 
 // The corner whose first edge is the first segment of L with a UV length (a mesh edge from the
 // cone's UV point), as (face, corner); false when that segment runs inside a face.
@@ -55,6 +38,21 @@ bool first_edge_corner(const SeamlessMesh& M, const TracedLine& L, int& face, in
 }
 
 }  // namespace
+
+CurveEnd first_end(const SeamlessMesh& M, int id, const TracedLine& L) {
+  const CurveSegment& g = L.segments.front();
+  if (!g.along_edge) return {id, g.face, g.p1 - g.p0, 0, zero_area_chord_direction(M, L, true)};
+  int f = g.face;
+  Vec2 d = M.uv(3 * g.face + g.to_corner) - M.uv(3 * g.face + g.from_corner);
+  if (g.to_corner != (g.from_corner + 1) % 3) {
+    const int t = M.conn.twin[3 * g.face + g.to_corner];  // the edge from the cone, in the face across it
+    if (t >= 0) {
+      f = t / 3;
+      d = M.uv(3 * f + (t % 3 + 1) % 3) - M.uv(t);
+    }
+  }
+  return {id, f, d, 0};
+}
 
 bool strip_end_back(const SeamlessMesh& M, int v, const TracedLine& L, int start_vertex, StripConeEnd* e) {
   if (L.segments.empty()) return false;

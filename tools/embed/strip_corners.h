@@ -15,6 +15,7 @@
 
 #include "formats/seamless.h"
 #include "tools/embed/line_tracer.h"
+#include "tools/embed/vertex_wedges.h"
 
 namespace tmq::embed {
 
@@ -36,6 +37,12 @@ struct StripEndMove {
 // UV length reversed (start), and the line reversed (line). False when that piece does not end
 // at a mesh vertex.
 bool strip_end_back(const SeamlessMesh& mesh, int v, const TracedLine& line, int start_vertex, StripConeEnd* end);
+
+// The end of line L at its first point, a cone, as vertex_wedges.h measures it: its first
+// segment's face and direction there (along an edge: the face whose first edge at the cone it is;
+// an edge of UV length 0 has no direction in the charts: the end is at the start of that face's
+// corner; a chord through a face of zero area: its direction on the surface, strip_separation.h).
+CurveEnd first_end(const SeamlessMesh& mesh, int id, const TracedLine& L);
 
 // True when lines[s] runs along a mesh edge that another of the lines runs along.
 bool shares_an_edge(const SeamlessMesh& mesh, const std::vector<TracedLine>& lines, int s);

@@ -65,6 +65,8 @@ FanPosition position_of(const Fan& fan, int v, const CurveEnd& e) {
     throw AlgorithmError("curve " + std::to_string(e.id) + " does not leave mesh vertex " + std::to_string(v) +
                          " into a face at it (face " + std::to_string(e.face) + ")");
   const FanFace& F = fan.faces[it->second];
+  if (cross(F.e1, F.e2) == 0 && !(e.surface.x == 0 && e.surface.y == 0 && e.surface.z == 0))
+    return {F.surface0 + std::clamp(angle_between(F.E1, e.surface), 0.0, angle_between(F.E1, F.E2)), F.chart0};
   return {F.surface0 + surface_angle(F, e.direction),
           F.chart0 + (cross(F.e1, e.direction) == 0 ? 0 : angle_between(F.e1, e.direction))};
 }

@@ -16,12 +16,16 @@ namespace tmq::embed {
 // its two edges there). `turn` (radians, counter-clockwise in the charts) is
 // a second direction for the same curve, measured from this one around the
 // vertex: for a separatrix, minus its deviation gives its iso-line. `id` is
-// the caller's name for the curve.
+// the caller's name for the curve. In a face whose corner at the vertex has
+// no angle in the charts (zero area: a strip of width 0) the chart direction
+// does not say where the curve runs on the surface: `surface`, when not zero,
+// is its 3D direction there (a chord of that face, strip_separation.h).
 struct CurveEnd {
   int id = -1;
   int face = -1;
   Vec2 direction;
   double turn = 0;
+  Vec3 surface{0, 0, 0};
 };
 
 // The wedge from curve end `from` counter-clockwise to `to` (ids of CurveEnd,
