@@ -311,6 +311,26 @@ coarse_run() {
   run_tool 2 tmq-param --curvature-scale -1 x.obj
 }
 
+@test "param: a cancellation that does not reach its cones, or that folds, falls back to all the field's cones" {
+  require_shared_data plain/rocker-arm.obj
+  require_shared_data plain/fertility.obj
+  # --cancel-smoothing 0 on the rocker arm: the cancelled field does not reach its
+  # cones in 8 steps (it was exit 7); the field keeps its cones instead.
+  run_tool 0 tmq-param --stats --cancel-smoothing 0 "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
+  [[ "$stderr" == *"stats: cancel_fallbacks 1"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: cancelled_cone_pairs 0"* ]] || fail "$stderr"
+  check_param "$tmpdir/r.obj"
+  # --cancel-cones 4 on fertility: the cancelled field's solution folds (it was
+  # exit 8, 174 flipped triangles); solved again with all the cones, none.
+  run_tool 0 tmq-param --stats --cancel-cones 4 "$SHARED_DATA/plain/fertility.obj" -o "$tmpdir/f.obj"
+  [[ "$stderr" == *"stats: cancel_fallbacks 1"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: flips 0"* ]] || fail "$stderr"
+  check_param "$tmpdir/f.obj"
+  # the default keeps its cancellations (no fallback on the shared models)
+  run_tool 0 tmq-param --stats "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/d.obj"
+  [[ "$stderr" == *"stats: cancel_fallbacks 0"* ]] || fail "$stderr"
+}
+
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed

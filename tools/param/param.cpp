@@ -69,6 +69,7 @@ struct ComponentState {
   Wedges wedges;
   CombedField combed;
   IsoLines iso;
+  int cancelled_pairs = 0;  // cone pairs cancelled in this component's field
   std::unique_ptr<SeamlessSolver> solver;
   StiffeningResult best;
 };
@@ -110,16 +111,24 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
     if (!pairs.empty()) {
       std::vector<int> target = cones.valence;
       for (auto [a, b] : pairs) target[a] = target[b] = 4;
-      field.angle =
-          field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing).angle;
-      if (options.realign > 0 && cfo.curvature_weight > 0) {
-        const auto q = principal_direction_field(mesh, conn, frames, cfo.curvature);
-        field.angle = align_with_cones(mesh, conn, frames, field.angle, q,
-                                       options.realign * cfo.curvature_weight);
+      try {
+        field.angle =
+            field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing)
+                .angle;
+        if (options.realign > 0 && cfo.curvature_weight > 0) {
+          const auto q = principal_direction_field(mesh, conn, frames, cfo.curvature);
+          field.angle = align_with_cones(mesh, conn, frames, field.angle, q,
+                                         options.realign * cfo.curvature_weight);
+        }
+        field.energy = cross_field_energy(mesh, conn, frames, field.angle);
+        cones = compute_cones(mesh, conn, frames, field.angle);
+        stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
+        st->cancelled_pairs = static_cast<int>(pairs.size());
+      } catch (const AlgorithmError&) {
+        // The cancelled field did not reach its cones (field_with_cones gives
+        // up after its steps): keep the field as it was, with all its cones.
+        ++stats.cancel_fallbacks;
       }
-      field.energy = cross_field_energy(mesh, conn, frames, field.angle);
-      cones = compute_cones(mesh, conn, frames, field.angle);
-      stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
     }
   }
   stats.field_energy += field.energy;
@@ -314,8 +323,34 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   result.mesh.feature_edges.clear();
   result.mesh.feature_line.clear();
   std::vector<std::unique_ptr<ComponentState>> states;
-  for (const Component& comp : comps)
-    states.push_back(solve_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges));
+  for (const Component& comp : comps) {
+    // A cancellation can leave a field that the Poisson step folds: then the
+    // component is solved again with all the cones of its field, and the
+    // solution with fewer flipped triangles is kept (its statistics with it).
+    const ParamStats before = stats;
+    const size_t nfeatures = result.mesh.feature_edges.size();
+    auto st = solve_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges);
+    if (!st->best.flipped.empty() && st->cancelled_pairs > 0) {
+      const ParamStats with = stats;
+      const auto features_with = result.mesh.feature_edges;
+      stats = before;
+      stats.seconds = with.seconds;
+      result.mesh.feature_edges.resize(nfeatures);
+      ParamOptions uncancelled = options;
+      uncancelled.cancel_cones = 0;
+      auto again = solve_component(comp, uncancelled, stats.h, stats, clock, result.mesh.feature_edges);
+      if (again->best.flipped.size() < st->best.flipped.size()) {
+        st = std::move(again);
+        ++stats.cancel_fallbacks;
+      } else {
+        const auto seconds = stats.seconds;
+        stats = with;
+        stats.seconds = seconds;
+        result.mesh.feature_edges = features_with;
+      }
+    }
+    states.push_back(std::move(st));
+  }
   // One dyadic grid for the whole output, twice the one make_seamless_mesh()
   // snaps to (formats/seamless.h), so that its sanitization leaves it unchanged.
   double extent = 0;
@@ -361,6 +396,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("cones", std::to_string(count(s.cones)));
   for (auto [k, c] : s.cones) line("cones_valence_" + std::to_string(k), std::to_string(c));
   line("cancelled_cone_pairs", std::to_string(s.cancelled_cone_pairs));
+  line("cancel_fallbacks", std::to_string(s.cancel_fallbacks));
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
   line("released_features", std::to_string(s.released_features));
@@ -409,7 +445,8 @@ std::string format_param_stats(const ParamStats& s) {
     << ", " << s.field_iterations << " inverse iterations\n";
   o << "  cones " << ncones << " by valence {" << hist(s.cones) << "}, boundary corners "
     << ncorners << " by valence {" << hist(s.boundary_corners) << "}, "
-    << s.cancelled_cone_pairs << " cone pairs cancelled\n";
+    << s.cancelled_cone_pairs << " cone pairs cancelled (" << s.cancel_fallbacks
+    << " components kept all their cones instead: cancellation unreached or folding)\n";
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
     << " feature edges released (they would fold), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";

@@ -62,6 +62,10 @@ struct ParamStats {
   std::map<int, int> cones;             // valence -> count (interior, valence != 4)
   std::map<int, int> boundary_corners;  // valence -> count (boundary, valence != 2)
   int cancelled_cone_pairs = 0;         // cone_cancel.h
+  int cancel_fallbacks = 0;             // components whose cancellation was undone: the
+                                        // cancelled field did not reach its cones, or its
+                                        // solution kept flipped triangles and the field
+                                        // with all its cones gave fewer
   double field_energy = 0;              // sum over components of the power-field energy
   int field_iterations = 0;             // inverse power iterations (max over components)
   int cut_edges = 0, chains = 0, wedges = 0;
@@ -104,7 +108,7 @@ std::string format_param_stats(const ParamStats& stats);
 
 // The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
 // "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
-// boundary_corners, feature_edges, released_features, cut_edges, edge_length,
+// cancelled_cone_pairs, cancel_fallbacks, boundary_corners, feature_edges, released_features, cut_edges, edge_length,
 // solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,
 // cpu_total_ms.
 std::string format_param_stats_lines(const ParamStats& stats);
