@@ -365,6 +365,23 @@ coarse_run() {
   ((p0 <= 84)) || fail "#P $p0"
 }
 
+# Issue 14, diagnosis: the UV scale is not what makes the layouts dense. With the
+# field's radii kept in model units (--curvature-scale and --cancel-cones halved),
+# twice the target edge length gives the same #P: measured on the shared bunny at
+# 35 (149) and fertility at 5 / 20 / 30 (1118 / 178 / 142, also at 0.5x and 4x).
+@test "param: twice the target edge length, the same field: the same #P (shared bunny at alpha 35)" {
+  require_shared_data plain/bunny.off
+  require_tool tmq-embed
+  local m="$SHARED_DATA/plain/bunny.off" el p1
+  run_tool 0 tmq-param --stats "$m" -o "$tmpdir/s.obj"
+  [[ "$stderr" =~ stats:\ edge_length\ ([0-9.e-]+) ]] || fail "$stderr"
+  el=$(python3 -c "print(repr(2 * ${BASH_REMATCH[1]}))")
+  coarse_run "$m" 35 165
+  p1=$COARSE_P
+  coarse_run "$m" 35 165 --edge-length "$el" --curvature-scale 0.5 --cancel-cones 1
+  ((COARSE_P == p1)) || fail "#P $p1 at the default scale, $COARSE_P at twice the edge length"
+}
+
 @test "param: the fandisk features go through tmq-trace as feature traces" {
   require_tool tmq-trace
   require_tool tmq-quantize
