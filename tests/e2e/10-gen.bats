@@ -359,3 +359,59 @@ EOF
     [[ "$output" == *'"usable": true'* ]] || fail "$f medium: $output"
   done
 }
+
+@test "--sliver-caps: caps on sharp feature edges, exact and seamless (zero-area caps), three sharp edges each, by --seed" {
+  require_tool tmq-metrics
+  run_tool 0 tmq-gen feature --n 4 --sliver-caps 6 --verbose -o "$tmpdir/s.obj"
+  [[ "$stderr" == *"sliver caps (crease edge a-b: vertex m, cap face):"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics input --json "$tmpdir/s.obj"
+  echo "$output" >"$tmpdir/s.json"
+  [[ "$(json_value "$tmpdir/s.json" 'd["usable"] and d["contract_ok"] and d["max_uv_displacement"] == 0')" == true ]] ||
+    fail "$output"
+  [[ "$(json_value "$tmpdir/s.json" 'd["folded_uv_triangles"] == 0 and d["degenerate_uv_triangles"] == 6')" == true ]] ||
+    fail "$output"
+  [[ "$(json_value "$tmpdir/s.json" 'd["cones_by_valence"] == {"3": 8} and d["feature_edges"] == 54')" == true ]] || fail "$output"
+  # 6 caps among the 12 faces added: an angle near 180 degrees and three edges whose dihedral is above 40
+  python3 - "$tmpdir/s.obj" <<'PY'
+import math, sys
+V, F = [], []
+for line in open(sys.argv[1]):
+    p = line.split()
+    if p and p[0] == "v": V.append(tuple(map(float, p[1:4])))
+    if p and p[0] == "f": F.append([int(c.split("/")[0]) - 1 for c in p[1:]])
+sub = lambda a, b: [x - y for x, y in zip(a, b)]
+dot = lambda a, b: sum(x * y for x, y in zip(a, b))
+def normal(f):
+    a, b, c = (V[i] for i in f)
+    u, w = sub(b, a), sub(c, a)
+    n = [u[1]*w[2] - u[2]*w[1], u[2]*w[0] - u[0]*w[2], u[0]*w[1] - u[1]*w[0]]
+    l = math.sqrt(dot(n, n)); return [x / l for x in n]
+faces_of = {}
+for i, f in enumerate(F):
+    for k in range(3): faces_of.setdefault(frozenset((f[k], f[(k + 1) % 3])), []).append(i)
+caps = 0
+for i in range(len(F) - 12, len(F)):
+    f = F[i]
+    ang = []
+    for k in range(3):
+        u, w = sub(V[f[(k + 1) % 3]], V[f[k]]), sub(V[f[(k + 2) % 3]], V[f[k]])
+        ang.append(math.degrees(math.acos(dot(u, w) / math.sqrt(dot(u, u) * dot(w, w)))))
+    if max(ang) < 177: continue
+    caps += 1
+    for k in range(3):
+        g = [j for j in faces_of[frozenset((f[k], f[(k + 1) % 3]))] if j != i]
+        assert len(g) == 1
+        d = math.degrees(math.acos(max(-1, min(1, dot(normal(f), normal(F[g[0]]))))))
+        assert d > 40, (i, k, d)
+assert caps == 6, caps
+PY
+  run_tool 0 tmq-gen feature --n 4 --sliver-caps 6 -o "$tmpdir/s2.obj"
+  cmp "$tmpdir/s.obj" "$tmpdir/s2.obj"
+  run_tool 0 tmq-gen feature --n 4 --sliver-caps 6 --seed 2 -o "$tmpdir/s3.obj"
+  ! cmp -s "$tmpdir/s.obj" "$tmpdir/s3.obj"
+  # a family without sharp feature edges, or too many caps: usage errors
+  run_tool 2 tmq-gen cube --sliver-caps 1 -o "$tmpdir/x.obj"
+  [[ "$stderr" == *"--sliver-caps 1: only 0 sharp feature edges"* ]] || fail "$stderr"
+  run_tool 2 tmq-gen feature --n 4 --sliver-caps 1000 -o "$tmpdir/x.obj"
+  [[ ! -e "$tmpdir/x.obj" ]]
+}

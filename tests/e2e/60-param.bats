@@ -381,3 +381,74 @@ coarse_run() {
   [[ -s "$tmpdir/t.obj" ]]
   [[ "$stderr" == *"1 parametric triangle(s) flipped or degenerate"*"faces 0"* ]] || fail "$stderr"
 }
+
+@test "param: sliver caps on the creases (tmq-gen feature --sliver-caps 6): the feature graph cleaned as curves, the pipe passes" {
+  require_tool tmq-gen
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  run_tool 0 tmq-gen feature --n 4 --sliver-caps 6 -v -o "$tmpdir/s.obj"
+  # the caps: "a-b: m, face;" per cap
+  local caps
+  caps=$(sed -n 's/.*sliver caps (crease edge a-b: vertex m, cap face)://p' <<<"$stderr")
+  [[ $(tr ';' '\n' <<<"$caps" | grep -c ':') == 6 ]] || fail "caps: $caps"
+  # as detected (dihedral above 40), every cap has three feature edges: 48 + 6 * 2
+  run_tool 0 tmq-param "$tmpdir/s.obj" --no-feature-lines --feature-angle 40 --stats -o "$tmpdir/p.obj"
+  [[ "$stderr" == *"tmq-param: stats: feature_edges 60"* ]] || fail "$stderr"
+  [[ "$stderr" == *"feature graph: 12 feature edges dropped (6 sliver caps, 0 doubled creases, 0 spur edges)"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 12"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: released_features 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
+  check_param "$tmpdir/p.obj"
+  # the crease runs along each cap's long edge a-b; its short edges are no `l` lines
+  [[ $(grep -c '^l ' "$tmpdir/p.obj") == 48 ]] || fail "$(grep -c '^l ' "$tmpdir/p.obj") l lines"
+  python3 - "$tmpdir/p.obj" "$caps" <<'PY' || fail "cap edges: $caps"
+import sys
+L = set()
+for line in open(sys.argv[1]):
+    p = line.split()
+    if p and p[0] == "l":
+        a, b = int(p[1]) - 1, int(p[2]) - 1
+        L.add((min(a, b), max(a, b)))
+for c in sys.argv[2].split(";"):
+    if ":" not in c: continue
+    ab, rest = c.split(":")
+    a, b = map(int, ab.split("-"))
+    m = int(rest.split(",")[0])
+    assert (min(a, b), max(a, b)) in L, c
+    assert (min(a, m), max(a, m)) not in L and (min(b, m), max(b, m)) not in L, c
+PY
+  local a
+  for a in 15 45; do
+    run_tool 0 tmq-trace --alpha $a "$tmpdir/p.obj" -o "$tmpdir/p.tmesh"
+    run_tool 0 tmq-quantize solve "$tmpdir/p.tmesh" --mesh "$tmpdir/p.obj" -o "$tmpdir/p.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/p.obj" --prefix "$tmpdir/P"
+    run_tool 0 tmq-metrics layout --json "$tmpdir/P.layout" "$tmpdir/P-quads.obj" --input "$tmpdir/p.obj" -o "$tmpdir/m.json"
+    [[ $(json_value "$tmpdir/m.json" 'd["all_pass"]') == true ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
+    [[ $(json_value "$tmpdir/m.json" 'd["patches"]') == 6 ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
+    [[ $(json_value "$tmpdir/m.json" 'd["quad_base_complex_patches"]') == 6 ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
+  done
+  # without the cleaning the caps' short edges are released one by one (iso-line sectors)
+  run_tool 0 tmq-param "$tmpdir/s.obj" --no-feature-lines --feature-angle 40 --sliver-angle 0 --stats -o "$tmpdir/p0.obj"
+  [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: released_features 12"* ]] || fail "$stderr"
+  run_tool 2 tmq-param "$tmpdir/s.obj" --sliver-angle 60 -o "$tmpdir/x.obj"
+}
+
+@test "param: the shared block with --feature-angle 40: its creases through slivers cleaned as curves, flip-free" {
+  require_shared_data plain/block.off
+  run_tool 0 tmq-param --feature-angle 40 --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/block.obj"
+  [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: feature_edges 668"* ]] || fail "$stderr"
+  [[ "$stderr" == *"feature graph: 85 feature edges dropped (26 sliver caps, 47 doubled creases, 1 spur edges)"* ]] || fail "$stderr"
+  # faces 641 and 644 (which fold as detected): the crease 340 - 302 - 304 is kept, the edges
+  # of the slivers beside it (dihedral 178.4 deg, and the one then left to a dead end) go
+  [[ "$stderr" == *"edge 340-342 dropped: it meets feature edge 302-340 at 3.65 deg in face 641"* ]] || fail "$stderr"
+  [[ "$stderr" == *"edge 302-342 dropped: it meets feature edge 304-302 at 0.56 deg in face 644 (one crease drawn twice) and vertex 342 is a dead end"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: cones_valence_0"* ]] && fail "a cone of valence 0: $stderr"
+  check_param "$tmpdir/block.obj"
+  # as detected (--sliver-angle 0) faces 641 and 644 fold
+  run_tool 8 tmq-param --feature-angle 40 --sliver-angle 0 "$SHARED_DATA/plain/block.off" -o "$tmpdir/block0.obj"
+  [[ "$stderr" == *"faces 641 644"* ]] || fail "$stderr"
+}

@@ -30,7 +30,9 @@ std::string describe_options(const GenerateOptions& o) {
     << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
   if (o.zero_strips > 0) s << " zero-strips=" << o.zero_strips;
   if (o.fold_cones > 0) s << " fold-cones=" << o.fold_cones;
-  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.fold_cones > 0) s << " seed=" << o.seed;
+  if (o.sliver_caps > 0) s << " sliver-caps=" << o.sliver_caps;
+  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.fold_cones > 0 || o.sliver_caps > 0)
+    s << " seed=" << o.seed;
   return s.str();
 }
 
@@ -46,6 +48,11 @@ std::string describe_stats(const GenerateStats& st) {
     << " feature edges\n"
     << "cones by valence: " << format_histogram(st.cones.interior_cones) << "\n"
     << "boundary corners by valence: " << format_histogram(st.cones.boundary_corners);
+  if (!st.sliver_caps.empty()) {
+    s << "\nsliver caps (crease edge a-b: vertex m, cap face):";
+    for (const SliverCap& c : st.sliver_caps)
+      s << " " << c.a << "-" << c.b << ": " << c.m << ", " << c.cap << ";";
+  }
   if (!st.cone_folds.empty()) {
     s << "\nfolds injected: " << st.num_folded << " folded triangles; cone (vertices pushed over it):";
     for (const ConeFold& c : st.cone_folds) {
@@ -147,6 +154,12 @@ GenerateResult generate(const GenerateOptions& o) {
     r.stats.num_folded = static_cast<int>(make_seamless_mesh(r.mesh, so).folded_faces.size());
     if (r.stats.num_folded == 0)
       throw AlgorithmError(describe_options(o) + ": --fold-cones folded no triangle");
+  }
+  if (o.sliver_caps > 0) {
+    r.stats.sliver_caps = inject_sliver_caps(r.mesh, o.sliver_caps, o.seed);
+    r.stats.num_vertices = r.mesh.num_vertices();
+    r.stats.num_triangles = r.mesh.num_faces();
+    r.stats.num_feature_edges = static_cast<int>(r.mesh.feature_edges.size());
   }
   return r;
 }

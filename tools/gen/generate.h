@@ -12,6 +12,7 @@
 #include "tools/gen/families.h"
 #include "tools/gen/fold_inject.h"
 #include "tools/gen/quad_strips.h"
+#include "tools/gen/sliver_caps.h"
 
 namespace tmq {
 
@@ -23,6 +24,7 @@ struct GenerateOptions {
   int zero_strips = 0;  // strips of width 0 (zero-area UV triangles), see zero_some_strips
   std::string quads_file;  // non-empty: this quad mesh (read_quad_obj) instead of `family`
   int fold_cones = 0;      // folds injected next to this many cones (fold_inject.h), after the checks
+  int sliver_caps = 0;     // sliver caps on this many sharp feature edges (sliver_caps.h), after the checks
 };
 
 struct GenerateStats {
@@ -40,6 +42,7 @@ struct GenerateStats {
   ValenceHistogram cones;       // valence histograms and index sum (of the exact map)
   std::vector<ConeFold> cone_folds;  // --fold-cones: the cones and the vertices pushed over them
   int num_folded = 0;           // folded UV triangles of the output (0 without --fold-cones)
+  std::vector<SliverCap> sliver_caps;  // --sliver-caps: the caps added
 };
 
 struct GenerateResult {

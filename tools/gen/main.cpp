@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0;
+    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0, sliver_caps = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
     std::string from_quads;
@@ -102,6 +102,13 @@ int main(int argc, char** argv) {
                    "fold the map next to K cones: a regular neighbour of each pushed over it (chosen "
                    "from --seed; the output has folds, for tmq-repair; default 0)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--sliver-caps", sliver_caps,
+                   "put a sliver cap on K sharp feature edges (chosen from --seed): a vertex 1% off "
+                   "the crease at its middle, one side's triangle split into it and a cap whose "
+                   "three edges a dihedral test marks (as CAD triangulations have them), a plain-mesh "
+                   "input for tmq-param --no-feature-lines --feature-angle 40 (tmq-trace refuses the "
+                   "zero-area UV cap on a feature line); default 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
@@ -123,6 +130,7 @@ int main(int argc, char** argv) {
     opt.seed = seed;
     opt.zero_strips = zero_strips;
     opt.fold_cones = fold_cones;
+    opt.sliver_caps = sliver_caps;
 
     const tmq::GenerateResult result = tmq::generate(opt);
     const std::string summary = tmq::describe_stats(result.stats);

@@ -33,7 +33,10 @@ const char* kFooter =
     "Scale: the UV unit is the target edge length (default 2.5% of the bounding-box\n"
     "diagonal); --scale S instead maps one model unit to S UV units.\n"
     "Features: edges with a dihedral angle above --feature-angle DEG (0 = off, the\n"
-    "default) and the `l` lines of an OBJ input (unless --no-feature-lines).\n"
+    "default) and the `l` lines of an OBJ input (unless --no-feature-lines), cleaned\n"
+    "as curves (--sliver-angle): a crease drawn twice through sliver triangles keeps\n"
+    "one edge, a sliver cap with three feature edges loses its long edge, and the\n"
+    "spurs this leaves shorter than one target edge go (each change under --stats).\n"
     "\n"
     "Examples:\n"
     "  tmq-param bunny.off -o bunny.obj --stats\n"
@@ -95,6 +98,12 @@ int main(int argc, char** argv) {
                    "dihedral angle in degrees above which an edge is a sharp feature "
                    "(default 0 = off)")
         ->check(CLI::Range(0.0, 179.999));
+    app.add_option("--sliver-angle", opt.sliver_angle_deg,
+                   "feature graph cleaning: two feature edges of one face meeting at less than "
+                   "DEG degrees are one crease drawn twice, a face with three feature edges and "
+                   "an angle over 180 - DEG a sliver cap (default " +
+                       tmq::format_double(tmq::kDefaultSliverAngle) + "; 0 = no cleaning)")
+        ->check(CLI::Range(0.0, 59.999));
     app.add_flag("--no-feature-lines", no_lines, "ignore the `l` lines of an OBJ input");
     app.add_option("--stiffening-rounds", opt.stiffening_rounds,
                    "re-solves of the flip-removal loop (default 10, 0 = none)")

@@ -17,6 +17,7 @@
 #include "tools/param/cross_field.h"
 #include "tools/param/curvature.h"
 #include "tools/param/cut_graph.h"
+#include "tools/param/feature_graph.h"
 #include "tools/param/features.h"
 #include "tools/param/flips.h"
 #include "tools/param/frames.h"
@@ -249,6 +250,8 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
     throw UsageError("--curvature-weight must be a finite number >= 0");
   if (options.feature_angle_deg < 0 || options.feature_angle_deg >= 180)
     throw UsageError("--feature-angle must be in [0, 180) degrees (0 = off)");
+  if (!(options.sliver_angle_deg >= 0 && options.sliver_angle_deg < 60))
+    throw UsageError("--sliver-angle must be in [0, 60) degrees (0 = the feature graph as detected)");
   ParamResult result;
   ParamStats& stats = result.stats;
   StageClock clock(stats);
@@ -259,7 +262,7 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   FeatureOptions fo;
   fo.feature_angle_deg = options.feature_angle_deg;
   fo.use_feature_lines = options.use_feature_lines;
-  const std::vector<char> feature = detect_feature_edges(input, conn, frames, fo);
+  const std::vector<char> detected = detect_feature_edges(input, conn, frames, fo);
   std::vector<int> face_comp;
   const int ncomp = face_components(input, conn, &face_comp);
   stats.vertices = input.num_vertices();
@@ -267,13 +270,23 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   stats.components = ncomp;
   for (int e = 0; e < conn.num_edges(); ++e) {
     stats.boundary_edges += conn.twin[conn.edge_halfedge[e]] < 0;
-    stats.feature_edges += feature[e];
+    stats.feature_edges += detected[e];
   }
   stats.edge_length = options.scale > 0 ? 1.0 / options.scale
                       : options.edge_length > 0
                           ? options.edge_length
                           : kDefaultEdgeLengthFraction * frames.bbox_diagonal;
   stats.h = 1.0 / stats.edge_length;
+  // The feature graph as curves (feature_graph.h): spurs shorter than one target edge go.
+  FeatureGraphOptions go;
+  go.sliver_angle_deg = options.sliver_angle_deg;
+  go.spur_length = stats.edge_length;
+  FeatureGraphCleaning cleaning = clean_feature_graph(input, conn, frames, detected, go);
+  const std::vector<char>& feature = cleaning.feature;
+  stats.feature_graph_caps = cleaning.caps;
+  stats.feature_graph_doubled = cleaning.doubled;
+  stats.feature_graph_spur_edges = cleaning.spur_edges;
+  for (const FeatureGraphChange& c : cleaning.changes) stats.feature_graph_changes.push_back(c.reason);
   clock.lap("clean-up");
   // Split into components.
   std::vector<Component> comps(ncomp);
@@ -363,6 +376,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("cancelled_cone_pairs", std::to_string(s.cancelled_cone_pairs));
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
+  line("feature_graph_dropped", std::to_string(s.feature_graph_changes.size()));
   line("released_features", std::to_string(s.released_features));
   line("cut_edges", std::to_string(s.cut_edges));
   line("edge_length", format_double(s.edge_length));
@@ -403,6 +417,12 @@ std::string format_param_stats(const ParamStats& s) {
   for (auto [k, n] : s.boundary_corners) ncorners += n;
   o << "  faces " << s.faces << ", vertices " << s.vertices << ", components " << s.components
     << ", boundary edges " << s.boundary_edges << ", feature edges " << s.feature_edges << "\n";
+  if (!s.feature_graph_changes.empty()) {
+    o << "  feature graph: " << s.feature_graph_changes.size() << " feature edges dropped ("
+      << s.feature_graph_caps << " sliver caps, " << s.feature_graph_doubled << " doubled creases, "
+      << s.feature_graph_spur_edges << " spur edges)\n";
+    for (const std::string& c : s.feature_graph_changes) o << "    " << c << "\n";
+  }
   o << "  target edge length " << format_double(s.edge_length) << " (h = " << format_double(s.h)
     << ")\n";
   o << "  cross field: " << s.fixed_faces << " fixed faces, energy " << format_double(s.field_energy)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "formats/mesh.h"
+#include "tools/param/feature_graph.h"
 
 namespace tmq {
 
@@ -51,12 +52,17 @@ struct ParamOptions {
                                 // curvature weight (0 = off; cone_cancel.h align_with_cones)
   double feature_angle_deg = 0; // dihedral angle above which an edge is a feature; 0 = off
   bool use_feature_lines = true;  // OBJ `l` lines are features
+  double sliver_angle_deg = kDefaultSliverAngle;  // feature graph cleaning (feature_graph.h);
+                                // 0 = the feature edges as detected
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
 };
 
 struct ParamStats {
   int vertices = 0, faces = 0, components = 0;
-  int boundary_edges = 0, feature_edges = 0, fixed_faces = 0;
+  int boundary_edges = 0, feature_edges = 0, fixed_faces = 0;  // feature_edges: as detected
+  // The feature graph's cleaning (feature_graph.h): edges dropped per rule, one line per change.
+  int feature_graph_caps = 0, feature_graph_doubled = 0, feature_graph_spur_edges = 0;
+  std::vector<std::string> feature_graph_changes;
   // Of the result (UV angle sums in quarter turns; equal to the field's where
   // no triangle is flipped):
   std::map<int, int> cones;             // valence -> count (interior, valence != 4)
@@ -104,7 +110,7 @@ std::string format_param_stats(const ParamStats& stats);
 
 // The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
 // "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
-// boundary_corners, feature_edges, released_features, cut_edges, edge_length,
+// boundary_corners, feature_edges, feature_graph_dropped, released_features, cut_edges, edge_length,
 // solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,
 // cpu_total_ms.
 std::string format_param_stats_lines(const ParamStats& stats);
