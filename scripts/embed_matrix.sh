@@ -32,7 +32,9 @@ Options:
 Per run (DIR/runs/<input>-a<alpha>/): model.tmesh, quantized.tmesh, P.layout, P-quads.obj,
 the tools' --stats and stderr, metrics.json. Results: DIR/results.csv and DIR/results.md,
 one row per run: input, alpha, rc (0 = every check of tmq-metrics layout passed), the
-failing stage, #P, the quads' own base-complex #P, d_max, MSJ_avg, separation rounds and
+failing stage, #P, the quads' own base-complex #P ('-' for an input with feature edges, whose
+feature nodes at regular vertices the quads do not show: tmq-metrics layout reports no count
+then), d_max, MSJ_avg, separation rounds and
 rows, seconds (wall, whole pipe), and the first error line.
 
 Inputs that are missing (../shared/data, the libcgal-demo meshes elk, eight and fandisk

@@ -427,7 +427,8 @@ PY
     run_tool 0 tmq-metrics layout --json "$tmpdir/P.layout" "$tmpdir/P-quads.obj" --input "$tmpdir/p.obj" -o "$tmpdir/m.json"
     [[ $(json_value "$tmpdir/m.json" 'd["all_pass"]') == true ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
     [[ $(json_value "$tmpdir/m.json" 'd["patches"]') == 6 ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
-    [[ $(json_value "$tmpdir/m.json" 'd["quad_base_complex_patches"]') == 6 ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
+    # with feature edges the quads' own count is not comparable: skipped, none reported
+    [[ $(json_value "$tmpdir/m.json" 'd["quad_base_complex_patches"] is None') == true ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
   done
   # without the cleaning the caps' short edges are released one by one (iso-line sectors)
   run_tool 0 tmq-param "$tmpdir/s.obj" --no-feature-lines --feature-angle 40 --sliver-angle 0 --stats -o "$tmpdir/p0.obj"

@@ -424,14 +424,18 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
               (stray ? ", " + std::to_string(stray) + " quads outside any patch group" : ""));
     // The quads' own base complex: an independent count of #P.
     const QuadBaseComplex bc = quad_base_complex(qm);
-    if (bc.manifold && input_feature_edges > 0) {
-      r.quad_base_complex_patches = bc.patches;
+    if (!bc.manifold) {
+      add(r, "quad mesh base complex = #P", CheckStatus::fail, "the quad mesh is not a manifold: " + bc.problem);
+    } else if (input_feature_edges > 0) {
+      // Not comparable, so no count is reported (quad_base_complex_patches null): a feature
+      // node at a regular vertex (a curve ends, turns or meets another there) starts
+      // separatrices in the layout that a regular quad vertex does not show.
       add(r, "quad mesh base complex = #P", CheckStatus::skipped,
           "the input has " + std::to_string(input_feature_edges) +
-              " feature edges, whose layout arcs the quads alone do not show (their base complex has " +
-              std::to_string(bc.patches) + " patches, the layout " + std::to_string(r.patches) + ")");
-    } else if (!bc.manifold) {
-      add(r, "quad mesh base complex = #P", CheckStatus::fail, "the quad mesh is not a manifold: " + bc.problem);
+              " feature edges: the layout's separatrices from feature nodes at regular vertices (where a feature "
+              "curve ends, turns or meets another) do not show in the quads alone, whose base complex (from their " +
+              std::to_string(bc.irregular_vertices) + " irregular vertices) has " + std::to_string(bc.patches) +
+              " patches, the layout " + std::to_string(r.patches));
     } else {
       r.quad_base_complex_patches = bc.patches;
       add(r, "quad mesh base complex = #P", bc.patches == r.patches ? CheckStatus::pass : CheckStatus::fail,
