@@ -17,6 +17,7 @@
 #include "tools/param/cross_field.h"
 #include "tools/param/curvature.h"
 #include "tools/param/cut_graph.h"
+#include "tools/param/feature_graph.h"
 #include "tools/param/features.h"
 #include "tools/param/flips.h"
 #include "tools/param/frames.h"
@@ -69,6 +70,7 @@ struct ComponentState {
   Wedges wedges;
   CombedField combed;
   IsoLines iso;
+  int cancelled_pairs = 0;  // cone pairs cancelled in this component's field
   std::unique_ptr<SeamlessSolver> solver;
   StiffeningResult best;
 };
@@ -110,16 +112,24 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
     if (!pairs.empty()) {
       std::vector<int> target = cones.valence;
       for (auto [a, b] : pairs) target[a] = target[b] = 4;
-      field.angle =
-          field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing).angle;
-      if (options.realign > 0 && cfo.curvature_weight > 0) {
-        const auto q = principal_direction_field(mesh, conn, frames, cfo.curvature);
-        field.angle = align_with_cones(mesh, conn, frames, field.angle, q,
-                                       options.realign * cfo.curvature_weight);
+      try {
+        field.angle =
+            field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing)
+                .angle;
+        if (options.realign > 0 && cfo.curvature_weight > 0) {
+          const auto q = principal_direction_field(mesh, conn, frames, cfo.curvature);
+          field.angle = align_with_cones(mesh, conn, frames, field.angle, q,
+                                         options.realign * cfo.curvature_weight);
+        }
+        field.energy = cross_field_energy(mesh, conn, frames, field.angle);
+        cones = compute_cones(mesh, conn, frames, field.angle);
+        stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
+        st->cancelled_pairs = static_cast<int>(pairs.size());
+      } catch (const AlgorithmError&) {
+        // The cancelled field did not reach its cones (field_with_cones gives
+        // up after its steps): keep the field as it was, with all its cones.
+        ++stats.cancel_fallbacks;
       }
-      field.energy = cross_field_energy(mesh, conn, frames, field.angle);
-      cones = compute_cones(mesh, conn, frames, field.angle);
-      stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
     }
   }
   stats.field_energy += field.energy;
@@ -249,6 +259,8 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
     throw UsageError("--curvature-weight must be a finite number >= 0");
   if (options.feature_angle_deg < 0 || options.feature_angle_deg >= 180)
     throw UsageError("--feature-angle must be in [0, 180) degrees (0 = off)");
+  if (!(options.sliver_angle_deg >= 0 && options.sliver_angle_deg < 60))
+    throw UsageError("--sliver-angle must be in [0, 60) degrees (0 = the feature graph as detected)");
   ParamResult result;
   ParamStats& stats = result.stats;
   StageClock clock(stats);
@@ -259,7 +271,7 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   FeatureOptions fo;
   fo.feature_angle_deg = options.feature_angle_deg;
   fo.use_feature_lines = options.use_feature_lines;
-  const std::vector<char> feature = detect_feature_edges(input, conn, frames, fo);
+  const std::vector<char> detected = detect_feature_edges(input, conn, frames, fo);
   std::vector<int> face_comp;
   const int ncomp = face_components(input, conn, &face_comp);
   stats.vertices = input.num_vertices();
@@ -267,13 +279,23 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   stats.components = ncomp;
   for (int e = 0; e < conn.num_edges(); ++e) {
     stats.boundary_edges += conn.twin[conn.edge_halfedge[e]] < 0;
-    stats.feature_edges += feature[e];
+    stats.feature_edges += detected[e];
   }
   stats.edge_length = options.scale > 0 ? 1.0 / options.scale
                       : options.edge_length > 0
                           ? options.edge_length
                           : kDefaultEdgeLengthFraction * frames.bbox_diagonal;
   stats.h = 1.0 / stats.edge_length;
+  // The feature graph as curves (feature_graph.h): spurs shorter than one target edge go.
+  FeatureGraphOptions go;
+  go.sliver_angle_deg = options.sliver_angle_deg;
+  go.spur_length = stats.edge_length;
+  FeatureGraphCleaning cleaning = clean_feature_graph(input, conn, frames, detected, go);
+  const std::vector<char>& feature = cleaning.feature;
+  stats.feature_graph_caps = cleaning.caps;
+  stats.feature_graph_doubled = cleaning.doubled;
+  stats.feature_graph_spur_edges = cleaning.spur_edges;
+  for (const FeatureGraphChange& c : cleaning.changes) stats.feature_graph_changes.push_back(c.reason);
   clock.lap("clean-up");
   // Split into components.
   std::vector<Component> comps(ncomp);
@@ -314,8 +336,34 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   result.mesh.feature_edges.clear();
   result.mesh.feature_line.clear();
   std::vector<std::unique_ptr<ComponentState>> states;
-  for (const Component& comp : comps)
-    states.push_back(solve_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges));
+  for (const Component& comp : comps) {
+    // A cancellation can leave a field that the Poisson step folds: then the
+    // component is solved again with all the cones of its field, and the
+    // solution with fewer flipped triangles is kept (its statistics with it).
+    const ParamStats before = stats;
+    const size_t nfeatures = result.mesh.feature_edges.size();
+    auto st = solve_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges);
+    if (!st->best.flipped.empty() && st->cancelled_pairs > 0) {
+      const ParamStats with = stats;
+      const auto features_with = result.mesh.feature_edges;
+      stats = before;
+      stats.seconds = with.seconds;
+      result.mesh.feature_edges.resize(nfeatures);
+      ParamOptions uncancelled = options;
+      uncancelled.cancel_cones = 0;
+      auto again = solve_component(comp, uncancelled, stats.h, stats, clock, result.mesh.feature_edges);
+      if (again->best.flipped.size() < st->best.flipped.size()) {
+        st = std::move(again);
+        ++stats.cancel_fallbacks;
+      } else {
+        const auto seconds = stats.seconds;
+        stats = with;
+        stats.seconds = seconds;
+        result.mesh.feature_edges = features_with;
+      }
+    }
+    states.push_back(std::move(st));
+  }
   // One dyadic grid for the whole output, twice the one make_seamless_mesh()
   // snaps to (formats/seamless.h), so that its sanitization leaves it unchanged.
   double extent = 0;
@@ -361,8 +409,10 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("cones", std::to_string(count(s.cones)));
   for (auto [k, c] : s.cones) line("cones_valence_" + std::to_string(k), std::to_string(c));
   line("cancelled_cone_pairs", std::to_string(s.cancelled_cone_pairs));
+  line("cancel_fallbacks", std::to_string(s.cancel_fallbacks));
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
+  line("feature_graph_dropped", std::to_string(s.feature_graph_changes.size()));
   line("released_features", std::to_string(s.released_features));
   line("cut_edges", std::to_string(s.cut_edges));
   line("edge_length", format_double(s.edge_length));
@@ -403,13 +453,20 @@ std::string format_param_stats(const ParamStats& s) {
   for (auto [k, n] : s.boundary_corners) ncorners += n;
   o << "  faces " << s.faces << ", vertices " << s.vertices << ", components " << s.components
     << ", boundary edges " << s.boundary_edges << ", feature edges " << s.feature_edges << "\n";
+  if (!s.feature_graph_changes.empty()) {
+    o << "  feature graph: " << s.feature_graph_changes.size() << " feature edges dropped ("
+      << s.feature_graph_caps << " sliver caps, " << s.feature_graph_doubled << " doubled creases, "
+      << s.feature_graph_spur_edges << " spur edges)\n";
+    for (const std::string& c : s.feature_graph_changes) o << "    " << c << "\n";
+  }
   o << "  target edge length " << format_double(s.edge_length) << " (h = " << format_double(s.h)
     << ")\n";
   o << "  cross field: " << s.fixed_faces << " fixed faces, energy " << format_double(s.field_energy)
     << ", " << s.field_iterations << " inverse iterations\n";
   o << "  cones " << ncones << " by valence {" << hist(s.cones) << "}, boundary corners "
     << ncorners << " by valence {" << hist(s.boundary_corners) << "}, "
-    << s.cancelled_cone_pairs << " cone pairs cancelled\n";
+    << s.cancelled_cone_pairs << " cone pairs cancelled (" << s.cancel_fallbacks
+    << " components kept all their cones instead: cancellation unreached or folding)\n";
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
     << " feature edges released (they would fold), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";
