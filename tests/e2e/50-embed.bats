@@ -232,6 +232,60 @@ stat_of() {
   for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h15$x" "$tmpdir/again15$x"; done
 }
 
+@test "embed: the chord route forced (--chord-route) on tmq-gen icosa and genus2: the straight route's #P and d, on the input, every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  local fam
+  for fam in icosa genus2; do
+    tmq-gen "$fam" -o "$tmpdir/$fam.obj"
+    tmq-trace --alpha 15 "$tmpdir/$fam.obj" | tmq-quantize solve - --mesh "$tmpdir/$fam.obj" -o "$tmpdir/$fam.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/$fam.q.tmesh" "$tmpdir/$fam.obj" --prefix "$tmpdir/s-$fam" --stats
+    [[ "$(stat_of chord_route)" == 0 ]] || fail "$fam: $stderr"
+    run_tool 0 tmq-embed "$tmpdir/$fam.q.tmesh" "$tmpdir/$fam.obj" --prefix "$tmpdir/c-$fam" --stats --chord-route
+    [[ "$(stat_of chord_route)" == 1 ]] || fail "$fam: $stderr"
+    [[ "$stderr" != *warning*"chord route"* ]] || fail "$fam: a warning for the route asked for: $stderr"
+    # the same layout: its header (mesh counts, alpha) and every separatrix (ends, d, arcs)
+    local x
+    for x in s c; do
+      awk '/^(mesh|alpha) / {print} $1 == "separatrices" {n = $2; print; next} n > 0 && $1 !~ /^#/ {print; n--}' \
+        "$tmpdir/$x-$fam.layout" >"$tmpdir/$x-$fam.seps"
+    done
+    (($(wc -l <"$tmpdir/s-$fam.seps") > 3)) || fail "$fam: no separatrices"
+    diff "$tmpdir/s-$fam.seps" "$tmpdir/c-$fam.seps"
+    run_tool 0 tmq-metrics layout "$tmpdir/s-$fam.layout" "$tmpdir/s-$fam-quads.obj"
+    local straight_p
+    [[ "$output" =~ \#P\ +([0-9]+) ]] && straight_p=${BASH_REMATCH[1]}
+    run_tool 0 tmq-metrics layout "$tmpdir/c-$fam.layout" "$tmpdir/c-$fam-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$fam: $output"
+    [[ "$output" =~ \#P\ +([0-9]+) ]] && [[ "${BASH_REMATCH[1]}" == "$straight_p" ]] || fail "$fam: #P $straight_p straight: $output"
+  done
+}
+
+@test "embed: shared horse integer-grid map at alpha 35: no straight embedding, solve --mesh adds no row, tmq-embed embeds by the chord route; every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  require_shared_data seamless/horsers-param-full-seamless_2018.obj
+  local m="$SHARED_DATA/seamless/horsers-param-full-seamless_2018.obj"
+  tmq-trace --alpha 35 "$m" -o "$tmpdir/h.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/h.tmesh" --mesh "$m" --stats -o "$tmpdir/h.q.tmesh"
+  [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/h.q.tmesh" "$m" --prefix "$tmpdir/h" --stats
+  [[ "$(stat_of chord_route)" == 1 ]] || fail "$stderr"
+  (($(stat_of chord_points) > 0)) || fail "$stderr"
+  [[ "$stderr" == *"warning: embedded by the chord route"*"the straight route failed: "*"is not embedded like the layout"* ]] || fail "$stderr"
+  local counts
+  counts=$(tmq-metrics input "$m" | awk '$1 == "vertices" {v = $2} $1 == "faces" {f = $2} END {print v, f}')
+  grep -qx "mesh $counts" "$tmpdir/h.layout" || fail "the layout is not of the input ($counts)"
+  run_tool 0 tmq-metrics layout "$tmpdir/h.layout" "$tmpdir/h-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  [[ "$output" != *"fail"* ]] || fail "$output"
+  # same input, same bytes
+  run_tool 0 tmq-embed "$tmpdir/h.q.tmesh" "$m" --prefix "$tmpdir/again"
+  local x
+  for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h$x" "$tmpdir/again$x"; done
+}
+
 @test "embed: feature curves are layout arcs: an open curve that ends at regular vertices (tmq-gen belt, half its l lines) splits the sides it runs on" {
   require_tool tmq-quantize
   require_tool tmq-metrics

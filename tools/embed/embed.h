@@ -20,6 +20,8 @@
 
 namespace tmq::embed {
 
+struct ChordRoutes;
+
 struct EmbedOptions {
   double alpha = 0;  // the bound d_max must meet; 0: the T-mesh's alpha
   // Split the surface angle of the cones where a patch corner is wide (corner_split.h). Off by
@@ -27,6 +29,13 @@ struct EmbedOptions {
   // separates (they also stand for strongly sheared patches, see its separation rows); tmq-embed
   // turns it on.
   bool split_corners = false;
+  // The chord route (chord_route.h): every separatrix through the waypoints given for it there,
+  // on the mesh given (the input with the route's grid points made vertices). Null: the straight
+  // route (bent round cones where it must).
+  const ChordRoutes* chords = nullptr;
+  // run_embed (embed_run.h) only: the chord route at once, without the straight route first
+  // (tmq-embed --chord-route).
+  bool chord_route_only = false;
 };
 
 struct EmbedStats {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "formats/errors.h"
+#include "tools/embed/chord_route.h"
 #include "tools/embed/subdivide.h"
 
 namespace tmq::embed {
@@ -21,6 +22,21 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     if (quad_options) r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
     return r;
   };
+  // the chord route, on the input with its grid points made vertices
+  auto chord_attempt = [&](const std::string& because) {
+    const ChordRoutes chords = chord_routes(t, build_quantized_layout(t), mesh);
+    EmbedOptions co = options;
+    co.chords = &chords;
+    EmbedRun r;
+    r.embedded = embed_layout(chords.finer.finer.tmesh, chords.finer.finer.mesh, co, &r.stats);
+    if (quad_options) r.quads = make_quad_mesh(chords.finer.finer.mesh, r.embedded, qo, &r.quad_stats);
+    layout_to_input(chords.finer.finer, r.embedded.layout);
+    r.chord_route = true;
+    r.chord_points = chords.points;
+    r.chord_because = because;
+    return r;
+  };
+  if (options.chord_route_only) return chord_attempt("");
   std::string why;
   try {
     return attempt(t, mesh);
@@ -47,8 +63,15 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
       finest = e.what();  // the next level, else the error below
     }
   }
-  throw AlgorithmError(why + "; on the input subdivided " + std::to_string(kMaxSubdivisions) +
-                       (kMaxSubdivisions == 1 ? " time: " : " times: ") + finest);
+  const std::string straight = why + "; on the input subdivided " + std::to_string(kMaxSubdivisions) +
+                               (kMaxSubdivisions == 1 ? " time: " : " times: ") + finest;
+  std::string chord;
+  try {
+    return chord_attempt(straight);
+  } catch (const AlgorithmError& e) {
+    chord = e.what();
+  }
+  throw AlgorithmError(straight + "; by the chord route: " + chord);
 }
 
 }  // namespace tmq::embed

@@ -3,7 +3,11 @@
 // are as large as the layout's patches, the corner split has no mesh edge to
 // move a separatrix onto; then the run is repeated on the input subdivided
 // (subdivide.h: the same parametrization, vertices twice as close), up to
-// kMaxSubdivisions times (each level has four times the faces). The layout is always given on the input mesh.
+// kMaxSubdivisions times (each level has four times the faces). Where that
+// fails too, the layout is embedded by the chord route (chord_route.h: every
+// separatrix a chain of straight chords of the T-mesh patches, on the input
+// with their ends made vertices), which needs no straight segment in any
+// separatrix's homotopy class. The layout is always given on the input mesh.
 #pragma once
 #include <string>
 
@@ -21,12 +25,15 @@ struct EmbedRun {
   QuadStats quad_stats;
   int subdivisions = 0;   // times the input was subdivided
   std::string subdivided_because;  // the error on the input, when subdivided
+  bool chord_route = false;        // embedded by the chord route (chord_route.h)
+  long chord_points = 0;           // its grid points inserted into the input
+  std::string chord_because;       // the errors of the straight route, when it was used
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the
 // input (the default: about half as many quads as the input has triangles).
-// Throws AlgorithmError with the errors on the input and on the finest mesh
-// when no subdivision helps; a separatrix deviating more than alpha is
+// Throws AlgorithmError with the errors on the input, on the finest mesh and
+// of the chord route when none of them gives the layout (and its quads); a separatrix deviating more than alpha is
 // thrown as it is, not retried.
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                    const QuadOptions* quad_options);

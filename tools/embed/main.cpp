@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
       "vertex next to a cone the segment passes on the wrong side; where a patch corner at a cone spans 170\n"
       "degrees or more on the surface, separatrix ends there are moved onto other mesh edges of the cone,\n"
       "with the same deviation; where that or the quad mesh fails, all of it is repeated on the input\n"
-      "subdivided 1 to 4 once, and the layout written on the input). Checks: every patch four-sided, its\n"
+      "subdivided 1 to 4 once, and the layout written on the input; where that fails too, by the chord route:\n"
+      "every separatrix through the grid points where it meets the T-mesh arcs, made vertices of a finer mesh,\n"
+      "straight inside each T-mesh patch, so no straight segment in its homotopy class is needed). Checks: every patch four-sided, its\n"
       "corners at cones convex on the surface, no T-junction, arcs meet only at nodes, cones = irregular\n"
       "nodes, d_max <= alpha, and with a quad output no inverted quad (exit 7). A separatrix that fails the\n"
       "first two is named: tmq-quantize solve --mesh MESH separates its ends and solves again.\n\n"
@@ -37,7 +39,7 @@ int main(int argc, char** argv) {
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
   double edge_length = 0;
-  bool stats = false, no_weld = false;
+  bool stats = false, no_weld = false, chord_route = false;
   double alpha = 0;
   app.add_option("tmesh", tmesh_path, "quantized T-mesh (tmq-quantize solve), '-' for stdin")->required();
   app.add_option("mesh", mesh_path, "the seamless mesh it was traced from (OBJ)")->required();
@@ -56,6 +58,9 @@ int main(int argc, char** argv) {
   app.add_option("--alpha", alpha, "bound for d_max in degrees, in [1, 45] (default: the T-mesh's alpha)")
       ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
   app.add_flag("--stats", stats, "print counts and timings on stderr");
+  app.add_flag("--chord-route", chord_route,
+               "embed by the chord route at once (every separatrix a chain of straight chords of the T-mesh "
+               "patches), not only where the straight route fails");
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");
   app.set_version_flag("--version", tmq::version_string());
   app.footer("Exit codes: 0 ok, 2 usage, 3 I/O, 4 parse, 5 topology, 6 parametrization, 7 a layout check failed\n"
@@ -81,6 +86,7 @@ int main(int argc, char** argv) {
     tmq::embed::EmbedOptions opt;
     opt.alpha = alpha;
     opt.split_corners = true;
+    opt.chord_route_only = chord_route;
     // the quad mesh first: an inverted quad is an error and nothing is written
     const bool want_quads = !quads_obj.empty() || !ply.empty();
     tmq::embed::QuadOptions qopt;
@@ -97,6 +103,10 @@ int main(int argc, char** argv) {
       tmq::warn("tmq-embed", "embedded on the input subdivided " + std::to_string(run.subdivisions) +
                                  " time(s) (1 to 4 at the edge midpoints, the same parametrization): on the input, " +
                                  run.subdivided_because);
+    if (run.chord_route && !chord_route)
+      tmq::warn("tmq-embed", "embedded by the chord route (every separatrix a chain of straight chords of the T-mesh "
+                             "patches, on the input with their " + std::to_string(run.chord_points) +
+                             " grid points made vertices): the straight route failed: " + run.chord_because);
     if (want_quads) {
       if (qs.flipped_triangles > 0)
         tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +
@@ -123,6 +133,8 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: bent_separatrices " << st.bent << "\n"
                 << "tmq-embed: stats: split_corner_ends " << st.split_ends << "\n"
                 << "tmq-embed: stats: subdivisions " << run.subdivisions << "\n"
+                << "tmq-embed: stats: chord_route " << (run.chord_route ? 1 : 0) << "\n"
+                << "tmq-embed: stats: chord_points " << run.chord_points << "\n"
                 << "tmq-embed: stats: arcs " << st.arcs << "\n"
                 << "tmq-embed: stats: d_max " << D(st.d_max) << "\n"
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"

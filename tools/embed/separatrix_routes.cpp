@@ -7,6 +7,7 @@
 #include "formats/errors.h"
 #include "formats/predicates.h"
 #include "formats/text_io.h"
+#include "tools/embed/chord_route.h"
 #include "tools/embed/embed_stages.h"
 #include "tools/embed/separatrix_displacement.h"
 #include "tools/embed/zero_uv_edges.h"
@@ -125,10 +126,17 @@ void Embedding::embed_separatrices() {
     R.e = e;
     R.pa = cq.singular_position[h1];
     R.pb = R.pa + D;
-    const Vec2 pa = R.pa, pb = R.pb;
     auto trace_route = [&](const std::vector<Waypoint>& way, const std::string& name) {
       return trace_separatrix(s, way, name);
     };
+    if (opt.chords) {  // the chord route (chord_route.h): through its grid points on the T-mesh arcs
+      const std::vector<Waypoint>& way = opt.chords->ways[s];
+      if (sp.kind == SeparatrixKind::to_boundary && !way.empty()) R.pb = way.back().dev + opt.chords->end_direction[s];
+      lines[s] = trace_route(way, sep_name(s) + " (chord route)");
+      R.way = way;
+      continue;
+    }
+    const Vec2 pa = R.pa, pb = R.pb;
     try {
       lines[s] = trace_route({}, sep_name(s) + (sp.kind == SeparatrixKind::interior
                                                     ? " [d " + format_double(ls.d) + ", " +

@@ -1,0 +1,112 @@
+// Unit tests of tmq-embed's chord route (chord_route.h) and of the finer mesh
+// it embeds on (point_insertion.h): points made vertices with the same
+// parametrization, exactly; the route forced on a traced tmq-gen model (icosa,
+// q = round(length)) gives the straight route's layout back on the input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "formats/seamless.h"
+#include "formats/tmesh.h"
+#include "tools/embed/chord_route.h"
+#include "tools/embed/embed.h"
+#include "tools/embed/embed_run.h"
+#include "tools/embed/point_insertion.h"
+#include "tests/unit/traced_icosa.h"
+
+namespace tmq {
+namespace {
+
+// every interior halfedge's transition maps both ends of its edge exactly
+void expect_exact_transitions(const SeamlessMesh& F) {
+  for (int h = 0; h < 3 * F.num_faces(); ++h) {
+    const int g = F.conn.twin[h];
+    if (g < 0) continue;
+    const Vec2 a = F.uv(h), b = F.uv(3 * (h / 3) + (h % 3 + 1) % 3);
+    const Vec2 ga = F.uv(3 * (g / 3) + (g % 3 + 1) % 3), gb = F.uv(g);
+    EXPECT_EQ(F.transition[h].apply(a), ga) << "halfedge " << h;
+    EXPECT_EQ(F.transition[h].apply(b), gb) << "halfedge " << h;
+  }
+}
+
+TEST(EmbedPointInsertion, APointInsideAFaceAndOneOnAnEdgeBecomeVertices) {
+  const test::TracedModel md = test::traced_icosa();
+  const SeamlessMesh& M = md.mesh;
+  const double g = M.report.grid;
+  // inside face 0: its centroid on the grid; on an edge: the midpoint of face 1's first edge
+  const Vec2 a = M.uv(0), b = M.uv(1), c = M.uv(2);
+  auto snap = [&](Vec2 p) { return Vec2{std::round(p.u / g) * g, std::round(p.v / g) * g}; };
+  const embed::FacePoint inside{0, snap(Vec2{(a.u + b.u + c.u) / 3, (a.v + b.v + c.v) / 3})};
+  const embed::FacePoint on_edge{1, 0.5 * (M.uv(3) + M.uv(4))};
+  const embed::PointInsertion s = embed::insert_points(M, md.t, {inside, on_edge, inside});
+  const SeamlessMesh& F = s.finer.mesh;
+  EXPECT_EQ(F.num_vertices(), M.num_vertices() + 2);  // the repeated point adds nothing
+  EXPECT_EQ(F.num_faces(), M.num_faces() + 2 + 2);    // 1 -> 3, and both faces at the edge 1 -> 2
+  for (int v = 0; v < M.num_vertices(); ++v) EXPECT_EQ(F.vertex_kind[v], M.vertex_kind[v]) << "vertex " << v;
+  for (int v = M.num_vertices(); v < F.num_vertices(); ++v) EXPECT_EQ(F.vertex_kind[v], VertexKind::regular);
+  expect_exact_transitions(F);
+  int v0 = -1, f0 = -1, v1 = -1, f1 = -1;
+  ASSERT_TRUE(embed::inserted_vertex(s, inside, &v0, &f0));
+  ASSERT_TRUE(embed::inserted_vertex(s, on_edge, &v1, &f1));
+  EXPECT_GE(v0, M.num_vertices());
+  EXPECT_GE(v1, M.num_vertices());
+  EXPECT_NE(v0, v1);
+  EXPECT_EQ(s.finer.parent[f0], 0);
+  EXPECT_EQ(s.finer.parent[f1], 1);
+  // every finer corner: its chart position and 3D point are its parent's barycentric mix
+  for (int f = 0; f < F.num_faces(); ++f) {
+    const int p = s.finer.parent[f];
+    for (int k = 0; k < 3; ++k) {
+      const auto& w = s.finer.corner_bary[f][k];
+      Vec3 x{0, 0, 0};
+      Vec2 u{0, 0};
+      for (int j = 0; j < 3; ++j) {
+        x = x + w[j] * M.mesh.positions[M.mesh.faces[p][j]];
+        u = u + w[j] * M.uv(3 * p + j);
+      }
+      EXPECT_LT(norm(x - F.mesh.positions[F.mesh.faces[f][k]]), 1e-12) << "face " << f;
+      EXPECT_LT(norm(u - F.uv(3 * f + k)), 1e-12) << "face " << f;
+    }
+  }
+  // a point outside its face is refused
+  EXPECT_THROW(embed::insert_points(M, md.t, {{0, Vec2{1e6, 1e6}}}), AlgorithmError);
+}
+
+TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) {
+  const test::TracedModel md = test::traced_icosa();
+  const embed::EmbedResult straight = embed::embed_layout(md.t, md.mesh, {});
+  embed::EmbedOptions opt;
+  opt.chord_route_only = true;
+  const embed::EmbedRun run = embed::run_embed(md.t, md.mesh, opt, nullptr);
+  EXPECT_TRUE(run.chord_route);
+  const Layout& A = straight.layout;
+  const Layout& B = run.embedded.layout;
+  EXPECT_EQ(B.mesh_faces, md.mesh.num_faces());
+  EXPECT_EQ(B.mesh_vertices, md.mesh.num_vertices());
+  ASSERT_EQ(A.patches.size(), B.patches.size());
+  ASSERT_EQ(A.separatrices.size(), B.separatrices.size());
+  for (size_t i = 0; i < A.separatrices.size(); ++i) EXPECT_DOUBLE_EQ(A.separatrices[i].d, B.separatrices[i].d);
+  ASSERT_EQ(A.nodes.size(), B.nodes.size());
+  for (size_t n = 0; n < A.nodes.size(); ++n) {
+    EXPECT_EQ(A.nodes[n].vertex, B.nodes[n].vertex);
+    const SurfacePoint& p = B.nodes[n].at;  // a point of the input face it names
+    Vec3 x{0, 0, 0};
+    for (int j = 0; j < 3; ++j) x = x + p.bary[j] * md.mesh.mesh.positions[md.mesh.mesh.faces[p.face][j]];
+    EXPECT_LT(norm(x - p.x), 1e-9) << "node " << n;
+  }
+  check_layout(B);
+  // every waypoint of the route is a vertex of the finer mesh, in the face given
+  const embed::QuantizedLayout l = embed::build_quantized_layout(md.t);
+  const embed::ChordRoutes chords = embed::chord_routes(md.t, l, md.mesh);
+  ASSERT_EQ(chords.ways.size(), l.bc.separatrices.size());
+  long ways = 0;
+  for (const auto& w : chords.ways)
+    for (const embed::Waypoint& x : w) {
+      ++ways;
+      EXPECT_GE(corner_of(chords.finer.finer.mesh.mesh, x.face, x.vertex), 0);
+    }
+  EXPECT_GT(ways, 0);
+}
+
+}  // namespace
+}  // namespace tmq

@@ -1,0 +1,263 @@
+#include "tools/embed/chord_route.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "formats/errors.h"
+#include "formats/predicates.h"
+#include "formats/text_io.h"
+
+namespace tmq::embed {
+namespace {
+
+[[noreturn]] void fail(const std::string& m) { throw AlgorithmError("the chord route: " + m); }
+
+// A grid point: node n as (-1 - n, 0), the point k units along arc a (from its `from`) as (a, k).
+using Key = std::pair<int, long>;
+
+// A grid point seen from a patch: where it is on the input and the chart of that face -> the patch's.
+struct View {
+  Key key;
+  FacePoint at;
+  Transition face_to_patch;
+};
+
+class Planner {
+ public:
+  Planner(const TMesh& t, const QuantizedLayout& l, const SeamlessMesh& M)
+      : t_(t), fr_(l.frames), M_(M), step_(M.report.grid / 2) {
+    if (!(step_ > 0)) fail("the mesh has no sanitization grid");
+  }
+
+  // The grid point (I, J) of patch P (on its boundary) seen from P.
+  View view(int P, long I, long J) const {
+    const long W = fr_.wq[P], H = fr_.hq[P];
+    int s;
+    long k;
+    if (J == 0 && I < W) s = 0, k = I;
+    else if (I == W && J < H) s = 1, k = J;
+    else if (J == H && I > 0) s = 2, k = W - I;
+    else s = 3, k = H - J;
+    const auto& side = t_.patches[P].sides[s];
+    long qoff = 0;
+    for (const HalfArc& ha : side) {
+      const TArc& a = t_.arcs[ha.arc];
+      if (k > qoff && k < qoff + a.q) {
+        const long kk = ha.forward ? k - qoff : qoff + a.q - k;
+        // on the sanitization grid in the chart of the arc's start face (there the start's
+        // coordinates may have a bit more)
+        const int axis = a.dir % 2;
+        const double sign = a.dir < 2 ? 1 : -1;
+        const double x = a.uv[axis] + sign * a.length * static_cast<double>(kk) / static_cast<double>(a.q);
+        const double o = sign * (std::round(x / step_) * step_ - a.uv[axis]);
+        if (!(o > 0 && o < a.length))
+          fail("arc " + std::to_string(ha.arc) + " (parametric length " + format_double(a.length) + ", q " +
+               std::to_string(a.q) + ") has no room for its grid point " + std::to_string(kk) +
+               " (a patch of width 0 in the input)");
+        return located(P, ha, {ha.arc, kk}, o);
+      }
+      qoff += a.q;
+    }
+    // a node: of the run of nodes at this offset, the one of smallest id, seen along a half-arc at it
+    int best = -1;
+    HalfArc best_ha;
+    bool best_at_start = true, best_motorcycle = false;
+    qoff = 0;
+    auto consider = [&](int node, const HalfArc& ha, bool at_start) {
+      const bool moto = t_.traces[t_.arcs[ha.arc].trace].kind == TraceKind::motorcycle;
+      if (best < 0 || node < best || (node == best && moto && !best_motorcycle))
+        best = node, best_ha = ha, best_at_start = at_start, best_motorcycle = moto;
+    };
+    for (const HalfArc& ha : side) {
+      const long q = t_.arcs[ha.arc].q;
+      if (qoff == k) consider(half_arc_from(t_, ha), ha, true);
+      if (qoff + q == k) consider(half_arc_to(t_, ha), ha, false);
+      qoff += q;
+    }
+    if (best < 0) fail("patch " + std::to_string(P) + " has no grid point at offset " + std::to_string(k) + " of side " +
+                       std::to_string(s) + ": a bug, please report");
+    const TArc& a = t_.arcs[best_ha.arc];
+    return located(P, best_ha, {-1 - best, 0}, best_at_start == best_ha.forward ? 0.0 : a.length);
+  }
+
+ private:
+  // The point at distance o along the arc of half-arc ha (a side of P), from the arc's `from`.
+  View located(int P, const HalfArc& ha, Key key, double o) const {
+    const TArc& a = t_.arcs[ha.arc];
+    if (t_.traces[a.trace].kind != TraceKind::motorcycle)
+      fail("a separatrix meets " + std::string(t_.traces[a.trace].kind == TraceKind::boundary ? "boundary" : "feature") +
+           " arc " + std::to_string(ha.arc) + " between its nodes: grid points on boundary and feature arcs are not placed yet");
+    int f = a.face;
+    Vec2 p = a.uv + o * direction_vector(a.dir);
+    Transition start_to_face;
+    auto inside = [&](int g, Vec2 x) {
+      const Vec2 u0 = M_.uv(3 * g), u1 = M_.uv(3 * g + 1), u2 = M_.uv(3 * g + 2);
+      return orient2d(u0, u1, u2) > 0 && orient2d(u0, u1, x) >= 0 && orient2d(u1, u2, x) >= 0 && orient2d(u2, u0, x) >= 0;
+    };
+    for (size_t i = 0;; ++i) {
+      if (f >= 0 && f < M_.num_faces() && inside(f, p)) break;
+      if (i >= a.path.size() || a.path[i] / 3 != f || M_.conn.twin[a.path[i]] < 0)
+        fail("the point " + format_double(o) + " along arc " + std::to_string(ha.arc) +
+             " lies in no face of positive area along the arc");
+      const int h = a.path[i];
+      p = M_.transition[h].apply(p);
+      start_to_face = start_to_face.then(M_.transition[h]);
+      f = M_.conn.twin[h] / 3;
+    }
+    View v;
+    v.key = key;
+    v.at = {f, p};
+    v.face_to_patch = start_to_face.inverse().then(ha.forward ? fr_.face_to_left[ha.arc] : fr_.face_to_right[ha.arc]);
+    (void)P;
+    return v;
+  }
+
+  const TMesh& t_;
+  const PatchFrames& fr_;
+  const SeamlessMesh& M_;
+  double step_;
+};
+
+
+constexpr int kInsidePatch = -1 << 30;
+
+// The grid point of coarse vertex from(h) as one point for all patches at it (so that the
+// separatrices through it meet there): of the views of it from the cells round it whose patch has
+// it on its boundary, an interior point of an arc, else the node of smallest id. face_to_patch:
+// into the chart of the patch of cell(h). Key kInsidePatch when from(h) is inside the patches of
+// cell(h) and of cell(hp) (the halfedge before, arriving at it).
+View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planner, int h, int hp) {
+  const CoarseQuadMesh& cq = l.cq;
+  const PatchFrames& fr = l.frames;
+  const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+  auto on_boundary = [&](int c, int k) {
+    const auto& cell = cq.cells[c];
+    const long I = cell.i + ci[k], J = cell.j + cj[k];
+    return I == 0 || J == 0 || I == fr.wq[cell.patch] || J == fr.hq[cell.patch];
+  };
+  View none;
+  none.key = {kInsidePatch, 0};
+  if (!on_boundary(h / 4, h % 4) && !on_boundary(hp / 4, (hp % 4 + 1) % 4)) return none;
+  bool have = false;
+  View best;
+  Transition best_to;  // the chart of the best view's patch -> that of cell(h)'s
+  auto consider = [&](int g, const Transition& to_g) {  // to_g: chart of cell(h)'s patch -> cell(g)'s
+    const int c = g / 4, k = g % 4;
+    if (!on_boundary(c, k)) return;
+    const auto& cell = cq.cells[c];
+    const View v = planner.view(cell.patch, cell.i + ci[k], cell.j + cj[k]);
+    const bool better = !have || (v.key.first >= 0 && best.key.first < 0) ||
+                        (v.key.first < 0 && best.key.first < 0 && v.key.first > best.key.first);
+    if (!better) return;
+    have = true;
+    best = v;
+    best_to = to_g;
+  };
+  // counter-clockwise round from(h), then (at the boundary) clockwise
+  Transition acc;
+  int g = h;
+  bool closed = false;
+  for (int steps = 0; steps < 64; ++steps) {
+    consider(g, acc);
+    const int p = CoarseQuadMesh::prev(g);
+    if (cq.twin[p] < 0) break;
+    acc = acc.then(cq.transition[p]);
+    g = cq.twin[p];
+    if (g == h) {
+      closed = true;
+      break;
+    }
+  }
+  if (!closed) {
+    acc = Transition{};
+    g = h;
+    for (int steps = 0; steps < 64 && cq.twin[g] >= 0; ++steps) {
+      acc = acc.then(cq.transition[g]);
+      g = CoarseQuadMesh::next(cq.twin[g]);
+      consider(g, acc);
+    }
+  }
+  if (!have) fail("coarse vertex " + std::to_string(cq.from(h)) + " is on no patch boundary: a bug, please report");
+  (void)t;
+  best.face_to_patch = best.face_to_patch.then(best_to.inverse());
+  return best;
+}
+
+}  // namespace
+
+ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& M) {
+  const CoarseQuadMesh& cq = layout.cq;
+  const BaseComplex& bc = layout.bc;
+  const PatchFrames& fr = layout.frames;
+  Planner planner(t, layout, M);
+  const int S = static_cast<int>(bc.separatrices.size());
+  struct Stop {
+    FacePoint at;
+    Vec2 dev;
+    Transition face_to_dev;
+  };
+  std::vector<std::vector<Stop>> stops(S);
+  ChordRoutes out;
+  out.end_direction.assign(S, Vec2{});
+  std::vector<FacePoint> points;
+  std::map<std::tuple<int, double, double>, char> seen;
+  const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+  for (int s = 0; s < S; ++s) {
+    const BaseSeparatrix& sp = bc.separatrices[s];
+    if (sp.kind == SeparatrixKind::boundary) continue;
+    std::vector<Stop>& st = stops[s];
+    // the grid point of coarse vertex from(h), h leaving it in a cell whose patch chart the
+    // development maps to by T, when it is on the boundary of that patch or of the cell before
+    auto push = [&](const View& v, const Transition& T) {
+      const Transition to_dev = v.face_to_patch.then(T.inverse());
+      const Vec2 dev = to_dev.apply(v.at.uv);
+      if (!st.empty() && st.back().dev == dev) return;
+      st.push_back({v.at, dev, to_dev});
+      if (seen.emplace(std::make_tuple(v.at.face, v.at.uv.u, v.at.uv.v), 1).second) points.push_back(v.at);
+    };
+    // the grid point of coarse vertex from(h) (hp: the halfedge arriving there, T and Tp: the
+    // development -> the charts of their cells' patches): at a layout node one point for every
+    // separatrix through it, else as the patches of the two cells have it on their boundaries
+    auto add = [&](int h, int hp, const Transition& T, const Transition& Tp) {
+      if (bc.vertex_node[cq.from(h)] >= 0) {
+        const View v = vertex_view(t, layout, planner, h, hp);
+        if (v.key.first != kInsidePatch) push(v, T);
+        return;
+      }
+      auto own = [&](int c, int k, const Transition& Tc) {
+        const auto& cell = cq.cells[c];
+        const long I = cell.i + ci[k], J = cell.j + cj[k];
+        if (I == 0 || J == 0 || I == fr.wq[cell.patch] || J == fr.hq[cell.patch]) push(planner.view(cell.patch, I, J), Tc);
+      };
+      own(hp / 4, (hp % 4 + 1) % 4, Tp);
+      own(h / 4, h % 4, T);
+    };
+    Transition T, prev;
+    for (size_t i = 0; i < sp.halfedges.size(); ++i) {
+      const int h = sp.halfedges[i];
+      if (i > 0) add(h, sp.halfedges[i - 1], T, prev);
+      prev = T;
+      T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
+    }
+    const int hl = sp.halfedges.back();
+    out.end_direction[s] = prev.inverse().apply_vector(direction_vector(hl % 4));
+  }
+  out.points = static_cast<long>(points.size());
+  out.finer = insert_points(M, t, points);
+  out.ways.assign(S, {});
+  for (int s = 0; s < S; ++s)
+    for (const Stop& x : stops[s]) {
+      Waypoint w;
+      if (!inserted_vertex(out.finer, x.at, &w.vertex, &w.face))
+        fail("the grid point (" + format_double(x.at.uv.u) + ", " + format_double(x.at.uv.v) + ") of face " +
+             std::to_string(x.at.face) + " on separatrix " + std::to_string(s) + " is no vertex of the finer mesh: a bug, please report");
+      w.dev = x.dev;
+      w.face_to_dev = x.face_to_dev;
+      out.ways[s].push_back(w);
+    }
+  return out;
+}
+
+}  // namespace tmq::embed

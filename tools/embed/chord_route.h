@@ -1,0 +1,49 @@
+// The chord route (pipeline.md, "Embedding"): an embedding of the layout that
+// needs no straight segment in a separatrix's homotopy class. Every cell of
+// the coarse quad mesh lies in one T-mesh patch, and every T-mesh patch is a
+// rectangle of the input chart, so every layout separatrix is a sequence of
+// pieces (patch, entry, exit) whose ends are grid points on the patch's sides:
+// a node of the T-mesh, or the point at k * l / q along an arc of parametric
+// length l quantized to q (k = 1 .. q - 1; monotone along the arc, the same
+// point seen from both of its patches; a run of nodes joined by arcs of q = 0
+// is one grid point, the node of smallest id of the run on the side). Each
+// piece is drawn as the straight chord of its patch's rectangle between its
+// ends: a rectangle is convex, so the chord exists and stays in its patch, and
+// two chords of one patch cross iff their ends interleave on its boundary,
+// which is what the layout says. The deviation d is the displacement between
+// the separatrix's ends, unchanged.
+//
+// The grid points are made vertices of a finer mesh (point_insertion.h: the
+// same parametrization), so that the chords are traced exactly between mesh
+// vertices as the waypoints of a bent route (embed.h, EmbedOptions::chords).
+// Grid points are put on the sanitization grid along their arc (a shift of at
+// most a quarter grid step), so that every chart carries them exactly.
+//
+// Limits (each refused with an AlgorithmError naming the arc): grid points on
+// boundary and feature arcs are not placed yet (a separatrix crossing a
+// feature curve, or one that runs along the boundary's arcs); arcs of
+// parametric length 0 with q > 0 (a patch of width 0 in the input, as in
+// integer-grid maps whose cones share iso-lines) have no room for their
+// interior grid points.
+#pragma once
+#include <vector>
+
+#include "formats/seamless.h"
+#include "formats/tmesh.h"
+#include "tools/embed/bent_route.h"
+#include "tools/embed/point_insertion.h"
+#include "tools/embed/quantized_layout.h"
+
+namespace tmq::embed {
+
+struct ChordRoutes {
+  PointInsertion finer;                      // the input with the grid points made vertices
+  std::vector<std::vector<Waypoint>> ways;   // per separatrix of layout.bc (boundary ones: none), on finer
+  std::vector<Vec2> end_direction;           // per separatrix: its last unit's direction in its development
+  long points = 0;                           // grid points inserted
+};
+
+// Throws AlgorithmError naming the arc or separatrix for the limits above.
+ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh);
+
+}  // namespace tmq::embed
