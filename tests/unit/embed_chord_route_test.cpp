@@ -1,9 +1,11 @@
 // Unit tests of tmq-embed's chord route (chord_route.h) and of the finer mesh
 // it embeds on (point_insertion.h): points made vertices with the same
-// parametrization, exactly; the route forced on a traced tmq-gen model (icosa,
-// q = round(length)) gives the straight route's layout back on the input.
+// parametrization, exactly; the route forced on traced tmq-gen models (icosa
+// with q = round(length): no bend; cones at alpha 45 quantized by the ILP:
+// bends at grid points) gives the straight route's layout back on the input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "formats/seamless.h"
@@ -12,6 +14,9 @@
 #include "tools/embed/embed.h"
 #include "tools/embed/embed_run.h"
 #include "tools/embed/point_insertion.h"
+#include "tools/gen/generate.h"
+#include "tools/quantize/quantize.h"
+#include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/traced_icosa.h"
 
 namespace tmq {
@@ -95,10 +100,58 @@ TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) 
     EXPECT_LT(norm(x - p.x), 1e-9) << "node " << n;
   }
   check_layout(B);
-  // every waypoint of the route is a vertex of the finer mesh, in the face given
+  // q = length: every separatrix runs along iso-lines (d = 0), its grid points on one straight
+  // line, so none is a waypoint and the route is the straight one
   const embed::QuantizedLayout l = embed::build_quantized_layout(md.t);
   const embed::ChordRoutes chords = embed::chord_routes(md.t, l, md.mesh);
   ASSERT_EQ(chords.ways.size(), l.bc.separatrices.size());
+  for (const auto& w : chords.ways) EXPECT_TRUE(w.empty());
+  EXPECT_EQ(chords.points, 0);
+}
+
+// tmq-gen cones (3-5 cone pairs on a torus) at alpha 45, quantized by the ILP: separatrices
+// deviate (d up to 23 degrees), so the route bends at grid points; forced, it gives the straight
+// route's layout (the same separatrices and d), with quads, every waypoint a vertex of the finer
+// mesh off the input's vertices.
+TEST(EmbedChordRoute, ForcedOnTmqGenConesAtAlpha45ItBendsAtGridPointsAndGivesTheSameLayout) {
+  GenerateOptions g;
+  g.family = Family::cones;
+  g.params.n = 3;  // tmq-gen cones: 3 blocks, 6 cone pairs
+  TriMesh m = generate(g).mesh;
+  m.source = "test";
+  const SeamlessMesh M = make_seamless_mesh(std::move(m));
+  trace::TraceOptions to;
+  to.alpha = 45;
+  TMesh t = trace::build_tmesh(M, to);
+  QuantizeOptions qo;
+  qo.max_rounds = 0;
+  ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+  embed::EmbedOptions straight_opt;
+  straight_opt.split_corners = true;
+  const embed::QuadOptions quads;
+  const embed::EmbedRun straight = embed::run_embed(t, M, straight_opt, &quads);
+  ASSERT_FALSE(straight.chord_route);
+  embed::EmbedOptions opt = straight_opt;
+  opt.chord_route_only = true;
+  const embed::EmbedRun run = embed::run_embed(t, M, opt, &quads);
+  ASSERT_TRUE(run.chord_route);
+  EXPECT_GT(run.chord_points, 0);
+  const Layout& A = straight.embedded.layout;
+  const Layout& B = run.embedded.layout;
+  EXPECT_EQ(B.mesh_faces, M.num_faces());
+  ASSERT_EQ(A.patches.size(), B.patches.size());
+  ASSERT_EQ(A.separatrices.size(), B.separatrices.size());
+  double d_max = 0;
+  for (size_t i = 0; i < A.separatrices.size(); ++i) {
+    EXPECT_DOUBLE_EQ(A.separatrices[i].d, B.separatrices[i].d);
+    EXPECT_EQ(A.separatrices[i].arcs, B.separatrices[i].arcs);
+    d_max = std::max(d_max, B.separatrices[i].d);
+  }
+  EXPECT_GT(d_max, 1);
+  check_layout(B);
+  EXPECT_GT(run.quad_stats.quads, 0);
+  const embed::QuantizedLayout l = embed::build_quantized_layout(t);
+  const embed::ChordRoutes chords = embed::chord_routes(t, l, M);
   long ways = 0;
   for (const auto& w : chords.ways)
     for (const embed::Waypoint& x : w) {
@@ -106,6 +159,7 @@ TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) 
       EXPECT_GE(corner_of(chords.finer.finer.mesh.mesh, x.face, x.vertex), 0);
     }
   EXPECT_GT(ways, 0);
+  EXPECT_GT(chords.finer.finer.mesh.num_vertices(), M.num_vertices());
 }
 
 }  // namespace

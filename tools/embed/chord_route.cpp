@@ -1,5 +1,6 @@
 #include "tools/embed/chord_route.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -140,20 +141,12 @@ View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planne
   View none;
   none.key = {kInsidePatch, 0};
   if (!on_boundary(h / 4, h % 4) && !on_boundary(hp / 4, (hp % 4 + 1) % 4)) return none;
-  bool have = false;
-  View best;
-  Transition best_to;  // the chart of the best view's patch -> that of cell(h)'s
-  auto consider = [&](int g, const Transition& to_g) {  // to_g: chart of cell(h)'s patch -> cell(g)'s
+  std::vector<std::pair<View, Transition>> seen;  // the views, with the chart of cell(h)'s patch -> theirs
+  auto consider = [&](int g, const Transition& to_g) {
     const int c = g / 4, k = g % 4;
     if (!on_boundary(c, k)) return;
     const auto& cell = cq.cells[c];
-    const View v = planner.view(cell.patch, cell.i + ci[k], cell.j + cj[k]);
-    const bool better = !have || (v.key.first >= 0 && best.key.first < 0) ||
-                        (v.key.first < 0 && best.key.first < 0 && v.key.first > best.key.first);
-    if (!better) return;
-    have = true;
-    best = v;
-    best_to = to_g;
+    seen.push_back({planner.view(cell.patch, cell.i + ci[k], cell.j + cj[k]), to_g});
   };
   // counter-clockwise round from(h), then (at the boundary) clockwise
   Transition acc;
@@ -179,10 +172,23 @@ View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planne
       consider(g, acc);
     }
   }
-  if (!have) fail("coarse vertex " + std::to_string(cq.from(h)) + " is on no patch boundary: a bug, please report");
+  if (seen.empty()) fail("coarse vertex " + std::to_string(cq.from(h)) + " is on no patch boundary: a bug, please report");
+  // the point most cells round it see (their patches meet there without a strip of q = 0 in
+  // between): an interior point of an arc first, then the most cells, then the smallest node id
+  size_t best = 0;
+  long best_count = 0;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const Key& k = seen[i].first.key;
+    const long count = std::count_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first.key == k; });
+    const Key& b = seen[best].first.key;
+    const bool better = i == 0 || (k.first >= 0 && b.first < 0) ||
+                        ((k.first >= 0) == (b.first >= 0) && (count > best_count || (count == best_count && k.first > b.first)));
+    if (better) best = i, best_count = count;
+  }
   (void)t;
-  best.face_to_patch = best.face_to_patch.then(best_to.inverse());
-  return best;
+  View v = seen[best].first;
+  v.face_to_patch = v.face_to_patch.then(seen[best].second.inverse());
+  return v;
 }
 
 }  // namespace
@@ -215,7 +221,6 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
       const Vec2 dev = to_dev.apply(v.at.uv);
       if (!st.empty() && st.back().dev == dev) return;
       st.push_back({v.at, dev, to_dev});
-      if (seen.emplace(std::make_tuple(v.at.face, v.at.uv.u, v.at.uv.v), 1).second) points.push_back(v.at);
     };
     // the grid point of coarse vertex from(h) (hp: the halfedge arriving there, T and Tp: the
     // development -> the charts of their cells' patches): at a layout node one point for every
@@ -243,6 +248,24 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     }
     const int hl = sp.halfedges.back();
     out.end_direction[s] = prev.inverse().apply_vector(direction_vector(hl % 4));
+    // A grid point on the straight line between its neighbours (the start, the end of an
+    // interior separatrix) is on the route without being a waypoint: runs along an arc become
+    // one piece, so that a separatrix leaves and reaches its cones along the whole of its first
+    // and last straight runs (where the corner split finds mesh edges to move its ends onto).
+    const Vec2 pa = cq.singular_position[sp.halfedges.front()];
+    std::vector<Stop> kept;
+    auto between = [](Vec2 a, Vec2 b, Vec2 c) { return orient2d(a, b, c) == 0 && dot(b - a, c - b) > 0; };
+    for (size_t i = 0; i <= st.size(); ++i) {
+      Vec2 next;
+      if (i < st.size()) next = st[i].dev;
+      else if (sp.kind == SeparatrixKind::interior) next = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
+      else break;  // to the boundary: its last piece starts at its last grid point
+      while (!kept.empty() && between(kept.size() > 1 ? kept[kept.size() - 2].dev : pa, kept.back().dev, next)) kept.pop_back();
+      if (i < st.size()) kept.push_back(st[i]);
+    }
+    st = std::move(kept);
+    for (const Stop& x : st)
+      if (seen.emplace(std::make_tuple(x.at.face, x.at.uv.u, x.at.uv.v), 1).second) points.push_back(x.at);
   }
   out.points = static_cast<long>(points.size());
   out.finer = insert_points(M, t, points);

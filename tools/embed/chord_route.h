@@ -6,7 +6,11 @@
 // a node of the T-mesh, or the point at k * l / q along an arc of parametric
 // length l quantized to q (k = 1 .. q - 1; monotone along the arc, the same
 // point seen from both of its patches; a run of nodes joined by arcs of q = 0
-// is one grid point, the node of smallest id of the run on the side). Each
+// is one grid point, the node of smallest id of the run on the side; at a
+// layout node, one point for all separatrices through it: an interior point of
+// an arc, else the node seen from the most cells round it, then the one of
+// smallest id). A grid point on the straight line between its neighbours along
+// the separatrix is no waypoint (runs along an arc are one piece). Each
 // piece is drawn as the straight chord of its patch's rectangle between its
 // ends: a rectangle is convex, so the chord exists and stays in its patch, and
 // two chords of one patch cross iff their ends interleave on its boundary,
