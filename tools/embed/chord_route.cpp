@@ -123,6 +123,8 @@ class Planner {
 
 
 constexpr int kInsidePatch = -1 << 30;
+// tan of the largest angle between a separatrix's direction at a cone and its first (last) piece
+constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees
 
 // The grid point of coarse vertex from(h) as one point for all patches at it (so that the
 // separatrices through it meet there): of the views of it from the cells round it whose patch has
@@ -262,6 +264,18 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
       else break;  // to the boundary: its last piece starts at its last grid point
       while (!kept.empty() && between(kept.size() > 1 ? kept[kept.size() - 2].dev : pa, kept.back().dev, next)) kept.pop_back();
       if (i < st.size()) kept.push_back(st[i]);
+    }
+    // A first (last) grid point more than 15 degrees off the separatrix's direction at its cone
+    // (a cone merged by arcs of q = 0 with the corner of the patch it leaves into) is skipped:
+    // the piece goes on to the next one, and the corner at the cone stays near its chart angle.
+    auto steep = [](Vec2 dir, Vec2 d) { return !(dot(dir, d) > 0 && std::abs(cross(dir, d)) <= kSteep * dot(dir, d)); };
+    const Vec2 e = direction_vector(sp.halfedges.front() % 4);
+    size_t first = 0;
+    while (first + 1 < kept.size() && steep(e, kept[first].dev - pa)) ++first;
+    kept.erase(kept.begin(), kept.begin() + static_cast<long>(first));
+    if (sp.kind == SeparatrixKind::interior) {
+      const Vec2 pb = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
+      while (kept.size() > 1 && steep(out.end_direction[s], pb - kept.back().dev)) kept.pop_back();
     }
     st = std::move(kept);
     for (const Stop& x : st)
