@@ -84,7 +84,11 @@ class Inserter {
     }
     for (const auto& [a, b] : features_) m.feature_edges.push_back({a, b});
     const std::vector<Vec2> uvs = m.uvs;
-    s.mesh = make_seamless_mesh(std::move(m));
+    try {
+      s.mesh = make_seamless_mesh(std::move(m));
+    } catch (const Error& e) {  // the input's own defect would have been refused before
+      throw AlgorithmError(std::string("the mesh with the chord points inserted is refused: ") + e.what());
+    }
     // The sanitization puts regular vertices on its grid; a grid point may lie on an iso-line
     // half a grid step off it (through a cone at the fixed point of its holonomy). The points are
     // exact as placed: their positions back, and every transition from the two ends of its edge.

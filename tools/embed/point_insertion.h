@@ -31,7 +31,9 @@ struct PointInsertion {
 
 // Inserts the points in order (a point already a vertex, or equal to one inserted before, adds
 // nothing). Throws AlgorithmError naming the point when it lies in no triangle of its face of
-// positive area, or when the finer mesh is not seamless as the input (not expected).
+// positive area, or when the finer mesh is not seamless as the input (the sanitization
+// cannot tell the rotation across a new edge of a very short UV length, measured on the
+// shared duck).
 PointInsertion insert_points(const SeamlessMesh& mesh, const TMesh& t, const std::vector<FacePoint>& points);
 
 // The vertex of the finer mesh at input point p, and a finer face at it (its corner there has
