@@ -36,6 +36,9 @@ struct EmbedOptions {
   // run_embed (embed_run.h) only: the chord route at once, without the straight route first
   // (tmq-embed --chord-route).
   bool chord_route_only = false;
+  // run_embed only: try the chord route where the straight route fails (tmq-quantize solve --mesh
+  // stops trying it after 3 rounds it failed in, tools/quantize/quantize.cpp).
+  bool chord_fallback = true;
 };
 
 struct EmbedStats {

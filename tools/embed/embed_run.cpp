@@ -65,6 +65,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   }
   const std::string straight = why + "; on the input subdivided " + std::to_string(kMaxSubdivisions) +
                                (kMaxSubdivisions == 1 ? " time: " : " times: ") + finest;
+  if (!options.chord_fallback) throw AlgorithmError(straight);
   std::string chord;
   try {
     return chord_attempt(straight);

@@ -21,6 +21,10 @@ namespace tmq {
 
 namespace {
 
+// tmq-embed's run in the embedding check tries the chord route in at most this many rounds whose
+// solution it refuses (embed::EmbedOptions::chord_fallback).
+constexpr int kChordRounds = 3;
+
 std::string name_list(const std::vector<std::string>& names, size_t limit) {
   std::string s;
   for (size_t i = 0; i < names.size() && i < limit; ++i) s += (i ? ", " : "") + names[i];
@@ -125,6 +129,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
   };
   if (!solve_once()) return run;
   if (run.edited || options.max_rounds == 0) return run;
+  int refused_rounds = 0;  // rounds whose solution tmq-embed's run refused
   while (run.result.status == SolveStatus::optimal && run.report.ok()) {
     auto t2 = Clock::now();
     embed::QuantizedLayout layout;
@@ -171,11 +176,15 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
           embed::EmbedOptions full;
           full.alpha = run.model.alpha;
           full.split_corners = true;
+          // the chord route costs a finer mesh and its quads each round: not tried again once it
+          // failed in kChordRounds rounds (the rocker arm at alpha 5: 4.5 s a round, 50 rounds)
+          full.chord_fallback = refused_rounds < kChordRounds;
           const embed::QuadOptions quads;  // tmq-embed's default density
           embed::run_embed(t, *options.mesh, full, &quads);
           embeds = true;
         } catch (const Error&) {
           // tmq-embed refuses it too: the rows (or the problem) of the straight embedding
+          ++refused_rounds;
         }
         run.embedding_check = embeds ? "tmq-embed" : "refused";
         if (!embeds) {
