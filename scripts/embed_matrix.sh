@@ -80,23 +80,25 @@ IN=${IN:-$OUT/inputs}
 mkdir -p "$IN" "$OUT/runs"
 want() { [ "$SET" = all ] || [ "$SET" = "$1" ]; }
 note() { echo "embed_matrix: $*" >&2; }
+# tmq-gen into its last argument (the -o file), unless that input is there already
+gen() { [ -s "${!#}" ] || "$BIN/tmq-gen" "$@"; }
 
 # --- Inputs -------------------------------------------------------------------
 if want gen; then
   # (torus: no cones and no boundary, refused by tmq-trace by design: a layout needs a node)
   for fam in cube icosa genus2 box disk feature sphere pillow fold slit crease; do
-    "$BIN/tmq-gen" "$fam" -o "$IN/gen-$fam.obj"
+    gen "$fam" -o "$IN/gen-$fam.obj"
     case "$fam" in fold) continue ;; esac
-    "$BIN/tmq-gen" "$fam" --widths random --seed 3 -o "$IN/gen-$fam-rand.obj"
+    gen "$fam" --widths random --seed 3 -o "$IN/gen-$fam-rand.obj"
   done
-  "$BIN/tmq-gen" cones --n 2 -o "$IN/gen-cones.obj"
+  gen cones --n 2 -o "$IN/gen-cones.obj"
   for fam in cube icosa genus2 sphere; do
-    "$BIN/tmq-gen" "$fam" --zero-strips 3 --seed 2 -o "$IN/gen-$fam-zero3.obj"
+    gen "$fam" --zero-strips 3 --seed 2 -o "$IN/gen-$fam-zero3.obj"
   done
-  "$BIN/tmq-gen" icosa --widths random --zero-strips 2 --seed 5 -o "$IN/gen-icosa-rand-zero2.obj"
+  gen icosa --widths random --zero-strips 2 --seed 5 -o "$IN/gen-icosa-rand-zero2.obj"
   # feature curves: a closed one that passes no cone, and half of it (two feature nodes)
-  "$BIN/tmq-gen" belt -o "$IN/gen-belt.obj"
-  awk -v half="$(( $(grep -c '^l ' "$IN/gen-belt.obj") / 2 ))" '/^l / {if (++k > half) next} {print}' \
+  gen belt -o "$IN/gen-belt.obj"
+  [ -s "$IN/gen-belt-open.obj" ] || awk -v half="$(( $(grep -c '^l ' "$IN/gen-belt.obj") / 2 ))" '/^l / {if (++k > half) next} {print}' \
     "$IN/gen-belt.obj" > "$IN/gen-belt-open.obj"
 fi
 if want shared; then
