@@ -153,6 +153,7 @@ void Embedding::split_corners_at_cones() {
     for (const EndMove& m : moves) ++split_moves[ends[m.end].separatrix];
     split_ends += static_cast<int>(moves.size());
   }
+  for (const auto& [v, unused] : cones) bend_cone(v);
 }
 
 // Convex patch corners at the cones and boundary corners: a wedge between two consecutive

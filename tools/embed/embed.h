@@ -34,7 +34,8 @@ struct EmbedStats {
   int separatrices = 0, nodes = 0, arcs = 0, patches = 0;
   int crossings = 0;
   int bent = 0;  // interior separatrices embedded by a bent route (no straight segment in their class)
-  int split_ends = 0;  // separatrix ends moved onto another mesh edge at a cone to split its surface angle
+  int split_ends = 0;  // separatrix ends moved onto another mesh edge at a cone to split its surface angle,
+                       // and separatrices redrawn round a cone for that (corner_bend.h)
   double d_max = 0, d_mean = 0;
   double combinatorial_ms = 0, embedding_ms = 0;
 };

@@ -141,6 +141,16 @@ class Embedding {
 
  private:
   void split_strip_cone(int v);
+  // cone_bends.cpp: the separatrices round a cone redrawn where a corner there is too wide
+  // (corner_bend.h), at most once per cone (bent_cones: the cones bent)
+  void bend_cone(int v);
+  std::map<int, char> bent_cones;
+  std::map<int, std::vector<int>> bend_groups;  // per separatrix redrawn by a bend: all of that bend
+
+ public:
+  void bend_cones_of(const std::vector<int>& separatrices);
+  // the separatrices to take back, with every other one redrawn by the same bends (cone_bends.cpp)
+  std::vector<int> with_bend_groups(const std::vector<int>& separatrices) const;
 };
 
 }  // namespace tmq::embed

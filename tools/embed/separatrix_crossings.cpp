@@ -68,7 +68,9 @@ void Embedding::match_crossings() {
       for (size_t i = 0; undo.empty() && i < exp.size(); ++i)
         if (split_moves[exp[i].second] > 0) undo.push_back(exp[i].second);
       if (!undo.empty()) {
+        undo = with_bend_groups(undo);
         for (int u : undo) restore_route(u);
+        bend_cones_of(undo);  // a corner wide again at their cones: bent there (cone_bends.cpp)
         again = true;
         continue;
       }

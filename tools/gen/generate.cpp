@@ -30,7 +30,8 @@ std::string describe_options(const GenerateOptions& o) {
     << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
   if (o.zero_strips > 0) s << " zero-strips=" << o.zero_strips;
   if (o.fold_cones > 0) s << " fold-cones=" << o.fold_cones;
-  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.fold_cones > 0) s << " seed=" << o.seed;
+  if (o.twist_cones > 0) s << " twist-cones=" << o.twist_cones;
+  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.fold_cones > 0 || o.twist_cones > 0) s << " seed=" << o.seed;
   return s.str();
 }
 
@@ -53,6 +54,10 @@ std::string describe_stats(const GenerateStats& st) {
       for (size_t i = 0; i < c.vertices.size(); ++i) s << (i ? " " : "") << c.vertices[i];
       s << ")";
     }
+  }
+  if (!st.cone_twists.empty()) {
+    s << "\ncones twisted (vertices moved, widest patch corner on the surface):";
+    for (const ConeTwist& c : st.cone_twists) s << " " << c.cone << " (" << c.moved << ", " << format_tenths(c.widest) << " degrees)";
   }
   return s.str();
 }
@@ -140,6 +145,7 @@ static GenerateResult generate_exact(const GenerateOptions& o) {
 
 GenerateResult generate(const GenerateOptions& o) {
   GenerateResult r = generate_exact(o);
+  if (o.twist_cones > 0) r.stats.cone_twists = twist_cones(r.mesh, o.twist_cones, o.seed);
   if (o.fold_cones > 0) {
     r.stats.cone_folds = inject_cone_folds(r.mesh, o.fold_cones, o.seed);
     SeamlessOptions so;

@@ -10,6 +10,7 @@
 
 #include "formats/mesh.h"
 #include "tools/gen/families.h"
+#include "tools/gen/cone_twist.h"
 #include "tools/gen/fold_inject.h"
 #include "tools/gen/quad_strips.h"
 
@@ -23,6 +24,7 @@ struct GenerateOptions {
   int zero_strips = 0;  // strips of width 0 (zero-area UV triangles), see zero_some_strips
   std::string quads_file;  // non-empty: this quad mesh (read_quad_obj) instead of `family`
   int fold_cones = 0;      // folds injected next to this many cones (fold_inject.h), after the checks
+  int twist_cones = 0;     // the surface twisted round this many cones (cone_twist.h), after the checks
 };
 
 struct GenerateStats {
@@ -40,6 +42,7 @@ struct GenerateStats {
   ValenceHistogram cones;       // valence histograms and index sum (of the exact map)
   std::vector<ConeFold> cone_folds;  // --fold-cones: the cones and the vertices pushed over them
   int num_folded = 0;           // folded UV triangles of the output (0 without --fold-cones)
+  std::vector<ConeTwist> cone_twists;  // --twist-cones: the cones, vertices moved, widest corner after
 };
 
 struct GenerateResult {

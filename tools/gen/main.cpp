@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0;
+    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0, twist_cones = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
     std::string from_quads;
@@ -102,6 +102,10 @@ int main(int argc, char** argv) {
                    "fold the map next to K cones: a regular neighbour of each pushed over it (chosen "
                    "from --seed; the output has folds, for tmq-repair; default 0)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--twist-cones", twist_cones,
+                   "twist the surface round K cones (chosen from --seed): one patch corner at each spans "
+                   "about 250 degrees on the surface, the parametrization unchanged (default 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
@@ -123,6 +127,7 @@ int main(int argc, char** argv) {
     opt.seed = seed;
     opt.zero_strips = zero_strips;
     opt.fold_cones = fold_cones;
+    opt.twist_cones = twist_cones;
 
     const tmq::GenerateResult result = tmq::generate(opt);
     const std::string summary = tmq::describe_stats(result.stats);

@@ -1,0 +1,618 @@
+#include "tools/embed/corner_bend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace tmq::embed {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+// R starts at this many mean chart edge lengths at the cone and is halved while the disk holds a
+// singular vertex or a feature edge, as long as it is more than twice the first ring.
+constexpr double kRings = 8;
+constexpr int kTries = 4;
+constexpr int kSamples = 64;        // samples of a redrawn curve per R of its length, refined where needed
+constexpr int kMaxBisect = 30;
+constexpr double kVertexGap = 1e-7;  // a crossing this close (edge parameter) to a vertex: refused
+
+double angle_between(Vec3 a, Vec3 b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
+double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); }
+double smoothstep(double t) { return t * t * (3 - 2 * t); }
+double wrapped(double d, double total) {  // into (-total/2, total/2]
+  d = std::fmod(d, total);
+  if (d > total / 2) d -= total;
+  if (d <= -total / 2) d += total;
+  return d;
+}
+
+struct FanFace {
+  int face = -1, corner = -1;
+  Vec2 e1, e2;
+  Vec3 E1, E2;
+  double chart0 = 0, chart = 0, surface0 = 0, surface = 0;
+};
+
+std::vector<FanFace> build_fan(const SeamlessMesh& M, int v, double& total3, double& total2) {
+  std::vector<FanFace> fan;
+  total3 = total2 = 0;
+  const int h0 = M.conn.vertex_halfedge[v];
+  for (int h = h0, steps = 0; h >= 0 && steps <= M.num_faces(); ++steps) {
+    FanFace F;
+    F.face = h / 3, F.corner = h % 3;
+    const auto& fv = M.mesh.faces[F.face];
+    const int c = F.corner;
+    F.E1 = M.mesh.positions[fv[(c + 1) % 3]] - M.mesh.positions[fv[c]];
+    F.E2 = M.mesh.positions[fv[(c + 2) % 3]] - M.mesh.positions[fv[c]];
+    F.e1 = M.uv(3 * F.face + (c + 1) % 3) - M.uv(h), F.e2 = M.uv(3 * F.face + (c + 2) % 3) - M.uv(h);
+    F.chart0 = total2, F.surface0 = total3;
+    F.chart = angle_between(F.e1, F.e2), F.surface = angle_between(F.E1, F.E2);
+    total2 += F.chart, total3 += F.surface;
+    fan.push_back(F);
+    h = M.conn.twin[prev_halfedge(h)];
+    if (h == h0) break;
+  }
+  return fan;
+}
+
+// chart direction d (inside F's corner) -> its angle from E1 on the surface
+double surface_angle(const FanFace& F, Vec2 d) {
+  const double det = cross(F.e1, F.e2);
+  const double a = std::max(0.0, cross(d, F.e2) / det), b = std::max(0.0, cross(F.e1, d) / det);
+  if (b == 0) return 0;
+  return angle_between(F.E1, a * F.E1 + b * F.E2);
+}
+
+// surface angle alpha from E1 (inside F's corner) -> its chart angle from e1
+double chart_angle(const FanFace& F, double alpha) {
+  const Vec3 x = normalized(F.E1);
+  Vec3 y = F.E2 - dot(F.E2, x) * x;
+  y = normalized(y);
+  const Vec3 D = std::cos(alpha) * x + std::sin(alpha) * y;
+  const double b = dot(D, y) / dot(F.E2, y);
+  const double a = (dot(D, x) - b * dot(F.E2, x)) / norm(F.E1);
+  return angle_between(F.e1, a * F.e1 + b * F.e2);
+}
+
+Vec2 lerp2(Vec2 a, Vec2 b, double t) { return (1 - t) * a + t * b; }
+
+// A point of a redrawn curve: its face and its position in that face's chart; t: where it is along
+// the original curve.
+struct Sample {
+  double t = 0;
+  int face = -1;
+  Vec2 uv;
+};
+
+struct Crossing {
+  int halfedge = -1;  // in the face being left
+  double lambda = 0;
+  Vec2 uv;            // in that face's chart
+};
+
+// The fan of the cone, the development of the faces round it into the fan's charts, and the disk map.
+class Disk {
+ public:
+  Disk(const SeamlessMesh& mesh, int v) : M(mesh), v_(v) { fan_ = build_fan(mesh, v, total3_, total2_); }
+
+  const SeamlessMesh& M;
+  double total3() const { return total3_; }
+  double total2() const { return total2_; }
+  const std::vector<FanFace>& fan() const { return fan_; }
+  int fan_index(int face) const {
+    for (size_t i = 0; i < fan_.size(); ++i)
+      if (fan_[i].face == face) return static_cast<int>(i);
+    return -1;
+  }
+  int fan_at_chart(double phi) const {
+    phi = std::fmod(phi, total2_);
+    if (phi < 0) phi += total2_;
+    for (size_t i = 0; i < fan_.size(); ++i)
+      if (phi < fan_[i].chart0 + fan_[i].chart) return static_cast<int>(i);
+    return static_cast<int>(fan_.size()) - 1;
+  }
+  double surface_to_chart(double sigma) const {
+    sigma = std::fmod(sigma, total3_);
+    if (sigma < 0) sigma += total3_;
+    for (const FanFace& F : fan_)
+      if (sigma < F.surface0 + F.surface || &F == &fan_.back())
+        return F.chart0 + chart_angle(F, std::clamp(sigma - F.surface0, 0.0, F.surface));
+    return 0;
+  }
+
+  // every face with a vertex closer than `limit` to the cone, developed into a fan face's chart
+  void develop(double limit) {
+    dev_.clear();
+    std::vector<int> queue;
+    for (size_t i = 0; i < fan_.size(); ++i) {
+      dev_[fan_[i].face] = {static_cast<int>(i), Transition{}, fan_[i].chart0 + 0.5 * fan_[i].chart};
+      queue.push_back(fan_[i].face);
+    }
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int f = queue[q];
+      const Developed F = dev_[f];
+      for (int k = 0; k < 3; ++k) {
+        const int tw = M.conn.twin[3 * f + k];
+        if (tw < 0 || dev_.count(tw / 3)) continue;
+        const int g = tw / 3;
+        const Transition Tg = M.transition[tw].then(F.to_fan);
+        double nearest = 1e300;
+        Vec2 mid{0, 0};
+        for (int c = 0; c < 3; ++c) {
+          const Vec2 x = Tg.apply(M.uv(3 * g + c));
+          nearest = std::min(nearest, norm(x - cone_uv(F.fan)));
+          mid = mid + (1.0 / 3) * x;
+        }
+        if (!(nearest < limit)) continue;
+        // the polar angle of its centre, continued from f's (the development lifts the angle); kept
+        // only where the straight ray from the cone reaches the centre there (the development went
+        // round no other cone), and developed further only from faces without singular vertices
+        const Developed G{F.fan, Tg, unwrap(raw_angle(F.fan, mid - cone_uv(F.fan)), F.ref)};
+        Sample at;
+        if (!walk(std::fmod(G.ref, total2_) + (G.ref < 0 ? total2_ : 0), norm(mid - cone_uv(F.fan)), at) || at.face != g) continue;
+        dev_[g] = G;
+        bool regular = true;
+        for (int c = 0; c < 3; ++c) {
+          const int w = M.mesh.faces[g][c];
+          regular = regular && M.vertex_kind[w] == VertexKind::regular && !M.conn.vertex_on_boundary[w];
+        }
+        if (regular) queue.push_back(g);
+      }
+    }
+  }
+  // polar coordinates of a point of face f (uv in its chart); false when f is not developed
+  bool polar(int f, Vec2 uv, double& r, double& phi) const {
+    auto it = dev_.find(f);
+    if (it == dev_.end()) return false;
+    const Developed& d = it->second;
+    const Vec2 q = d.to_fan.apply(uv) - cone_uv(d.fan);
+    r = norm(q);
+    phi = std::fmod(unwrap(raw_angle(d.fan, q), d.ref), total2_);
+    if (phi < 0) phi += total2_;
+    return true;
+  }
+  // the distance from the cone to the chord a-b of face f (1e300 when f is not developed)
+  double chord_distance(int f, Vec2 a, Vec2 b) const {
+    auto it = dev_.find(f);
+    if (it == dev_.end()) return 1e300;
+    const Transition& T = it->second.to_fan;
+    const int i = it->second.fan;
+    const Vec2 p = T.apply(a) - cone_uv(i), q = T.apply(b) - cone_uv(i), d = q - p;
+    const double len2 = dot(d, d);
+    const double x = len2 > 0 ? std::clamp(-dot(p, d) / len2, 0.0, 1.0) : 0.0;
+    return norm(p + x * d);
+  }
+  // the developed vertices closer than r to the cone (not the cone): all regular and interior, and
+  // no feature edge at any of them
+  bool clean(double r) const {
+    for (const auto& [f, dv] : dev_) {
+      const Transition& T = dv.to_fan;
+      const int i = dv.fan;
+      for (int c = 0; c < 3; ++c) {
+        const int w = M.mesh.faces[f][c];
+        if (w == v_ || !(norm(T.apply(M.uv(3 * f + c)) - cone_uv(i)) < r)) continue;
+        if (M.vertex_kind[w] != VertexKind::regular || M.conn.vertex_on_boundary[w]) return false;
+        if (M.edge_is_feature[M.conn.edge_of[3 * f + c]] || M.edge_is_feature[M.conn.edge_of[3 * f + (c + 2) % 3]]) return false;
+      }
+    }
+    return true;
+  }
+
+  // The point at chart distance r from the cone along chart angle phi; false when the straight walk
+  // there leaves through the boundary or comes within rounding of a mesh vertex.
+  bool walk(double phi, double r, Sample& out) const {
+    const int i = fan_at_chart(phi);
+    const FanFace& F = fan_[i];
+    double theta = std::fmod(phi, total2_);
+    if (theta < 0) theta += total2_;
+    theta -= F.chart0;
+    const Vec2 x = (1 / norm(F.e1)) * F.e1, y = rotate(x, 1);
+    const Vec2 d = std::cos(theta) * x + std::sin(theta) * y;
+    int f = F.face;
+    Vec2 p = M.uv(3 * f + F.corner), q = p + r * d;
+    int only = 3 * f + (F.corner + 1) % 3, entry = -1;
+    for (int steps = 0; steps < 100000; ++steps) {
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) {
+        const Vec2 a = M.uv(3 * f + k), b = M.uv(3 * f + (k + 1) % 3);
+        inside = inside && cross(b - a, q - a) >= 0;
+      }
+      if (inside) {
+        out = {r, f, q};
+        return true;
+      }
+      int exit = -1;
+      double lam = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int h = 3 * f + k;
+        if (h == entry || (only >= 0 && h != only)) continue;
+        const Vec2 a = M.uv(h), b = M.uv(3 * f + (k + 1) % 3);
+        if (!(cross(b - a, q - a) < 0)) continue;
+        const double den = cross(q - p, b - a);
+        if (den == 0) continue;
+        const double t = cross(a - p, b - a) / den, l = cross(a - p, q - p) / den;
+        if (t < 0 || t > 1 || l < 0 || l > 1) continue;
+        exit = h, lam = l;
+        break;
+      }
+      if (exit < 0 || lam < kVertexGap || lam > 1 - kVertexGap) return false;
+      const int tw = M.conn.twin[exit];
+      if (tw < 0) return false;
+      const Vec2 X = lerp2(M.uv(exit), M.uv(3 * f + (exit % 3 + 1) % 3), lam);
+      const Transition& T = M.transition[exit];
+      p = T.apply(X), q = T.apply(q);
+      f = tw / 3, entry = tw, only = -1;
+    }
+    return false;
+  }
+
+
+ private:
+  // a developed face: the fan face whose chart it is developed into, that map, and the polar angle
+  // of its centre (lifted: continued along the development, not wrapped)
+  struct Developed {
+    int fan = -1;
+    Transition to_fan;
+    double ref = 0;
+  };
+  Vec2 cone_uv(int i) const { return M.uv(3 * fan_[i].face + fan_[i].corner); }
+  // the polar angle of q (from the cone, in fan face i's chart), up to whole turns of the plane
+  double raw_angle(int i, Vec2 q) const { return fan_[i].chart0 + std::atan2(cross(fan_[i].e1, q), dot(fan_[i].e1, q)); }
+  static double unwrap(double a, double near) { return a + 2 * M_PI * std::round((near - a) / (2 * M_PI)); }
+  int v_;
+  std::vector<FanFace> fan_;
+  double total3_ = 0, total2_ = 0;
+  std::map<int, Developed> dev_;
+};
+
+}  // namespace
+
+Vec2 curve_point_uv(const SeamlessMesh& M, const CurvePoint& p, int f) {
+  if (p.kind == CurvePoint::Kind::vertex) {
+    for (int k = 0; k < 3; ++k)
+      if (M.mesh.faces[f][k] == p.vertex) return M.uv(3 * f + k);
+    return {NAN, NAN};
+  }
+  if (p.kind == CurvePoint::Kind::edge) {
+    int h = p.halfedge;
+    double l = p.lambda;
+    if (h / 3 != f) h = M.conn.twin[h], l = 1 - l;
+    if (h < 0 || h / 3 != f) return {NAN, NAN};
+    return lerp2(M.uv(h), M.uv(3 * f + (h % 3 + 1) % 3), l);
+  }
+  if (p.at.face != f) return {NAN, NAN};
+  const auto& b = p.at.bary;
+  return b[0] * M.uv(3 * f) + b[1] * M.uv(3 * f + 1) + b[2] * M.uv(3 * f + 2);
+}
+
+namespace {
+
+// The part of line L from point j0 to point j1 redrawn through `map` (original face and uv -> the
+// redrawn sample; false when it fails), with `first` as the first sample when given (the cone).
+// Appends to `out` the points after j0 up to j1 and the chords; false when a chord would run
+// along a mesh edge or the faces do not chain.
+bool redraw(const SeamlessMesh& M, const TracedLine& L, size_t j0, size_t j1, const Sample* first,
+            const std::function<bool(int, Vec2, Sample&)>& map, double samples_per_unit, TracedLine& out) {
+  // the original curve by its chart length
+  std::vector<double> at{0};
+  std::vector<Vec2> a, b;
+  for (size_t k = j0; k < j1; ++k) {
+    const int f = L.segments[k].face;
+    a.push_back(curve_point_uv(M, L.points[k], f));
+    b.push_back(curve_point_uv(M, L.points[k + 1], f));
+    if (std::isnan(a.back().u) || std::isnan(b.back().u)) return false;
+    at.push_back(at.back() + norm(b.back() - a.back()));
+  }
+  const double total = at.back();
+  auto original = [&](double t, int& f, Vec2& uv) {
+    size_t k = 0;
+    while (k + 1 < a.size() && !(t < at[k + 1])) ++k;
+    const double len = at[k + 1] - at[k];
+    f = L.segments[j0 + k].face;
+    uv = lerp2(a[k], b[k], len > 0 ? std::clamp((t - at[k]) / len, 0.0, 1.0) : 0.0);
+  };
+  auto sample_at = [&](double t, Sample& s) {
+    int f;
+    Vec2 uv;
+    original(t, f, uv);
+    if (!map(f, uv, s)) return false;
+    s.t = t;
+    return true;
+  };
+  std::vector<Crossing> crossings;
+  std::function<bool(const Sample&, const Sample&, int)> connect = [&](const Sample& p, const Sample& q, int depth) {
+    if (p.face == q.face) return true;
+    for (int k = 0; k < 3; ++k) {
+      const int h = 3 * p.face + k, tw = M.conn.twin[h];
+      if (tw < 0 || tw / 3 != q.face) continue;
+      const Vec2 Q = M.transition[tw].apply(q.uv);
+      const Vec2 e0 = M.uv(h), e1 = M.uv(3 * p.face + (k + 1) % 3);
+      const double den = cross(Q - p.uv, e1 - e0);
+      if (den == 0) break;
+      const double t = cross(e0 - p.uv, e1 - e0) / den, l = cross(e0 - p.uv, Q - p.uv) / den;
+      if (t < 0 || t > 1 || l < kVertexGap || l > 1 - kVertexGap) break;
+      crossings.push_back({h, l, lerp2(e0, e1, l)});
+      return true;
+    }
+    if (depth >= kMaxBisect) return false;
+    Sample m;
+    if (!sample_at(0.5 * (p.t + q.t), m)) return false;
+    return connect(p, m, depth + 1) && connect(m, q, depth + 1);
+  };
+  Sample prev;
+  Sample cone_sample;
+  if (first) {
+    // the cone in the fan face the redrawn curve leaves it into
+    cone_sample = *first;
+    Sample s;
+    if (sample_at(std::min(1e-3, 1e-3 * total), s)) {
+      for (int c = 0; c < 3; ++c)
+        if (M.mesh.faces[s.face][c] == L.points[j0].vertex) cone_sample = {0, s.face, M.uv(3 * s.face + c)};
+    }
+    first = &cone_sample;
+  }
+  if (first) prev = *first;
+  else prev = {0, L.segments[j0].face, a.front()};
+  const Sample last{total, L.segments[j1 - 1].face, b.back()};
+  const int n = std::max(8, static_cast<int>(std::ceil(total * samples_per_unit)));
+  for (int j = 1; j <= n; ++j) {
+    Sample s;
+    if (j == n) s = last;
+    else if (!sample_at(total * j / n, s)) return false;
+    if (!connect(prev, s, 0)) return false;
+    prev = s;
+  }
+  // an excursion across an edge and straight back (two crossings of one edge in a row): left out
+  for (bool again = true; again;) {
+    again = false;
+    for (size_t i = 0; i + 1 < crossings.size(); ++i)
+      if (M.conn.twin[crossings[i].halfedge] == crossings[i + 1].halfedge) {
+        crossings.erase(crossings.begin() + static_cast<long>(i), crossings.begin() + static_cast<long>(i) + 2);
+        again = true;
+        break;
+      }
+  }
+  // the chords
+  const CurvePoint& p0 = L.points[j0];
+  const CurvePoint& p1 = L.points[j1];
+  auto on_edge = [&](const CurvePoint& p, int h) {  // point p on the edge of halfedge h (its ends included)
+    const int e = M.conn.edge_of[h];
+    if (p.kind == CurvePoint::Kind::edge) return M.conn.edge_of[p.halfedge] == e;
+    if (p.kind == CurvePoint::Kind::vertex)
+      return M.mesh.faces[h / 3][h % 3] == p.vertex || M.mesh.faces[h / 3][(h % 3 + 1) % 3] == p.vertex;
+    return false;
+  };
+  int f = first ? first->face : L.segments[j0].face;
+  Vec2 from = first ? first->uv : a.front();
+  for (size_t ci = 0; ci < crossings.size(); ++ci) {
+    const Crossing& c = crossings[ci];
+    if (c.halfedge / 3 != f || on_edge(ci == 0 ? p0 : out.points.back(), c.halfedge)) return false;
+    CurvePoint p;
+    p.kind = CurvePoint::Kind::edge;
+    p.halfedge = c.halfedge;
+    p.lambda = c.lambda;
+    p.at = face_point(M, f, c.uv);
+    out.segments.push_back({f, false, -1, -1, from, c.uv});
+    out.points.push_back(p);
+    from = M.transition[c.halfedge].apply(c.uv);
+    f = M.conn.twin[c.halfedge] / 3;
+  }
+  if (f != last.face) return false;
+  if (!crossings.empty() && on_edge(p1, M.conn.twin[crossings.back().halfedge])) return false;
+  if (crossings.empty() && p0.kind == CurvePoint::Kind::vertex && p1.kind == CurvePoint::Kind::vertex) return false;
+  out.segments.push_back({f, false, -1, -1, from, b.back()});
+  out.points.push_back(p1);
+  return true;
+}
+
+}  // namespace
+
+CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<TracedLine>& lines,
+                             const std::vector<ConeEnd>& ends, double bend_from) {
+  CornerBend out;
+  const int n = static_cast<int>(ends.size());
+  const int NL = static_cast<int>(lines.size());
+  out.lines.assign(NL, {});
+  out.turn.assign(n, 0);
+  if (n < 2 || M.conn.vertex_on_boundary[v] || M.vertex_kind[v] != VertexKind::cone) return out;
+  Disk D(M, v);
+  const double T3 = D.total3(), T2 = D.total2();
+  // every line leaving the cone (those that end there: reversed)
+  std::vector<TracedLine> work(NL);
+  std::vector<char> flipped(NL, 0), incident(NL, 0);
+  for (const ConeEnd& e : ends) {
+    if (incident[e.line]) return out;  // both ends at v
+    incident[e.line] = 1;
+    flipped[e.line] = !e.at_start;
+  }
+  for (int l = 0; l < NL; ++l) work[l] = flipped[l] ? reversed(M, lines[l]) : lines[l];
+  // positions of the ends round the cone
+  std::vector<double> chart(n), surface(n);
+  for (int i = 0; i < n; ++i) {
+    const TracedLine& L = work[ends[i].line];
+    if (L.segments.empty() || L.points.front().kind != CurvePoint::Kind::vertex || L.points.front().vertex != v)
+      return out;
+    const CurveSegment& g = L.segments.front();
+    const int fi = D.fan_index(g.face);
+    if (fi < 0) return out;
+    const FanFace& F = D.fan()[fi];
+    const Vec2 d = g.along_edge ? M.uv(3 * g.face + g.to_corner) - M.uv(3 * g.face + g.from_corner) : g.p1 - g.p0;
+    chart[i] = F.chart0 + angle_between(F.e1, d);
+    surface[i] = F.surface0 + surface_angle(F, d);
+  }
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return surface[a] < surface[b]; });
+  auto widest = [&](const std::vector<double>& pos, double total) {
+    double w = 0;
+    for (int j = 0; j < n; ++j) {
+      const double a = pos[order[j]], b = j + 1 < n ? pos[order[j + 1]] : pos[order[0]] + total;
+      w = std::max(w, b - a);
+    }
+    return w;
+  };
+  out.widest_before = out.widest_after = widest(surface, T3) / kDeg;
+  if (out.widest_before < bend_from) return out;
+  for (int j = 0; j + 1 < n; ++j)
+    if (!(chart[order[j]] < chart[order[j + 1]])) return out;  // chart order = surface order
+  // the new directions: the chart wedges scaled to the surface angle, turned as little as can be
+  const double k = T3 / T2;
+  double shift = 0;
+  for (int i = 0; i < n; ++i) shift += surface[i] - k * chart[i];
+  shift /= n;
+  std::vector<double> target(n), ts(n);
+  for (int i = 0; i < n; ++i) {
+    const double s = shift + k * chart[i];
+    ts[i] = surface[i] + wrapped(s - surface[i], T3);
+    target[i] = chart[i] + wrapped(D.surface_to_chart(s) - chart[i], T2);
+  }
+  for (int j = 0; j + 1 < n; ++j)
+    if (!(target[order[j]] < target[order[j + 1]])) return out;
+  if (!(target[order[n - 1]] < target[order[0]] + T2)) return out;
+  const double after = widest(ts, T3) / kDeg;
+  if (!(after < out.widest_before)) return out;
+  // psi: the circle map through (chart[i] -> target[i]), as the turn delta(phi) = psi(phi) - phi
+  auto delta = [&](double phi) {
+    for (int j = 0; j < n; ++j) {
+      const int a = order[j], b = order[(j + 1) % n];
+      double x0 = chart[a], x1 = chart[b], y0 = target[a], y1 = target[b];
+      if (j + 1 == n) x1 += T2, y1 += T2;
+      double p = phi;
+      while (p < x0) p += T2;
+      while (p >= x0 + T2) p -= T2;
+      if (p < x1) return y0 + (p - x0) * (y1 - y0) / (x1 - x0) - p;
+    }
+    return 0.0;
+  };
+  // r1: beyond the first ring along every new direction; R from kRings mean edges down
+  double r1 = 0, mean_edge = 0;
+  for (const FanFace& F : D.fan()) mean_edge += norm(F.e1);
+  mean_edge /= static_cast<double>(D.fan().size());
+  for (int i = 0; i < n; ++i) {
+    const FanFace& F = D.fan()[D.fan_at_chart(target[i])];
+    const double theta = std::fmod(std::fmod(target[i], T2) + T2, T2) - F.chart0;
+    const Vec2 x = (1 / norm(F.e1)) * F.e1, y = rotate(x, 1), d = std::cos(theta) * x + std::sin(theta) * y;
+    const double den = cross(d, F.e2 - F.e1);
+    if (!(den > 0)) return out;
+    r1 = std::max(r1, cross(F.e1, F.e2 - F.e1) / den);
+  }
+  r1 *= 1.05;
+  double R = kRings * mean_edge;
+  D.develop(1.5 * R);
+  for (int attempt = 0; attempt < kTries && R > 2 * r1; ++attempt, R *= 0.5) {
+    if (!D.clean(1.05 * R)) continue;
+    auto s_of = [&](double r) { return smoothstep(std::clamp((r - r1) / (R - r1), 0.0, 1.0)); };
+    const std::function<bool(int, Vec2, Sample&)> map = [&](int f, Vec2 uv, Sample& s) {
+      double r, phi;
+      if (!D.polar(f, uv, r, phi) || !(r < R)) {
+        s.face = f, s.uv = uv;
+        return true;
+      }
+      // the point must be where its polar coordinates lead (no other cone between it and v)
+      Sample back;
+      auto same = [&] {
+        if (back.face == f) return norm(back.uv - uv) < 1e-6 * (1 + R);
+        for (int k = 0; k < 3; ++k) {  // next to an edge: in the face across it
+          const int tw = M.conn.twin[3 * back.face + k];
+          if (tw >= 0 && tw / 3 == f) return norm(M.transition[3 * back.face + k].apply(back.uv) - uv) < 1e-6 * (1 + R);
+        }
+        // at a vertex (or across one): the same point on the surface
+        const double scale = norm(D.fan().front().E1);
+        return norm(face_point(M, back.face, back.uv).x - face_point(M, f, uv).x) < 1e-6 * scale;
+      };
+      if (!D.walk(phi, r, back) || !same()) {
+        return false;
+      }
+      return D.walk(phi + (1 - s_of(r)) * delta(phi), r, s);
+    };
+    std::vector<TracedLine> redrawn(NL);
+    bool ok = true;
+    int moved = 0;
+    for (int l = 0; ok && l < NL; ++l) {
+      const TracedLine& L = work[l];
+      if (L.segments.empty()) continue;
+      const size_t ns = L.segments.size();
+      std::vector<char> touched(ns, 0);
+      bool any = false;
+      for (size_t j = 0; j < ns; ++j) {
+        const int f = L.segments[j].face;
+        const Vec2 a = curve_point_uv(M, L.points[j], f), b = curve_point_uv(M, L.points[j + 1], f);
+        touched[j] = std::isnan(a.u) || std::isnan(b.u) ? 1 : D.chord_distance(f, a, b) < R;
+        any = any || touched[j];
+      }
+      if (!any) continue;
+      // one more segment at each end of a run, and more while that runs along a mesh edge: the run's
+      // ends well outside the disk, where H is the identity, inside faces
+      {
+        std::vector<char> grown = touched;
+        for (size_t j = 0; j < ns; ++j) {
+          if (!touched[j] || (j > 0 && touched[j - 1])) continue;
+          for (size_t k = j; k > 0 && !(k == 1 && incident[l]);) {
+            grown[--k] = 1;
+            if (!L.segments[k].along_edge) break;
+          }
+        }
+        for (size_t j = ns; j-- > 0;) {
+          if (!touched[j] || (j + 1 < ns && touched[j + 1])) continue;
+          for (size_t k = j; k + 1 < ns;) {
+            grown[++k] = 1;
+            if (!L.segments[k].along_edge) break;
+          }
+        }
+        touched = std::move(grown);
+      }
+      TracedLine N;
+      N.hit_boundary = L.hit_boundary;
+      N.points.push_back(L.points.front());
+      for (size_t j = 0; ok && j < ns;) {
+        if (!touched[j]) {
+          N.segments.push_back(L.segments[j]);
+          N.points.push_back(L.points[j + 1]);
+          ++j;
+          continue;
+        }
+        size_t j1 = j;
+        while (j1 < ns && touched[j1]) ++j1;
+        // the run's ends outside the disk, but the cone
+        double r, phi;
+        const bool from_cone = j == 0 && incident[l];
+        auto outside = [&](size_t p, int f) {
+          const Vec2 uv = curve_point_uv(M, L.points[p], f);
+          return !std::isnan(uv.u) && (!D.polar(f, uv, r, phi) || !(r < R));
+        };
+        // (a run at the other end of a line, or at the start of one not at v, would turn it at its node)
+        if (j1 == ns || (j == 0 && !from_cone) || (!from_cone && !outside(j, L.segments[j].face)) ||
+            !outside(j1, L.segments[j1 - 1].face)) {
+          ok = false;
+          break;
+        }
+        Sample cone;
+        if (from_cone) {
+          const int e = [&] {
+            for (int i = 0; i < n; ++i)
+              if (ends[i].line == l) return i;
+            return 0;
+          }();
+          const FanFace& F0 = D.fan()[D.fan_at_chart(target[e])];
+          cone = {0, F0.face, M.uv(3 * F0.face + F0.corner)};
+        }
+        ok = redraw(M, L, j, j1, from_cone ? &cone : nullptr, map, kSamples / R, N);
+        j = j1;
+      }
+      if (!ok) break;
+      redrawn[l] = flipped[l] ? reversed(M, N) : std::move(N);
+      ++moved;
+    }
+    if (!ok) continue;
+    for (int l = 0; l < NL; ++l) out.lines[l] = std::move(redrawn[l]);
+    for (int i = 0; i < n; ++i) out.turn[i] = target[i] - chart[i];
+    out.widest_after = after;
+    out.radius = R;
+    out.moved = moved;
+    return out;
+  }
+  return out;
+}
+
+}  // namespace tmq::embed
