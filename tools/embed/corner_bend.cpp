@@ -5,6 +5,8 @@
 #include <functional>
 #include <map>
 
+#include "tools/embed/cone_disk.h"
+
 namespace tmq::embed {
 namespace {
 
@@ -15,9 +17,7 @@ constexpr double kRings = 8;
 constexpr int kTries = 4;
 constexpr int kSamples = 64;        // samples of a redrawn curve per R of its length, refined where needed
 constexpr int kMaxBisect = 30;
-constexpr double kVertexGap = 1e-7;  // a crossing this close (edge parameter) to a vertex: refused
 
-double angle_between(Vec3 a, Vec3 b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
 double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); }
 double smoothstep(double t) { return t * t * (3 - 2 * t); }
 double wrapped(double d, double total) {  // into (-total/2, total/2]
@@ -27,243 +27,14 @@ double wrapped(double d, double total) {  // into (-total/2, total/2]
   return d;
 }
 
-struct FanFace {
-  int face = -1, corner = -1;
-  Vec2 e1, e2;
-  Vec3 E1, E2;
-  double chart0 = 0, chart = 0, surface0 = 0, surface = 0;
-};
-
-std::vector<FanFace> build_fan(const SeamlessMesh& M, int v, double& total3, double& total2) {
-  std::vector<FanFace> fan;
-  total3 = total2 = 0;
-  const int h0 = M.conn.vertex_halfedge[v];
-  for (int h = h0, steps = 0; h >= 0 && steps <= M.num_faces(); ++steps) {
-    FanFace F;
-    F.face = h / 3, F.corner = h % 3;
-    const auto& fv = M.mesh.faces[F.face];
-    const int c = F.corner;
-    F.E1 = M.mesh.positions[fv[(c + 1) % 3]] - M.mesh.positions[fv[c]];
-    F.E2 = M.mesh.positions[fv[(c + 2) % 3]] - M.mesh.positions[fv[c]];
-    F.e1 = M.uv(3 * F.face + (c + 1) % 3) - M.uv(h), F.e2 = M.uv(3 * F.face + (c + 2) % 3) - M.uv(h);
-    F.chart0 = total2, F.surface0 = total3;
-    F.chart = angle_between(F.e1, F.e2), F.surface = angle_between(F.E1, F.E2);
-    total2 += F.chart, total3 += F.surface;
-    fan.push_back(F);
-    h = M.conn.twin[prev_halfedge(h)];
-    if (h == h0) break;
-  }
-  return fan;
-}
-
-// chart direction d (inside F's corner) -> its angle from E1 on the surface
-double surface_angle(const FanFace& F, Vec2 d) {
-  const double det = cross(F.e1, F.e2);
-  const double a = std::max(0.0, cross(d, F.e2) / det), b = std::max(0.0, cross(F.e1, d) / det);
-  if (b == 0) return 0;
-  return angle_between(F.E1, a * F.E1 + b * F.E2);
-}
-
-// surface angle alpha from E1 (inside F's corner) -> its chart angle from e1
-double chart_angle(const FanFace& F, double alpha) {
-  const Vec3 x = normalized(F.E1);
-  Vec3 y = F.E2 - dot(F.E2, x) * x;
-  y = normalized(y);
-  const Vec3 D = std::cos(alpha) * x + std::sin(alpha) * y;
-  const double b = dot(D, y) / dot(F.E2, y);
-  const double a = (dot(D, x) - b * dot(F.E2, x)) / norm(F.E1);
-  return angle_between(F.e1, a * F.e1 + b * F.e2);
-}
+using Sample = ConeSample;
 
 Vec2 lerp2(Vec2 a, Vec2 b, double t) { return (1 - t) * a + t * b; }
-
-// A point of a redrawn curve: its face and its position in that face's chart; t: where it is along
-// the original curve.
-struct Sample {
-  double t = 0;
-  int face = -1;
-  Vec2 uv;
-};
 
 struct Crossing {
   int halfedge = -1;  // in the face being left
   double lambda = 0;
   Vec2 uv;            // in that face's chart
-};
-
-// The fan of the cone, the development of the faces round it into the fan's charts, and the disk map.
-class Disk {
- public:
-  Disk(const SeamlessMesh& mesh, int v) : M(mesh), v_(v) { fan_ = build_fan(mesh, v, total3_, total2_); }
-
-  const SeamlessMesh& M;
-  double total3() const { return total3_; }
-  double total2() const { return total2_; }
-  const std::vector<FanFace>& fan() const { return fan_; }
-  int fan_index(int face) const {
-    for (size_t i = 0; i < fan_.size(); ++i)
-      if (fan_[i].face == face) return static_cast<int>(i);
-    return -1;
-  }
-  int fan_at_chart(double phi) const {
-    phi = std::fmod(phi, total2_);
-    if (phi < 0) phi += total2_;
-    for (size_t i = 0; i < fan_.size(); ++i)
-      if (phi < fan_[i].chart0 + fan_[i].chart) return static_cast<int>(i);
-    return static_cast<int>(fan_.size()) - 1;
-  }
-  double surface_to_chart(double sigma) const {
-    sigma = std::fmod(sigma, total3_);
-    if (sigma < 0) sigma += total3_;
-    for (const FanFace& F : fan_)
-      if (sigma < F.surface0 + F.surface || &F == &fan_.back())
-        return F.chart0 + chart_angle(F, std::clamp(sigma - F.surface0, 0.0, F.surface));
-    return 0;
-  }
-
-  // every face with a vertex closer than `limit` to the cone, developed into a fan face's chart
-  void develop(double limit) {
-    dev_.clear();
-    std::vector<int> queue;
-    for (size_t i = 0; i < fan_.size(); ++i) {
-      dev_[fan_[i].face] = {static_cast<int>(i), Transition{}, fan_[i].chart0 + 0.5 * fan_[i].chart};
-      queue.push_back(fan_[i].face);
-    }
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int f = queue[q];
-      const Developed F = dev_[f];
-      for (int k = 0; k < 3; ++k) {
-        const int tw = M.conn.twin[3 * f + k];
-        if (tw < 0 || dev_.count(tw / 3)) continue;
-        const int g = tw / 3;
-        const Transition Tg = M.transition[tw].then(F.to_fan);
-        double nearest = 1e300;
-        Vec2 mid{0, 0};
-        for (int c = 0; c < 3; ++c) {
-          const Vec2 x = Tg.apply(M.uv(3 * g + c));
-          nearest = std::min(nearest, norm(x - cone_uv(F.fan)));
-          mid = mid + (1.0 / 3) * x;
-        }
-        if (!(nearest < limit)) continue;
-        // the polar angle of its centre, continued from f's (the development lifts the angle); kept
-        // only where the straight ray from the cone reaches the centre there (the development went
-        // round no other cone), and developed further only from faces without singular vertices
-        const Developed G{F.fan, Tg, unwrap(raw_angle(F.fan, mid - cone_uv(F.fan)), F.ref)};
-        Sample at;
-        if (!walk(std::fmod(G.ref, total2_) + (G.ref < 0 ? total2_ : 0), norm(mid - cone_uv(F.fan)), at) || at.face != g) continue;
-        dev_[g] = G;
-        bool regular = true;
-        for (int c = 0; c < 3; ++c) {
-          const int w = M.mesh.faces[g][c];
-          regular = regular && M.vertex_kind[w] == VertexKind::regular && !M.conn.vertex_on_boundary[w];
-        }
-        if (regular) queue.push_back(g);
-      }
-    }
-  }
-  // polar coordinates of a point of face f (uv in its chart); false when f is not developed
-  bool polar(int f, Vec2 uv, double& r, double& phi) const {
-    auto it = dev_.find(f);
-    if (it == dev_.end()) return false;
-    const Developed& d = it->second;
-    const Vec2 q = d.to_fan.apply(uv) - cone_uv(d.fan);
-    r = norm(q);
-    phi = std::fmod(unwrap(raw_angle(d.fan, q), d.ref), total2_);
-    if (phi < 0) phi += total2_;
-    return true;
-  }
-  // the distance from the cone to the chord a-b of face f (1e300 when f is not developed)
-  double chord_distance(int f, Vec2 a, Vec2 b) const {
-    auto it = dev_.find(f);
-    if (it == dev_.end()) return 1e300;
-    const Transition& T = it->second.to_fan;
-    const int i = it->second.fan;
-    const Vec2 p = T.apply(a) - cone_uv(i), q = T.apply(b) - cone_uv(i), d = q - p;
-    const double len2 = dot(d, d);
-    const double x = len2 > 0 ? std::clamp(-dot(p, d) / len2, 0.0, 1.0) : 0.0;
-    return norm(p + x * d);
-  }
-  // the developed vertices closer than r to the cone (not the cone): all regular and interior, and
-  // no feature edge at any of them
-  bool clean(double r) const {
-    for (const auto& [f, dv] : dev_) {
-      const Transition& T = dv.to_fan;
-      const int i = dv.fan;
-      for (int c = 0; c < 3; ++c) {
-        const int w = M.mesh.faces[f][c];
-        if (w == v_ || !(norm(T.apply(M.uv(3 * f + c)) - cone_uv(i)) < r)) continue;
-        if (M.vertex_kind[w] != VertexKind::regular || M.conn.vertex_on_boundary[w]) return false;
-        if (M.edge_is_feature[M.conn.edge_of[3 * f + c]] || M.edge_is_feature[M.conn.edge_of[3 * f + (c + 2) % 3]]) return false;
-      }
-    }
-    return true;
-  }
-
-  // The point at chart distance r from the cone along chart angle phi; false when the straight walk
-  // there leaves through the boundary or comes within rounding of a mesh vertex.
-  bool walk(double phi, double r, Sample& out) const {
-    const int i = fan_at_chart(phi);
-    const FanFace& F = fan_[i];
-    double theta = std::fmod(phi, total2_);
-    if (theta < 0) theta += total2_;
-    theta -= F.chart0;
-    const Vec2 x = (1 / norm(F.e1)) * F.e1, y = rotate(x, 1);
-    const Vec2 d = std::cos(theta) * x + std::sin(theta) * y;
-    int f = F.face;
-    Vec2 p = M.uv(3 * f + F.corner), q = p + r * d;
-    int only = 3 * f + (F.corner + 1) % 3, entry = -1;
-    for (int steps = 0; steps < 100000; ++steps) {
-      bool inside = true;
-      for (int k = 0; k < 3; ++k) {
-        const Vec2 a = M.uv(3 * f + k), b = M.uv(3 * f + (k + 1) % 3);
-        inside = inside && cross(b - a, q - a) >= 0;
-      }
-      if (inside) {
-        out = {r, f, q};
-        return true;
-      }
-      int exit = -1;
-      double lam = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int h = 3 * f + k;
-        if (h == entry || (only >= 0 && h != only)) continue;
-        const Vec2 a = M.uv(h), b = M.uv(3 * f + (k + 1) % 3);
-        if (!(cross(b - a, q - a) < 0)) continue;
-        const double den = cross(q - p, b - a);
-        if (den == 0) continue;
-        const double t = cross(a - p, b - a) / den, l = cross(a - p, q - p) / den;
-        if (t < 0 || t > 1 || l < 0 || l > 1) continue;
-        exit = h, lam = l;
-        break;
-      }
-      if (exit < 0 || lam < kVertexGap || lam > 1 - kVertexGap) return false;
-      const int tw = M.conn.twin[exit];
-      if (tw < 0) return false;
-      const Vec2 X = lerp2(M.uv(exit), M.uv(3 * f + (exit % 3 + 1) % 3), lam);
-      const Transition& T = M.transition[exit];
-      p = T.apply(X), q = T.apply(q);
-      f = tw / 3, entry = tw, only = -1;
-    }
-    return false;
-  }
-
-
- private:
-  // a developed face: the fan face whose chart it is developed into, that map, and the polar angle
-  // of its centre (lifted: continued along the development, not wrapped)
-  struct Developed {
-    int fan = -1;
-    Transition to_fan;
-    double ref = 0;
-  };
-  Vec2 cone_uv(int i) const { return M.uv(3 * fan_[i].face + fan_[i].corner); }
-  // the polar angle of q (from the cone, in fan face i's chart), up to whole turns of the plane
-  double raw_angle(int i, Vec2 q) const { return fan_[i].chart0 + std::atan2(cross(fan_[i].e1, q), dot(fan_[i].e1, q)); }
-  static double unwrap(double a, double near) { return a + 2 * M_PI * std::round((near - a) / (2 * M_PI)); }
-  int v_;
-  std::vector<FanFace> fan_;
-  double total3_ = 0, total2_ = 0;
-  std::map<int, Developed> dev_;
 };
 
 }  // namespace
@@ -416,7 +187,7 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
   out.lines.assign(NL, {});
   out.turn.assign(n, 0);
   if (n < 2 || M.conn.vertex_on_boundary[v] || M.vertex_kind[v] != VertexKind::cone) return out;
-  Disk D(M, v);
+  ConeDisk D(M, v);
   const double T3 = D.total3(), T2 = D.total2();
   // every line leaving the cone (those that end there: reversed)
   std::vector<TracedLine> work(NL);
