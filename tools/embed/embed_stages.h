@@ -7,6 +7,10 @@
 //   cone_corners.cpp         the surface angle of the cones split among their patch corners
 //                            (corner_split.h, strip_corners.h), and the check that every
 //                            patch corner is convex on the surface;
+//   cone_bends.cpp           where a corner is still too wide, the separatrices round the
+//                            cone redrawn through a map of a disk onto itself (corner_bend.h);
+//   strip_ends_stage.cpp     ends sharing a cone's edge of UV length 0 moved apart
+//                            (strip_separation.h);
 //   separatrix_crossings.cpp where the traced separatrices meet, against the layout's
 //                            crossings (a split that crosses otherwise is undone);
 //   layout_assembly.cpp      the Layout: nodes, arc curves cut at the nodes, the boundary.
@@ -141,10 +145,21 @@ class Embedding {
   // false when none moves. strip_ends_stage.cpp.
   bool separate_strip_ends();
 
+  // the cones of these separatrices bent where a corner is wide again (after their routes were
+  // taken back), and the separatrices to take back with every other one redrawn by the same bends
+  // (cone_bends.cpp)
+  void bend_cones_of(const std::vector<int>& separatrices);
+  std::vector<int> with_bend_groups(const std::vector<int>& separatrices) const;
+
   [[noreturn]] static void fail(const std::string& message);
 
  private:
   void split_strip_cone(int v);
+  // cone_bends.cpp: the separatrices round a cone redrawn where a corner there is too wide
+  // (corner_bend.h), at most once per cone (bent_cones: the cones bent)
+  void bend_cone(int v);
+  std::map<int, char> bent_cones;
+  std::map<int, std::vector<int>> bend_groups;  // per separatrix redrawn by a bend: all of that bend
 };
 
 }  // namespace tmq::embed

@@ -10,6 +10,7 @@
 
 #include "formats/mesh.h"
 #include "tools/gen/families.h"
+#include "tools/gen/cone_twist.h"
 #include "tools/gen/fold_inject.h"
 #include "tools/gen/quad_strips.h"
 #include "tools/gen/sliver_caps.h"
@@ -25,6 +26,7 @@ struct GenerateOptions {
   std::string quads_file;  // non-empty: this quad mesh (read_quad_obj) instead of `family`
   int fold_cones = 0;      // folds injected next to this many cones (fold_inject.h), after the checks
   int sliver_caps = 0;     // sliver caps on this many sharp feature edges (sliver_caps.h), after the checks
+  int twist_cones = 0;     // the surface twisted round this many cones (cone_twist.h), after the checks
 };
 
 struct GenerateStats {
@@ -43,6 +45,7 @@ struct GenerateStats {
   std::vector<ConeFold> cone_folds;  // --fold-cones: the cones and the vertices pushed over them
   int num_folded = 0;           // folded UV triangles of the output (0 without --fold-cones)
   std::vector<SliverCap> sliver_caps;  // --sliver-caps: the caps added
+  std::vector<ConeTwist> cone_twists;  // --twist-cones: the cones, vertices moved, widest corner after
 };
 
 struct GenerateResult {

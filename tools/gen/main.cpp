@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0, sliver_caps = 0;
+    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0, sliver_caps = 0, twist_cones = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
     std::string from_quads;
@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
                    "input for tmq-param --no-feature-lines --feature-angle 40 (tmq-trace refuses the "
                    "zero-area UV cap on a feature line); default 0)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--twist-cones", twist_cones,
+                   "twist the surface round K cones (chosen from --seed): one patch corner at each spans "
+                   "about 250 degrees on the surface, the parametrization unchanged (default 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
@@ -131,6 +135,7 @@ int main(int argc, char** argv) {
     opt.zero_strips = zero_strips;
     opt.fold_cones = fold_cones;
     opt.sliver_caps = sliver_caps;
+    opt.twist_cones = twist_cones;
 
     const tmq::GenerateResult result = tmq::generate(opt);
     const std::string summary = tmq::describe_stats(result.stats);
