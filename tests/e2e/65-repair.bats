@@ -70,7 +70,7 @@ setup() {
     run_tool 6 tmq-trace --alpha 15 "$tmpdir/$name-f.obj" -o "$tmpdir/x.tmesh"
     [[ "$stderr" == *"folded UV triangles"*"tmq-repair"* ]] || fail "$name: $stderr"
     run_tool 0 tmq-repair "$tmpdir/$name-f.obj" -o "$tmpdir/$name-r.obj" --stats
-    [[ "$stderr" == *"region 1: "*"cones in it (kept, valence before>after): "* ]] || fail "$name: $stderr"
+    [[ "$stderr" == *"region 1: "*"cones in it (valence in the folded chart>repaired): "* ]] || fail "$name: $stderr"
     [[ "$stderr" == *"stats: folded_after 0"* ]] || fail "$name: $stderr"
     if [[ -f "$CHECK_SEAMLESS" ]]; then
       run python3 "$CHECK_SEAMLESS" --weld "$tmpdir/$name-r.obj"
@@ -103,7 +103,7 @@ setup() {
   run_tool 6 tmq-trace --alpha 15 "$duck" -o "$tmpdir/x.tmesh"
   run_tool 0 tmq-repair "$duck" -o "$tmpdir/duck.obj" --stats
   [[ "$stderr" == *"stats: folded_before 18"* && "$stderr" == *"stats: folded_after 0"* ]] || fail "$stderr"
-  [[ "$stderr" == *"untangled ("*"cones in it (kept, valence before>after): 3618 (1>5)"* ]] || fail "$stderr"
+  [[ "$stderr" == *"untangled ("*"cones in it (valence in the folded chart>repaired): 3618 (1>5)"* ]] || fail "$stderr"
   if [[ -f "$CHECK_SEAMLESS" ]]; then
     run python3 "$CHECK_SEAMLESS" --weld "$tmpdir/duck.obj"
     [[ "$output" == *"n_flipped_uv                       0"* ]] || fail "checker: $output"

@@ -24,7 +24,7 @@ const char* kDescription =
     "--smooth); each triangle's sign is checked exactly. Cones (their UV and holonomy),\n"
     "transitions, seams, boundaries and feature curves are kept; nothing outside the\n"
     "regions changes. One line per region on stderr: faces changed, largest UV change,\n"
-    "angle distortion before and after, method, the cones in it (valence before>after),\n"
+    "angle distortion before and after, method, the cones in it (valence in the folded chart>repaired),\n"
     "time.\n";
 
 const char* kFooter =

@@ -67,7 +67,7 @@ std::string describe_regions(const RepairResult& r) {
       << format_tenths(g.angle_distortion_after) << " degrees, "
       << (g.untangled ? "untangled (" + std::to_string(g.untangle_iterations) + " iterations, smoothed " + std::to_string(g.smooth_iterations) + ")" : std::string("mean-value"));
     if (!g.cones_inside.empty()) {
-      s << ", cones in it (kept, valence before>after):";
+      s << ", cones in it (valence in the folded chart>repaired):";
       for (size_t k = 0; k < g.cones_inside.size() && k < 8; ++k)
         s << " " << g.cones_inside[k] << " (" << g.cone_valence_before[k] << ">" << g.cone_valence_after[k] << ")";
       if (g.cones_inside.size() > 8) s << " ...";
