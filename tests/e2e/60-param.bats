@@ -135,6 +135,41 @@ sys.exit(1 if bad else 0)
 EOF
 }
 
+# boundary_angle_gap OUT.obj: the largest |chart angle - surface angle| (degrees)
+# over the boundary vertices of a tmq-param output, and the vertex.
+boundary_angle_gap() {
+  python3 - "$1" <<'PY'
+import math, sys
+V, T, F, count = [], [], [], {}
+for line in open(sys.argv[1]):
+    s = line.split()
+    if s and s[0] == "v": V.append([float(x) for x in s[1:4]])
+    elif s and s[0] == "vt": T.append([float(x) for x in s[1:3]])
+    elif s and s[0] == "f": F.append([[int(x) - 1 for x in c.split("/")[:2]] for c in s[1:4]])
+for f in F:
+    for i in range(3):
+        e = tuple(sorted((f[i][0], f[(i + 1) % 3][0])))
+        count[e] = count.get(e, 0) + 1
+boundary = {v for e, n in count.items() if n == 1 for v in e}
+def angle(p, q, r):
+    u = [b - a for a, b in zip(p, q)]; w = [b - a for a, b in zip(p, r)]
+    if len(u) == 3:
+        c = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
+    else:
+        c = [u[0] * w[1] - u[1] * w[0]]
+    return math.atan2(math.sqrt(sum(x * x for x in c)), sum(a * b for a, b in zip(u, w)))
+surface, chart = {}, {}
+for f in F:
+    for i in range(3):
+        (v, t), (v1, t1), (v2, t2) = f[i], f[(i + 1) % 3], f[(i + 2) % 3]
+        if v in boundary:
+            surface[v] = surface.get(v, 0) + angle(V[v], V[v1], V[v2])
+            chart[v] = chart.get(v, 0) + angle(T[t], T[t1], T[t2])
+gap, at = max((abs(math.degrees(chart[v] - surface[v])), v) for v in boundary)
+print("%.1f %d" % (gap, at))
+PY
+}
+
 @test "param: libcgal-demo lion (boundary loops): boundary exactly on iso-lines, corners reported" {
   local p
   p=$(cgal_mesh lion.off)
@@ -143,6 +178,62 @@ EOF
   check_param "$tmpdir/lion.obj"
   python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/lion.obj" >"$tmpdir/l.json"
   [[ "$(json_value "$tmpdir/l.json" 'd[0]["boundary_max_misalignment"]')" == 0.0 ]]
+  # no boundary vertex is a quarter turn or more off its surface angle (the
+  # 8-degree spike at vertex 4165 is the largest gap, 82 degrees: a triangle
+  # corner is a right angle; before, vertex 6787 spanned 198.1 degrees at 90)
+  local gap
+  gap=$(boundary_angle_gap "$tmpdir/lion.obj")
+  [[ "$(python3 -c "print(${gap% *} < 90)")" == True ]] || fail "largest boundary angle gap: $gap"
+}
+
+@test "param: a jagged disk (an 8-degree spike): the cusp's quarter turn taken where the chart angle fits best" {
+  # A flat disk (centre, 3 rings of 8), vertex 18 of the outer ring pushed out,
+  # an ear triangle 18 17 25 with an 8-degree tip at 25 on the outer edge 17-18.
+  # The tip becomes a right angle; vertex 18 (191.8 degrees on the surface)
+  # or 17 (232.5) gives a quarter turn up. From 18 it would be a 90-degree
+  # corner over 191.8 degrees (before: boundary corners 6, {1:5, 3:1}).
+  python3 - "$tmpdir/jagged.obj" <<'PY'
+import math, sys
+n, rings, P, F = 8, 3, [[0.0, 0.0]], []
+ring = lambda k, i: 1 + k * n + i % n
+for k in range(rings):
+    for i in range(n):
+        a = 2 * math.pi * i / n - math.pi / 2 - math.pi / n
+        r = (k + 1) / rings * (1 + 0.3 * (k + 1) / rings if i == 1 else 1)
+        P.append([r * math.cos(a), r * math.sin(a)])
+F += [[0, ring(0, i), ring(0, i + 1)] for i in range(n)]
+for k in range(rings - 1):
+    for i in range(n):
+        F += [[ring(k, i), ring(k + 1, i), ring(k + 1, i + 1)], [ring(k, i), ring(k + 1, i + 1), ring(k, i + 1)]]
+A, B = P[ring(rings - 1, 0)], P[ring(rings - 1, 1)]
+d = [B[0] - A[0], B[1] - A[1]]; ln = math.hypot(*d); u = [d[0] / ln, d[1] / ln]; o = [u[1], -u[0]]
+t = math.radians(80)
+P.append([A[0] + 7 * ln * (math.cos(t) * u[0] + math.sin(t) * o[0]), A[1] + 7 * ln * (math.cos(t) * u[1] + math.sin(t) * o[1])])
+F.append([ring(rings - 1, 1), ring(rings - 1, 0), len(P) - 1])
+with open(sys.argv[1], "w") as f:
+    f.writelines("v %.9f %.9f 0\n" % (x, y) for x, y in P)
+    f.writelines("f %d %d %d\n" % (a + 1, b + 1, c + 1) for a, b, c in F)
+PY
+  run_tool 0 tmq-param --stats "$tmpdir/jagged.obj" -o "$tmpdir/jagged.p.obj"
+  [[ "$stderr" == *"boundary corners 4 by valence {1:4}"* ]] || fail "$stderr"
+  [[ "$stderr" == *"1 boundary edges turned at cusps, 0 cusps left"* ]] || fail "$stderr"
+  check_param "$tmpdir/jagged.p.obj"
+  local gap
+  gap=$(boundary_angle_gap "$tmpdir/jagged.p.obj")
+  [[ "$(python3 -c "print(${gap% *} < 90)")" == True ]] || fail "largest boundary angle gap: $gap"
+}
+
+@test "param: libcgal-demo lion through the README pipe at alpha 15 (layout and quads; it stopped at a 198-degree corner)" {
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  local p
+  p=$(cgal_mesh lion.off)
+  run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/lion.q.tmesh" "$tmpdir/lion.obj" --prefix "$tmpdir/lion" --stats
+  [[ "$stderr" == *"tmq-embed: stats: patches "* ]] || fail "$stderr"
 }
 
 @test "param: same input, same bytes; stdin to stdout" {

@@ -250,6 +250,69 @@ TEST(ParamIsoLines, BoundaryCuspIsTurnedToARightAngle) {
   EXPECT_EQ(index_sum, 4);  // Poincare-Hopf of a disk (no interior cone)
 }
 
+// A flat disk (centre, 3 rings of 8) with a 8-degree spike: an ear triangle
+// on the outer edge A -> B (A = 17, B = 18, tip T = 25), B pushed out by 30%.
+// The ear's tip must be one quarter turn (a triangle corner), so A or B gives
+// a quarter turn up: B spans 191.8 degrees on the surface (2 quarter turns
+// before), A 232.5 (3 before). Taken from B it would be a 90-degree chart
+// corner spanning 191.8 degrees (the lion's kind); taken from A, A is 180 in
+// the chart for 232.5: the smaller gap.
+TriMesh jagged_disk() {
+  TriMesh m;
+  const int n = 8, rings = 3;
+  auto ring = [&](int k, int i) { return 1 + k * n + (i % n); };
+  m.positions.push_back({0, 0, 0});
+  for (int k = 0; k < rings; ++k)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n - M_PI / 2 - M_PI / n;
+      const double r = (k + 1.0) / rings * (i == 1 ? 1 + 0.3 * (k + 1.0) / rings : 1.0);
+      m.positions.push_back({r * std::cos(a), r * std::sin(a), 0});
+    }
+  for (int i = 0; i < n; ++i) m.faces.push_back({0, ring(0, i), ring(0, i + 1)});
+  for (int k = 0; k + 1 < rings; ++k)
+    for (int i = 0; i < n; ++i) {
+      m.faces.push_back({ring(k, i), ring(k + 1, i), ring(k + 1, i + 1)});
+      m.faces.push_back({ring(k, i), ring(k + 1, i + 1), ring(k, i + 1)});
+    }
+  const Vec3 A = m.positions[ring(rings - 1, 0)], B = m.positions[ring(rings - 1, 1)];
+  const Vec3 d = B - A;
+  const double len = norm(d), t = 80 * M_PI / 180;
+  const Vec3 u = (1 / len) * d, out = {u.y, -u.x, 0};
+  m.positions.push_back(A + (7 * len) * (std::cos(t) * u + std::sin(t) * out));
+  m.faces.push_back({ring(rings - 1, 1), ring(rings - 1, 0), static_cast<int>(m.positions.size()) - 1});
+  return m;
+}
+
+TEST(ParamIsoLines, CuspTakesItsQuarterTurnWhereTheChartAngleFitsTheSurfaceBest) {
+  const FieldRun r = run_field(jagged_disk());
+  ASSERT_EQ(r.mesh.num_vertices(), 26);
+  const IsoRelaxation rel = relax_iso_edges(r.mesh, r.conn, r.frames, r.field.angle, r.constraints, r.feature);
+  EXPECT_EQ(rel.cusps, 0);
+  EXPECT_EQ(rel.turned.size(), 1u);
+  std::vector<double> surface(r.mesh.num_vertices(), 0.0);
+  for (int c = 0; c < 3 * r.mesh.num_faces(); ++c)
+    surface[r.mesh.faces[face_of(c)][c % 3]] += r.frames.corner_angle[c];
+  auto valence = [&](int v) {
+    const std::vector<int> s = sector_valences(r.conn, r.frames, r.field.angle, rel.snaps, rel.edge_is_iso, v);
+    EXPECT_EQ(s.size(), 1u) << "vertex " << v;
+    return s.empty() ? 0 : s[0];
+  };
+  EXPECT_NEAR(surface[18] * 180 / M_PI, 191.8, 0.05);
+  EXPECT_NEAR(surface[17] * 180 / M_PI, 232.5, 0.05);
+  EXPECT_EQ(valence(25), 1);  // the tip: one triangle corner
+  EXPECT_EQ(valence(18), 2);  // not a 90-degree corner over 191.8 degrees
+  EXPECT_EQ(valence(17), 2);
+  // every boundary vertex's chart angle is within a quarter turn of its surface angle
+  int index_sum = 0;
+  for (int v = 0; v < r.mesh.num_vertices(); ++v) {
+    if (!r.conn.vertex_on_boundary[v]) continue;
+    const int k = valence(v);
+    EXPECT_LT(std::fabs(k - surface[v] / (M_PI / 2)), 1.0) << "vertex " << v;
+    index_sum += 2 - k;
+  }
+  EXPECT_EQ(index_sum, 4);  // Poincare-Hopf of a disk without interior cones
+}
+
 TEST(ParamCutGraph, CubeCutConnectsTheConesAndOpensADisk) {
   const FieldRun r = run_field(test::subdivided_cube(4));
   const CutGraph cut = compute_cut_graph(r.mesh, r.conn, r.cones.is_cone);

@@ -15,6 +15,7 @@ struct Sector {
   int first_halfedge = -1;              // outgoing from the vertex, opens the sector
   int last_halfedge = -1;               // incoming to the vertex, closes it
   int valence = 0;
+  double surface_angle = 0;             // sum of its corner angles (radians)
 };
 
 std::vector<Sector> sectors_of(const Connectivity& conn, const FaceFrames& frames,
@@ -36,6 +37,12 @@ std::vector<Sector> sectors_of(const Connectivity& conn, const FaceFrames& frame
     s.first_halfedge = fan[i];
     s.last_halfedge = last;
     s.last_edge = conn.edge_of[last];
+    for (int h = fan[i];;) {
+      s.surface_angle += frames.corner_angle[h];
+      const int p = prev_halfedge(h);
+      if (p == last) break;
+      h = conn.twin[p];
+    }
     out.push_back(s);
   }
   return out;
@@ -142,8 +149,8 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
   // the sector at that edge's other end gives up as much.
   auto sector_with_edge = [&](int w, int h, bool closing) {
     for (const Sector& s : sectors_of(conn, frames, field_angle, snaps, r.edge_is_iso, w))
-      if ((closing ? s.last_halfedge : s.first_halfedge) == h) return s.valence;
-    return 0;
+      if ((closing ? s.last_halfedge : s.first_halfedge) == h) return s;
+    return Sector{};
   };
   for (int pass = 0; pass < 4; ++pass) {
     bool changed = false;
@@ -159,8 +166,11 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
         // h0 closes a sector at its end vertex; p opens one at its start vertex
         const int end_h0 = mesh.faces[face_of(h0)][(h0 % 3 + 1) % 3];
         const int start_p = mesh.faces[face_of(p)][p % 3];
-        // Turn the edge that moves least from its field direction, unless that
-        // would leave the neighbour sector (which gives up d) invalid.
+        // The neighbour sector that gives up d: the one where that widens the
+        // gap between its chart angle (valence quarter turns) and its surface
+        // angle least, in the sum of squared gaps; on a tie (within 1e-3
+        // squared quarter turns) the edge that moves least from its field
+        // direction. Never one left invalid while the other is valid.
         auto cost = [&](int h, long d_snap) {
           const double real = (frames.edge_angle[h] - field_angle[face_of(h)]) / kQuarter;
           const long cur = snaps[h] + 4 * std::lround((real - static_cast<double>(snaps[h])) / 4);
@@ -169,11 +179,24 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
         auto valid = [](int valence, bool single_face) {
           return valence >= 1 && (!single_face || valence == 1);
         };
-        const int na = sector_with_edge(end_h0, h0, true) - static_cast<int>(d);
-        const int nb = sector_with_edge(start_p, p, false) - static_cast<int>(d);
+        // widening of (valence - surface angle / quarter)^2 when the valence drops by d
+        auto widening = [&](const Sector& n) {
+          const double gap = n.valence - n.surface_angle / kQuarter;
+          const double after = gap - static_cast<double>(d);
+          return after * after - gap * gap;
+        };
+        const Sector sa = sector_with_edge(end_h0, h0, true);
+        const Sector sb = sector_with_edge(start_p, p, false);
+        const int na = sa.valence - static_cast<int>(d);
+        const int nb = sb.valence - static_cast<int>(d);
         const bool ok_a = valid(na, false), ok_b = valid(nb, false);
+        const double wa = widening(sa), wb = widening(sb);
         const double ca = cost(h0, -d), cb = cost(p, d);
-        const bool use_first = ok_a != ok_b ? ok_a : ca <= cb;
+        bool use_first = ca <= cb;
+        if (ok_a != ok_b)
+          use_first = ok_a;
+        else if (std::fabs(wa - wb) > 1e-3)
+          use_first = wa < wb;
         if (use_first)
           snaps[h0] -= d;
         else

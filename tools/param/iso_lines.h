@@ -12,8 +12,10 @@
 // never released: at a boundary sector of valence <= 0 (a cusp, a spike
 // narrower than 45 degrees) one of its two edges is turned to the other axis,
 // which makes the sector a right angle; so is a boundary "ear" (a vertex with
-// a single face) of valence >= 2, which no triangle can realize. What is left
-// is counted.
+// a single face) of valence >= 2, which no triangle can realize. The sector at
+// the turned edge's other end gives up (takes) the quarter turn: the edge is
+// the one whose other end keeps its chart angle nearest its surface angle (in
+// squared quarter turns), the field decides a tie. What is left is counted.
 #pragma once
 #include <vector>
 
