@@ -186,12 +186,13 @@ PY
   [[ "$(python3 -c "print(${gap% *} < 90)")" == True ]] || fail "largest boundary angle gap: $gap"
 }
 
-@test "param: a jagged disk (an 8-degree spike): the cusp's quarter turn taken where the chart angle fits best" {
+@test "param: a jagged disk (an 8-degree spike): the cusp's quarter turn taken where convex quads can fill the corner" {
   # A flat disk (centre, 3 rings of 8), vertex 18 of the outer ring pushed out,
   # an ear triangle 18 17 25 with an 8-degree tip at 25 on the outer edge 17-18.
   # The tip becomes a right angle; vertex 18 (191.8 degrees on the surface)
-  # or 17 (232.5) gives a quarter turn up. From 18 it would be a 90-degree
-  # corner over 191.8 degrees (before: boundary corners 6, {1:5, 3:1}).
+  # or 17 (232.5) gives a quarter turn up. From 18 (the field's choice) it
+  # would be a 90-degree corner over 191.8 degrees, which no convex quad fills
+  # (before: boundary corners 6, {1:5, 3:1}).
   python3 - "$tmpdir/jagged.obj" <<'PY'
 import math, sys
 n, rings, P, F = 8, 3, [[0.0, 0.0]], []

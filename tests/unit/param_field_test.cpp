@@ -254,9 +254,9 @@ TEST(ParamIsoLines, BoundaryCuspIsTurnedToARightAngle) {
 // on the outer edge A -> B (A = 17, B = 18, tip T = 25), B pushed out by 30%.
 // The ear's tip must be one quarter turn (a triangle corner), so A or B gives
 // a quarter turn up: B spans 191.8 degrees on the surface (2 quarter turns
-// before), A 232.5 (3 before). Taken from B it would be a 90-degree chart
-// corner spanning 191.8 degrees (the lion's kind); taken from A, A is 180 in
-// the chart for 232.5: the smaller gap.
+// before), A 232.5 (3 before). The field would take it from B: a 90-degree
+// chart corner spanning 191.8 degrees (the lion's kind), which no convex quad
+// fills; from A, A is 180 in the chart for 232.5 (two quads of 116).
 TriMesh jagged_disk() {
   TriMesh m;
   const int n = 8, rings = 3;
@@ -283,7 +283,7 @@ TriMesh jagged_disk() {
   return m;
 }
 
-TEST(ParamIsoLines, CuspTakesItsQuarterTurnWhereTheChartAngleFitsTheSurfaceBest) {
+TEST(ParamIsoLines, CuspTakesItsQuarterTurnWhereConvexQuadsCanFillTheCorner) {
   const FieldRun r = run_field(jagged_disk());
   ASSERT_EQ(r.mesh.num_vertices(), 26);
   const IsoRelaxation rel = relax_iso_edges(r.mesh, r.conn, r.frames, r.field.angle, r.constraints, r.feature);

@@ -166,11 +166,14 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
         // h0 closes a sector at its end vertex; p opens one at its start vertex
         const int end_h0 = mesh.faces[face_of(h0)][(h0 % 3 + 1) % 3];
         const int start_p = mesh.faces[face_of(p)][p % 3];
-        // The neighbour sector that gives up d: the one where that widens the
-        // gap between its chart angle (valence quarter turns) and its surface
-        // angle least, in the sum of squared gaps; on a tie (within 1e-3
-        // squared quarter turns) the edge that moves least from its field
-        // direction. Never one left invalid while the other is valid.
+        // Turn the edge that moves least from its field direction, unless that
+        // would leave the neighbour sector (which gives up d) invalid, or
+        // unfillable where the other neighbour would not be: a sector of k
+        // quarter turns is the corner of k quads, which convex quads can fill
+        // only when it spans less than k * 180 degrees on the surface (not a
+        // 90-degree corner over 198 degrees). Turning by angle fit alone also
+        // where both fit made folds (a flipped face on libcgal-demo's
+        // mech-holes-shark): the field's choice is kept there.
         auto cost = [&](int h, long d_snap) {
           const double real = (frames.edge_angle[h] - field_angle[face_of(h)]) / kQuarter;
           const long cur = snaps[h] + 4 * std::lround((real - static_cast<double>(snaps[h])) / 4);
@@ -179,24 +182,21 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
         auto valid = [](int valence, bool single_face) {
           return valence >= 1 && (!single_face || valence == 1);
         };
-        // widening of (valence - surface angle / quarter)^2 when the valence drops by d
-        auto widening = [&](const Sector& n) {
-          const double gap = n.valence - n.surface_angle / kQuarter;
-          const double after = gap - static_cast<double>(d);
-          return after * after - gap * gap;
+        auto fillable = [&](const Sector& n) {
+          return n.surface_angle < static_cast<double>(n.valence - d) * M_PI;
         };
         const Sector sa = sector_with_edge(end_h0, h0, true);
         const Sector sb = sector_with_edge(start_p, p, false);
         const int na = sa.valence - static_cast<int>(d);
         const int nb = sb.valence - static_cast<int>(d);
         const bool ok_a = valid(na, false), ok_b = valid(nb, false);
-        const double wa = widening(sa), wb = widening(sb);
+        const bool fill_a = fillable(sa), fill_b = fillable(sb);
         const double ca = cost(h0, -d), cb = cost(p, d);
         bool use_first = ca <= cb;
         if (ok_a != ok_b)
           use_first = ok_a;
-        else if (std::fabs(wa - wb) > 1e-3)
-          use_first = wa < wb;
+        else if (fill_a != fill_b)
+          use_first = fill_a;
         if (use_first)
           snaps[h0] -= d;
         else

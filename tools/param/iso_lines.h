@@ -14,8 +14,9 @@
 // which makes the sector a right angle; so is a boundary "ear" (a vertex with
 // a single face) of valence >= 2, which no triangle can realize. The sector at
 // the turned edge's other end gives up (takes) the quarter turn: the edge is
-// the one whose other end keeps its chart angle nearest its surface angle (in
-// squared quarter turns), the field decides a tie. What is left is counted.
+// the one nearer its other field axis, unless that end would then span k * 180
+// degrees or more on the surface with k quarter turns in the chart (no convex
+// quads fill it) where the other end would not. What is left is counted.
 #pragma once
 #include <vector>
 
