@@ -9,6 +9,7 @@
 #include "formats/errors.h"
 #include "formats/predicates.h"
 #include "formats/text_io.h"
+#include "tools/embed/node_points.h"
 
 namespace tmq::embed {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 [[noreturn]] void fail(const std::string& m) { throw AlgorithmError("the chord route: " + m); }
 
 // A grid point: node n as (-1 - n, 0), the point k units along arc a (from its `from`) as (a, k).
-using Key = std::pair<int, long>;
+using Key = GridKey;
 
 // A grid point seen from a patch: where it is on the input and the chart of that face -> the patch's.
 struct View {
@@ -122,16 +123,16 @@ class Planner {
 };
 
 
-constexpr int kInsidePatch = -1 << 30;
 // tan of the largest angle between a separatrix's direction at a cone and its first (last) piece
 constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees
 
-// The grid point of coarse vertex from(h) as one point for all patches at it (so that the
-// separatrices through it meet there): of the views of it from the cells round it whose patch has
-// it on its boundary, an interior point of an arc, else the node of smallest id. face_to_patch:
-// into the chart of the patch of cell(h). Key kInsidePatch when from(h) is inside the patches of
-// cell(h) and of cell(hp) (the halfedge before, arriving at it).
-View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planner, int h, int hp) {
+// The grid points of coarse vertex from(h) as one point for all patches at it (so that the
+// separatrices through it meet there): the views of it from the cells round it whose patch has it
+// on its boundary, each with face_to_patch into the chart of the patch of cell(h); *pick: the
+// default one (an interior point of an arc, else the node seen from the most cells round it, then
+// the one of smallest id). Empty when from(h) is inside the patches of cell(h) and of cell(hp)
+// (the halfedge before, arriving at it).
+std::vector<View> vertex_views(const QuantizedLayout& l, const Planner& planner, int h, int hp, size_t* pick) {
   const CoarseQuadMesh& cq = l.cq;
   const PatchFrames& fr = l.frames;
   const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
@@ -140,9 +141,7 @@ View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planne
     const long I = cell.i + ci[k], J = cell.j + cj[k];
     return I == 0 || J == 0 || I == fr.wq[cell.patch] || J == fr.hq[cell.patch];
   };
-  View none;
-  none.key = {kInsidePatch, 0};
-  if (!on_boundary(h / 4, h % 4) && !on_boundary(hp / 4, (hp % 4 + 1) % 4)) return none;
+  if (!on_boundary(h / 4, h % 4) && !on_boundary(hp / 4, (hp % 4 + 1) % 4)) return {};
   std::vector<std::pair<View, Transition>> seen;  // the views, with the chart of cell(h)'s patch -> theirs
   auto consider = [&](int g, const Transition& to_g) {
     const int c = g / 4, k = g % 4;
@@ -187,11 +186,24 @@ View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planne
                         ((k.first >= 0) == (b.first >= 0) && (count > best_count || (count == best_count && k.first > b.first)));
     if (better) best = i, best_count = count;
   }
-  (void)t;
-  View v = seen[best].first;
-  v.face_to_patch = v.face_to_patch.then(seen[best].second.inverse());
-  return v;
+  // one view per point (the first round from(h))
+  std::vector<View> out;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    if (std::any_of(out.begin(), out.end(), [&](const View& x) { return x.key == seen[i].first.key; })) continue;
+    if (seen[i].first.key == seen[best].first.key) *pick = out.size();
+    View v = seen[i].first;
+    v.face_to_patch = v.face_to_patch.then(seen[i].second.inverse());
+    out.push_back(v);
+  }
+  return out;
 }
+
+// The grid points of one passage of a separatrix (one view for a fixed one, a layout node's
+// candidates), with their charts -> the separatrix's development.
+struct Slot {
+  std::vector<View> views;
+  std::vector<Transition> to_dev;
+};
 
 }  // namespace
 
@@ -212,31 +224,43 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
   std::vector<FacePoint> points;
   std::map<std::tuple<int, double, double>, char> seen;
   const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+  // the grid points of every separatrix, a layout node's with all its candidates
+  std::vector<std::vector<Slot>> slots(S);
+  std::vector<NodePath> paths(S);
+  std::map<int, Key> choice;  // per layout node on a separatrix: its point
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;
-    std::vector<Stop>& st = stops[s];
-    // the grid point of coarse vertex from(h), h leaving it in a cell whose patch chart the
-    // development maps to by T, when it is on the boundary of that patch or of the cell before
-    auto push = [&](const View& v, const Transition& T) {
-      const Transition to_dev = v.face_to_patch.then(T.inverse());
-      const Vec2 dev = to_dev.apply(v.at.uv);
-      if (!st.empty() && st.back().dev == dev) return;
-      st.push_back({v.at, dev, to_dev});
+    // views of coarse vertex from(h), in the chart of a cell's patch the development maps to by T
+    auto slot = [&](int vertex, std::vector<View> views, const Transition& T) {
+      Slot x;
+      NodePassage p;
+      p.node = vertex;
+      for (const View& v : views) {
+        x.to_dev.push_back(v.face_to_patch.then(T.inverse()));
+        p.dev.push_back(x.to_dev.back().apply(v.at.uv));
+        p.keys.push_back(v.key);
+      }
+      x.views = std::move(views);
+      slots[s].push_back(std::move(x));
+      paths[s].passages.push_back(std::move(p));
     };
     // the grid point of coarse vertex from(h) (hp: the halfedge arriving there, T and Tp: the
     // development -> the charts of their cells' patches): at a layout node one point for every
     // separatrix through it, else as the patches of the two cells have it on their boundaries
     auto add = [&](int h, int hp, const Transition& T, const Transition& Tp) {
       if (bc.vertex_node[cq.from(h)] >= 0) {
-        const View v = vertex_view(t, layout, planner, h, hp);
-        if (v.key.first != kInsidePatch) push(v, T);
+        size_t pick = 0;
+        std::vector<View> views = vertex_views(layout, planner, h, hp, &pick);
+        if (views.empty()) return;
+        choice.emplace(cq.from(h), views[pick].key);
+        slot(cq.from(h), std::move(views), T);
         return;
       }
       auto own = [&](int c, int k, const Transition& Tc) {
         const auto& cell = cq.cells[c];
         const long I = cell.i + ci[k], J = cell.j + cj[k];
-        if (I == 0 || J == 0 || I == fr.wq[cell.patch] || J == fr.hq[cell.patch]) push(planner.view(cell.patch, I, J), Tc);
+        if (I == 0 || J == 0 || I == fr.wq[cell.patch] || J == fr.hq[cell.patch]) slot(-1, {planner.view(cell.patch, I, J)}, Tc);
       };
       own(hp / 4, (hp % 4 + 1) % 4, Tp);
       own(h / 4, h % 4, T);
@@ -249,18 +273,34 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
       T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
     }
     const int hl = sp.halfedges.back();
+    paths[s].start = cq.singular_position[sp.halfedges.front()];
+    if (sp.kind == SeparatrixKind::interior) paths[s].end = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
     out.end_direction[s] = prev.inverse().apply_vector(direction_vector(hl % 4));
+  }
+  shorten_node_points(paths, choice);
+  for (int s = 0; s < S; ++s) {
+    const BaseSeparatrix& sp = bc.separatrices[s];
+    if (sp.kind == SeparatrixKind::boundary) continue;
+    std::vector<Stop>& st = stops[s];
+    for (size_t i = 0; i < slots[s].size(); ++i) {
+      const Slot& x = slots[s][i];
+      const NodePassage& p = paths[s].passages[i];
+      const long k = chosen_candidate(p, choice);
+      if (k < 0) fail("layout node at coarse vertex " + std::to_string(p.node) + " has no point: a bug, please report");
+      if (!st.empty() && st.back().dev == p.dev[k]) continue;
+      st.push_back({x.views[k].at, p.dev[k], x.to_dev[k]});
+    }
     // A grid point on the straight line between its neighbours (the start, the end of an
     // interior separatrix) is on the route without being a waypoint: runs along an arc become
     // one piece, so that a separatrix leaves and reaches its cones along the whole of its first
     // and last straight runs (where the corner split finds mesh edges to move its ends onto).
-    const Vec2 pa = cq.singular_position[sp.halfedges.front()];
+    const Vec2 pa = paths[s].start;
     std::vector<Stop> kept;
     auto between = [](Vec2 a, Vec2 b, Vec2 c) { return orient2d(a, b, c) == 0 && dot(b - a, c - b) > 0; };
     for (size_t i = 0; i <= st.size(); ++i) {
       Vec2 next;
       if (i < st.size()) next = st[i].dev;
-      else if (sp.kind == SeparatrixKind::interior) next = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
+      else if (paths[s].end) next = *paths[s].end;
       else break;  // to the boundary: its last piece starts at its last grid point
       while (!kept.empty() && between(kept.size() > 1 ? kept[kept.size() - 2].dev : pa, kept.back().dev, next)) kept.pop_back();
       if (i < st.size()) kept.push_back(st[i]);
@@ -274,7 +314,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     while (first + 1 < kept.size() && steep(e, kept[first].dev - pa)) ++first;
     kept.erase(kept.begin(), kept.begin() + static_cast<long>(first));
     if (sp.kind == SeparatrixKind::interior) {
-      const Vec2 pb = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
+      const Vec2 pb = *paths[s].end;
       while (kept.size() > 1 && steep(out.end_direction[s], pb - kept.back().dev)) kept.pop_back();
     }
     st = std::move(kept);

@@ -7,9 +7,12 @@
 // length l quantized to q (k = 1 .. q - 1; monotone along the arc, the same
 // point seen from both of its patches; a run of nodes joined by arcs of q = 0
 // is one grid point, the node of smallest id of the run on the side; at a
-// layout node, one point for all separatrices through it: an interior point of
-// an arc, else the node seen from the most cells round it, then the one of
-// smallest id). A grid point on the straight line between its neighbours along
+// layout node, one point for all separatrices through it: of the grid points
+// merged into it, by default an interior point of an arc, else the node seen
+// from the most cells round it, then the one of smallest id; then, node by
+// node, the one that makes the separatrices through it shortest in their
+// developments (node_points.h), so that a separatrix along a strip of q = 0
+// keeps to one side of it instead of zig-zagging across). A grid point on the straight line between its neighbours along
 // the separatrix is no waypoint (runs along an arc are one piece). Each
 // piece is drawn as the straight chord of its patch's rectangle between its
 // ends: a rectangle is convex, so the chord exists and stays in its patch, and

@@ -1,0 +1,42 @@
+#!/usr/bin/env bats
+# The chord route where separatrices run along strips of quantized width 0
+# (issue 12): the shared rocker arm through tmq-param at alpha 5 (skipped
+# without the data). Its separatrices wind round the arm and have no straight
+# segment in their homotopy class, so tmq-embed takes the chord route; some run
+# along strips of q = 0 whose layout nodes each merge a T-mesh node on either
+# side. Picked by node id alone, those points zig-zagged across the strips
+# (patch corners of 0.4 and 179.6 degrees in the parametrization, an inverted
+# quad, and tmq-quantize solve --mesh gave up after 50 separation rounds);
+# chosen to keep the separatrices short (node_points.h), the README pipe passes
+# with no separation round.
+
+load helpers
+
+setup() {
+  require_tool tmq-param
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  require_shared_data plain/rocker-arm.obj
+}
+
+@test "chord strips: shared rocker arm at alpha 5: solve --mesh accepts the first solve, tmq-embed by the chord route, every layout check passes, same bytes again" {
+  run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
+  run_tool 0 tmq-trace --alpha 5 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" --stats -o "$tmpdir/r.q.tmesh"
+  [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/r" --stats
+  [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
+  [[ "$stderr" == *"warning: embedded by the chord route"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/r.layout" "$tmpdir/r-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  [[ "$output" == *"check no inverted quad"*"pass"* ]] || fail "$output"
+  [[ "$output" != *" fail"* ]] || fail "$output"
+  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/again"
+  local x
+  for x in .layout -quads.obj -curves.obj; do
+    cmp -s "$tmpdir/r$x" "$tmpdir/again$x" || fail "r$x differs on a second run"
+  done
+}
