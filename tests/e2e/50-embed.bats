@@ -261,6 +261,30 @@ stat_of() {
   done
 }
 
+@test "embed: the chord route forced on tmq-gen belt (alpha 5) and random-width feature (alpha 25, qgp edge length 0.6): grid points on feature arcs, the straight route's separatrices and d, every layout check passes" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  tmq-gen belt -o "$tmpdir/belt.obj"
+  tmq-trace --alpha 5 "$tmpdir/belt.obj" | tmq-quantize solve - --mesh "$tmpdir/belt.obj" -o "$tmpdir/belt.q.tmesh"
+  tmq-gen feature --widths random --seed 3 -o "$tmpdir/feat.obj"
+  tmq-trace --alpha 25 "$tmpdir/feat.obj" | tmq-quantize solve - --objective qgp --edge-length 0.6 -o "$tmpdir/feat.q.tmesh"
+  local m x
+  for m in belt feat; do
+    run_tool 0 tmq-embed "$tmpdir/$m.q.tmesh" "$tmpdir/$m.obj" --prefix "$tmpdir/s-$m" --stats
+    [[ "$(stat_of chord_route)" == 0 ]] || fail "$m: $stderr"
+    run_tool 0 tmq-embed "$tmpdir/$m.q.tmesh" "$tmpdir/$m.obj" --prefix "$tmpdir/c-$m" --stats --chord-route
+    [[ "$(stat_of chord_route)" == 1 ]] || fail "$m: $stderr"
+    for x in s c; do
+      awk '/^(mesh|alpha) / {print} $1 == "separatrices" {n = $2; print; next} n > 0 && $1 !~ /^#/ {print; n--}' \
+        "$tmpdir/$x-$m.layout" >"$tmpdir/$x-$m.seps"
+    done
+    (($(wc -l <"$tmpdir/s-$m.seps") > 3)) || fail "$m: no separatrices"
+    diff "$tmpdir/s-$m.seps" "$tmpdir/c-$m.seps"
+    run_tool 0 tmq-metrics layout "$tmpdir/c-$m.layout" "$tmpdir/c-$m-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$m: $output"
+  done
+}
+
 @test "embed: shared horse integer-grid map at alpha 35: no straight embedding, solve --mesh adds no row, tmq-embed embeds by the chord route; every layout check passes" {
   require_tool tmq-quantize
   require_tool tmq-metrics

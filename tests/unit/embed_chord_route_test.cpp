@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "formats/predicates.h"
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/embed/chord_route.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/embed_run.h"
+#include "tools/embed/patch_frames.h"
 #include "tools/embed/point_insertion.h"
 #include "tools/gen/generate.h"
 #include "tools/quantize/quantize.h"
@@ -160,6 +162,81 @@ TEST(EmbedChordRoute, ForcedOnTmqGenConesAtAlpha45ItBendsAtGridPointsAndGivesThe
     }
   EXPECT_GT(ways, 0);
   EXPECT_GT(chords.finer.finer.mesh.num_vertices(), M.num_vertices());
+}
+
+// tmq-gen belt (feature curves round it) and disk (a boundary) at alpha 5, quantized to twice their
+// unit grid (QGP, edge length 0.5): every grid point inside a
+// feature or boundary arc is on one of the arc's mesh edges, exactly in its face's chart (or at a
+// vertex of it), the same point of the input from the patches on both sides of the arc, and the
+// chart of its face maps it to its place on the patch's side: k * l / q along the arc (within the
+// sanitization grid).
+TEST(EmbedChordRoute, GridPointsOnFeatureAndBoundaryArcsAreOnTheirMeshEdges) {
+  for (Family fam : {Family::belt, Family::disk}) {
+    GenerateOptions g;
+    g.family = fam;
+    g.params = size_params(fam, parse_size("small"));  // as tmq-gen makes it
+    TriMesh m = generate(g).mesh;
+    m.source = "test";
+    const SeamlessMesh M = make_seamless_mesh(std::move(m));
+    trace::TraceOptions to;
+    to.alpha = 5;
+    TMesh t = trace::build_tmesh(M, to);
+    QuantizeOptions qo;
+    qo.max_rounds = 0;
+    qo.ilp.objective = Objective::qgp;  // arcs of length 3 and 6 quantized to 6 and 12: grid points inside them
+    qo.ilp.edge_length = 0.5;
+    ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+    const embed::QuantizedLayout l = embed::build_quantized_layout(t);
+    const embed::PatchFrames& fr = l.frames;
+    const double tol = M.report.grid;  // the rounding onto the sanitization grid: a quarter of it
+    long checked = 0;
+    for (int P = 0; P < static_cast<int>(t.patches.size()); ++P) {
+      const TPatch& patch = t.patches[P];
+      for (int s = 0; s < 4; ++s) {
+        long qoff = 0;
+        double loff = 0;
+        for (const HalfArc& ha : patch.sides[s]) {
+          const TArc& a = t.arcs[ha.arc];
+          const TraceKind kind = t.traces[a.trace].kind;
+          for (long k = 1; k < a.q && kind != TraceKind::motorcycle && a.length > 0; ++k) {
+            const long o = qoff + k;  // along side s, from its corner
+            const long I = s == 0 ? o : s == 1 ? fr.wq[P] : s == 2 ? fr.wq[P] - o : 0;
+            const long J = s == 0 ? 0 : s == 1 ? o : s == 2 ? fr.hq[P] : fr.hq[P] - o;
+            const embed::GridPoint x = embed::chord_grid_point(t, l, M, P, I, J);
+            // on a mesh edge of its face along the arc
+            bool on_edge = false;
+            for (int c = 0; c < 3; ++c) {
+              const int h = 3 * x.at.face + c;
+              const Vec2 A = M.uv(h), B = M.uv(3 * x.at.face + (c + 1) % 3);
+              const bool arc_edge = kind == TraceKind::boundary ? M.conn.twin[h] < 0 : M.edge_is_feature[M.conn.edge_of[h]] != 0;
+              if (arc_edge && orient2d(A, B, x.at.uv) == 0 && dot(x.at.uv - A, x.at.uv - B) <= 0) on_edge = true;
+            }
+            EXPECT_TRUE(on_edge) << "patch " << P << " side " << s << " arc " << ha.arc << " k " << k;
+            // its place on the side, in the patch's chart
+            const double along = loff + static_cast<double>(k) * a.length / static_cast<double>(a.q);
+            const Vec2 c0 = embed::patch_corner(patch, s), c1 = embed::patch_corner(patch, (s + 1) % 4);
+            const Vec2 want = c0 + (along / norm(c1 - c0)) * (c1 - c0);
+            EXPECT_LT(norm(x.face_to_patch.apply(x.at.uv) - want), tol) << "patch " << P << " arc " << ha.arc << " k " << k;
+            // the same point from the other side (a boundary arc has none)
+            const embed::ArcSide other = ha.forward ? fr.right[ha.arc] : fr.left[ha.arc];
+            if (kind == TraceKind::feature && other.patch >= 0) {
+              const long ko = other.qoffset + a.q - k;
+              const int so = other.side;
+              const long Io = so == 0 ? ko : so == 1 ? fr.wq[other.patch] : so == 2 ? fr.wq[other.patch] - ko : 0;
+              const long Jo = so == 0 ? 0 : so == 1 ? ko : so == 2 ? fr.hq[other.patch] : fr.hq[other.patch] - ko;
+              const embed::GridPoint y = embed::chord_grid_point(t, l, M, other.patch, Io, Jo);
+              EXPECT_EQ(y.at.face, x.at.face);
+              EXPECT_EQ(y.at.uv, x.at.uv);
+            }
+            ++checked;
+          }
+          qoff += a.q;
+          loff += a.length;
+        }
+      }
+    }
+    EXPECT_GT(checked, 0) << "family " << static_cast<int>(fam);
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -87,9 +88,7 @@ class Planner {
   // The point at distance o along the arc of half-arc ha (a side of P), from the arc's `from`.
   View located(int P, const HalfArc& ha, Key key, double o) const {
     const TArc& a = t_.arcs[ha.arc];
-    if (t_.traces[a.trace].kind != TraceKind::motorcycle)
-      fail("a separatrix meets " + std::string(t_.traces[a.trace].kind == TraceKind::boundary ? "boundary" : "feature") +
-           " arc " + std::to_string(ha.arc) + " between its nodes: grid points on boundary and feature arcs are not placed yet");
+    if (t_.traces[a.trace].kind != TraceKind::motorcycle) return located_on_edges(ha, key, o);
     int f = a.face;
     Vec2 p = a.uv + o * direction_vector(a.dir);
     Transition start_to_face;
@@ -113,6 +112,70 @@ class Planner {
     v.face_to_patch = start_to_face.inverse().then(ha.forward ? fr_.face_to_left[ha.arc] : fr_.face_to_right[ha.arc]);
     (void)P;
     return v;
+  }
+
+  // The same for a boundary or feature arc: it runs along its path's mesh edges (each halfedge
+  // along the arc, its face on the arc's left; an iso-line in that face's chart), so the point is
+  // on one of them (or at a vertex), exact in that face's chart. The chart of the arc's start face
+  // -> that face's is the one rigid map of the arc onto itself: rotation from the two directions,
+  // translation from one point.
+  View located_on_edges(const HalfArc& ha, Key key, double o) const {
+    const TArc& a = t_.arcs[ha.arc];
+    const std::string name = std::string(t_.traces[a.trace].kind == TraceKind::boundary ? "boundary" : "feature") +
+                             " arc " + std::to_string(ha.arc);
+    if (a.path.empty()) fail(name + " runs along no mesh edge");
+    const auto& F = M_.mesh.faces;
+    auto origin = [&](int h) { return F[h / 3][h % 3]; };
+    auto target = [&](int h) { return F[h / 3][(h % 3 + 1) % 3]; };
+    for (size_t i = 0; i + 1 < a.path.size(); ++i)
+      if (target(a.path[i]) != origin(a.path[i + 1]))
+        fail(name + ": its halfedges " + std::to_string(a.path[i]) + " and " + std::to_string(a.path[i + 1]) +
+             " do not chain: a bug, please report");
+    // off: the distance of the arc's `from` past the origin of its first halfedge
+    const int h0 = a.path.front();
+    const Vec2 A0 = M_.uv(h0), B0 = M_.uv(3 * (h0 / 3) + (h0 % 3 + 1) % 3);
+    auto along = [](Vec2 x, Vec2 y) { return std::fabs(y.u - x.u) + std::fabs(y.v - x.v); };
+    int from_vertex = -1;
+    if (a.face >= 0 && a.face < M_.num_faces())
+      for (int k = 0; k < 3; ++k)
+        if (M_.uv(3 * a.face + k) == a.uv) from_vertex = F[a.face][k];
+    double off;
+    if (from_vertex == origin(h0)) off = 0;
+    else if (from_vertex == target(h0)) off = along(A0, B0);
+    else if (a.face == h0 / 3) off = along(A0, a.uv);
+    else if (M_.conn.twin[h0] >= 0 && a.face == M_.conn.twin[h0] / 3)
+      off = along(A0, M_.transition[M_.conn.twin[h0]].apply(a.uv));
+    else fail(name + " does not start on its first mesh edge: a bug, please report");
+    const Vec2 dv = direction_vector(a.dir);
+    double t = off + o, before = -off;  // before: the distance from `from` to the current halfedge's origin
+    for (size_t i = 0; i < a.path.size(); ++i) {
+      const int h = a.path[i];
+      const Vec2 A = M_.uv(h), B = M_.uv(3 * (h / 3) + (h % 3 + 1) % 3);
+      const double len = along(A, B);
+      if (t > len && i + 1 < a.path.size()) {
+        t -= len;
+        before += len;
+        continue;
+      }
+      if (!(len > 0) || (B.u != A.u && B.v != A.v))
+        fail(name + ": its mesh edge at halfedge " + std::to_string(h) + " is no iso-line of positive length in its chart");
+      const Vec2 e{B.u > A.u ? 1.0 : B.u < A.u ? -1.0 : 0.0, B.v > A.v ? 1.0 : B.v < A.v ? -1.0 : 0.0};
+      int r = -1;
+      for (int q = 0; q < 4; ++q)
+        if (rotate(dv, q) == e) r = q;
+      if (r < 0 || t < 0 || t > len)
+        fail("the point " + format_double(o) + " along " + name + " is on none of its mesh edges: a bug, please report");
+      Transition start_to_face;
+      start_to_face.r = r;
+      start_to_face.t = A - rotate(a.uv + before * dv, r);
+      View v;
+      v.key = key;
+      v.at = {h / 3, A + t * e};
+      if (t == len) v.at.uv = B;
+      v.face_to_patch = start_to_face.inverse().then(ha.forward ? fr_.face_to_left[ha.arc] : fr_.face_to_right[ha.arc]);
+      return v;
+    }
+    fail(name + " has no mesh edge: a bug, please report");
   }
 
   const TMesh& t_;
@@ -195,6 +258,11 @@ View vertex_view(const TMesh& t, const QuantizedLayout& l, const Planner& planne
 
 }  // namespace
 
+GridPoint chord_grid_point(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& M, int P, long I, long J) {
+  const View v = Planner(t, layout, M).view(P, I, J);
+  return {v.at, v.face_to_patch};
+}
+
 ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& M) {
   const CoarseQuadMesh& cq = layout.cq;
   const BaseComplex& bc = layout.bc;
@@ -207,6 +275,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     Transition face_to_dev;
   };
   std::vector<std::vector<Stop>> stops(S);
+  std::vector<std::pair<Vec2, std::optional<Vec2>>> ends(S);  // per separatrix: its ends in its development
   ChordRoutes out;
   out.end_direction.assign(S, Vec2{});
   std::vector<FacePoint> points;
@@ -255,6 +324,8 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     // one piece, so that a separatrix leaves and reaches its cones along the whole of its first
     // and last straight runs (where the corner split finds mesh edges to move its ends onto).
     const Vec2 pa = cq.singular_position[sp.halfedges.front()];
+    ends[s].first = pa;
+    if (sp.kind == SeparatrixKind::interior) ends[s].second = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
     std::vector<Stop> kept;
     auto between = [](Vec2 a, Vec2 b, Vec2 c) { return orient2d(a, b, c) == 0 && dot(b - a, c - b) > 0; };
     for (size_t i = 0; i <= st.size(); ++i) {
@@ -281,11 +352,21 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     for (const Stop& x : st)
       if (seen.emplace(std::make_tuple(x.at.face, x.at.uv.u, x.at.uv.v), 1).second) points.push_back(x.at);
   }
-  out.points = static_cast<long>(points.size());
-  out.finer = insert_points(M, t, points);
+  std::vector<Vec2> placed;
+  out.finer = insert_points(M, t, points, &placed);
+  std::map<std::tuple<int, double, double>, Vec2> moved;  // the points put on a vertex near them
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!(placed[i] == points[i].uv)) moved[std::make_tuple(points[i].face, points[i].uv.u, points[i].uv.v)] = placed[i];
+  out.points = static_cast<long>(points.size() - moved.size());
   out.ways.assign(S, {});
   for (int s = 0; s < S; ++s)
-    for (const Stop& x : stops[s]) {
+    for (Stop x : stops[s]) {
+      const auto it = moved.find(std::make_tuple(x.at.face, x.at.uv.u, x.at.uv.v));
+      if (it != moved.end()) {
+        // put on a vertex near it: no waypoint where that is the one before or an end
+        x.at.uv = it->second, x.dev = x.face_to_dev.apply(x.at.uv);
+        if (x.dev == (out.ways[s].empty() ? ends[s].first : out.ways[s].back().dev) || x.dev == ends[s].second) continue;
+      }
       Waypoint w;
       if (!inserted_vertex(out.finer, x.at, &w.vertex, &w.face))
         fail("the grid point (" + format_double(x.at.uv.u) + ", " + format_double(x.at.uv.v) + ") of face " +

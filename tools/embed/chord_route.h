@@ -23,12 +23,14 @@
 // Grid points are put on the sanitization grid along their arc (a shift of at
 // most a quarter grid step), so that every chart carries them exactly.
 //
-// Limits (each refused with an AlgorithmError naming the arc): grid points on
-// boundary and feature arcs are not placed yet (a separatrix crossing a
-// feature curve, or one that runs along the boundary's arcs); arcs of
-// parametric length 0 with q > 0 (a patch of width 0 in the input, as in
-// integer-grid maps whose cones share iso-lines) have no room for their
-// interior grid points.
+// A boundary or feature arc runs along mesh edges (iso-lines of their faces'
+// charts): its grid points are points on those edges, exact in the chart of the
+// face on the arc's left, or mesh vertices; that face's chart relates to the
+// arc's start chart by the one rigid map of the arc onto itself.
+//
+// Limit (refused with an AlgorithmError naming the arc): arcs of parametric
+// length 0 with q > 0 (a patch of width 0 in the input, as in integer-grid maps
+// whose cones share iso-lines) have no room for their interior grid points.
 #pragma once
 #include <vector>
 
@@ -46,6 +48,15 @@ struct ChordRoutes {
   std::vector<Vec2> end_direction;           // per separatrix: its last unit's direction in its development
   long points = 0;                           // grid points inserted
 };
+
+// The grid point (I, J) on the boundary of patch P (in its quantized grid: 0 <= I <= wq[P],
+// 0 <= J <= hq[P], on a side) as the chord route places it: a point of the input and the chart
+// of its face -> the chart of P. Throws AlgorithmError as chord_routes does.
+struct GridPoint {
+  FacePoint at;
+  Transition face_to_patch;
+};
+GridPoint chord_grid_point(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh, int P, long I, long J);
 
 // Throws AlgorithmError naming the arc or separatrix for the limits above.
 ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh);

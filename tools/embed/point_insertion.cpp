@@ -14,6 +14,13 @@ namespace {
 
 using Bary = std::array<double, 3>;
 
+// A point this near (relative to the UV extent) a vertex of the finer mesh in its face is put on
+// that vertex: the sanitization of the finer mesh tells no rotation across a shorter edge (its
+// seam tolerance is 1e-5 of it; measured on the shared block through tmq-param --feature-angle
+// 40, UV extent 39.6: a crossing of a motorcycle with a feature curve 1.8e-5 from a mesh vertex,
+// and two crossings 1.76e-5 apart across a patch that thin).
+constexpr double kSnap = 1e-5;
+
 struct Tri {
   std::array<int, 3> v;
   std::array<Vec2, 3> uv;    // in the chart of the input face
@@ -46,13 +53,20 @@ class Inserter {
     for (const auto& e : M.mesh.feature_edges) features_.insert(edge_key(e[0], e[1]));
   }
 
-  void insert(const FacePoint& p) {
+  // Inserts p (or puts it on a vertex of the finer mesh in its face nearer than kSnap); returns
+  // where it is, in its face's chart.
+  Vec2 insert(const FacePoint& p) {
     if (p.face < 0 || p.face >= M_.num_faces()) throw AlgorithmError("a chord point lies in no face of the mesh");
+    const double r = kSnap * M_.report.uv_extent;
+    double best = r;
+    const Vec2* near = nullptr;
+    for (int id : children_[p.face])
+      for (const Vec2& c : tris_[id].uv)
+        if (norm(c - p.uv) <= best) best = norm(c - p.uv), near = &c;
+    if (near) return *near;  // already a vertex, or too near one
     for (int id : children_[p.face]) {
       const Tri& t = tris_[id];
       if (orient2d(t.uv[0], t.uv[1], t.uv[2]) <= 0) continue;
-      for (int k = 0; k < 3; ++k)
-        if (t.uv[k] == p.uv) return;  // already a vertex
       int o[3], zeros = 0, neg = 0;
       for (int k = 0; k < 3; ++k) {
         o[k] = orient2d(t.uv[k], t.uv[(k + 1) % 3], p.uv);
@@ -60,9 +74,15 @@ class Inserter {
         neg += o[k] < 0;
       }
       if (neg > 0) continue;
-      if (zeros == 0) return split_inside(id, p.uv);
+      if (zeros == 0) {
+        split_inside(id, p.uv);
+        return p.uv;
+      }
       for (int k = 0; k < 3; ++k)
-        if (o[k] == 0) return split_edge(id, k, p.uv);
+        if (o[k] == 0) {
+          split_edge(id, k, p.uv);
+          return p.uv;
+        }
     }
     throw AlgorithmError("the chord point (" + format_double(p.uv.u) + ", " + format_double(p.uv.v) +
                          ") lies in no triangle of positive area of face " + std::to_string(p.face));
@@ -206,6 +226,11 @@ class Inserter {
     ft.mesh_faces = F.num_faces();
     auto holding = [&](int f, Vec2 p, int vertex, const Vec2* dir) {
       int first = -1;
+      // the corner's next vertex in f: a direction in no child's corner (the start face of an arc
+      // is next to its direction, not always round it) is kept in the child with f's first edge
+      // at the corner, so that its angle from that edge is the same
+      const int pk = vertex >= 0 ? corner_of(M_.mesh, f, vertex) : -1;
+      const int next_vertex = pk >= 0 ? M_.mesh.faces[f][(pk + 1) % 3] : -1;
       for (int id : out.children[f]) {
         const Tri& x = tris_[id];
         int k = -1;
@@ -218,8 +243,8 @@ class Inserter {
           if (in) return id;
           continue;
         }
-        if (first < 0) first = id;
         if (!dir) return id;
+        if (first < 0 || x.v[(k + 1) % 3] == next_vertex) first = id;
         const Vec2 e1 = x.uv[(k + 1) % 3] - x.uv[k], e2 = x.uv[(k + 2) % 3] - x.uv[k];
         if (orient2d(Vec2{}, e1, *dir) >= 0 && orient2d(Vec2{}, *dir, e2) >= 0) return id;
       }
@@ -259,9 +284,14 @@ class Inserter {
 
 }  // namespace
 
-PointInsertion insert_points(const SeamlessMesh& mesh, const TMesh& t, const std::vector<FacePoint>& points) {
+PointInsertion insert_points(const SeamlessMesh& mesh, const TMesh& t, const std::vector<FacePoint>& points,
+                             std::vector<Vec2>* placed) {
   Inserter ins(mesh);
-  for (const FacePoint& p : points) ins.insert(p);
+  if (placed) placed->clear();
+  for (const FacePoint& p : points) {
+    const Vec2 at = ins.insert(p);
+    if (placed) placed->push_back(at);
+  }
   return ins.finish(t);
 }
 

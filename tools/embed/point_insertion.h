@@ -30,11 +30,13 @@ struct PointInsertion {
 };
 
 // Inserts the points in order (a point already a vertex, or equal to one inserted before, adds
-// nothing). Throws AlgorithmError naming the point when it lies in no triangle of its face of
-// positive area, or when the finer mesh is not seamless as the input (the sanitization
-// cannot tell the rotation across a new edge of a very short UV length, measured on the
-// shared duck).
-PointInsertion insert_points(const SeamlessMesh& mesh, const TMesh& t, const std::vector<FacePoint>& points);
+// nothing; nor does one nearer than 4e-5 times the UV extent to a vertex of the finer mesh in its
+// face, an input corner or a point inserted before: it is put on that vertex, as the
+// sanitization of the finer mesh could not tell the rotation across so short an edge). placed
+// (when given): per point, where it is now in its face's chart. Throws AlgorithmError naming the point when it lies in no triangle of its face of
+// positive area, or when the finer mesh is not seamless as the input.
+PointInsertion insert_points(const SeamlessMesh& mesh, const TMesh& t, const std::vector<FacePoint>& points,
+                             std::vector<Vec2>* placed = nullptr);
 
 // The vertex of the finer mesh at input point p, and a finer face at it (its corner there has
 // exactly p.uv); false when there is none.
