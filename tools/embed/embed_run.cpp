@@ -1,13 +1,43 @@
 #include "tools/embed/embed_run.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
 #include <memory>
 
+#include "formats/development.h"
 #include "formats/errors.h"
+#include "formats/text_io.h"
 #include "tools/embed/chord_route.h"
 #include "tools/embed/subdivide.h"
 
 namespace tmq::embed {
+namespace {
+
+// Every separatrix drawn as the layout has it: its polyline, developed through the input's
+// transitions, has the layout's d (0 for one that ends on the boundary: its iso-line), as
+// tmq-metrics layout recomputes it. A chord-route polyline that passes a cone on the other side
+// than its class, or that reaches the boundary away from its iso-line, would have another d.
+void check_homotopy(const SeamlessMesh& mesh, const Layout& L) {
+  for (size_t s = 0; s < L.separatrices.size(); ++s) {
+    const LayoutSeparatrix& sp = L.separatrices[s];
+    if (sp.kind == SeparatrixKind::boundary) continue;
+    std::vector<SurfacePoint> pts;
+    for (int a : sp.arcs)
+      for (const SurfacePoint& p : L.arcs[a].polyline)
+        if (pts.empty() || p.face != pts.back().face || p.bary != pts.back().bary) pts.push_back(p);
+    const double d = deviation_degrees(developed_displacement(mesh, pts, "separatrix " + std::to_string(s)));
+    const double stored = sp.kind == SeparatrixKind::interior ? sp.d : 0;  // to the boundary: an iso-line
+    if (std::abs(d - stored) > kHomotopyTolerance)
+      throw AlgorithmError("separatrix " + std::to_string(s) + " (from node " + std::to_string(sp.from) + " to node " +
+                           std::to_string(sp.to) + ") is drawn in another homotopy class: its polyline develops to d " +
+                           format_double(d) + " degrees, the layout's d is " + format_double(stored) +
+                           (sp.kind == SeparatrixKind::interior ? "" : " (it ends on the boundary: along its iso-line)"));
+  }
+}
+
+}  // namespace
 
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                    const QuadOptions* quad_options) {
@@ -31,6 +61,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     r.embedded = embed_layout(chords.finer.finer.tmesh, chords.finer.finer.mesh, co, &r.stats);
     if (quad_options) r.quads = make_quad_mesh(chords.finer.finer.mesh, r.embedded, qo, &r.quad_stats);
     layout_to_input(chords.finer.finer, r.embedded.layout);
+    check_homotopy(mesh, r.embedded.layout);
     r.chord_route = true;
     r.chord_points = chords.points;
     r.chord_because = because;

@@ -21,6 +21,7 @@
 //                patches whose opposite sides are single arcs), from the T-mesh
 //   t_MCG, t_ILP from the tools' --stats output
 #pragma once
+#include "formats/development.h"
 #include <iosfwd>
 #include <map>
 #include <optional>
@@ -86,15 +87,7 @@ struct LayoutReport {
 
 LayoutReport make_layout_report(const std::string& layout_path, const LayoutReportOptions& options);
 
-// The parametric displacement of a chain of surface points (face +
-// barycentric), developed through the mesh's transitions into the chart of the
-// first point's face (or of the second point's face when the first point is a
-// vertex or edge point of it). Throws ParseError naming `what` when two
-// consecutive points are in faces that share no vertex.
-Vec2 developed_displacement(const SeamlessMesh& mesh, const std::vector<SurfacePoint>& points, const std::string& what);
-
-// atan(|minor| / |major|) in degrees; 0 for the zero vector.
-double deviation_degrees(Vec2 displacement);
+// developed_displacement, deviation_degrees: formats/development.h
 
 // #variables of the reduced ILP (Section 5.2): arc classes under consistency,
 // without the classes of parametric length 0 (tmq-quantize fixes their q to 0).
