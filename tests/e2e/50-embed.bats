@@ -232,6 +232,29 @@ stat_of() {
   for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h15$x" "$tmpdir/again15$x"; done
 }
 
+# tmq-embed on $tmpdir/M.q.tmesh and $tmpdir/M.obj, straight (prefix s-M) and by the chord route
+# forced (c-M, no warning for the route asked for): the chord route's layout has the straight
+# one's header (mesh counts, alpha) and every separatrix (ends, d, arcs), and passes every
+# tmq-metrics layout check; its #P in CHORD_P.
+chord_same_as_straight() {
+  local m=$1 x
+  run_tool 0 tmq-embed "$tmpdir/$m.q.tmesh" "$tmpdir/$m.obj" --prefix "$tmpdir/s-$m" --stats
+  [[ "$(stat_of chord_route)" == 0 ]] || fail "$m: $stderr"
+  run_tool 0 tmq-embed "$tmpdir/$m.q.tmesh" "$tmpdir/$m.obj" --prefix "$tmpdir/c-$m" --stats --chord-route
+  [[ "$(stat_of chord_route)" == 1 ]] || fail "$m: $stderr"
+  [[ "$stderr" != *warning*"chord route"* ]] || fail "$m: a warning for the route asked for: $stderr"
+  for x in s c; do
+    awk '/^(mesh|alpha) / {print} $1 == "separatrices" {n = $2; print; next} n > 0 && $1 !~ /^#/ {print; n--}' \
+      "$tmpdir/$x-$m.layout" >"$tmpdir/$x-$m.seps"
+  done
+  (($(wc -l <"$tmpdir/s-$m.seps") > 3)) || fail "$m: no separatrices"
+  diff "$tmpdir/s-$m.seps" "$tmpdir/c-$m.seps"
+  run_tool 0 tmq-metrics layout "$tmpdir/c-$m.layout" "$tmpdir/c-$m-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$m: $output"
+  [[ "$output" =~ \#P\ +([0-9]+) ]] || fail "$m: no #P: $output"
+  CHORD_P=${BASH_REMATCH[1]}
+}
+
 @test "embed: the chord route forced (--chord-route) on tmq-gen icosa and genus2: the straight route's #P and d, on the input, every layout check passes" {
   require_tool tmq-quantize
   require_tool tmq-metrics
@@ -239,25 +262,9 @@ stat_of() {
   for fam in icosa genus2; do
     tmq-gen "$fam" -o "$tmpdir/$fam.obj"
     tmq-trace --alpha 15 "$tmpdir/$fam.obj" | tmq-quantize solve - --mesh "$tmpdir/$fam.obj" -o "$tmpdir/$fam.q.tmesh"
-    run_tool 0 tmq-embed "$tmpdir/$fam.q.tmesh" "$tmpdir/$fam.obj" --prefix "$tmpdir/s-$fam" --stats
-    [[ "$(stat_of chord_route)" == 0 ]] || fail "$fam: $stderr"
-    run_tool 0 tmq-embed "$tmpdir/$fam.q.tmesh" "$tmpdir/$fam.obj" --prefix "$tmpdir/c-$fam" --stats --chord-route
-    [[ "$(stat_of chord_route)" == 1 ]] || fail "$fam: $stderr"
-    [[ "$stderr" != *warning*"chord route"* ]] || fail "$fam: a warning for the route asked for: $stderr"
-    # the same layout: its header (mesh counts, alpha) and every separatrix (ends, d, arcs)
-    local x
-    for x in s c; do
-      awk '/^(mesh|alpha) / {print} $1 == "separatrices" {n = $2; print; next} n > 0 && $1 !~ /^#/ {print; n--}' \
-        "$tmpdir/$x-$fam.layout" >"$tmpdir/$x-$fam.seps"
-    done
-    (($(wc -l <"$tmpdir/s-$fam.seps") > 3)) || fail "$fam: no separatrices"
-    diff "$tmpdir/s-$fam.seps" "$tmpdir/c-$fam.seps"
+    chord_same_as_straight "$fam"
     run_tool 0 tmq-metrics layout "$tmpdir/s-$fam.layout" "$tmpdir/s-$fam-quads.obj"
-    local straight_p
-    [[ "$output" =~ \#P\ +([0-9]+) ]] && straight_p=${BASH_REMATCH[1]}
-    run_tool 0 tmq-metrics layout "$tmpdir/c-$fam.layout" "$tmpdir/c-$fam-quads.obj"
-    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$fam: $output"
-    [[ "$output" =~ \#P\ +([0-9]+) ]] && [[ "${BASH_REMATCH[1]}" == "$straight_p" ]] || fail "$fam: #P $straight_p straight: $output"
+    [[ "$output" =~ \#P\ +([0-9]+) ]] && [[ "${BASH_REMATCH[1]}" == "$CHORD_P" ]] || fail "$fam: #P $CHORD_P by the chord route: $output"
   done
 }
 
@@ -268,21 +275,8 @@ stat_of() {
   tmq-trace --alpha 5 "$tmpdir/belt.obj" | tmq-quantize solve - --mesh "$tmpdir/belt.obj" -o "$tmpdir/belt.q.tmesh"
   tmq-gen feature --widths random --seed 3 -o "$tmpdir/feat.obj"
   tmq-trace --alpha 25 "$tmpdir/feat.obj" | tmq-quantize solve - --objective qgp --edge-length 0.6 -o "$tmpdir/feat.q.tmesh"
-  local m x
-  for m in belt feat; do
-    run_tool 0 tmq-embed "$tmpdir/$m.q.tmesh" "$tmpdir/$m.obj" --prefix "$tmpdir/s-$m" --stats
-    [[ "$(stat_of chord_route)" == 0 ]] || fail "$m: $stderr"
-    run_tool 0 tmq-embed "$tmpdir/$m.q.tmesh" "$tmpdir/$m.obj" --prefix "$tmpdir/c-$m" --stats --chord-route
-    [[ "$(stat_of chord_route)" == 1 ]] || fail "$m: $stderr"
-    for x in s c; do
-      awk '/^(mesh|alpha) / {print} $1 == "separatrices" {n = $2; print; next} n > 0 && $1 !~ /^#/ {print; n--}' \
-        "$tmpdir/$x-$m.layout" >"$tmpdir/$x-$m.seps"
-    done
-    (($(wc -l <"$tmpdir/s-$m.seps") > 3)) || fail "$m: no separatrices"
-    diff "$tmpdir/s-$m.seps" "$tmpdir/c-$m.seps"
-    run_tool 0 tmq-metrics layout "$tmpdir/c-$m.layout" "$tmpdir/c-$m-quads.obj"
-    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$m: $output"
-  done
+  local m
+  for m in belt feat; do chord_same_as_straight "$m"; done
 }
 
 @test "embed: shared horse integer-grid map at alpha 35: no straight embedding, solve --mesh adds no row, tmq-embed embeds by the chord route; every layout check passes" {

@@ -11,7 +11,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/bent_route.h"
 #include "tools/embed/patch_frames.h"
-#include "tests/unit/traced_icosa.h"
+#include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {

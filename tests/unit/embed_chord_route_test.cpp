@@ -19,7 +19,7 @@
 #include "tools/gen/generate.h"
 #include "tools/quantize/quantize.h"
 #include "tools/trace/motorcycle_graph.h"
-#include "tests/unit/traced_icosa.h"
+#include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {
@@ -86,22 +86,8 @@ TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) 
   opt.chord_route_only = true;
   const embed::EmbedRun run = embed::run_embed(md.t, md.mesh, opt, nullptr);
   EXPECT_TRUE(run.chord_route);
-  const Layout& A = straight.layout;
-  const Layout& B = run.embedded.layout;
-  EXPECT_EQ(B.mesh_faces, md.mesh.num_faces());
-  EXPECT_EQ(B.mesh_vertices, md.mesh.num_vertices());
-  ASSERT_EQ(A.patches.size(), B.patches.size());
-  ASSERT_EQ(A.separatrices.size(), B.separatrices.size());
-  for (size_t i = 0; i < A.separatrices.size(); ++i) EXPECT_DOUBLE_EQ(A.separatrices[i].d, B.separatrices[i].d);
-  ASSERT_EQ(A.nodes.size(), B.nodes.size());
-  for (size_t n = 0; n < A.nodes.size(); ++n) {
-    EXPECT_EQ(A.nodes[n].vertex, B.nodes[n].vertex);
-    const SurfacePoint& p = B.nodes[n].at;  // a point of the input face it names
-    Vec3 x{0, 0, 0};
-    for (int j = 0; j < 3; ++j) x = x + p.bary[j] * md.mesh.mesh.positions[md.mesh.mesh.faces[p.face][j]];
-    EXPECT_LT(norm(x - p.x), 1e-9) << "node " << n;
-  }
-  check_layout(B);
+  test::expect_same_layout_on_input(straight.layout, run.embedded.layout, md.mesh);
+  check_layout(run.embedded.layout);
   // q = length: every separatrix runs along iso-lines (d = 0), its grid points on one straight
   // line, so none is a waypoint and the route is the straight one
   const embed::QuantizedLayout l = embed::build_quantized_layout(md.t);
@@ -116,12 +102,7 @@ TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) 
 // route's layout (the same separatrices and d), with quads, every waypoint a vertex of the finer
 // mesh off the input's vertices.
 TEST(EmbedChordRoute, ForcedOnTmqGenConesAtAlpha45ItBendsAtGridPointsAndGivesTheSameLayout) {
-  GenerateOptions g;
-  g.family = Family::cones;
-  g.params.n = 3;  // tmq-gen cones: 3 blocks, 6 cone pairs
-  TriMesh m = generate(g).mesh;
-  m.source = "test";
-  const SeamlessMesh M = make_seamless_mesh(std::move(m));
+  const SeamlessMesh M = test::generated_mesh(Family::cones, 3);  // tmq-gen cones: 3 blocks, 6 cone pairs
   trace::TraceOptions to;
   to.alpha = 45;
   TMesh t = trace::build_tmesh(M, to);
@@ -175,9 +156,7 @@ TEST(EmbedChordRoute, GridPointsOnFeatureAndBoundaryArcsAreOnTheirMeshEdges) {
     GenerateOptions g;
     g.family = fam;
     g.params = size_params(fam, parse_size("small"));  // as tmq-gen makes it
-    TriMesh m = generate(g).mesh;
-    m.source = "test";
-    const SeamlessMesh M = make_seamless_mesh(std::move(m));
+    const SeamlessMesh M = test::generated_mesh(g);
     trace::TraceOptions to;
     to.alpha = 5;
     TMesh t = trace::build_tmesh(M, to);

@@ -9,20 +9,10 @@
 #include "tests/unit/test_util.h"
 #include "tools/embed/line_tracer.h"
 #include "tools/gen/generate.h"
+#include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {
-
-SeamlessMesh make_mesh(Family f, int n, int zero_strips = 0, std::uint64_t seed = 1) {
-  GenerateOptions o;
-  o.family = f;
-  o.params.n = n;
-  o.zero_strips = zero_strips;
-  o.seed = seed;
-  TriMesh m = generate(o).mesh;
-  m.source = "test";
-  return make_seamless_mesh(std::move(m));
-}
 
 // A regular interior vertex's face and corner with a positive UV area (the first found).
 bool regular_corner(const SeamlessMesh& m, int& f, int& c) {
@@ -36,7 +26,7 @@ bool regular_corner(const SeamlessMesh& m, int& f, int& c) {
 }
 
 TEST(EmbedLineTracer, EndsAtAnEdgePointAndStartsFromOne) {
-  const SeamlessMesh m = make_mesh(Family::cube, 2);
+  const SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   int f = -1, c = -1;
   ASSERT_TRUE(regular_corner(m, f, c));
   // from the vertex to the midpoint of the opposite edge, exactly
@@ -80,7 +70,7 @@ TEST(EmbedLineTracer, EndsAtAnEdgePointAndStartsFromOne) {
 }
 
 TEST(EmbedLineTracer, RefusesAnEdgePointStartOffItsEdgeOrLeavingTheFace) {
-  const SeamlessMesh m = make_mesh(Family::cube, 2);
+  const SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   int f = -1, c = -1;
   ASSERT_TRUE(regular_corner(m, f, c));
   const int h = 3 * f + (c + 1) % 3;

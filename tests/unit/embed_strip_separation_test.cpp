@@ -17,29 +17,19 @@
 #include "tools/embed/strip_separation.h"
 #include "tools/embed/zero_uv_edges.h"
 #include "tools/gen/generate.h"
+#include "tests/unit/gen_models.h"
 #include "tools/quantize/quantize.h"
 #include "tools/trace/motorcycle_graph.h"
 
 namespace tmq {
 namespace {
 
-SeamlessMesh make_mesh(Family f, int n, int zero_strips = 0, std::uint64_t seed = 1) {
-  GenerateOptions o;
-  o.family = f;
-  o.params.n = n;
-  o.zero_strips = zero_strips;
-  o.seed = seed;
-  TriMesh m = generate(o).mesh;
-  m.source = "test";
-  return make_seamless_mesh(std::move(m));
-}
-
 // tmq-gen icosa --zero-strips 3 --seed 2 quantized by the ILP at alpha 35 (and 45): at the cones on
 // the strips, the three separatrices of a valence-3 cone all leave it into the corners of the
 // vertex across the strip, along the one edge of UV length 0 between them ("run along the same
 // mesh edge" before); moved apart, the layout embeds, every patch corner convex on the surface.
 TEST(EmbedStripSeparation, SharedEdgesOfUvLengthZeroAtConesAreSeparated) {
-  const SeamlessMesh m = make_mesh(Family::icosa, 2, 3, 2);
+  const SeamlessMesh m = test::generated_mesh(Family::icosa, 2, 3, 2);
   for (double alpha : {35.0, 45.0}) {
     SCOPED_TRACE(alpha);
     trace::TraceOptions to;
@@ -76,11 +66,11 @@ TEST(EmbedStripSeparation, SharedEdgesOfUvLengthZeroAtConesAreSeparated) {
 // every moved end leaves its cone by another mesh edge or face than the shared edge, and no two
 // lines then share an edge there.
 TEST(EmbedStripSeparation, MovedEndsLeaveTheConeApartAndKeepTheirFarEnds) {
-  const SeamlessMesh plain = make_mesh(Family::icosa, 2);
+  const SeamlessMesh plain = test::generated_mesh(Family::icosa, 2);
   std::vector<embed::TracedLine> none;
   for (int v = 0; v < plain.num_vertices(); ++v)
     EXPECT_TRUE(embed::separate_shared_zero_edges(plain, v, none, {}, "test line").empty());
-  const SeamlessMesh m = make_mesh(Family::icosa, 2, 3, 2);
+  const SeamlessMesh m = test::generated_mesh(Family::icosa, 2, 3, 2);
   // a cone on a strip, and lines from it through the vertices across: each from the cone along its
   // edge of UV length 0 to w, then straight to a vertex two faces on
   int moved_cones = 0;
@@ -128,7 +118,9 @@ TEST(EmbedStripSeparation, MovedEndsLeaveTheConeApartAndKeepTheirFarEnds) {
       EXPECT_EQ(l.points.front().vertex, v);
       // off the edge of UV length 0: the first segment is a chord or along an edge with a UV length
       const embed::CurveSegment& g = l.segments.front();
-      if (g.along_edge) EXPECT_FALSE(m.uv(3 * g.face + g.from_corner) == m.uv(3 * g.face + g.to_corner));
+      if (g.along_edge) {
+        EXPECT_FALSE(m.uv(3 * g.face + g.from_corner) == m.uv(3 * g.face + g.to_corner));
+      }
       // the same far end
       EXPECT_EQ(l.points.back().vertex, lines[x.line].points.back().vertex);
       now[x.line] = l;

@@ -10,7 +10,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/subdivide.h"
-#include "tests/unit/traced_icosa.h"
+#include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {
@@ -74,20 +74,10 @@ TEST(EmbedSubdivide, TheLayoutOnTheFinerMeshIsTheSameLayoutBackOnTheInput) {
   embed::layout_to_input(s, fine.layout);
   const Layout& A = coarse.layout;
   const Layout& B = fine.layout;
-  EXPECT_EQ(B.mesh_faces, md.mesh.num_faces());
-  EXPECT_EQ(B.mesh_vertices, md.mesh.num_vertices());
-  ASSERT_EQ(A.patches.size(), B.patches.size());
-  ASSERT_EQ(A.separatrices.size(), B.separatrices.size());
-  for (size_t i = 0; i < A.separatrices.size(); ++i) EXPECT_DOUBLE_EQ(A.separatrices[i].d, B.separatrices[i].d);
+  test::expect_same_layout_on_input(A, B, md.mesh);
   ASSERT_EQ(A.nodes.size(), B.nodes.size());
   for (size_t n = 0; n < A.nodes.size(); ++n) {
-    EXPECT_EQ(A.nodes[n].vertex, B.nodes[n].vertex);
     EXPECT_LT(norm(A.nodes[n].at.x - B.nodes[n].at.x), 1e-9) << "node " << n;
-    // the point on the input face it names
-    const SurfacePoint& p = B.nodes[n].at;
-    Vec3 x{0, 0, 0};
-    for (int j = 0; j < 3; ++j) x = x + p.bary[j] * md.mesh.mesh.positions[md.mesh.mesh.faces[p.face][j]];
-    EXPECT_LT(norm(x - p.x), 1e-9) << "node " << n;
   }
   check_layout(B);
 }

@@ -26,22 +26,12 @@
 #include "tools/embed/embed_run.h"
 #include "tools/embed/strip_corners.h"
 #include "tools/gen/generate.h"
+#include "tests/unit/gen_models.h"
 #include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/test_util.h"
 
 namespace tmq {
 namespace {
-
-SeamlessMesh make_input(Family f, int n, int zero_strips = 0, std::uint64_t seed = 1) {
-  GenerateOptions o;
-  o.family = f;
-  o.params.n = n;
-  o.zero_strips = zero_strips;
-  o.seed = seed;
-  TriMesh m = generate(o).mesh;
-  m.source = "test";
-  return make_seamless_mesh(std::move(m));
-}
 
 TMesh trace(const SeamlessMesh& m, double alpha) {
   trace::TraceOptions o;
@@ -65,7 +55,7 @@ std::string layout_text(const Layout& l) {
 }
 
 TEST(EmbedCoarseQuadMesh, CubeHasCellsOfTheQuantizationAndItsCones) {
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   TMesh t = quantize_by_length(trace(m, 15));
   embed::PatchFrames f = embed::build_patch_frames(t);
   embed::CoarseQuadMesh cq = embed::build_coarse_quad_mesh(t, f);
@@ -92,7 +82,7 @@ TEST(EmbedCoarseQuadMesh, CubeHasCellsOfTheQuantizationAndItsCones) {
 }
 
 TEST(EmbedCoarseQuadMesh, RefusesAnInconsistentQuantization) {
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   TMesh t = quantize_by_length(trace(m, 15));
   for (TArc& a : t.arcs)
     if (a.q > 0) { a.q += 1; break; }
@@ -104,7 +94,7 @@ TEST(EmbedCoarseQuadMesh, RefusesAnInconsistentQuantization) {
 // Every arc quantized to 0: the singular nodes of `family` collapse onto one
 // point, which the coarse quad mesh refuses ("coincide").
 void expect_every_arc_zero_refused(Family family, int sub) {
-  SeamlessMesh m = make_input(family, sub);
+  SeamlessMesh m = test::generated_mesh(family, sub);
   TMesh t = trace(m, 15);
   for (TArc& a : t.arcs) a.q = 0;
   embed::PatchFrames f = embed::build_patch_frames(t);
@@ -119,7 +109,7 @@ TEST(EmbedCoarseQuadMesh, ValenceOneConeCellHasTwoCornersIdentified) {
   // tmq-gen fold: cones of valence 1, 2, 1. The one cell at a valence-1 cone has its two
   // edges there glued to each other, so the far ends of those edges (its corners 1 and 3
   // when corner 0 is at the cone) are one vertex: a cell complex, not a simplicial one.
-  SeamlessMesh m = make_input(Family::fold, 1);
+  SeamlessMesh m = test::generated_mesh(Family::fold, 1);
   TMesh t = quantize_by_length(trace(m, 15));
   embed::PatchFrames f = embed::build_patch_frames(t);
   embed::CoarseQuadMesh cq = embed::build_coarse_quad_mesh(t, f);
@@ -150,7 +140,7 @@ TEST(EmbedPatchParam, APatchTouchingItselfIsCutAlongItsArcs) {
   // The fold's two patches each have two corners at one node and an arc with the patch on
   // both sides (the separatrix of the valence-1 cone): the map onto the rectangle gives that
   // node one local vertex per corner and the arc's vertices one per side, so it is injective.
-  SeamlessMesh m = make_input(Family::fold, 1);
+  SeamlessMesh m = test::generated_mesh(Family::fold, 1);
   TMesh t = quantize_by_length(trace(m, 15));
   embed::EmbedResult r = embed::embed_layout(t, m, {});
   ASSERT_EQ(r.layout.patches.size(), 2u);
@@ -188,7 +178,7 @@ TEST(EmbedCoarseQuadMesh, FoldWithEveryArcZeroIsStillRefused) {
 }
 
 TEST(EmbedLayout, CubeIsSixFacesWithStraightEdges) {
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   TMesh t = quantize_by_length(trace(m, 15));
   embed::EmbedStats st;
   embed::EmbedResult r = embed::embed_layout(t, m, {}, &st);
@@ -227,7 +217,7 @@ TEST(EmbedLayout, EveryIntegerGridFamilyPassesAllChecks) {
                                          {Family::feature, 3, 6},
                                          {Family::sphere, 1, 60}}) {
     SCOPED_TRACE(family_name(c.f));
-    SeamlessMesh m = make_input(c.f, c.n);
+    SeamlessMesh m = test::generated_mesh(c.f, c.n);
     for (double alpha : {5.0, 35.0}) try {
       TMesh t = quantize_by_length(trace(m, alpha));
       embed::EmbedResult r = embed::embed_layout(t, m, {});
@@ -254,7 +244,7 @@ TEST(EmbedLayout, EveryIntegerGridFamilyPassesAllChecks) {
 TEST(EmbedZeroUvEdges, ClusterAtAConeOnAStripOfWidthZero) {
   // cube --zero-strips 2: a strip of width 0 runs past a cone, whose UV point is then shared
   // by the vertices across the strip (joined to it by edges of UV length 0)
-  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2, 2);
   int tested = 0;
   for (int v = 0; v < m.num_vertices(); ++v) {
     if (m.vertex_kind[v] != VertexKind::cone || !embed::has_zero_uv_edge(m, v)) continue;
@@ -291,7 +281,7 @@ TEST(EmbedZeroUvEdges, ClusterAtAConeOnAStripOfWidthZero) {
   }
   EXPECT_GT(tested, 0);
   // without zero strips every cluster is one vertex
-  SeamlessMesh plain = make_input(Family::cube, 2);
+  SeamlessMesh plain = test::generated_mesh(Family::cube, 2);
   for (int v = 0; v < plain.num_vertices(); ++v) EXPECT_EQ(embed::zero_uv_cluster(plain, v).size(), 1u);
 }
 
@@ -303,7 +293,7 @@ TEST(EmbedLayout, SeparatricesAcrossStripsOfWidthZeroPassAllChecks) {
   // along one such edge: refused, "run along the same mesh edge")
   for (auto [n, zs] : std::vector<std::pair<int, int>>{{1, 2}, {6, 2}, {6, 5}}) {
     SCOPED_TRACE("box --n " + std::to_string(n) + " zero strips " + std::to_string(zs));
-    SeamlessMesh m = make_input(Family::box, n, zs);
+    SeamlessMesh m = test::generated_mesh(Family::box, n, zs);
     for (double alpha : {5.0, 35.0}) try {
       TMesh t = quantize_by_length(trace(m, alpha));
       embed::EmbedResult r = embed::embed_layout(t, m, {});
@@ -328,7 +318,7 @@ TEST(EmbedZeroUvEdges, EdgesAlongADirectionAreTheRunRoundTheUvPoint) {
   // cube --zero-strips 2: along a strip of width 0 one direction of the charts is that of several
   // mesh edges round the strip's UV points (its two sides, its diagonals), at several vertices of
   // the cluster; without zero strips it is one edge
-  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2, 2);
   int runs = 0, corners = 0;
   for (int f = 0; f < m.num_faces(); ++f)
     for (int c = 0; c < 3; ++c) {
@@ -358,7 +348,7 @@ TEST(EmbedZeroUvEdges, EdgesAlongADirectionAreTheRunRoundTheUvPoint) {
     }
   EXPECT_GT(corners, 0);
   EXPECT_GT(runs, 0);
-  SeamlessMesh plain = make_input(Family::cube, 2);
+  SeamlessMesh plain = test::generated_mesh(Family::cube, 2);
   for (int f = 0; f < plain.num_faces(); ++f)
     for (int c = 0; c < 3; ++c) {
       const Vec2 d = plain.uv(3 * f + (c + 1) % 3) - plain.uv(3 * f + c);
@@ -367,7 +357,7 @@ TEST(EmbedZeroUvEdges, EdgesAlongADirectionAreTheRunRoundTheUvPoint) {
 }
 
 TEST(EmbedZeroUvEdges, DistanceCountsTheEdgesOfUvLengthZeroWalked) {
-  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2, 2);
   int tested = 0;
   for (int v = 0; v < m.num_vertices(); ++v)
     for (int w : embed::zero_uv_cluster(m, v)) {
@@ -390,7 +380,7 @@ TEST(EmbedLineTracer, LeavesAStripOfWidthZeroByTheEdgeWithFewestEdgesOfUvLengthZ
   // strip's sides and diagonals), the line takes the one it reaches with the fewest edges of UV
   // length 0 walked (from the cone, and at the target's UV point to the target), never more than
   // the walk to w; it ends at the target, along edges only, and back the same way.
-  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2, 2);
   int tested = 0, from_the_cone = 0;
   auto zero_steps = [&](const embed::TracedLine& l) {
     int n = 0;
@@ -450,7 +440,7 @@ TEST(EmbedLineTracer, ReversedIsTheSameCurveTheOtherWay) {
   // lines from the cones of cube --zero-strips 2 along their edges (some across edges of UV
   // length 0, some through faces): reversed, the same points and segments backwards; every
   // point at a face of the segment arriving at it; twice reversed, the line itself
-  SeamlessMesh m = make_input(Family::cube, 2, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2, 2);
   int tested = 0;
   for (int v = 0; v < m.num_vertices(); ++v) {
     if (m.vertex_kind[v] != VertexKind::cone) continue;
@@ -589,7 +579,7 @@ TEST(EmbedLayout, ConesNextToStripsOfWidthZeroEmbedWithoutSharingEdges) {
 TEST(EmbedLayout, DeviationAboveAlphaIsRefusedNamingTheSeparatrix) {
   // Inflate a zero-width strip of the cube: q = 1 on the length-0 arcs and
   // 0 on their long neighbours separates neighbouring cones diagonally (45 degrees).
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   TMesh t = trace(m, 15);
   for (TArc& a : t.arcs) a.q = a.length == 0 ? 1 : 0;
   const Error e = test::catch_error([&] { embed::embed_layout(t, m, {}); });
@@ -600,7 +590,7 @@ TEST(EmbedLayout, DeviationAboveAlphaIsRefusedNamingTheSeparatrix) {
 }
 
 TEST(EmbedLayout, FileRoundTripAndDeterminism) {
-  SeamlessMesh m = make_input(Family::disk, 2);
+  SeamlessMesh m = test::generated_mesh(Family::disk, 2);
   TMesh t = quantize_by_length(trace(m, 15));
   embed::EmbedResult r1 = embed::embed_layout(t, m, {});
   embed::EmbedResult r2 = embed::embed_layout(t, m, {});
@@ -617,7 +607,7 @@ TEST(EmbedLayout, FileRoundTripAndDeterminism) {
 }
 
 TEST(EmbedLayout, ReaderNamesTheLine) {
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   TMesh t = quantize_by_length(trace(m, 15));
   std::string s = layout_text(embed::embed_layout(t, m, {}).layout);
   EXPECT_THROW(read_layout("layout 2\n", "x"), ParseError);
@@ -646,7 +636,7 @@ TEST(EmbedLineTracer, RunsAlongEdgesAndThroughVerticesToItsTarget) {
   // Integer-grid cube, 2 x 2 quads per face: from a cone, twice an axis-aligned
   // mesh edge reaches the next cone along mesh edges; twice a quad diagonal
   // reaches the opposite cone of the face through the face's centre vertex.
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   int cone = -1;
   for (int v = 0; v < m.num_vertices() && cone < 0; ++v)
     if (m.vertex_kind[v] == VertexKind::cone) cone = v;
@@ -678,7 +668,7 @@ TEST(EmbedLineTracer, RunsAlongEdgesAndThroughVerticesToItsTarget) {
 }
 
 TEST(EmbedLineTracer, RefusesAWrongTarget) {
-  SeamlessMesh m = make_input(Family::cube, 2);
+  SeamlessMesh m = test::generated_mesh(Family::cube, 2);
   int cone = -1;
   for (int v = 0; v < m.num_vertices() && cone < 0; ++v)
     if (m.vertex_kind[v] == VertexKind::cone) cone = v;
