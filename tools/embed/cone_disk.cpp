@@ -6,40 +6,10 @@
 namespace tmq::embed {
 namespace {
 
-double angle_between(Vec3 a, Vec3 b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
 double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); }
 Vec2 lerp2(Vec2 a, Vec2 b, double t) { return (1 - t) * a + t * b; }
 
 }  // namespace
-
-std::vector<FanFace> cone_fan(const SeamlessMesh& M, int v, double& total3, double& total2) {
-  std::vector<FanFace> fan;
-  total3 = total2 = 0;
-  const int h0 = M.conn.vertex_halfedge[v];
-  for (int h = h0, steps = 0; h >= 0 && steps <= M.num_faces(); ++steps) {
-    FanFace F;
-    F.face = h / 3, F.corner = h % 3;
-    const auto& fv = M.mesh.faces[F.face];
-    const int c = F.corner;
-    F.E1 = M.mesh.positions[fv[(c + 1) % 3]] - M.mesh.positions[fv[c]];
-    F.E2 = M.mesh.positions[fv[(c + 2) % 3]] - M.mesh.positions[fv[c]];
-    F.e1 = M.uv(3 * F.face + (c + 1) % 3) - M.uv(h), F.e2 = M.uv(3 * F.face + (c + 2) % 3) - M.uv(h);
-    F.chart0 = total2, F.surface0 = total3;
-    F.chart = angle_between(F.e1, F.e2), F.surface = angle_between(F.E1, F.E2);
-    total2 += F.chart, total3 += F.surface;
-    fan.push_back(F);
-    h = M.conn.twin[prev_halfedge(h)];
-    if (h == h0) break;
-  }
-  return fan;
-}
-
-double surface_angle(const FanFace& F, Vec2 d) {
-  const double det = cross(F.e1, F.e2);
-  const double a = std::max(0.0, cross(d, F.e2) / det), b = std::max(0.0, cross(F.e1, d) / det);
-  if (b == 0) return 0;
-  return angle_between(F.E1, a * F.E1 + b * F.E2);
-}
 
 double chart_angle(const FanFace& F, double alpha) {
   const Vec3 x = normalized(F.E1);

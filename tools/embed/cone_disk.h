@@ -1,5 +1,5 @@
 // Polar coordinates of the chart round a cone (for corner_bend.h): the fan of
-// the cone (per face its corner, its two edges there in the chart and in 3D,
+// the cone (vertex_wedges.h: per face its corner, its two edges there in the chart and in 3D,
 // its start position round the cone on the surface and in the chart), the
 // faces round it developed into the fan faces' charts with the polar angle
 // lifted along the development, and straight walks from the cone in a given
@@ -12,21 +12,10 @@
 
 #include "formats/geometry.h"
 #include "formats/seamless.h"
+#include "tools/embed/vertex_wedges.h"
 
 namespace tmq::embed {
 
-// A face of the fan of a cone.
-struct FanFace {
-  int face = -1, corner = -1;
-  Vec2 e1, e2;
-  Vec3 E1, E2;
-  double chart0 = 0, chart = 0, surface0 = 0, surface = 0;
-};
-
-// The fan of vertex v counter-clockwise from its first halfedge, and its total angles (radians).
-std::vector<FanFace> cone_fan(const SeamlessMesh& mesh, int v, double& total3, double& total2);
-// chart direction d (inside F's corner) -> its angle from E1 on the surface
-double surface_angle(const FanFace& F, Vec2 d);
 // surface angle alpha from E1 (inside F's corner) -> its chart angle from e1
 double chart_angle(const FanFace& F, double alpha);
 
@@ -42,7 +31,7 @@ constexpr double kVertexGap = 1e-7;
 
 class ConeDisk {
  public:
-  ConeDisk(const SeamlessMesh& mesh, int v) : M(mesh), v_(v) { fan_ = cone_fan(mesh, v, total3_, total2_); }
+  ConeDisk(const SeamlessMesh& mesh, int v) : M(mesh), v_(v) { fan_ = vertex_fan(mesh, v, total3_, total2_); }
 
   const SeamlessMesh& M;
   double total3() const { return total3_; }

@@ -367,16 +367,7 @@ TracedLine trace_line_from(const SeamlessMesh& M, const LineStart& start, const 
       const double sa = approx_side(p0, p1, uvk(k)), sb = approx_side(p0, p1, uvk(k + 1));
       double lambda = sa == sb ? 0.5 : sa / (sa - sb);
       lambda = std::clamp(lambda, 0.0, 1.0);
-      CurvePoint q;
-      q.kind = CurvePoint::Kind::edge;
-      q.halfedge = exit_h;
-      q.lambda = lambda;
-      q.at.face = f;
-      q.at.bary = {0, 0, 0};
-      q.at.bary[k] = 1 - lambda;
-      q.at.bary[(k + 1) % 3] = lambda;
-      q.at.x = lerp(M.mesh.positions[vert(k)], M.mesh.positions[vert(k + 1)], lambda);
-      out.points.push_back(q);
+      out.points.push_back(edge_point(M, exit_h, lambda));
       const int g = twin[exit_h];
       if (g < 0) {
         if (has_target) fail("leaves the surface through a boundary edge of face " + std::to_string(f));

@@ -13,23 +13,6 @@ namespace {
 double angle_between(Vec3 a, Vec3 b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
 double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); }
 
-// The fan of a vertex, counter-clockwise: per face its corner at the vertex,
-// its two edges there (chart and 3D) and where it starts around the vertex.
-struct FanFace {
-  int face = -1, corner = -1;
-  Vec2 e1, e2;
-  Vec3 E1, E2;
-  double chart0 = 0, chart = 0, surface0 = 0;  // start positions and the chart angle
-};
-
-// The 3D direction of chart direction d in face F (d inside its corner), as an angle from E1.
-double surface_angle(const FanFace& F, Vec2 d) {
-  const double det = cross(F.e1, F.e2);
-  const double a = std::max(0.0, cross(d, F.e2) / det), b = std::max(0.0, cross(F.e1, d) / det);
-  if (b == 0) return 0;
-  return angle_between(F.E1, a * F.E1 + b * F.E2);
-}
-
 struct Fan {
   std::vector<FanFace> faces;
   std::map<int, int> index_of;  // face -> index in faces
@@ -38,24 +21,8 @@ struct Fan {
 
 Fan build_fan(const SeamlessMesh& M, int v) {
   Fan fan;
-  const int h0 = M.conn.vertex_halfedge[v];
-  for (int h = h0, steps = 0; h >= 0 && steps <= M.num_faces(); ++steps) {
-    FanFace F;
-    F.face = h / 3, F.corner = h % 3;
-    const auto& fv = M.mesh.faces[F.face];
-    const int c = F.corner;
-    F.E1 = M.mesh.positions[fv[(c + 1) % 3]] - M.mesh.positions[fv[c]];
-    F.E2 = M.mesh.positions[fv[(c + 2) % 3]] - M.mesh.positions[fv[c]];
-    F.e1 = M.uv(3 * F.face + (c + 1) % 3) - M.uv(h), F.e2 = M.uv(3 * F.face + (c + 2) % 3) - M.uv(h);
-    F.chart0 = fan.total2, F.surface0 = fan.total3;
-    F.chart = angle_between(F.e1, F.e2);
-    fan.total3 += angle_between(F.E1, F.E2);
-    fan.total2 += F.chart;
-    fan.index_of[F.face] = static_cast<int>(fan.faces.size());
-    fan.faces.push_back(F);
-    h = M.conn.twin[prev_halfedge(h)];
-    if (h == h0) break;
-  }
+  fan.faces = vertex_fan(M, v, fan.total3, fan.total2);
+  for (size_t i = 0; i < fan.faces.size(); ++i) fan.index_of[fan.faces[i].face] = static_cast<int>(i);
   return fan;
 }
 
@@ -72,6 +39,35 @@ FanPosition position_of(const Fan& fan, int v, const CurveEnd& e) {
 }
 
 }  // namespace
+
+std::vector<FanFace> vertex_fan(const SeamlessMesh& M, int v, double& total3, double& total2) {
+  std::vector<FanFace> fan;
+  total3 = total2 = 0;
+  const int h0 = M.conn.vertex_halfedge[v];
+  for (int h = h0, steps = 0; h >= 0 && steps <= M.num_faces(); ++steps) {
+    FanFace F;
+    F.face = h / 3, F.corner = h % 3;
+    const auto& fv = M.mesh.faces[F.face];
+    const int c = F.corner;
+    F.E1 = M.mesh.positions[fv[(c + 1) % 3]] - M.mesh.positions[fv[c]];
+    F.E2 = M.mesh.positions[fv[(c + 2) % 3]] - M.mesh.positions[fv[c]];
+    F.e1 = M.uv(3 * F.face + (c + 1) % 3) - M.uv(h), F.e2 = M.uv(3 * F.face + (c + 2) % 3) - M.uv(h);
+    F.chart0 = total2, F.surface0 = total3;
+    F.chart = angle_between(F.e1, F.e2), F.surface = angle_between(F.E1, F.E2);
+    total2 += F.chart, total3 += F.surface;
+    fan.push_back(F);
+    h = M.conn.twin[prev_halfedge(h)];
+    if (h == h0) break;
+  }
+  return fan;
+}
+
+double surface_angle(const FanFace& F, Vec2 d) {
+  const double det = cross(F.e1, F.e2);
+  const double a = std::max(0.0, cross(d, F.e2) / det), b = std::max(0.0, cross(F.e1, d) / det);
+  if (b == 0) return 0;
+  return angle_between(F.E1, a * F.E1 + b * F.E2);
+}
 
 std::vector<FanPosition> end_positions(const SeamlessMesh& M, int v, const std::vector<CurveEnd>& ends) {
   const Fan fan = build_fan(M, v);

@@ -54,6 +54,21 @@ struct FanPosition {
 // The positions of the given ends (as vertex_wedges measures them; turns not used).
 std::vector<FanPosition> end_positions(const SeamlessMesh& mesh, int v, const std::vector<CurveEnd>& ends);
 
+// The fan of vertex v, counter-clockwise from its first halfedge
+// (mesh.conn.vertex_halfedge[v]): per face its corner at v, its two edges there
+// in the chart and in 3D, where it starts round v and its angle, in the chart
+// and on the surface (radians).
+struct FanFace {
+  int face = -1, corner = -1;
+  Vec2 e1, e2;
+  Vec3 E1, E2;
+  double chart0 = 0, chart = 0, surface0 = 0, surface = 0;
+};
+// The fan and its total angles (radians) on the surface and in the charts.
+std::vector<FanFace> vertex_fan(const SeamlessMesh& mesh, int v, double& total_surface, double& total_chart);
+// Chart direction d (inside F's corner) -> its angle from E1 on the surface.
+double surface_angle(const FanFace& F, Vec2 d);
+
 // An edge leaving v: its other vertex, a face at v that has it as its first
 // edge there counter-clockwise (the last edge of an open fan: as its second),
 // and its position round v.
