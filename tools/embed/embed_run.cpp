@@ -15,7 +15,8 @@
 namespace tmq::embed {
 namespace {
 
-// Every separatrix drawn as the layout has it: its polyline, developed through the input's
+// Every separatrix drawn as the layout has it (checked on every route's result, on the mesh it was
+// embedded on, whose parametrization is the input's): its polyline, developed through the input's
 // transitions, has the layout's d (0 for one that ends on the boundary: its iso-line), as
 // tmq-metrics layout recomputes it. A chord-route polyline that passes a cone on the other side
 // than its class, or that reaches the boundary away from its iso-line, would have another d.
@@ -49,6 +50,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   auto attempt = [&](const TMesh& tm, const SeamlessMesh& m) {
     EmbedRun r;
     r.embedded = embed_layout(tm, m, options, &r.stats);
+    check_homotopy(m, r.embedded.layout);
     if (quad_options) r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
     return r;
   };

@@ -7,8 +7,8 @@
 // fails too, the layout is embedded by the chord route (chord_route.h: every
 // separatrix a chain of straight chords of the T-mesh patches, on the input
 // with their ends made vertices), which needs no straight segment in any
-// separatrix's homotopy class; its polylines are checked to be in the layout's homotopy
-// classes (their developed d equal to the layout's). The layout is always given on the input mesh.
+// separatrix's homotopy class. Every route's polylines are checked to be in the layout's
+// homotopy classes (their developed d equal to the layout's). The layout is always given on the input mesh.
 #pragma once
 #include <string>
 
@@ -18,10 +18,10 @@
 namespace tmq::embed {
 
 constexpr int kMaxSubdivisions = 1;
-// The chord route's layout is checked: every separatrix's polyline but the boundary's, developed
-// through the input's transitions, must have the layout's d (0 for one to the boundary) within this
-// many degrees (tmq-metrics layout's default tolerance); else the route is refused (AlgorithmError
-// naming the separatrix).
+// Every route's layout is checked: every separatrix's polyline but the boundary's, developed
+// through the parametrization's transitions, must have the layout's d (0 for one to the boundary)
+// within this many degrees (tmq-metrics layout's default tolerance); else that route fails
+// (AlgorithmError naming the separatrix) and the next one is tried.
 constexpr double kHomotopyTolerance = 1e-6;
 
 struct EmbedRun {
