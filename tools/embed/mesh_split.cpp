@@ -23,8 +23,7 @@ bool inside_convex(const std::vector<Vec2>& poly, Vec2 p) {
 
 }  // namespace
 
-SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<ArcCurve>& curves,
-                     const SplitOptions& opt) {
+SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<ArcCurve>& curves) {
   const int F = M.num_faces();
   SplitMesh out;
   out.mesh.positions = M.mesh.positions;
@@ -47,10 +46,6 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
       int v;
       if (p.kind == CurvePoint::Kind::vertex) {
         v = p.vertex;
-      } else if (opt.point_ids) {
-        const int id = (*opt.point_ids)[a][i];
-        auto it = node_or_point.find({1, id});
-        v = it != node_or_point.end() ? it->second : (node_or_point[{1, id}] = new_vertex(p.at.x));
       } else if (i == 0 || i == n - 1) {
         const int node = i == 0 ? L.arcs[a].from : L.arcs[a].to;
         auto it = node_or_point.find({0, node});
@@ -100,77 +95,16 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
     }
   for (auto& v : edge_points) std::sort(v.begin(), v.end());
   // ---- chords per face, as chains of vertices
-  std::map<std::tuple<int, int, double, double, double, double>, std::vector<std::pair<int, int>>> pieces, piece_src;
+  std::map<std::tuple<int, int, double, double, double, double>, std::vector<std::pair<int, int>>> pieces;
   for (int a = 0; a < A; ++a) {
     const auto& c = curves[a];
     for (size_t j = 0; j < c.segments.size(); ++j) {
       const CurveSegment& g = c.segments[j];
       if (g.along_edge) continue;
       pieces[{g.face, L.arcs[a].separatrix, g.p0.u, g.p0.v, g.p1.u, g.p1.v}].push_back({key[a][j], key[a][j + 1]});
-      if (opt.point_ids) piece_src[{g.face, L.arcs[a].separatrix, g.p0.u, g.p0.v, g.p1.u, g.p1.v}].push_back({a, static_cast<int>(j)});
     }
   }
   std::vector<std::vector<std::vector<int>>> face_chords(F);
-  if (opt.point_ids) {
-    // pieces of several arcs on one line of a face (two traces on one iso-line): the points of
-    // all of them in order along the line, consecutive ones joined where a piece covers them
-    std::map<std::tuple<int, double, double, double, double>, std::vector<std::pair<int, int>>> on_line;
-    std::map<std::pair<int, int>, std::vector<int>> through;  // (arc, segment) -> points of other arcs inside it
-    for (auto& [k, src] : piece_src)
-      for (auto aj : src)
-        on_line[{std::get<0>(k), std::get<2>(k), std::get<3>(k), std::get<4>(k), std::get<5>(k)}].push_back(aj);
-    for (auto& [k, src] : on_line) {
-      const int f = std::get<0>(k);
-      const Vec2 p0{std::get<1>(k), std::get<2>(k)}, dir = Vec2{std::get<3>(k), std::get<4>(k)} - p0;
-      std::map<int, double> at;  // vertex -> position along the line
-      std::vector<std::pair<double, double>> covered;
-      for (auto [a, j] : src) {
-        const auto& c = curves[a];
-        const int u = key[a][j], w = key[a][j + 1];
-        const double tu = dot(uv_in(c.points[j], f) - p0, dir), tw = dot(uv_in(c.points[j + 1], f) - p0, dir);
-        at.emplace(u, tu);
-        at.emplace(w, tw);
-        if (u != w) covered.push_back(std::minmax(tu, tw));
-      }
-      std::vector<std::pair<double, int>> order;
-      for (auto [v, t] : at) order.push_back({t, v});
-      std::sort(order.begin(), order.end());
-      for (size_t i = 1; i < order.size(); ++i)
-        if (order[i].first == order[i - 1].first) fail("two points at one place on a line in face " + std::to_string(f));
-      std::vector<int> chain;
-      for (size_t i = 0; i < order.size(); ++i) {
-        bool joined = false;
-        if (i > 0)
-          for (auto [lo, hi] : covered) joined = joined || (lo <= order[i - 1].first && hi >= order[i].first);
-        if (!joined && chain.size() > 1) face_chords[f].push_back(chain);
-        if (!joined) chain.clear();
-        chain.push_back(order[i].second);
-      }
-      if (chain.size() > 1) face_chords[f].push_back(chain);
-      // every piece through the points of the others it passes
-      for (auto [a, j] : src) {
-        const int u = key[a][j], w = key[a][j + 1];
-        if (u == w) continue;
-        const double tu = at[u], tw = at[w];
-        std::vector<int> mid;
-        for (const auto& [t, v] : order)
-          if (std::min(tu, tw) < t && t < std::max(tu, tw)) mid.push_back(v);
-        if (tu > tw) std::reverse(mid.begin(), mid.end());
-        if (!mid.empty()) through[{a, j}] = std::move(mid);
-      }
-    }
-    pieces.clear();
-    // the arcs' vertices with those points (also the arc curves' ids, for the flood fill and the maps)
-    for (int a = 0; a < A; ++a) {
-      std::vector<int> vs{key[a][0]};
-      for (size_t j = 0; j + 1 < key[a].size(); ++j) {
-        auto it = through.find({a, static_cast<int>(j)});
-        if (it != through.end()) vs.insert(vs.end(), it->second.begin(), it->second.end());
-        vs.push_back(key[a][j + 1]);
-      }
-      if (vs.size() != key[a].size()) key[a] = out.arc_vertices[a] = vs;
-    }
-  }
   for (auto& [k, list] : pieces) {
     // chain the pieces: each starts where another ends, except the first
     std::map<int, int> next;
@@ -220,9 +154,8 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
       return uv;
     };
     std::vector<std::vector<int>> polys{boundary};
-    // A chord that ends inside the face on another chord (a T-junction of the T-mesh, split
-    // along by the re-parametrization route: tmesh_integration.h) waits until that chord is in;
-    // chords that go in at once keep their order.
+    // A chord that ends inside the face on another chord waits until that chord is in; chords
+    // that go in at once keep their order.
     std::vector<std::pair<const std::vector<int>*, size_t>> waiting;
     for (const auto& ch : face_chords[f]) waiting.push_back({&ch, 0});
     while (!waiting.empty()) {
@@ -306,12 +239,8 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
   // ---- label the patches: flood fill between the arcs
   const int SF = static_cast<int>(out.mesh.faces.size());
   std::map<std::pair<int, int>, int> arc_of_edge;  // directed (u, w) along an arc -> arc
-  std::multimap<std::pair<int, int>, int> arcs_of_edge;  // the same, every arc (SplitOptions::degenerate)
   for (int a = 0; a < A; ++a)
-    for (size_t i = 0; i + 1 < key[a].size(); ++i) {
-      arc_of_edge[{key[a][i], key[a][i + 1]}] = a;
-      if (opt.degenerate && key[a][i] != key[a][i + 1]) arcs_of_edge.insert({{key[a][i], key[a][i + 1]}, a});
-    }
+    for (size_t i = 0; i + 1 < key[a].size(); ++i) arc_of_edge[{key[a][i], key[a][i + 1]}] = a;
   std::map<std::pair<int, int>, int> face_of_directed;
   for (int f = 0; f < SF; ++f)
     for (int k = 0; k < 3; ++k) {
@@ -341,29 +270,6 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
         const int u = out.mesh.faces[f][k], w = out.mesh.faces[f][(k + 1) % 3];
         auto fw = arc_of_edge.find({u, w});
         auto bw = arc_of_edge.find({w, u});
-        if (opt.degenerate && (fw != arc_of_edge.end() || bw != arc_of_edge.end())) {
-          // the patches of every arc along this edge on this face's side, but those without area
-          int p = -2;
-          for (auto [x, y, side] : {std::make_tuple(u, w, 0), std::make_tuple(w, u, 1)}) {
-            auto range = arcs_of_edge.equal_range({x, y});
-            for (auto it = range.first; it != range.second; ++it) {
-              const int q = side == 0 ? left_patch[it->second] : right_patch[it->second];
-              if (q >= 0 && (*opt.degenerate)[q]) continue;
-              if (p != -2 && q != p)
-                fail("patches " + std::to_string(p) + " and " + std::to_string(q) + " meet on one side of arc " +
-                     std::to_string(it->second) + " on the surface");
-              p = q;
-            }
-          }
-          if (p == -2)
-            fail("only patches without area lie along arc " + std::to_string(fw != arc_of_edge.end() ? fw->second : bw->second) +
-                 " on one of its sides");
-          if (p < 0) fail("a face lies outside the layout next to arc " + std::to_string(fw != arc_of_edge.end() ? fw->second : bw->second));
-          if (patch >= 0 && p != patch)
-            fail("patches " + std::to_string(patch) + " and " + std::to_string(p) + " are not separated by the arcs on the surface");
-          patch = p;
-          continue;
-        }
         if (fw != arc_of_edge.end() || bw != arc_of_edge.end()) {
           int p = fw != arc_of_edge.end() ? left_patch[fw->second] : right_patch[bw->second];
           if (p < 0) fail("a face lies outside the layout next to arc " + std::to_string(fw != arc_of_edge.end() ? fw->second : bw->second));
@@ -385,7 +291,7 @@ SplitMesh split_mesh(const SeamlessMesh& M, const Layout& L, const std::vector<A
     out.patch_faces[patch] = std::move(faces);
   }
   for (size_t p = 0; p < L.patches.size(); ++p)
-    if (region_of_patch[p] < 0 && !(opt.degenerate && (*opt.degenerate)[p]))
+    if (region_of_patch[p] < 0)
       fail("patch " + std::to_string(p) + " has no region on the surface");
   return out;
 }

@@ -23,20 +23,8 @@ struct SplitMesh {
   std::vector<int> node_vertex;        // per layout node: its vertex
 };
 
-// For curves that coincide in part (the T-mesh's arcs, tmesh_integration.h: two traces on one
-// iso-line, nodes at one point of the surface). The defaults split a layout, whose arcs never do.
-struct SplitOptions {
-  // per arc, per curve point: an id >= 0; points with one id are one vertex (a vertex point
-  // is always its mesh vertex). Null: a node's points are one vertex, other points distinct.
-  const std::vector<std::vector<int>>* point_ids = nullptr;
-  // per patch: it has no area on the surface (two opposite sides coincide); it gets no faces,
-  // and the faces along its sides belong to the patches beyond them.
-  const std::vector<char>* degenerate = nullptr;
-};
-
 // Throws AlgorithmError naming the element when the arcs do not cut the
 // surface into exactly the layout's patches.
-SplitMesh split_mesh(const SeamlessMesh& mesh, const Layout& layout, const std::vector<ArcCurve>& curves,
-                     const SplitOptions& options = {});
+SplitMesh split_mesh(const SeamlessMesh& mesh, const Layout& layout, const std::vector<ArcCurve>& curves);
 
 }  // namespace tmq::embed

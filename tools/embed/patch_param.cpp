@@ -73,8 +73,7 @@ SplitCharts split_charts(const SeamlessMesh& M, const SplitMesh& S) {
   return c;
 }
 
-PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch,
-                             const std::vector<double>* arc_lengths) {
+PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch) {
   PatchParam out;
   const LayoutPatch& P = L.patches[patch];
   // ---- local vertices: one per split-mesh vertex and sheet of the patch there. A patch may
@@ -138,13 +137,8 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
   // sheets of a and b
   std::vector<char> fixed(n0, 0);
   out.uv.assign(n0, Vec2{0, 0});
-  auto arc_len = [&](int a) { return arc_lengths ? (*arc_lengths)[a] : static_cast<double>(L.arcs[a].length); };
-  double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
-  if (arc_lengths) {
-    W = H = 0;
-    for (const LayoutHalfArc& h : P.sides[0]) W += arc_len(h.arc);
-    for (const LayoutHalfArc& h : P.sides[1]) H += arc_len(h.arc);
-  }
+  auto arc_len = [&](int a) { return static_cast<double>(L.arcs[a].length); };
+  const double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
   const Vec2 corner[4] = {{0, 0}, {W, 0}, {W, H}, {0, H}};
   out.corner_local.fill(-1);
   for (int s = 0; s < 4; ++s) {
@@ -156,7 +150,7 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
       const double len = arc_len(h.arc);
       const int m = static_cast<int>(vs.size());
       if (std::all_of(vs.begin(), vs.end(), [&](int v) { return v == vs[0]; })) {
-        // an arc of one point (a T-mesh arc of length 0, face_maps.h): its neighbours on the side place it
+        // an arc of one point of the surface: only one of length 0 (none in a layout) can be
         if (len != 0) fail(patch, "arc " + std::to_string(h.arc) + " is one point of the surface but has length " + std::to_string(len));
         continue;
       }

@@ -54,11 +54,7 @@ struct PatchParam {
 
 // Throws AlgorithmError naming the patch when its boundary cannot be laid on
 // the rectangle (it is not one loop through its four sides) or the solve fails.
-// arc_lengths (per layout arc, null: their integer lengths) gives the sides real
-// lengths instead: the rectangle is then [0, W] x [0, H] with W, H the sums of
-// sides 0 and 1 (the re-parametrization route, face_maps.h).
-PatchParam parametrize_patch(const SplitMesh& split, const SplitCharts& charts, const Layout& layout, int patch,
-                             const std::vector<double>* arc_lengths = nullptr);
+PatchParam parametrize_patch(const SplitMesh& split, const SplitCharts& charts, const Layout& layout, int patch);
 
 // The patch's angle at each of its corners (degrees), summed over its
 // triangles at the corner's vertex: on the surface (3D) and in the charts. A
