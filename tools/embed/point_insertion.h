@@ -30,7 +30,7 @@ struct PointInsertion {
 };
 
 // Inserts the points in order (a point already a vertex, or equal to one inserted before, adds
-// nothing; nor does one nearer than 4e-5 times the UV extent to a vertex of the finer mesh in its
+// nothing; nor does one nearer than kSnap = 1e-5 times the UV extent to a vertex of the finer mesh in its
 // face, an input corner or a point inserted before: it is put on that vertex, as the
 // sanitization of the finer mesh could not tell the rotation across so short an edge). placed
 // (when given): per point, where it is now in its face's chart. Throws AlgorithmError naming the point when it lies in no triangle of its face of

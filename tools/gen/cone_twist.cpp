@@ -33,7 +33,7 @@ std::vector<ConeTwist> twist_cones(TriMesh& m, int count, std::uint64_t seed, do
     if (S.vertex_kind[v] != VertexKind::regular) singular.push_back(v);
   }
   SplitMix64 rng(seed);
-  for (size_t i = cones.size(); i > 1; --i) std::swap(cones[i - 1], cones[rng.below(i)]);  // Fisher-Yates
+  rng.shuffle(cones);
   std::vector<std::pair<int, double>> taken;  // twisted cones and their rho
   const std::vector<Vec3> original = m.positions;
   for (int c : cones) {

@@ -22,7 +22,7 @@ std::vector<ConeFold> inject_cone_folds(TriMesh& m, int count, std::uint64_t see
   for (int v = 0; v < m.num_vertices(); ++v)
     if (S.vertex_kind[v] == VertexKind::cone) cones.push_back(v);
   SplitMix64 rng(seed);
-  for (size_t i = cones.size(); i > 1; --i) std::swap(cones[i - 1], cones[rng.below(i)]);  // Fisher-Yates
+  rng.shuffle(cones);
   std::vector<char> taken(m.num_vertices(), 0);
   auto ring = [&](int v) {
     std::vector<int> r;

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     app.add_option("--twist-cones", twist_cones,
                    "twist the surface round K cones (chosen from --seed): one patch corner at each spans "
-                   "about 250 degrees on the surface, the parametrization unchanged (default 0)")
+                   "about 240 degrees on the surface (232-246 on the cube and icosa), the parametrization unchanged (default 0)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
     app.add_flag("-v,--verbose", verbose, "print counts and cones by valence on stderr");

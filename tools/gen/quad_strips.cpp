@@ -68,9 +68,8 @@ std::vector<int> zero_some_strips(const QuadMesh& mesh, const QuadTopology& topo
   }
   std::vector<int> order(ns);
   std::iota(order.begin(), order.end(), 0);
-  SplitMix64 rng(seed ^ 0x5A5A5A5A5A5A5A5Aull);  // Fisher-Yates, portable
-  for (int i = ns - 1; i > 0; --i)
-    std::swap(order[i], order[static_cast<int>(rng.below(static_cast<std::uint64_t>(i) + 1))]);
+  SplitMix64 rng(seed ^ 0x5A5A5A5A5A5A5A5Aull);
+  rng.shuffle(order);
   std::vector<char> covered(nq, 0);
   int num_covered = 0;
   std::vector<int> taken;

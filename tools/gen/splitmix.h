@@ -4,6 +4,8 @@
 // tmq-gen must produce the same bytes for the same --seed everywhere.
 #pragma once
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace tmq {
 
@@ -27,6 +29,11 @@ class SplitMix64 {
   // Uniform integer in [lo, hi], lo <= hi.
   std::int64_t range(std::int64_t lo, std::int64_t hi) {
     return lo + static_cast<std::int64_t>(below(static_cast<std::uint64_t>(hi - lo) + 1));
+  }
+  // Fisher-Yates: v in an order that depends on the seed only.
+  template <class T>
+  void shuffle(std::vector<T>& v) {
+    for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
   }
 
  private:
