@@ -45,6 +45,7 @@ struct EmbedStats {
   long cells = 0, coarse_vertices = 0;
   int separatrices = 0, nodes = 0, arcs = 0, patches = 0;
   int crossings = 0;
+  int boundary_ends_moved = 0;  // to_boundary separatrices ending off their iso-line (boundary_end.h)
   int bent = 0;  // interior separatrices embedded by a bent route (no straight segment in their class)
   int split_ends = 0;  // separatrix ends moved onto another mesh edge at a cone to split its surface angle,
                        // and separatrices redrawn round a cone for that (corner_bend.h)

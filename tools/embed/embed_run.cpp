@@ -29,12 +29,12 @@ void check_homotopy(const SeamlessMesh& mesh, const Layout& L) {
       for (const SurfacePoint& p : L.arcs[a].polyline)
         if (pts.empty() || p.face != pts.back().face || p.bary != pts.back().bary) pts.push_back(p);
     const double d = deviation_degrees(developed_displacement(mesh, pts, "separatrix " + std::to_string(s)));
-    const double stored = sp.kind == SeparatrixKind::interior ? sp.d : 0;  // to the boundary: an iso-line
+    const double stored = sp.d;  // to the boundary: 0 on its iso-line, else to its end (boundary_end.h)
     if (std::abs(d - stored) > kHomotopyTolerance)
       throw AlgorithmError("separatrix " + std::to_string(s) + " (from node " + std::to_string(sp.from) + " to node " +
                            std::to_string(sp.to) + ") is drawn in another homotopy class: its polyline develops to d " +
                            format_double(d) + " degrees, the layout's d is " + format_double(stored) +
-                           (sp.kind == SeparatrixKind::interior ? "" : " (it ends on the boundary: along its iso-line)"));
+                           (sp.kind == SeparatrixKind::interior ? "" : " (it ends on the boundary)"));
   }
 }
 

@@ -105,6 +105,7 @@ class Embedding {
   std::vector<TracedLine> lines;
   std::vector<LayoutSeparatrix> lseps;
   std::vector<char> bent;  // embedded by a bent route
+  int moved_boundary_ends = 0;  // to_boundary separatrices not on their iso-line (boundary_end.h)
   // the turns from its direction at its start and at its end to its iso-line (radians,
   // counter-clockwise; 0 along the iso-line)
   std::vector<std::array<double, 2>> iso_turn;
@@ -136,6 +137,9 @@ class Embedding {
   // the boundary for a to_boundary separatrix); throws AlgorithmError when a piece fails. Sets the
   // separatrix's turns from its first and last pieces to the iso-line (e in the development).
   TracedLine trace_separatrix(int s, const std::vector<Waypoint>& way, const std::string& name);
+  // the cones separatrix s's straight segment pa -> pb passes on the other side than the layout
+  // has them (separatrix_routes.cpp); `wrong`, when given, gets the first five named
+  std::vector<WrongCone> wrong_cones_of(int s, Vec2 pa, Vec2 pb, std::string* wrong) const;
   // the direction of separatrix s leaving its start (at_start) or its end, in the chart of its face there
   Vec2 end_direction(int s, bool at_start) const;
   // separatrix u back on its route from before its ends were moved

@@ -267,6 +267,7 @@ void Embedding::fill_stats(const EmbedResult& res, EmbedStats* stats) const {
   for (size_t n = 0; n < bc.node_vertex.size(); ++n) crossings += bc.node_kind[n] == LayoutNodeKind::crossing;
   stats->crossings = crossings;
   stats->bent = static_cast<int>(std::count(bent.begin(), bent.end(), 1));
+  stats->boundary_ends_moved = moved_boundary_ends;
   stats->split_ends = split_ends;
   stats->d_max = res.layout.d_max();
   stats->d_mean = res.layout.d_mean();

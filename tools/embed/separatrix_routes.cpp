@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "formats/errors.h"
 #include "formats/predicates.h"
 #include "formats/text_io.h"
+#include "tools/embed/boundary_end.h"
 #include "tools/embed/chord_route.h"
 #include "tools/embed/embed_stages.h"
 #include "tools/embed/separatrix_displacement.h"
@@ -83,9 +85,54 @@ TracedLine Embedding::trace_separatrix(int s, const std::vector<Waypoint>& way, 
   return all;
 }
 
+// The cones of the patches along separatrix s that the straight segment from pa to pb (in its
+// development) passes on the other side than the layout has them; `wrong` lists the first five.
+std::vector<WrongCone> Embedding::wrong_cones_of(int s, Vec2 pa, Vec2 pb, std::string* wrong) const {
+  const BaseSeparatrix& sp = bc.separatrices[s];
+  const Vec2 D = pb - pa;
+  int count = 0;
+  Transition T;
+  std::vector<int> seen;
+  std::vector<WrongCone> wrong_cones;
+  for (size_t i = 0; i < sp.halfedges.size(); ++i) {
+    const int h = sp.halfedges[i];
+    for (int lr = 0; lr < 2; ++lr) {
+      const int hh = lr == 0 ? h : cq.twin[h];
+      if (hh < 0) continue;
+      const auto& cell = cq.cells[hh / 4];
+      const TPatch& P = t.patches[cell.patch];
+      const Transition Tc = lr == 0 ? T : T.then(cq.transition[h]);
+      const double ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+      const int k = hh % 4;
+      const Vec2 q0{cell.i + ci[k], cell.j + cj[k]}, q1{cell.i + ci[(k + 1) % 4], cell.j + cj[(k + 1) % 4]};
+      const double Wq = static_cast<double>(frames.wq[cell.patch]), Hq = static_cast<double>(frames.hq[cell.patch]);
+      const Vec2 gc[4] = {{0, 0}, {Wq, 0}, {Wq, Hq}, {0, Hq}};
+      for (int c = 0; c < 4; ++c) {
+        const int node = half_arc_from(t, P.sides[c][0]);
+        if (t.nodes[node].kind != NodeKind::cone || node == cq.vertex_singular[sp.from] ||
+            node == cq.vertex_singular[sp.to] || std::find(seen.begin(), seen.end(), node) != seen.end())
+          continue;
+        int side = orient2d(q0, q1, gc[c]);
+        if (lr == 1) side = -side;
+        const Vec2 pos = Tc.inverse().apply(patch_corner(P, c));
+        const double tt = dot(pos - pa, D) / dot(D, D);
+        if (side == 0 || !(tt > 0 && tt < 1) || orient2d(pa, pb, pos) == side) continue;
+        seen.push_back(node);
+        wrong_cones.push_back({node, pos, tt, side, cell.patch, c, Tc});
+        if (wrong && count++ < 5)
+          *wrong += (wrong->empty() ? "" : ", ") + std::to_string(node) + " (" +
+                    format_double(std::abs(cross(D, pos - pa)) / norm(D)) + " across)";
+      }
+    }
+    if (i + 1 < sp.halfedges.size()) T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
+  }
+  return wrong_cones;
+}
+
 void Embedding::embed_separatrices() {
   const std::map<int, StartFrame>& start_frame = starts.frame;
   const std::map<int, double>& start_angle = starts.angle;
+  std::vector<BoundaryEnd> ends;  // of the to_boundary separatrices (boundary_end.h), when one is met
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     LayoutSeparatrix& ls = lseps[s];
@@ -115,6 +162,23 @@ void Embedding::embed_separatrices() {
       target = t.nodes[cq.vertex_singular[sp.to]].vertex;
     } else {
       ls.displacement = {1, 0};
+      if (!opt.chords) {
+        // its iso-line, unless that misses the boundary arc the layout ends it on (boundary_end.h)
+        if (ends.empty()) ends = boundary_ends(t, frames, cq, bc);
+        const BoundaryEnd& be = ends[s];
+        if (be.moved) {
+          D = be.end - cq.singular_position[h1];
+          const Vec2 x = rotate(D, -(h1 % 4));
+          ls.displacement = x;
+          ls.d = std::atan2(std::abs(x.v), x.u) * 180 / M_PI;
+          if (!(x.u > 0) || !within_alpha(std::abs(x.v), x.u, tan_alpha))
+            fail(sep_name(s) + ": its iso-line reaches the boundary off the boundary arc the layout ends it on "
+                 "(at offset " + format_double(be.iso_offset) + " of its patch side, the arc spans " +
+                 format_double(be.arc_from) + " to " + format_double(be.arc_to) + "), and the nearest end on the arc "
+                 "deviates " + format_double(ls.d) + " degrees, more than alpha = " + format_double(alpha));
+          ++moved_boundary_ends;
+        }
+      }
     }
     SeparatrixRoute& R = routes[s];
     R.start_vertex = t.nodes[cq.vertex_singular[sp.from]].vertex;
@@ -137,6 +201,22 @@ void Embedding::embed_separatrices() {
       continue;
     }
     const Vec2 pa = R.pa, pb = R.pb;
+    if (sp.kind == SeparatrixKind::to_boundary && ends[s].moved) {
+      // its end moved off the iso-line: bent round the cones the segment to it passes on the wrong side
+      std::vector<WrongCone> wrong_cones = wrong_cones_of(s, pa, pb, nullptr);
+      std::vector<Waypoint> way;
+      if (!wrong_cones.empty() && wrong_cones.size() <= kMaxBentCones &&
+          bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way)) {
+        try {
+          lines[s] = trace_route(way, sep_name(s));
+          routes[s].way = way;
+          bent[s] = 1;
+          continue;
+        } catch (const AlgorithmError&) {
+          // no bent route: its straight segment below
+        }
+      }
+    }
     try {
       lines[s] = trace_route({}, sep_name(s) + (sp.kind == SeparatrixKind::interior
                                                     ? " [d " + format_double(ls.d) + ", " +
@@ -147,42 +227,7 @@ void Embedding::embed_separatrices() {
       // Diagnosis: cones of the patches along it that the straight segment passes on the
       // other side than the layout has them (then no straight segment is in its homotopy class).
       std::string wrong;
-      int count = 0;
-      Transition T;
-      std::vector<int> seen;
-      std::vector<WrongCone> wrong_cones;
-      for (size_t i = 0; i < sp.halfedges.size(); ++i) {
-        const int h = sp.halfedges[i];
-        for (int lr = 0; lr < 2; ++lr) {
-          const int hh = lr == 0 ? h : cq.twin[h];
-          if (hh < 0) continue;
-          const auto& cell = cq.cells[hh / 4];
-          const TPatch& P = t.patches[cell.patch];
-          const Transition Tc = lr == 0 ? T : T.then(cq.transition[h]);
-          const double ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
-          const int k = hh % 4;
-          const Vec2 q0{cell.i + ci[k], cell.j + cj[k]}, q1{cell.i + ci[(k + 1) % 4], cell.j + cj[(k + 1) % 4]};
-          const double Wq = static_cast<double>(frames.wq[cell.patch]), Hq = static_cast<double>(frames.hq[cell.patch]);
-          const Vec2 gc[4] = {{0, 0}, {Wq, 0}, {Wq, Hq}, {0, Hq}};
-          for (int c = 0; c < 4; ++c) {
-            const int node = half_arc_from(t, P.sides[c][0]);
-            if (t.nodes[node].kind != NodeKind::cone || node == cq.vertex_singular[sp.from] ||
-                node == cq.vertex_singular[sp.to] || std::find(seen.begin(), seen.end(), node) != seen.end())
-              continue;
-            int side = orient2d(q0, q1, gc[c]);
-            if (lr == 1) side = -side;
-            const Vec2 pos = Tc.inverse().apply(patch_corner(P, c));
-            const double tt = dot(pos - pa, D) / dot(D, D);
-            if (side == 0 || !(tt > 0 && tt < 1) || orient2d(pa, pb, pos) == side) continue;
-            seen.push_back(node);
-            wrong_cones.push_back({node, pos, tt, side, cell.patch, c, Tc});
-            if (count++ < 5)
-              wrong += (wrong.empty() ? "" : ", ") + std::to_string(node) + " (" +
-                       format_double(std::abs(cross(D, pos - pa)) / norm(D)) + " across)";
-          }
-        }
-        if (i + 1 < sp.halfedges.size()) T = T.then(cq.transition[CoarseQuadMesh::next(h)]);
-      }
+      const std::vector<WrongCone> wrong_cones = wrong_cones_of(s, pa, pb, &wrong);
       // A bent route: through a mesh vertex next to each such cone, on the layout's side of it
       // (inside the cone's corner of the patch that has it), straight in between. Its deviation
       // d is the same (the displacement between its ends).

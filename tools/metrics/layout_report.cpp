@@ -266,7 +266,7 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
             if (pts.empty() || p.face != pts.back().face || p.bary != pts.back().bary) pts.push_back(p);
         const double d = deviation_degrees(developed_displacement(m, pts, "separatrix " + std::to_string(s)));
         r.d_values[s] = d;
-        const double stored = sp.kind == SeparatrixKind::interior ? sp.d : 0;
+        const double stored = sp.d;  // 0 for one along its iso-line to the boundary
         if (std::abs(d - stored) > worst) worst = std::abs(d - stored), worst_s = static_cast<int>(s);
         dmax = std::max(dmax, d);
         if (sp.kind == SeparatrixKind::interior) sum += d, ++n_int;
