@@ -237,6 +237,28 @@ PY
   [[ "$stderr" == *"tmq-embed: stats: patches "* ]] || fail "$stderr"
 }
 
+@test "param: libcgal-demo lion at alpha 45: separatrices to the boundary whose iso-line misses their boundary arc end on it (no embedding rows)" {
+  # The quantization has two separatrices from boundary corners on the other side of a cone's
+  # trace than their iso-lines (next to boundary arcs of q = 0): main's tmq-quantize stopped
+  # with exit 8 ("is not embedded like the layout") after embedding rows.
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  local p
+  p=$(cgal_mesh lion.off)
+  run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
+  run_tool 0 tmq-trace --alpha 45 "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh" --stats
+  [[ "$stderr" == *"stats: separation_rows_embedding 0"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/lion.q.tmesh" "$tmpdir/lion.obj" --prefix "$tmpdir/lion" --stats
+  local moved
+  moved=$(sed -n 's/^tmq-embed: stats: boundary_ends_moved //p' <<<"$stderr")
+  ((moved >= 1)) || fail "no end moved: $stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/lion.layout" "$tmpdir/lion-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+}
+
 @test "param: same input, same bytes; stdin to stdout" {
   require_shared_data plain/rocker-arm2500.obj
   run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm2500.obj" -o "$tmpdir/a.obj"

@@ -95,11 +95,13 @@ void Embedding::match_crossings() {
           list([&](size_t i) { return exp[i].second; }, exp.size()) + "]";
       // a bent route (this one or one it meets) that crosses otherwise than the layout: no
       // embedding of that separatrix was found, as for one without a straight segment
-      int culprit = bent[s] ? s : -1;
+      // (interior ones only: tmq-quantize separates the ends of separatrices between two singularities)
+      auto bent_interior = [&](int u) { return bent[u] && bc.separatrices[u].kind == SeparatrixKind::interior; };
+      int culprit = bent_interior(s) ? s : -1;
       for (size_t i = 0; culprit < 0 && i < got.size(); ++i)
-        if (bent[other(got[i])]) culprit = other(got[i]);
+        if (bent_interior(other(got[i]))) culprit = other(got[i]);
       for (size_t i = 0; culprit < 0 && i < exp.size(); ++i)
-        if (bent[exp[i].second]) culprit = exp[i].second;
+        if (bent_interior(exp[i].second)) culprit = exp[i].second;
       if (culprit >= 0)
         throw SeparatrixError(what + "; " + sep_name(culprit) +
                                   " has no straight segment in its homotopy class and its bent route does not cross "
