@@ -76,6 +76,24 @@ stat_of() {
   done
 }
 
+@test "embed: a chart sheared round twisted cones: the layout's optimized map gives MSJ_avg >= 0.95, the patches' own (--chart-param) below 0.92" {
+  require_tool tmq-metrics
+  # two cones twisted: a patch corner at each spans about 240 degrees on the surface, the chart unchanged
+  tmq-gen cube --twist-cones 2 -o "$tmpdir/tc.obj"
+  tmq-trace --alpha 15 "$tmpdir/tc.obj" | quantize_by_length >"$tmpdir/tc.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/opt" --stats
+  awk -v s="$(stat_of msj_avg)" 'BEGIN { exit !(s >= 0.95) }' || fail "optimized: msj_avg $(stat_of msj_avg)"
+  (($(stat_of param_unknowns) > 0))
+  [[ "$(stat_of flipped_map_triangles)" == 0 ]]
+  run_tool 0 tmq-metrics layout "$tmpdir/opt.layout" "$tmpdir/opt-quads.obj"
+  assert_output --partial "all checks pass"
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/chart" --chart-param --stats
+  awk -v s="$(stat_of msj_avg)" 'BEGIN { exit !(s < 0.92) }' || fail "--chart-param: msj_avg $(stat_of msj_avg)"
+  [[ "$(stat_of param_unknowns)" == 0 ]]
+  # the layout is the same either way; only the quads differ
+  cmp "$tmpdir/opt.layout" "$tmpdir/chart.layout"
+}
+
 @test "embed: same input, same bytes (all four outputs)" {
   require_tool tmq-quantize
   tmq-gen icosa -o "$tmpdir/m.obj"

@@ -1,5 +1,5 @@
 // Unit tests of tmq-embed's patch maps and quad check (patch_param,
-// quad_sampling, quad_pipeline) on hand-made one-patch disks: a rectangle of
+// quad_layout_param, quad_sampling, quad_pipeline) on hand-made one-patch disks: a rectangle of
 // the parametrization embedded in 3D by a curved, non-isometric map, and one
 // folded along a sharp crease.
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/patch_param.h"
+#include "tools/embed/quad_layout_param.h"
 #include "tools/embed/quad_mend.h"
 #include "tools/embed/quad_pipeline.h"
 #include "tools/metrics/quad_quality.h"
@@ -72,6 +73,7 @@ TEST(EmbedPatchParam, AChartRectangleMapsAffinelyHoweverCurvedItsEmbedding) {
   // is a mesh vertex (a map by 3D lengths and angles puts them elsewhere)
   embed::QuadOptions qo;
   qo.target_quads = 48;
+  qo.optimize_param = false;  // the patch's own map (the optimized one is not the chart's: below)
   embed::QuadStats st;
   embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &st);
   ASSERT_EQ(st.k, 4);
@@ -246,6 +248,70 @@ TEST(EmbedQuadMend, NodesNeverMoveSoAOneQuadPatchOverTheCreaseRaisesTheResolutio
   EXPECT_EQ(st.k, 2);
   EXPECT_NE(st.raised_because.find("the surface under it folds"), std::string::npos) << st.raised_because;
   EXPECT_GT(st.msj_min, 0);
+}
+
+// A flat 2 x 1 rectangle of the surface whose chart spreads its lower side
+// unevenly: the chart's map bends the quads, the optimized one is the surface's
+// own (conformal, Dirichlet energy 2 W H, the least any map onto the rectangle
+// has), so its quads are the surface's squares.
+SeamlessMesh uneven_chart_rectangle() {
+  return rectangle(2, 1, 6, [](double u, double v) { return Vec3{u + 0.3 * std::sin(M_PI * u) * (1 - v), v, 0}; });
+}
+
+TEST(EmbedLayoutParam, AnUnevenChartOnAFlatRectangleGivesItsSquares) {
+  SeamlessMesh m = uneven_chart_rectangle();
+  embed::EmbedResult r = one_patch_layout(m);
+  ASSERT_EQ(r.layout.patches.size(), 1u);
+  embed::QuadOptions qo;
+  qo.target_quads = 32;  // k = 4
+  embed::QuadStats chart, layout;
+  qo.optimize_param = false;
+  embed::make_quad_mesh(m, r, qo, &chart);
+  qo.optimize_param = true;
+  embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &layout);
+  ASSERT_EQ(layout.k, 4);
+  EXPECT_LT(chart.msj_avg, 0.97) << chart.msj_min;
+  EXPECT_GT(layout.msj_min, 1 - 1e-6);
+  EXPECT_EQ(layout.flipped_triangles, 0);
+  EXPECT_EQ(layout.param_arcs_blended, 0);
+  // every quad vertex where the surface's grid of step 1/4 has it
+  for (const Vec3& x : q.quads.positions) {
+    EXPECT_NEAR(x.x * 4, std::round(x.x * 4), 1e-6);
+    EXPECT_NEAR(x.y * 4, std::round(x.y * 4), 1e-6);
+  }
+}
+
+TEST(EmbedLayoutParam, NoTriangleFlipsAndEveryArcKeepsItsOrder) {
+  // curved, strongly non-isometric, with an uneven chart: the cotangent weights of its
+  // triangles are far from the chart's
+  SeamlessMesh m = rectangle(3, 2, 4, [](double u, double v) {
+    const double x = u + 0.25 * std::sin(M_PI * u) * (2 - v);
+    return Vec3{x + 0.4 * x * x, v * (1 + 0.6 * u), 0.8 * std::sin(2 * u) * (1 + v)};
+  }, 1);
+  embed::EmbedResult r = one_patch_layout(m);
+  ASSERT_EQ(r.layout.patches.size(), 1u);
+  embed::QuadOptions qo;
+  qo.target_quads = 200;
+  embed::QuadStats st;
+  embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &st);
+  EXPECT_GT(st.msj_min, 0);
+  EXPECT_EQ(st.flipped_triangles, 0);
+  EXPECT_GT(st.param_unknowns, 0);
+  // the maps themselves: every triangle positive, every arc's parameter increasing
+  embed::SplitCharts charts = embed::split_charts(m, q.split);
+  std::vector<embed::PatchParam> params{embed::parametrize_patch(q.split, charts, r.layout, 0)};
+  embed::LayoutParamStats ls;
+  embed::optimize_layout_param(q.split, charts, r.layout, params, &ls);
+  for (const auto& t : params[0].tris)
+    EXPECT_GT(cross(params[0].uv[t[1]] - params[0].uv[t[0]], params[0].uv[t[2]] - params[0].uv[t[0]]), 0);
+  for (size_t a = 0; a < charts.arc_length.size(); ++a) {
+    const auto& acc = charts.arc_length[a];
+    const auto& vs = q.split.arc_vertices[a];
+    EXPECT_EQ(acc.front(), 0);
+    EXPECT_EQ(acc.back(), 1);
+    for (size_t j = 1; j < acc.size(); ++j)
+      if (vs[j] != vs[j - 1]) EXPECT_GT(acc[j], acc[j - 1]) << "arc " << a << " point " << j;
+  }
 }
 
 }  // namespace

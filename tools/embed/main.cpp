@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
   double edge_length = 0;
-  bool stats = false, no_weld = false, chord_route = false;
+  bool stats = false, no_weld = false, chord_route = false, chart_param = false;
   double alpha = 0;
   app.add_option("tmesh", tmesh_path, "quantized T-mesh (tmq-quantize solve), '-' for stdin")->required();
   app.add_option("mesh", mesh_path, "the seamless mesh it was traced from (OBJ)")->required();
@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
   app.add_flag("--chord-route", chord_route,
                "embed by the chord route at once (every separatrix a chain of straight chords of the T-mesh "
                "patches), not only where the straight route fails");
+  app.add_flag("--chart-param", chart_param,
+               "map every patch onto its rectangle on its own (mean-value weights of the chart, each arc spread by its "
+               "UV arc length), not by the parametrization of the whole layout optimized for the quads");
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");
   app.set_version_flag("--version", tmq::version_string());
   app.footer("Exit codes: 0 ok, 2 usage, 3 I/O, 4 parse, 5 topology, 6 parametrization, 7 a layout check failed\n"
@@ -96,6 +99,7 @@ int main(int argc, char** argv) {
     tmq::embed::QuadOptions qopt;
     qopt.target_quads = quads;
     qopt.edge_length = edge_length;
+    qopt.optimize_param = !chart_param;
     tmq::embed::EmbedRun run = tmq::embed::run_embed(t, mesh, opt, want_quads ? &qopt : nullptr);
     tmq::embed::EmbedResult& r = run.embedded;
     const tmq::embed::EmbedStats& st = run.stats;
@@ -156,6 +160,9 @@ int main(int argc, char** argv) {
                   << "tmq-embed: stats: inverted_sampled " << qs.inverted_sampled << "\n"
                   << "tmq-embed: stats: mended_vertices " << qs.mended_vertices << "\n"
                   << "tmq-embed: stats: split_ms " << D(qs.split_ms) << "\n"
+                  << "tmq-embed: stats: param_unknowns " << qs.param_unknowns << "\n"
+                  << "tmq-embed: stats: param_arcs_blended " << qs.param_arcs_blended << "\n"
+                  << "tmq-embed: stats: param_patches_blended " << qs.param_patches_blended << "\n"
                   << "tmq-embed: stats: param_ms " << D(qs.param_ms) << "\n"
                   << "tmq-embed: stats: sample_ms " << D(qs.sample_ms) << "\n";
     }

@@ -137,6 +137,8 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
   // sheets of a and b
   std::vector<char> fixed(n0, 0);
   out.uv.assign(n0, Vec2{0, 0});
+  out.side_arc.assign(n0, -1), out.side_index.assign(n0, -1);
+  out.side_base.assign(n0, Vec2{0, 0}), out.side_dir.assign(n0, Vec2{0, 0});
   auto arc_len = [&](int a) { return static_cast<double>(L.arcs[a].length); };
   const double W = static_cast<double>(P.width), H = static_cast<double>(P.height);
   const Vec2 corner[4] = {{0, 0}, {W, 0}, {W, H}, {0, H}};
@@ -174,6 +176,11 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
         const double t = h.forward ? r : 1 - r;
         out.uv[at[j]] = corner[s] + (off + t * len) * e;
         fixed[at[j]] = 1;
+        if (out.side_arc[at[j]] < 0) {
+          out.side_arc[at[j]] = h.arc, out.side_index[at[j]] = idx(j);
+          out.side_base[at[j]] = corner[s] + (off + (h.forward ? 0 : len)) * e;
+          out.side_dir[at[j]] = (h.forward ? len : -len) * e;
+        }
       }
       if (off == 0 && out.corner_local[s] < 0) out.corner_local[s] = at[0];
       off += len;
@@ -211,6 +218,8 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
       out.global.push_back(-1);
       out.uv.push_back({0, 0});
       fixed.push_back(0);
+      out.side_arc.push_back(-1), out.side_index.push_back(-1);
+      out.side_base.push_back({0, 0}), out.side_dir.push_back({0, 0});
       dead[t] = dead[t2] = 1;
       const Vec2 ua = chart(t, a), ub = chart(t, b), uc = chart(t, c), um = 0.5 * (ua + ub);
       const Vec2 va = chart(t2, a), vb = chart(t2, b), vd = chart(t2, d), vm = 0.5 * (va + vb);

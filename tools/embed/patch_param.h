@@ -50,6 +50,11 @@ struct PatchParam {
   std::vector<int> tri_origin;           // per triangle: input face
   std::vector<std::array<Vec2, 3>> tri_chart;  // per triangle: corners in the chart of its input face
   int flipped = 0;                       // triangles with uv area <= 0 (should be 0)
+  // per local vertex on the boundary: the arc it lies on (-1 inside), its index in
+  // split.arc_vertices of that arc, and its place on the rectangle as a function of the
+  // arc's parameter r in [0, 1] (its fraction of charts.arc_length): uv = side_base + r side_dir
+  std::vector<int> side_arc, side_index;
+  std::vector<Vec2> side_base, side_dir;
 };
 
 // Throws AlgorithmError naming the patch when its boundary cannot be laid on

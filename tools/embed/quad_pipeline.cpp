@@ -8,6 +8,7 @@
 #include "formats/text_io.h"
 #include "formats/timing.h"
 #include "tools/embed/patch_param.h"
+#include "tools/embed/quad_layout_param.h"
 #include "tools/embed/quad_mend.h"
 
 namespace tmq::embed {
@@ -18,13 +19,13 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   out.split = split_mesh(M, L, E.arc_curves);
   const double split_ms = ms_since(t0);
   t0 = Clock::now();
-  const SplitCharts charts = split_charts(M, out.split);
+  SplitCharts charts = split_charts(M, out.split);
   std::vector<PatchParam> params;
+  for (size_t p = 0; p < L.patches.size(); ++p) params.push_back(parametrize_patch(out.split, charts, L, static_cast<int>(p)));
+  LayoutParamStats lps;
+  if (opt.optimize_param) optimize_layout_param(out.split, charts, L, params, &lps);
   int flipped = 0;
-  for (size_t p = 0; p < L.patches.size(); ++p) {
-    params.push_back(parametrize_patch(out.split, charts, L, static_cast<int>(p)));
-    flipped += params.back().flipped;
-  }
+  for (const PatchParam& pp : params) flipped += pp.flipped;
   const double param_ms = ms_since(t0);
   t0 = Clock::now();
   int k0;
@@ -126,6 +127,9 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
     stats->msj_avg = q.quads.empty() ? 0 : sum / static_cast<double>(q.quads.size());
     stats->msj_min = mn;
     stats->flipped_triangles = flipped;
+    stats->param_unknowns = lps.unknowns;
+    stats->param_arcs_blended = lps.arcs_blended;
+    stats->param_patches_blended = lps.patches_blended;
     stats->mended_vertices = mended;
     stats->inverted_sampled = inverted_sampled;
     stats->split_ms = split_ms;

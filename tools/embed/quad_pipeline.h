@@ -20,6 +20,9 @@ struct QuadOptions {
   long target_quads = 0;     // > 0: choose k for about this many quads
   double edge_length = 0;    // > 0: choose k for about this 3D edge length
   // neither: about half as many quads as the input has triangles
+  // the patch maps: optimized over the whole layout (quad_layout_param.h), else
+  // each patch's own mean-value map with the arcs spread by their UV arc length
+  bool optimize_param = true;
 };
 
 struct QuadStats {
@@ -29,6 +32,8 @@ struct QuadStats {
   long quads = 0, vertices = 0, split_faces = 0;
   double msj_avg = 0, msj_min = 0;
   int flipped_triangles = 0;   // triangles of the patch maps with area <= 0 (expected 0)
+  long param_unknowns = 0;     // of the layout's optimized parametrization (0: not optimized)
+  int param_arcs_blended = 0, param_patches_blended = 0;  // see LayoutParamStats
   int inverted_sampled = 0;    // at k: quads inverted as sampled, before mend_quads (quad_mend.h)
   int mended_vertices = 0;     // at k: vertices mend_quads moved to mend them
   double split_ms = 0, param_ms = 0, sample_ms = 0;

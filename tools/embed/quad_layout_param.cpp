@@ -1,0 +1,180 @@
+#include "tools/embed/quad_layout_param.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "formats/errors.h"
+
+namespace tmq::embed {
+namespace {
+
+// A local vertex's rectangle position as an affine function of the unknowns:
+// uv = c + sum_k a[k] x[col[k]] (at most two terms).
+struct Affine {
+  Vec2 c;
+  int n = 0;
+  int col[2] = {-1, -1};
+  Vec2 a[2];
+};
+
+bool positive(const PatchParam& pp, const std::vector<Vec2>& uv) {
+  for (const auto& t : pp.tris)
+    if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) return false;
+  return true;
+}
+
+}  // namespace
+
+void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, std::vector<PatchParam>& params,
+                           LayoutParamStats* stats) {
+  LayoutParamStats st;
+  const size_t NA = S.arc_vertices.size();
+  // ---- unknowns: one parameter per run of equal vertices inside an arc (its first and last runs
+  // are the nodes), two coordinates per local vertex inside a patch
+  std::vector<std::vector<int>> run_col(NA);  // per arc, per index into arc_vertices: its column (-1: a node)
+  std::vector<double> x0;
+  for (size_t a = 0; a < NA; ++a) {
+    const auto& vs = S.arc_vertices[a];
+    const auto& acc = C.arc_length[a];
+    const int m = static_cast<int>(vs.size());
+    run_col[a].assign(m, -1);
+    int first = 0, last = m - 1;
+    while (first + 1 < m && vs[first + 1] == vs[0]) ++first;
+    while (last > 0 && vs[last - 1] == vs[m - 1]) --last;
+    for (int j = first + 1; j < last; ++j) {
+      if (vs[j] == vs[j - 1] && run_col[a][j - 1] >= 0) {
+        run_col[a][j] = run_col[a][j - 1];
+        continue;
+      }
+      run_col[a][j] = static_cast<int>(x0.size());
+      x0.push_back(acc[j] / acc.back());
+    }
+  }
+  std::vector<std::vector<Affine>> expr(params.size());
+  for (size_t p = 0; p < params.size(); ++p) {
+    const PatchParam& pp = params[p];
+    const int n = static_cast<int>(pp.pos.size());
+    expr[p].resize(n);
+    for (int v = 0; v < n; ++v) {
+      Affine& e = expr[p][v];
+      const int a = pp.side_arc[v];
+      if (a < 0) {
+        e.n = 2;
+        e.col[0] = static_cast<int>(x0.size()), e.a[0] = {1, 0};
+        e.col[1] = e.col[0] + 1, e.a[1] = {0, 1};
+        x0.push_back(pp.uv[v].u), x0.push_back(pp.uv[v].v);
+        continue;
+      }
+      const int col = run_col[a][pp.side_index[v]];
+      if (col < 0) {
+        e.c = pp.uv[v];  // a node: fixed where the patch map has it
+        continue;
+      }
+      e.c = pp.side_base[v];
+      e.n = 1, e.col[0] = col, e.a[0] = pp.side_dir[v];
+    }
+  }
+  const int N = static_cast<int>(x0.size());
+  st.unknowns = N;
+  // ---- the Dirichlet energy of every patch map over its 3D triangles: sum over triangles and
+  // their edges ij (opposite corner k) of cot(k)/2 |u_i - u_j|^2, a positive semidefinite
+  // quadratic form whatever the signs of the cotangents; triangles of no area are left out
+  if (N > 0) {
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
+    double trace = 0;
+    for (size_t p = 0; p < params.size(); ++p) {
+      const PatchParam& pp = params[p];
+      for (const auto& t : pp.tris) {
+        const Vec3 e01 = pp.pos[t[1]] - pp.pos[t[0]], e02 = pp.pos[t[2]] - pp.pos[t[0]];
+        const double area2 = norm(cross(e01, e02));
+        const double scale = dot(e01, e01) + dot(e02, e02);
+        if (!(area2 > 1e-12 * scale)) continue;
+        for (int k = 0; k < 3; ++k) {
+          const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+          const Vec3 a = pp.pos[i] - pp.pos[t[k]], b = pp.pos[j] - pp.pos[t[k]];
+          const double w = 0.5 * dot(a, b) / area2;
+          const Affine &ei = expr[p][i], &ej = expr[p][j];
+          // u_i - u_j = d + sum_r g_r x[c_r]
+          const Vec2 d = ei.c - ej.c;
+          int cols[4];
+          Vec2 g[4];
+          int nr = 0;
+          for (int r = 0; r < ei.n; ++r) cols[nr] = ei.col[r], g[nr++] = ei.a[r];
+          for (int r = 0; r < ej.n; ++r) cols[nr] = ej.col[r], g[nr++] = -1.0 * ej.a[r];
+          for (int r = 0; r < nr; ++r) {
+            rhs[cols[r]] -= w * (g[r].u * d.u + g[r].v * d.v);
+            for (int s = 0; s < nr; ++s) {
+              const double h = w * (g[r].u * g[s].u + g[r].v * g[s].v);
+              trip.emplace_back(cols[r], cols[s], h);
+              if (r == s) trace += h;
+            }
+          }
+        }
+      }
+    }
+    // a faint pull towards the input maps keeps unknowns that no triangle with area holds
+    const double lambda = 1e-9 * (trace > 0 ? trace / N : 1);
+    for (int c = 0; c < N; ++c) trip.emplace_back(c, c, lambda), rhs[c] += lambda * x0[c];
+    Eigen::SparseMatrix<double> H(N, N);
+    H.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H);
+    if (ldlt.info() != Eigen::Success) throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be factored");
+    const Eigen::VectorXd x = ldlt.solve(rhs);
+    if (ldlt.info() != Eigen::Success || !x.allFinite())
+      throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be solved");
+    // ---- every arc: the solved parameters where they keep the order along it, else a blend
+    for (size_t a = 0; a < NA; ++a) {
+      const auto& vs = S.arc_vertices[a];
+      const int m = static_cast<int>(vs.size());
+      std::vector<double> r0(m), r1(m);
+      for (int j = 0; j < m; ++j) {
+        r0[j] = C.arc_length[a][j] / C.arc_length[a].back();
+        const int c = run_col[a][j];
+        r1[j] = c < 0 ? r0[j] : x[c];
+      }
+      std::vector<double> r(m);
+      double s = 1;
+      for (int tries = 0;; ++tries) {
+        bool ok = true;
+        for (int j = 0; j < m; ++j) r[j] = s == 0 ? r0[j] : r0[j] + s * (r1[j] - r0[j]);
+        for (int j = 1; j < m && ok; ++j)
+          if (vs[j] != vs[j - 1] && r0[j] > r0[j - 1] && !(r[j] > r[j - 1])) ok = false;
+        if (ok || s == 0) break;
+        s = tries < 10 ? 0.5 * s : 0;
+      }
+      if (s < 1) ++st.arcs_blended;
+      C.arc_length[a] = r;
+    }
+    // ---- every patch again, then its interior towards the solve's as far as it stays positive
+    for (size_t p = 0; p < params.size(); ++p) {
+      PatchParam pp = parametrize_patch(S, C, L, static_cast<int>(p));
+      if (pp.pos.size() != params[p].pos.size() || pp.tris.size() != params[p].tris.size())
+        throw AlgorithmError("optimizing the layout's parametrization: patch " + std::to_string(p) + " changed its triangles");
+      const std::vector<Affine>& ex = expr[p];
+      std::vector<Vec2> target = pp.uv;
+      for (size_t v = 0; v < ex.size(); ++v)
+        if (pp.side_arc[v] < 0) target[v] = {x[ex[v].col[0]], x[ex[v].col[1]]};
+      double s = 1;
+      std::vector<Vec2> uv(pp.uv.size());
+      for (int tries = 0; tries < 8; ++tries, s *= 0.5) {
+        for (size_t v = 0; v < uv.size(); ++v) uv[v] = pp.uv[v] + s * (target[v] - pp.uv[v]);
+        if (positive(pp, uv)) break;
+      }
+      if (positive(pp, uv)) {
+        if (s < 1) ++st.patches_blended;
+        pp.uv = uv;
+        pp.flipped = 0;
+      } else {
+        ++st.patches_blended, ++st.patches_kept;
+      }
+      params[p] = std::move(pp);
+    }
+  }
+  if (stats) *stats = st;
+}
+
+}  // namespace tmq::embed

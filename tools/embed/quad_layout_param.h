@@ -1,0 +1,46 @@
+// A parametrization of the whole layout optimized for the quads (the paper
+// samples its quads from "an optimized harmonic parametrization" of the layout
+// patches, [LCBK19] 6.2), built on the per-patch maps of patch_param:
+//  1. one global solve of the 3D Dirichlet (cotangent) energy of all patch maps
+//     together: every vertex inside a patch has two coordinates in its patch's
+//     rectangle, every vertex inside an arc one parameter r along the arc, shared
+//     by the arc's two patches (so the quad samples on the arc stay common and
+//     the quads conforming), nodes fixed at the rectangle corners and T-junction
+//     points. A map onto a fixed rectangle has Dirichlet energy >= twice its
+//     area, equal for a conformal map, so the minimum is the most nearly angle-
+//     preserving way to spread every arc's points (the input chart's arc length
+//     decides nothing any more); only what the surface forces remains.
+//  2. every arc takes the solve's parameters where they keep its points in order
+//     along it, else the nearest blend towards its parametric (UV) arc length
+//     that does (at worst the latter itself);
+//  3. every patch is mapped again with the arcs' new parameters on its sides
+//     (parametrize_patch: mean-value weights of the chart with the boundary on
+//     the convex rectangle, injective by Tutte/Floater for any order-keeping
+//     spread), then its interior moves towards the solve's interior as far as
+//     every triangle of the patch stays positive (1, 1/2, 1/4, ... of the way,
+//     at worst not at all).
+// So the result is injective whenever the input maps are; the arcs themselves
+// (the separatrices on the surface) do not move.
+#pragma once
+#include <vector>
+
+#include "formats/layout.h"
+#include "tools/embed/mesh_split.h"
+#include "tools/embed/patch_param.h"
+
+namespace tmq::embed {
+
+struct LayoutParamStats {
+  long unknowns = 0;             // of the global solve
+  int arcs_blended = 0;          // arcs whose solved parameters were blended back to keep their order
+  int patches_blended = 0;       // patches whose interior moved less than the whole way
+  int patches_kept = 0;          // of those, patches that kept the mean-value interior
+};
+
+// charts.arc_length becomes the optimized parameter of every arc (0 .. 1 along
+// it, the convention of SplitCharts) and params the patch maps it gives.
+// Throws AlgorithmError as parametrize_patch does, or when the solve fails.
+void optimize_layout_param(const SplitMesh& split, SplitCharts& charts, const Layout& layout,
+                           std::vector<PatchParam>& params, LayoutParamStats* stats = nullptr);
+
+}  // namespace tmq::embed
