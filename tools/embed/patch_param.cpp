@@ -73,7 +73,7 @@ SplitCharts split_charts(const SeamlessMesh& M, const SplitMesh& S) {
   return c;
 }
 
-PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch) {
+PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Layout& L, int patch, bool solve_inside) {
   PatchParam out;
   const LayoutPatch& P = L.patches[patch];
   // ---- local vertices: one per split-mesh vertex and sheet of the patch there. A patch may
@@ -246,7 +246,7 @@ PatchParam parametrize_patch(const SplitMesh& S, const SplitCharts& C, const Lay
   int nu = 0;
   for (int v = 0; v < n; ++v)
     if (!fixed[v]) unknown[v] = nu++;
-  if (nu > 0) {
+  if (nu > 0 && solve_inside) {
     double scale = 0;
     for (const auto& c : out.tri_chart) scale = std::max(scale, norm(c[1] - c[0]));
     const double tiny = 1e-12 * (scale > 0 ? scale : 1);

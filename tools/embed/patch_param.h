@@ -59,7 +59,10 @@ struct PatchParam {
 
 // Throws AlgorithmError naming the patch when its boundary cannot be laid on
 // the rectangle (it is not one loop through its four sides) or the solve fails.
-PatchParam parametrize_patch(const SplitMesh& split, const SplitCharts& charts, const Layout& layout, int patch);
+// solve_inside false: the boundary only, every vertex inside at (0, 0) (the
+// local structure for quad_layout_param, which places the inside itself).
+PatchParam parametrize_patch(const SplitMesh& split, const SplitCharts& charts, const Layout& layout, int patch,
+                             bool solve_inside = true);
 
 // The patch's angle at each of its corners (degrees), summed over its
 // triangles at the corner's vertex: on the surface (3D) and in the charts. A

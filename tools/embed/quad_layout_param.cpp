@@ -149,29 +149,44 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
       if (s < 1) ++st.arcs_blended;
       C.arc_length[a] = r;
     }
-    // ---- every patch again, then its interior towards the solve's as far as it stays positive
+    // ---- every patch: the solve's map where all its triangles are positive (the arcs' parameters
+    // as taken above); else mapped again by mean-value weights with those parameters on its sides,
+    // its inside moved from there towards the solve's as far as every triangle stays positive
     for (size_t p = 0; p < params.size(); ++p) {
-      PatchParam pp = parametrize_patch(S, C, L, static_cast<int>(p));
-      if (pp.pos.size() != params[p].pos.size() || pp.tris.size() != params[p].tris.size())
-        throw AlgorithmError("optimizing the layout's parametrization: patch " + std::to_string(p) + " changed its triangles");
+      PatchParam& pp = params[p];
       const std::vector<Affine>& ex = expr[p];
-      std::vector<Vec2> target = pp.uv;
-      for (size_t v = 0; v < ex.size(); ++v)
-        if (pp.side_arc[v] < 0) target[v] = {x[ex[v].col[0]], x[ex[v].col[1]]};
-      double s = 1;
-      std::vector<Vec2> uv(pp.uv.size());
-      for (int tries = 0; tries < 8; ++tries, s *= 0.5) {
-        for (size_t v = 0; v < uv.size(); ++v) uv[v] = pp.uv[v] + s * (target[v] - pp.uv[v]);
-        if (positive(pp, uv)) break;
+      std::vector<Vec2> target(pp.uv.size());
+      for (size_t v = 0; v < ex.size(); ++v) {
+        const Affine& e = ex[v];
+        if (pp.side_arc[v] < 0) target[v] = {x[e.col[0]], x[e.col[1]]};
+        else if (e.n == 0) target[v] = e.c;
+        else target[v] = e.c + C.arc_length[pp.side_arc[v]][pp.side_index[v]] * e.a[0];
       }
-      if (positive(pp, uv)) {
-        if (s < 1) ++st.patches_blended;
-        pp.uv = uv;
+      if (positive(pp, target)) {
+        pp.uv = std::move(target);
         pp.flipped = 0;
-      } else {
-        ++st.patches_blended, ++st.patches_kept;
+        continue;
       }
-      params[p] = std::move(pp);
+      PatchParam mv = parametrize_patch(S, C, L, static_cast<int>(p));
+      if (mv.pos.size() != pp.pos.size() || mv.tris.size() != pp.tris.size())
+        throw AlgorithmError("optimizing the layout's parametrization: patch " + std::to_string(p) + " changed its triangles");
+      for (size_t v = 0; v < ex.size(); ++v)
+        if (mv.side_arc[v] >= 0) target[v] = mv.uv[v];
+      ++st.patches_blended;
+      double s = 0.5;
+      std::vector<Vec2> uv(mv.uv.size());
+      bool ok = false;
+      for (int tries = 0; tries < 7 && !ok; ++tries, s *= 0.5) {
+        for (size_t v = 0; v < uv.size(); ++v) uv[v] = mv.uv[v] + s * (target[v] - mv.uv[v]);
+        ok = positive(mv, uv);
+      }
+      if (ok) {
+        mv.uv = std::move(uv);
+        mv.flipped = 0;
+      } else {
+        ++st.patches_kept;
+      }
+      pp = std::move(mv);
     }
   }
   if (stats) *stats = st;

@@ -13,12 +13,13 @@
 //  2. every arc takes the solve's parameters where they keep its points in order
 //     along it, else the nearest blend towards its parametric (UV) arc length
 //     that does (at worst the latter itself);
-//  3. every patch is mapped again with the arcs' new parameters on its sides
-//     (parametrize_patch: mean-value weights of the chart with the boundary on
-//     the convex rectangle, injective by Tutte/Floater for any order-keeping
-//     spread), then its interior moves towards the solve's interior as far as
-//     every triangle of the patch stays positive (1, 1/2, 1/4, ... of the way,
-//     at worst not at all).
+//  3. every patch takes the solve's map (its arcs' parameters as taken in 2)
+//     where all its triangles are positive; else it is mapped again by
+//     parametrize_patch (mean-value weights of the chart with the arcs' new
+//     parameters on its sides: the boundary on the convex rectangle in order,
+//     injective by Tutte/Floater) and its inside moves from there towards the
+//     solve's by 1/2, 1/4, ..., 1/128 of the way, the first that leaves every
+//     triangle positive (none: the mean-value map itself).
 // So the result is injective whenever the input maps are; the arcs themselves
 // (the separatrices on the surface) do not move.
 #pragma once
@@ -33,8 +34,8 @@ namespace tmq::embed {
 struct LayoutParamStats {
   long unknowns = 0;             // of the global solve
   int arcs_blended = 0;          // arcs whose solved parameters were blended back to keep their order
-  int patches_blended = 0;       // patches whose interior moved less than the whole way
-  int patches_kept = 0;          // of those, patches that kept the mean-value interior
+  int patches_blended = 0;       // patches mapped again (the solve's map had a triangle <= 0)
+  int patches_kept = 0;          // of those, patches that kept the mean-value map
 };
 
 // charts.arc_length becomes the optimized parameter of every arc (0 .. 1 along

@@ -21,7 +21,8 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   t0 = Clock::now();
   SplitCharts charts = split_charts(M, out.split);
   std::vector<PatchParam> params;
-  for (size_t p = 0; p < L.patches.size(); ++p) params.push_back(parametrize_patch(out.split, charts, L, static_cast<int>(p)));
+  for (size_t p = 0; p < L.patches.size(); ++p)
+    params.push_back(parametrize_patch(out.split, charts, L, static_cast<int>(p), !opt.optimize_param));
   LayoutParamStats lps;
   if (opt.optimize_param) optimize_layout_param(out.split, charts, L, params, &lps);
   int flipped = 0;
