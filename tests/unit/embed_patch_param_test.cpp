@@ -299,7 +299,7 @@ TEST(EmbedLayoutParam, NoTriangleFlipsAndEveryArcKeepsItsOrder) {
   EXPECT_GT(st.param_unknowns, 0);
   // the maps themselves: every triangle positive, every arc's parameter increasing
   embed::SplitCharts charts = embed::split_charts(m, q.split);
-  std::vector<embed::PatchParam> params{embed::parametrize_patch(q.split, charts, r.layout, 0)};
+  std::vector<embed::PatchParam> params{embed::parametrize_patch(q.split, charts, r.layout, 0, false)};
   embed::LayoutParamStats ls;
   embed::optimize_layout_param(q.split, charts, r.layout, params, &ls);
   for (const auto& t : params[0].tris)
@@ -312,6 +312,31 @@ TEST(EmbedLayoutParam, NoTriangleFlipsAndEveryArcKeepsItsOrder) {
     for (size_t j = 1; j < acc.size(); ++j)
       if (vs[j] != vs[j - 1]) EXPECT_GT(acc[j], acc[j - 1]) << "arc " << a << " point " << j;
   }
+}
+
+TEST(EmbedLayoutParam, ATriangleTheSolveWouldFlipIsNeverFlipped) {
+  // a flat band sheared hard back and forth: obtuse triangles, negative cotangent weights, and
+  // the solve's map folds there; the patch is mapped again and moved only as far as it stays positive
+  SeamlessMesh m = rectangle(2, 2, 5, [](double u, double v) {
+    const double b = std::clamp(v - 0.8, 0.0, 0.4);
+    return Vec3{u + (b < 0.2 ? 4 * b : 4 * (0.4 - b)), v, 0};
+  });
+  embed::EmbedResult r = one_patch_layout(m);
+  ASSERT_EQ(r.layout.patches.size(), 1u);
+  embed::QuadOptions qo;
+  qo.target_quads = 100;
+  embed::QuadStats st;
+  embed::QuadOutputs q = embed::make_quad_mesh(m, r, qo, &st);
+  EXPECT_EQ(st.param_patches_blended, 1);
+  EXPECT_EQ(st.flipped_triangles, 0);
+  EXPECT_GT(st.msj_min, 0);
+  embed::SplitCharts charts = embed::split_charts(m, q.split);
+  std::vector<embed::PatchParam> params{embed::parametrize_patch(q.split, charts, r.layout, 0, false)};
+  embed::LayoutParamStats ls;
+  embed::optimize_layout_param(q.split, charts, r.layout, params, &ls);
+  EXPECT_EQ(ls.patches_blended, 1);
+  for (const auto& t : params[0].tris)
+    EXPECT_GT(cross(params[0].uv[t[1]] - params[0].uv[t[0]], params[0].uv[t[2]] - params[0].uv[t[0]]), 0);
 }
 
 }  // namespace
