@@ -211,10 +211,14 @@ stat_of() {
   tmq-gen sphere --widths random -o "$tmpdir/s.obj"
   tmq-trace --alpha 45 "$tmpdir/s.obj" -o "$tmpdir/s.tmesh"
   # the ILP alone: cones' patch corners opened past 180 degrees on the surface by the deviation
-  # are split on the input subdivided; 21 quads inverted as sampled are mended on the surface
+  # are split on the input subdivided; with the patches' own chart maps (--chart-param) quads
+  # inverted as sampled are mended on the surface (the layout's optimized map inverts none here)
   tmq-quantize solve "$tmpdir/s.tmesh" --max-rounds 0 -o "$tmpdir/p.q.tmesh"
-  run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/p" --stats
+  run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/c" --chart-param --stats
   (($(stat_of mended_vertices) >= 1)) || fail "nothing mended: $stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "--chart-param: $output"
+  run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/s.obj" --prefix "$tmpdir/p" --stats
   run_tool 0 tmq-metrics layout "$tmpdir/p.layout" "$tmpdir/p-quads.obj"
   [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
   # solve --mesh runs what tmq-embed runs: no row for the embedding, the same solution
@@ -223,16 +227,22 @@ stat_of() {
   cmp "$tmpdir/p.q.tmesh" "$tmpdir/m.q.tmesh" || fail "solve --mesh changed the ILP's optimum"
 }
 
-@test "embed: shared horse integer-grid map at alpha 5 and 15 without --mesh: cones distorted on coarse triangles get split corners on the input subdivided; every layout check passes" {
+@test "embed: shared horse integer-grid map at alpha 5 and 15 without --mesh: on the input by the optimized maps; by the chart maps cones distorted on coarse triangles get split corners on the input subdivided; every layout check passes" {
   require_tool tmq-quantize
   require_tool tmq-metrics
   require_shared_data seamless/horsers-param-full-seamless_2018.obj
   local m="$SHARED_DATA/seamless/horsers-param-full-seamless_2018.obj" a
   for a in 5 15; do
     tmq-trace --alpha $a "$m" | tmq-quantize solve - --max-rounds 0 -o "$tmpdir/h$a.q.tmesh"
-    # on the input a valence-3 cone's patch corner spans 261 degrees on the surface (124 in
-    # the parametrization) and no mesh edge at the cone is close enough to move an end onto
-    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" --prefix "$tmpdir/h$a" --stats
+    # the layout's optimized patch maps give the quad mesh on the input itself
+    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" --prefix "$tmpdir/o$a" --stats
+    [[ "$(stat_of subdivisions)" == 0 ]] || fail "alpha $a: $stderr"
+    run_tool 0 tmq-metrics layout "$tmpdir/o$a.layout" "$tmpdir/o$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+    # with the patches' own chart maps (--chart-param): on the input a valence-3 cone's patch corner
+    # spans 261 degrees on the surface (124 in the parametrization), a quad there is inverted, and
+    # no mesh edge at the cone is close enough to move an end onto
+    run_tool 0 tmq-embed "$tmpdir/h$a.q.tmesh" "$m" --prefix "$tmpdir/h$a" --chart-param --stats
     [[ "$(stat_of subdivisions)" == 1 ]] || fail "alpha $a: $stderr"
     [[ "$stderr" == *"warning: embedded on the input subdivided 1 time(s)"*"inverted"* ]] || fail "alpha $a: $stderr"
     (($(stat_of split_corner_ends) >= 1)) || fail "alpha $a: $stderr"
@@ -245,7 +255,7 @@ stat_of() {
     [[ "$output" != *"fail"* ]] || fail "alpha $a: $output"
   done
   # same input, same bytes on the subdivided route too
-  run_tool 0 tmq-embed "$tmpdir/h15.q.tmesh" "$m" --prefix "$tmpdir/again15"
+  run_tool 0 tmq-embed "$tmpdir/h15.q.tmesh" "$m" --prefix "$tmpdir/again15" --chart-param
   local x
   for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/h15$x" "$tmpdir/again15$x"; done
 }
@@ -448,16 +458,21 @@ chord_same_as_straight() {
   done
 }
 
-@test "embed: a sharp crease oblique to the iso-lines under a patch (tmq-gen crease, 160 degrees): the quads it cuts a corner off are mended on the surface; every layout check passes" {
+@test "embed: a sharp crease oblique to the iso-lines under a patch (tmq-gen crease, 160 degrees): the quads of the chart maps it cuts a corner off are mended on the surface; every layout check passes" {
   require_tool tmq-quantize
   require_tool tmq-metrics
   local a
   # random widths: the crease (a line of triangle diagonals) is oblique to the quad grid and
-  # cuts corners off quads at every resolution (tmq-embed before quad_mend: exit 7 here)
+  # cuts corners off quads at every resolution (tmq-embed before quad_mend: exit 7 here), of the
+  # patches' own chart maps (--chart-param); the layout's optimized map inverts none there (MSJ_avg
+  # 0.954 against 0.912)
   tmq-gen crease --widths random -o "$tmpdir/c.obj"
   for a in 5 25 45; do
     tmq-trace --alpha $a "$tmpdir/c.obj" | tmq-quantize solve - --mesh "$tmpdir/c.obj" -o "$tmpdir/c$a.q.tmesh"
-    run_tool 0 tmq-embed "$tmpdir/c$a.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c$a" --stats
+    run_tool 0 tmq-embed "$tmpdir/c$a.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/o$a" --stats
+    run_tool 0 tmq-metrics layout "$tmpdir/o$a.layout" "$tmpdir/o$a-quads.obj"
+    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "alpha $a: $output"
+    run_tool 0 tmq-embed "$tmpdir/c$a.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c$a" --chart-param --stats
     (($(stat_of inverted_sampled) >= 1)) || fail "alpha $a: no quad inverted as sampled: $stderr"
     (($(stat_of mended_vertices) >= 1)) || fail "alpha $a: nothing mended: $stderr"
     [[ "$(stat_of quad_resolution)" == "$(stat_of quad_resolution_asked)" ]] || fail "alpha $a: resolution raised: $stderr"
