@@ -50,11 +50,19 @@ struct PatchParam {
   std::vector<int> tri_origin;           // per triangle: input face
   std::vector<std::array<Vec2, 3>> tri_chart;  // per triangle: corners in the chart of its input face
   int flipped = 0;                       // triangles with uv area <= 0 (should be 0)
+  // per local vertex on the boundary: the arc it lies on (-1 inside), its index in
+  // split.arc_vertices of that arc, and its place on the rectangle as a function of the
+  // arc's parameter r in [0, 1] (its fraction of charts.arc_length): uv = side_base + r side_dir
+  std::vector<int> side_arc, side_index;
+  std::vector<Vec2> side_base, side_dir;
 };
 
 // Throws AlgorithmError naming the patch when its boundary cannot be laid on
 // the rectangle (it is not one loop through its four sides) or the solve fails.
-PatchParam parametrize_patch(const SplitMesh& split, const SplitCharts& charts, const Layout& layout, int patch);
+// solve_inside false: the boundary only, every vertex inside at (0, 0) (the
+// local structure for quad_layout_param, which places the inside itself).
+PatchParam parametrize_patch(const SplitMesh& split, const SplitCharts& charts, const Layout& layout, int patch,
+                             bool solve_inside = true);
 
 // The patch's angle at each of its corners (degrees), summed over its
 // triangles at the corner's vertex: on the surface (3D) and in the charts. A
