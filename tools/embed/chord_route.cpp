@@ -30,8 +30,16 @@ struct View {
 class Planner {
  public:
   Planner(const TMesh& t, const QuantizedLayout& l, const SeamlessMesh& M)
-      : t_(t), fr_(l.frames), M_(M), step_(M.report.grid / 2) {
+      : t_(t), fr_(l.frames), M_(M), step_(M.report.grid / 2), feature_node_(t.nodes.size(), 0) {
     if (!(step_ > 0)) fail("the mesh has no sanitization grid");
+    for (const TArc& a : t.arcs)
+      if (t.traces[a.trace].kind == TraceKind::feature) feature_node_[a.from] = feature_node_[a.to] = 1;
+  }
+
+  // The grid point lies on a feature curve: a point inside a feature arc, or a node on one.
+  bool on_feature(const Key& k) const {
+    if (k.first >= 0) return t_.traces[t_.arcs[k.first].trace].kind == TraceKind::feature;
+    return feature_node_[-1 - k.first] != 0;
   }
 
   // The grid point (I, J) of patch P (on its boundary) seen from P.
@@ -83,6 +91,23 @@ class Planner {
                        std::to_string(s) + ": a bug, please report");
     const TArc& a = t_.arcs[best_ha.arc];
     return located(P, best_ha, {-1 - best, 0}, best_at_start == best_ha.forward ? 0.0 : a.length);
+  }
+
+  // Grid point kk (0 .. q) of arc a, with the chart of its face -> the chart of the patch on the
+  // arc's left (from_left) or right.
+  View arc_point(int a, long kk, bool from_left) const {
+    const TArc& arc = t_.arcs[a];
+    const HalfArc ha{a, from_left};
+    if (kk <= 0) return located(-1, ha, {-1 - arc.from, 0}, 0.0);
+    if (kk >= arc.q) return located(-1, ha, {-1 - arc.to, 0}, arc.length);
+    const int axis = arc.dir % 2;
+    const double sign = arc.dir < 2 ? 1 : -1;
+    const double x = arc.uv[axis] + sign * arc.length * static_cast<double>(kk) / static_cast<double>(arc.q);
+    const double o = sign * (std::round(x / step_) * step_ - arc.uv[axis]);
+    if (!(o > 0 && o < arc.length))
+      fail("arc " + std::to_string(a) + " (parametric length " + format_double(arc.length) + ", q " +
+           std::to_string(arc.q) + ") has no room for its grid point " + std::to_string(kk));
+    return located(-1, ha, {a, kk}, o);
   }
 
  private:
@@ -183,19 +208,91 @@ class Planner {
   const PatchFrames& fr_;
   const SeamlessMesh& M_;
   double step_;
+  std::vector<char> feature_node_;  // per T-mesh node: an end of a feature arc
 };
 
 
 // tan of the largest angle between a separatrix's direction at a cone and its first (last) piece
 constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees
 
+// Per coarse halfedge on a unit of a T-mesh feature arc: the arc, the unit (0 .. q-1 from its
+// `from`) and whether the halfedge runs along the arc; arc -1 elsewhere.
+struct FeatureUnits {
+  std::vector<int> arc;
+  std::vector<long> unit;
+  std::vector<char> along;
+};
+
+FeatureUnits feature_units(const TMesh& t, const CoarseQuadMesh& cq) {
+  FeatureUnits u;
+  const size_t H = 4 * static_cast<size_t>(cq.num_cells());
+  u.arc.assign(H, -1), u.unit.assign(H, 0), u.along.assign(H, 0);
+  for (size_t a = 0; a < t.arcs.size(); ++a) {
+    if (t.traces[t.arcs[a].trace].kind != TraceKind::feature) continue;
+    for (size_t k = 0; k < cq.unit_halfedge[a].size(); ++k) {
+      const int h = cq.unit_halfedge[a][k];
+      if (h < 0) continue;
+      for (int g : {h, cq.twin[h]}) {
+        if (g < 0) continue;
+        u.arc[g] = static_cast<int>(a), u.unit[g] = static_cast<long>(k);
+        u.along[g] = (g == h) == (cq.unit_forward[a][k] != 0);
+      }
+    }
+  }
+  return u;
+}
+
+// The point of a feature curve at coarse vertex from(e) (at_from) or to(e), where e lies on a unit
+// of a feature arc: that arc's grid point, with the chart of its face -> the chart of the patch of
+// cell(e). The curve may lie past strips of quantized width 0 from that patch (motorcycles
+// parallel to it, their patches collapsed): the chart is carried across the arcs that e's
+// transition crosses up to the curve's.
+std::optional<View> feature_view(const CoarseQuadMesh& cq, const PatchFrames& fr, const Planner& planner,
+                                 const FeatureUnits& fu, int e, bool at_from) {
+  const int a = fu.arc[e];
+  if (a < 0) return std::nullopt;
+  const long kk = fu.unit[e] + ((fu.along[e] != 0) == at_from ? 0 : 1);
+  Transition T;  // the chart of cell(e)'s patch -> the current one
+  for (int i = cq.crossed_start[e]; i < cq.crossed_start[e + 1]; ++i) {
+    const int code = cq.crossed[i], arc = code / 2;
+    const bool from_left = code % 2 != 0;
+    if (arc == a) {
+      View v = planner.arc_point(a, kk, from_left);
+      v.face_to_patch = v.face_to_patch.then(T.inverse());
+      return v;
+    }
+    T = T.then(fr.across(arc, from_left));
+  }
+  return std::nullopt;
+}
+
+// A coarse edge at from(h) lies on a T-mesh feature arc.
+bool feature_vertex(const CoarseQuadMesh& cq, int h) {
+  int g = h;
+  for (int steps = 0; steps < 64; ++steps) {  // counter-clockwise round from(h), then clockwise
+    if (cq.feature_edge[g] || cq.feature_edge[CoarseQuadMesh::prev(g)]) return true;
+    const int p = CoarseQuadMesh::prev(g);
+    if (cq.twin[p] < 0) break;
+    g = cq.twin[p];
+    if (g == h) return false;
+  }
+  for (g = h; cq.twin[g] >= 0;) {
+    g = CoarseQuadMesh::next(cq.twin[g]);
+    if (cq.feature_edge[g] || cq.feature_edge[CoarseQuadMesh::prev(g)]) return true;
+    if (g == h) break;
+  }
+  return false;
+}
+
 // The grid points of coarse vertex from(h) as one point for all patches at it (so that the
 // separatrices through it meet there): the views of it from the cells round it whose patch has it
-// on its boundary, each with face_to_patch into the chart of the patch of cell(h); *pick: the
-// default one (an interior point of an arc, else the node seen from the most cells round it, then
-// the one of smallest id). Empty when from(h) is inside the patches of cell(h) and of cell(hp)
-// (the halfedge before, arriving at it).
-std::vector<View> vertex_views(const QuantizedLayout& l, const Planner& planner, int h, int hp, size_t* pick) {
+// on its boundary, and the points of the feature arcs along their edges there (feature_view),
+// each with face_to_patch into the chart of the patch of cell(h); on a feature curve only those
+// on one (below); *pick: the default one (an interior point of an arc, else the node seen from
+// the most cells round it, then the one of smallest id). Empty when from(h) is inside the patches
+// of cell(h) and of cell(hp) (the halfedge before, arriving at it) and on no feature arc.
+std::vector<View> vertex_views(const QuantizedLayout& l, const Planner& planner, const FeatureUnits& fu, int h, int hp,
+                               size_t* pick) {
   const CoarseQuadMesh& cq = l.cq;
   const PatchFrames& fr = l.frames;
   const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
@@ -204,10 +301,14 @@ std::vector<View> vertex_views(const QuantizedLayout& l, const Planner& planner,
     const long I = cell.i + ci[k], J = cell.j + cj[k];
     return I == 0 || J == 0 || I == fr.wq[cell.patch] || J == fr.hq[cell.patch];
   };
-  if (!on_boundary(h / 4, h % 4) && !on_boundary(hp / 4, (hp % 4 + 1) % 4)) return {};
+  if (!on_boundary(h / 4, h % 4) && !on_boundary(hp / 4, (hp % 4 + 1) % 4) && !feature_vertex(cq, h)) return {};
   std::vector<std::pair<View, Transition>> seen;  // the views, with the chart of cell(h)'s patch -> theirs
   auto consider = [&](int g, const Transition& to_g) {
     const int c = g / 4, k = g % 4;
+    // the points of feature curves along the cell's two edges at the vertex
+    for (const auto& fv : {feature_view(cq, fr, planner, fu, g, true),
+                           feature_view(cq, fr, planner, fu, CoarseQuadMesh::prev(g), false)})
+      if (fv) seen.push_back({*fv, to_g});
     if (!on_boundary(c, k)) return;
     const auto& cell = cq.cells[c];
     seen.push_back({planner.view(cell.patch, cell.i + ci[k], cell.j + cj[k]), to_g});
@@ -237,6 +338,22 @@ std::vector<View> vertex_views(const QuantizedLayout& l, const Planner& planner,
     }
   }
   if (seen.empty()) fail("coarse vertex " + std::to_string(cq.from(h)) + " is on no patch boundary: a bug, please report");
+  // On a feature curve of the layout (a coarse edge at the vertex lies on a feature arc) the
+  // point is one on a feature curve (at a feature node, where a curve ends, turns or branches at
+  // a mesh vertex, that node): a strip of quantized width 0 beside the curve merges the points
+  // across it (a motorcycle parallel to it), and every separatrix through the node, the curve's
+  // own among them, must go through the crease, not beside it.
+  const int v = cq.from(h);
+  if (cq.vertex_feature_node[v] || feature_vertex(cq, h)) {
+    const Key node{-1 - cq.vertex_singular[v], 0};
+    std::vector<std::pair<View, Transition>> on;
+    for (const auto& x : seen)
+      if (cq.vertex_feature_node[v] ? x.first.key == node : planner.on_feature(x.first.key)) on.push_back(x);
+    if (on.empty() && cq.vertex_feature_node[v])
+      for (const auto& x : seen)
+        if (planner.on_feature(x.first.key)) on.push_back(x);
+    if (!on.empty()) seen = std::move(on);
+  }
   // the point most cells round it see (their patches meet there without a strip of q = 0 in
   // between): an interior point of an arc first, then the most cells, then the smallest node id
   size_t best = 0;
@@ -280,6 +397,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
   const BaseComplex& bc = layout.bc;
   const PatchFrames& fr = layout.frames;
   Planner planner(t, layout, M);
+  const FeatureUnits fu = feature_units(t, cq);
   const int S = static_cast<int>(bc.separatrices.size());
   struct Stop {
     FacePoint at;
@@ -319,11 +437,21 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     auto add = [&](int h, int hp, const Transition& T, const Transition& Tp) {
       if (bc.vertex_node[cq.from(h)] >= 0) {
         size_t pick = 0;
-        std::vector<View> views = vertex_views(layout, planner, h, hp, &pick);
+        std::vector<View> views = vertex_views(layout, planner, fu, h, hp, &pick);
         if (views.empty()) return;
         choice.emplace(cq.from(h), views[pick].key);
         slot(cq.from(h), std::move(views), T);
         return;
+      }
+      // Along a feature curve, its own grid point: a strip of quantized width 0 may lie between
+      // the curve and the cells on either side (a motorcycle parallel to it, 4e-4 to 5e-3 away
+      // on the shared block through tmq-param --feature-angle 40), whose patch sides hold
+      // points beside the crease, not on it.
+      if (cq.feature_edge[h]) {
+        if (auto fv = feature_view(cq, fr, planner, fu, h, true)) {
+          slot(-1, {std::move(*fv)}, T);
+          return;
+        }
       }
       auto own = [&](int c, int k, const Transition& Tc) {
         const auto& cell = cq.cells[c];

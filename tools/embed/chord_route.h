@@ -29,7 +29,12 @@
 // A boundary or feature arc runs along mesh edges (iso-lines of their faces'
 // charts): its grid points are points on those edges, exact in the chart of the
 // face on the arc's left, or mesh vertices; that face's chart relates to the
-// arc's start chart by the one rigid map of the arc onto itself.
+// arc's start chart by the one rigid map of the arc onto itself. A separatrix
+// along a feature curve goes through the curve's own grid points, and a layout
+// node on one takes a point on a feature curve (at a feature node, that node),
+// also where strips of quantized width 0 lie between the curve and the cells on
+// both sides (motorcycles parallel to the crease; their patch sides are there):
+// the chart is carried across the arcs the coarse halfedge's transition crosses.
 //
 // Limit (refused with an AlgorithmError naming the arc): arcs of parametric
 // length 0 with q > 0 (a patch of width 0 in the input, as in integer-grid maps

@@ -1,0 +1,36 @@
+#!/usr/bin/env bats
+# The chord route along feature curves beside strips of quantized width 0
+# (issue 12): the shared block through tmq-param --feature-angle 40 (skipped
+# without the data). Its creases are broken at released sliver edges into pieces
+# on iso-lines 4e-4 to 5e-3 apart, so motorcycles from the pieces' dangling ends
+# run beside the other pieces, and the ILP gives the thin strips between them
+# width 0 (at alpha 5, 382 feature arcs with q > 0 have such a strip beside
+# them, 128 on both sides). The grid points of a feature separatrix were taken
+# from the cells on its left, whose patch side there is the motorcycle: the
+# chords ran beside the crease, and 184 of its 562 feature edges were on no
+# layout arc. They are now the curve's own grid points (chord_route.cpp,
+# feature_view), and every layout check passes.
+
+load helpers
+
+setup() {
+  require_tool tmq-param
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  require_shared_data plain/block.off
+}
+
+@test "chord features: shared block with --feature-angle 40 at alpha 5: the chord route's layout has every crease on its arcs, every check passes, same bytes again" {
+  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
+  run_tool 0 tmq-trace --alpha 5 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" -o "$tmpdir/b.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --chord-route -o "$tmpdir/b.layout" --stats
+  [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/b.layout"
+  [[ "$output" == *"check features on layout arcs"*"pass: all 562 feature edges lie on layout arcs"* ]] || fail "$output"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --chord-route -o "$tmpdir/again.layout"
+  cmp -s "$tmpdir/b.layout" "$tmpdir/again.layout" || fail "the layout differs on a second run"
+}
