@@ -190,7 +190,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
         if (!embeds) {
           pending_embedding_rows = static_cast<long>(rows.size());
           c.rows = std::move(rows);
-          if (!problem.empty()) run.layout_problem = problem;
+          if (!problem.empty()) run.layout_problem = problem, run.layout_built = true;
         }
       }
     }

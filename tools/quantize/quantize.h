@@ -85,8 +85,11 @@ struct QuantizeRun {
   double d_max = -1;
   double separation_ms = 0, total_solve_ms = 0;
   // Set when the layout of the quantization could not be built for the
-  // separation check (the rounds stop; tmq-embed will refuse it for the same reason).
+  // separation check, or (layout_built) was built but no route embeds it and the
+  // error names no separatrix to separate (the rounds stop; tmq-embed will refuse
+  // it for the same reason).
   std::string layout_problem;
+  bool layout_built = false;
 };
 
 // Quantizes t in place (t.arcs[].q) when the solver returns values (optimal or
