@@ -403,24 +403,39 @@ coarse_run() {
   run_tool 2 tmq-param --curvature-scale -1 x.obj
 }
 
-@test "param: a cancellation that does not reach its cones, or that folds, falls back to all the field's cones" {
+@test "param: the cancellation goes radius by radius; a stage that misses its cones or folds more is refused, the stages before it kept" {
   require_shared_data plain/rocker-arm.obj
   require_shared_data plain/fertility.obj
-  # --cancel-smoothing 0 on the rocker arm: the cancelled field does not reach its
-  # cones in 8 steps (it was exit 7); the field keeps its cones instead.
+  # --cancel-smoothing 0 on the rocker arm: cancelled in one shot, the field did not
+  # reach its cones in 8 steps and all 39 cones came back; now 2 trials are refused
+  # and 8 pairs stay cancelled (23 cones).
   run_tool 0 tmq-param --stats --cancel-smoothing 0 "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
-  [[ "$stderr" == *"stats: cancel_fallbacks 1"* ]] || fail "$stderr"
-  [[ "$stderr" == *"stats: cancelled_cone_pairs 0"* ]] || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cancel_refused\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 0)) || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 0)) || fail "$stderr"
   check_param "$tmpdir/r.obj"
-  # --cancel-cones 4 on fertility: the cancelled field's solution folds (it was
-  # exit 8, 174 flipped triangles); solved again with all the cones, none.
+  # --cancel-cones 4 on fertility: in one shot the solution folded (174 flipped
+  # triangles) and all 48 cones came back; now the trials that fold more are
+  # refused, 7 pairs stay cancelled, no flip.
   run_tool 0 tmq-param --stats --cancel-cones 4 "$SHARED_DATA/plain/fertility.obj" -o "$tmpdir/f.obj"
-  [[ "$stderr" == *"stats: cancel_fallbacks 1"* ]] || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cancel_refused\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 0)) || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 2)) || fail "$stderr"
   [[ "$stderr" == *"stats: flips 0"* ]] || fail "$stderr"
   check_param "$tmpdir/f.obj"
-  # the default keeps its cancellations (no fallback on the shared models)
+  # the default refuses nothing on the shared models
   run_tool 0 tmq-param --stats "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/d.obj"
-  [[ "$stderr" == *"stats: cancel_fallbacks 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: cancel_refused 0"* ]] || fail "$stderr"
+  run_tool 2 tmq-param --cancel-step -1 x.obj
+}
+
+@test "param: --cancel-cones 8 on the elk keeps 33 pairs cancelled (in one shot: all 98 cones back), #P <= 560 at alpha 15" {
+  require_tool tmq-embed
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  # measured: 32 cones, #P 513 at alpha 15 (870 / 611 at 5 / 10); the one-shot
+  # cancellation fell back to all 98 cones: 1128 at 15.
+  run_tool 0 tmq-param --stats --cancel-cones 8 "$elk" -o "$tmpdir/e.obj"
+  [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]] && ((BASH_REMATCH[1] <= 40)) || fail "$stderr"
+  coarse_run "$elk" 15 560 --cancel-cones 8
 }
 
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {

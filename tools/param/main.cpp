@@ -23,11 +23,12 @@ const char* kDescription =
     "without feature edges softly to the principal curvature directions, so that\n"
     "iso-lines close round cylinder-like parts instead of winding round them; the\n"
     "curvature measured over a ball of one target edge length), its cones (on closed\n"
-    "components nearby pairs of opposite index cancelled, the field recomputed with\n"
-    "the other cones prescribed), a cut graph, and the MIQ Poisson energy with exact\n"
-    "seamless constraints (rotations from the field, translations continuous:\n"
-    "seamless, not integer), boundary and feature edges on iso-lines, flips reduced\n"
-    "by local stiffening.\n";
+    "components nearby pairs of opposite index cancelled radius by radius, the field\n"
+    "recomputed with the other cones prescribed, a stage kept only when its field\n"
+    "reaches its cones and its solution folds no more), a cut graph, and the MIQ\n"
+    "Poisson energy with exact seamless constraints (rotations from the field,\n"
+    "translations continuous: seamless, not integer), boundary and feature edges on\n"
+    "iso-lines, flips reduced by local stiffening.\n";
 
 const char* kFooter =
     "Scale: the UV unit is the target edge length (default 2.5% of the bounding-box\n"
@@ -85,6 +86,12 @@ int main(int argc, char** argv) {
                    "on closed components without feature edges, cancel pairs of cones of "
                    "opposite index within this many target edge lengths (default " +
                        tmq::format_double(tmq::kDefaultCancelCones) + "; 0 = off)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--cancel-step", opt.cancel_step,
+                   "the cancellation's radius grows by this many target edge lengths per stage; "
+                   "a stage is kept only when its field reaches its cones and its solution folds "
+                   "no more (default " +
+                       tmq::format_double(tmq::kDefaultCancelStep) + "; 0 = one stage)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--cancel-smoothing", opt.cancel_smoothing,
                    "after a cancellation, 1 = the smoothest field with the remaining cones, "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <complex>
 #include <cstdio>
 #include <ctime>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include "tools/param/frames.h"
 #include "tools/param/iso_lines.h"
 #include "tools/param/seamless_solve.h"
+#include "tools/param/stepwise_cancel.h"
 
 namespace tmq {
 
@@ -70,79 +72,95 @@ struct ComponentState {
   Wedges wedges;
   CombedField combed;
   IsoLines iso;
-  int cancelled_pairs = 0;  // cone pairs cancelled in this component's field
   std::unique_ptr<SeamlessSolver> solver;
   StiffeningResult best;
 };
 
-// Phase 1: field, cones, cut, constraints, Poisson solves with stiffening.
-std::unique_ptr<ComponentState> solve_component(const Component& comp, const ParamOptions& options,
-                                                double h, ParamStats& stats, StageClock& clock,
-                                                std::vector<std::array<int, 2>>& out_features) {
-  auto st = std::make_unique<ComponentState>();
-  st->comp = &comp;
+// A component's cross field before any cone cancellation.
+struct ComponentField {
+  Connectivity conn;
+  FaceFrames frames;
+  std::vector<char> feature;
+  FieldConstraints constraints;
+  CrossFieldOptions cfo;
+  CrossField field;
+  bool cancellable = false;  // closed, no fixed face: cone pairs may be cancelled
+};
+
+// Phase 1a: frames, features, the cross field.
+ComponentField component_field(const Component& comp, const ParamOptions& options, double h,
+                               ParamStats& stats, StageClock& clock) {
+  ComponentField cf;
   const TriMesh& mesh = comp.mesh;
-  st->conn = build_connectivity(mesh);
-  st->frames = compute_face_frames(mesh);
-  const Connectivity& conn = st->conn;
-  const FaceFrames& frames = st->frames;
+  cf.conn = build_connectivity(mesh);
+  cf.frames = compute_face_frames(mesh);
   clock.lap("frames");
   FeatureOptions fo;
   fo.feature_angle_deg = 0;  // features were detected on the whole mesh
   fo.use_feature_lines = true;
-  const std::vector<char> feature = detect_feature_edges(mesh, conn, frames, fo);
-  const FieldConstraints constraints = alignment_constraints(mesh, conn, frames, feature);
-  stats.fixed_faces += constraints.num_fixed;
+  cf.feature = detect_feature_edges(mesh, cf.conn, cf.frames, fo);
+  cf.constraints = alignment_constraints(mesh, cf.conn, cf.frames, cf.feature);
+  stats.fixed_faces += cf.constraints.num_fixed;
   clock.lap("features");
-  CrossFieldOptions cfo;
-  cfo.curvature_weight = options.curvature_weight >= 0 ? options.curvature_weight
-                         : constraints.num_fixed == 0 ? kDefaultCurvatureWeight
-                                                      : 0.0;
-  cfo.curvature.radius = options.curvature_scale / h;
-  cfo.curvature.exponent = options.curvature_exponent;
-  CrossField field = compute_cross_field(mesh, conn, frames, constraints, cfo);
-  stats.field_iterations = std::max(stats.field_iterations, field.iterations);
-  clock.lap("cross field");
-  ConeSet cones = compute_cones(mesh, conn, frames, field.angle);
+  cf.cfo.curvature_weight = options.curvature_weight >= 0 ? options.curvature_weight
+                            : cf.constraints.num_fixed == 0 ? kDefaultCurvatureWeight
+                                                            : 0.0;
+  cf.cfo.curvature.radius = options.curvature_scale / h;
+  cf.cfo.curvature.exponent = options.curvature_exponent;
+  cf.field = compute_cross_field(mesh, cf.conn, cf.frames, cf.constraints, cf.cfo);
+  stats.field_iterations = std::max(stats.field_iterations, cf.field.iterations);
   bool closed = true;
-  for (int t : conn.twin) closed = closed && t >= 0;
-  if (options.cancel_cones > 0 && closed && constraints.num_fixed == 0) {
-    const std::vector<std::array<int, 2>> pairs =
-        nearby_cone_pairs(mesh, conn, cones, options.cancel_cones / h);
-    if (!pairs.empty()) {
-      std::vector<int> target = cones.valence;
-      for (auto [a, b] : pairs) target[a] = target[b] = 4;
-      try {
-        field.angle =
-            field_with_cones(mesh, conn, frames, field.angle, target, options.cancel_smoothing)
-                .angle;
-        if (options.realign > 0 && cfo.curvature_weight > 0) {
-          const auto q = principal_direction_field(mesh, conn, frames, cfo.curvature);
-          field.angle = align_with_cones(mesh, conn, frames, field.angle, q,
-                                         options.realign * cfo.curvature_weight);
-        }
-        field.energy = cross_field_energy(mesh, conn, frames, field.angle);
-        cones = compute_cones(mesh, conn, frames, field.angle);
-        stats.cancelled_cone_pairs += static_cast<int>(pairs.size());
-        st->cancelled_pairs = static_cast<int>(pairs.size());
-      } catch (const AlgorithmError&) {
-        // The cancelled field did not reach its cones (field_with_cones gives
-        // up after its steps): keep the field as it was, with all its cones.
-        ++stats.cancel_fallbacks;
-      }
-    }
-  }
-  stats.field_energy += field.energy;
+  for (int t : cf.conn.twin) closed = closed && t >= 0;
+  cf.cancellable = closed && cf.constraints.num_fixed == 0;
+  clock.lap("cross field");
+  return cf;
+}
+
+// The statistics of one solve (solve_component), added to the total only for
+// the solve that is kept.
+void add_solve_stats(ParamStats& total, const ParamStats& s) {
+  total.released_features += s.released_features;
+  total.cusps += s.cusps;
+  total.turned_boundary_edges += s.turned_boundary_edges;
+  total.cut_edges += s.cut_edges;
+  total.chains += s.chains;
+  total.wedges += s.wedges;
+  total.constraint_rows += s.constraint_rows;
+  total.dependent_rows += s.dependent_rows;
+  total.free_unknowns += s.free_unknowns;
+  total.iso_edges += s.iso_edges;
+  for (const auto& r : s.flips_per_round) total.flips_per_round.push_back(r);
+}
+
+// Phase 1b: with the field `angle` (cf's or one with cone pairs cancelled):
+// cones, iso-lines, cut, constraints, Poisson solves with stiffening. Its
+// statistics go to `stats` (a fresh ParamStats: see add_solve_stats), the
+// feature edges kept as iso-lines to out_features.
+std::unique_ptr<ComponentState> solve_component(const Component& comp, const ComponentField& cf,
+                                                const std::vector<double>& angle,
+                                                const ParamOptions& options, double h,
+                                                ParamStats& stats, StageClock& clock,
+                                                std::vector<std::array<int, 2>>& out_features) {
+  auto st = std::make_unique<ComponentState>();
+  st->comp = &comp;
+  const TriMesh& mesh = comp.mesh;
+  st->conn = cf.conn;
+  st->frames = cf.frames;
+  const Connectivity& conn = st->conn;
+  const FaceFrames& frames = st->frames;
+  const FieldConstraints& constraints = cf.constraints;
+  const std::vector<char>& feature = cf.feature;
+  const ConeSet cones = compute_cones(mesh, conn, frames, angle);
   clock.lap("cones");
-  const IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, field.angle, constraints, feature);
+  const IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, angle, constraints, feature);
   stats.released_features += static_cast<int>(relaxed.released.size());
   stats.cusps += relaxed.cusps;
   stats.turned_boundary_edges += static_cast<int>(relaxed.turned.size());
   for (int e = 0; e < conn.num_edges(); ++e)
     if (feature[e] && relaxed.edge_is_iso[e]) {
-      const int h = conn.edge_halfedge[e];
-      out_features.push_back({comp.vertex_id[mesh.faces[face_of(h)][h % 3]],
-                              comp.vertex_id[mesh.faces[face_of(h)][(h % 3 + 1) % 3]]});
+      const int he = conn.edge_halfedge[e];
+      out_features.push_back({comp.vertex_id[mesh.faces[face_of(he)][he % 3]],
+                              comp.vertex_id[mesh.faces[face_of(he)][(he % 3 + 1) % 3]]});
     }
   clock.lap("iso-lines");
   st->cut = compute_cut_graph(mesh, conn, cones.is_cone);
@@ -154,9 +172,9 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
   stats.chains += static_cast<int>(cut.chains.size());
   stats.wedges += wedges.count();
   clock.lap("cut graph");
-  st->combed = comb_field(mesh, conn, frames, field.angle, cut);
+  st->combed = comb_field(mesh, conn, frames, angle, cut);
   clock.lap("comb");
-  st->iso = assign_iso_lines(conn, frames, field.angle, st->combed.angle, constraints, relaxed);
+  st->iso = assign_iso_lines(conn, frames, angle, st->combed.angle, constraints, relaxed);
   st->solver = std::make_unique<SeamlessSolver>(mesh, conn, frames, st->combed, cut, wedges,
                                                 cones.is_cone, st->iso);
   SeamlessSolver& solver = *st->solver;
@@ -170,6 +188,67 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Par
   st->best = solve_with_stiffening(solver, mesh, conn, frames, wedges, h, so);
   stats.flips_per_round.push_back(st->best.flips_per_round);
   clock.lap("poisson");
+  return st;
+}
+
+// Phase 1: one component's field and solution. On closed components without
+// fixed faces, cone pairs are cancelled radius by radius (stepwise_cancel.h):
+// a stage is kept when its field reaches its cones and its solution has no
+// more flipped triangles than the last one kept (the first: the field with
+// all its cones).
+std::unique_ptr<ComponentState> solve_with_cancellation(
+    const Component& comp, const ParamOptions& options, double h, ParamStats& stats,
+    StageClock& clock, std::vector<std::array<int, 2>>& out_features) {
+  const TriMesh& mesh = comp.mesh;
+  const ComponentField cf = component_field(comp, options, h, stats, clock);
+  ParamStats kept;
+  std::vector<std::array<int, 2>> kept_features;
+  std::unique_ptr<ComponentState> st;  // the solution kept so far (none yet)
+  auto solve_all_cones = [&] {
+    st = solve_component(comp, cf, cf.field.angle, options, h, kept, clock, kept_features);
+  };
+  double energy = cf.field.energy;
+  if (options.cancel_cones > 0 && cf.cancellable) {
+    const ConeSet cones = compute_cones(mesh, cf.conn, cf.frames, cf.field.angle);
+    StepwiseCancelOptions sco;
+    sco.max_radius = options.cancel_cones / h;
+    sco.step = options.cancel_step / h;
+    std::vector<std::complex<double>> q;  // principal directions, for --realign
+    if (options.realign > 0 && cf.cfo.curvature_weight > 0)
+      q = principal_direction_field(mesh, cf.conn, cf.frames, cf.cfo.curvature);
+    auto field_for = [&](const std::vector<int>& target) {
+      std::vector<double> angle =
+          field_with_cones(mesh, cf.conn, cf.frames, cf.field.angle, target, options.cancel_smoothing)
+              .angle;
+      if (!q.empty())
+        angle = align_with_cones(mesh, cf.conn, cf.frames, angle, q,
+                                 options.realign * cf.cfo.curvature_weight);
+      clock.lap("cones");
+      return angle;
+    };
+    auto accept = [&](const std::vector<double>& angle) {
+      ParamStats part;
+      std::vector<std::array<int, 2>> features;
+      auto trial = solve_component(comp, cf, angle, options, h, part, clock, features);
+      // The solution with all the field's cones is needed only to compare
+      // flips with (a trial without flips folds no more than any).
+      if (!trial->best.flipped.empty() && !st) solve_all_cones();
+      if (st && trial->best.flipped.size() > st->best.flipped.size()) return false;
+      st = std::move(trial);
+      kept = std::move(part);
+      kept_features = std::move(features);
+      energy = cross_field_energy(mesh, cf.conn, cf.frames, angle);
+      return true;
+    };
+    const StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept);
+    stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
+    stats.cancel_trials += r.trials;
+    stats.cancel_refused += r.refused;
+  }
+  if (!st) solve_all_cones();
+  add_solve_stats(stats, kept);
+  stats.field_energy += energy;
+  out_features.insert(out_features.end(), kept_features.begin(), kept_features.end());
   return st;
 }
 
@@ -250,6 +329,8 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   if (!(options.cancel_cones >= 0) || !std::isfinite(options.cancel_cones) ||
       !(options.cancel_smoothing >= 0 && options.cancel_smoothing <= 1))
     throw UsageError("--cancel-cones must be >= 0 and --cancel-smoothing in [0, 1]");
+  if (!(options.cancel_step >= 0) || !std::isfinite(options.cancel_step))
+    throw UsageError("--cancel-step must be a finite number >= 0");
   if (!(options.realign >= 0) || !std::isfinite(options.realign))
     throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
@@ -336,34 +417,9 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   result.mesh.feature_edges.clear();
   result.mesh.feature_line.clear();
   std::vector<std::unique_ptr<ComponentState>> states;
-  for (const Component& comp : comps) {
-    // A cancellation can leave a field that the Poisson step folds: then the
-    // component is solved again with all the cones of its field, and the
-    // solution with fewer flipped triangles is kept (its statistics with it).
-    const ParamStats before = stats;
-    const size_t nfeatures = result.mesh.feature_edges.size();
-    auto st = solve_component(comp, options, stats.h, stats, clock, result.mesh.feature_edges);
-    if (!st->best.flipped.empty() && st->cancelled_pairs > 0) {
-      const ParamStats with = stats;
-      const auto features_with = result.mesh.feature_edges;
-      stats = before;
-      stats.seconds = with.seconds;
-      result.mesh.feature_edges.resize(nfeatures);
-      ParamOptions uncancelled = options;
-      uncancelled.cancel_cones = 0;
-      auto again = solve_component(comp, uncancelled, stats.h, stats, clock, result.mesh.feature_edges);
-      if (again->best.flipped.size() < st->best.flipped.size()) {
-        st = std::move(again);
-        ++stats.cancel_fallbacks;
-      } else {
-        const auto seconds = stats.seconds;
-        stats = with;
-        stats.seconds = seconds;
-        result.mesh.feature_edges = features_with;
-      }
-    }
-    states.push_back(std::move(st));
-  }
+  for (const Component& comp : comps)
+    states.push_back(
+        solve_with_cancellation(comp, options, stats.h, stats, clock, result.mesh.feature_edges));
   // One dyadic grid for the whole output, twice the one make_seamless_mesh()
   // snaps to (formats/seamless.h), so that its sanitization leaves it unchanged.
   double extent = 0;
@@ -409,7 +465,8 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("cones", std::to_string(count(s.cones)));
   for (auto [k, c] : s.cones) line("cones_valence_" + std::to_string(k), std::to_string(c));
   line("cancelled_cone_pairs", std::to_string(s.cancelled_cone_pairs));
-  line("cancel_fallbacks", std::to_string(s.cancel_fallbacks));
+  line("cancel_trials", std::to_string(s.cancel_trials));
+  line("cancel_refused", std::to_string(s.cancel_refused));
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
   line("feature_graph_dropped", std::to_string(s.feature_graph_changes.size()));
@@ -465,8 +522,8 @@ std::string format_param_stats(const ParamStats& s) {
     << ", " << s.field_iterations << " inverse iterations\n";
   o << "  cones " << ncones << " by valence {" << hist(s.cones) << "}, boundary corners "
     << ncorners << " by valence {" << hist(s.boundary_corners) << "}, "
-    << s.cancelled_cone_pairs << " cone pairs cancelled (" << s.cancel_fallbacks
-    << " components kept all their cones instead: cancellation unreached or folding)\n";
+    << s.cancelled_cone_pairs << " cone pairs cancelled (" << s.cancel_trials << " trials, "
+    << s.cancel_refused << " refused: cones unreached or more folds)\n";
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
     << " feature edges released (they would fold), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";

@@ -1,7 +1,7 @@
 // tmq-param's driver: a seamless parametrization of a plain triangle mesh,
 // following /work/shared/design/seamless-param.md, per connected component:
-//   frames -> features -> power cross field -> cones (nearby pairs cancelled,
-//   cone_cancel.h) -> cut graph -> comb ->
+//   frames -> features -> power cross field -> cones (nearby pairs cancelled
+//   radius by radius, stepwise_cancel.h, cone_cancel.h) -> cut graph -> comb ->
 //   Poisson energy with exact seamless + iso-line constraints -> stiffening.
 #pragma once
 #include <map>
@@ -33,6 +33,9 @@ constexpr double kDefaultCurvatureScale = 1.0;
 // long separatrices and extra patches (issue 14; measured on the shared
 // models in formats/FORMATS.md "tmq-param").
 constexpr double kDefaultCancelCones = 2.0;
+// Default growth of the cancellation's radius per stage, in target edge
+// lengths (stepwise_cancel.h).
+constexpr double kDefaultCancelStep = 1.0;
 
 struct ParamOptions {
   double edge_length = 0;       // target edge length (model units); 0 = default
@@ -45,6 +48,8 @@ struct ParamOptions {
   double curvature_exponent = 1;  // |q| = |k1 - k2|^exponent (curvature.h)
   double cancel_cones = kDefaultCancelCones;  // cancel cone pairs of opposite index within
                                 // this many target edge lengths (0 = off; cone_cancel.h)
+  double cancel_step = kDefaultCancelStep;  // the cancellation's radius grows by this many
+                                // target edge lengths per stage (stepwise_cancel.h; 0 = one stage)
   double cancel_smoothing = 1;  // after a cancellation: 1 = the smoothest field with the
                                 // remaining cones, 0 = the one closest to the field before
   double realign = 0;           // after a cancellation: re-align the field to the principal
@@ -68,10 +73,11 @@ struct ParamStats {
   std::map<int, int> cones;             // valence -> count (interior, valence != 4)
   std::map<int, int> boundary_corners;  // valence -> count (boundary, valence != 2)
   int cancelled_cone_pairs = 0;         // cone_cancel.h
-  int cancel_fallbacks = 0;             // components whose cancellation was undone: the
-                                        // cancelled field did not reach its cones, or its
-                                        // solution kept flipped triangles and the field
-                                        // with all its cones gave fewer
+  int cancel_trials = 0;                // cancellation trials (stepwise_cancel.h): fields
+                                        // with more pairs cancelled, each solved
+  int cancel_refused = 0;               // trials not kept: the field did not reach its
+                                        // cones, or its solution has more flipped
+                                        // triangles than the last one kept
   double field_energy = 0;              // sum over components of the power-field energy
   int field_iterations = 0;             // inverse power iterations (max over components)
   int cut_edges = 0, chains = 0, wedges = 0;
@@ -114,7 +120,7 @@ std::string format_param_stats(const ParamStats& stats);
 
 // The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
 // "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
-// cancelled_cone_pairs, cancel_fallbacks, boundary_corners, feature_edges, feature_graph_dropped,
+// cancelled_cone_pairs, cancel_trials, cancel_refused, boundary_corners, feature_edges, feature_graph_dropped,
 // released_features, cut_edges, edge_length,
 // solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,
 // cpu_total_ms.
