@@ -34,11 +34,12 @@ double crossing_sign(const Connectivity& conn, int h) {
 
 }  // namespace
 
-std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Connectivity& conn,
-                                                  const ConeSet& cones, double radius) {
+std::vector<std::tuple<double, int, int>> cone_pair_candidates(const TriMesh& mesh,
+                                                               const Connectivity& conn,
+                                                               const ConeSet& cones, double radius) {
   const int nv = mesh.num_vertices();
   EdgeBalls balls(mesh, conn);
-  std::vector<std::tuple<double, int, int>> candidates;  // (distance, positive cone, negative)
+  std::vector<std::tuple<double, int, int>> candidates;
   for (int c = 0; c < nv; ++c) {
     if (!cones.is_cone[c] || cones.valence[c] >= 4) continue;  // positive index: valence < 4
     const int want = 8 - cones.valence[c];                     // index -(4 - valence)
@@ -47,9 +48,14 @@ std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Con
     });
   }
   std::sort(candidates.begin(), candidates.end());
-  std::vector<char> used(nv, 0);
+  return candidates;
+}
+
+std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Connectivity& conn,
+                                                  const ConeSet& cones, double radius) {
+  std::vector<char> used(mesh.num_vertices(), 0);
   std::vector<std::array<int, 2>> pairs;
-  for (auto [d, a, b] : candidates) {
+  for (auto [d, a, b] : cone_pair_candidates(mesh, conn, cones, radius)) {
     if (used[a] || used[b]) continue;
     used[a] = used[b] = 1;
     pairs.push_back({a, b});

@@ -18,6 +18,7 @@
 #pragma once
 #include <array>
 #include <complex>
+#include <tuple>
 #include <vector>
 
 #include "formats/mesh.h"
@@ -26,10 +27,16 @@
 
 namespace tmq {
 
+// Every (distance, positive cone, negative cone) of opposite index (valence
+// 4 - k and 4 + k) within geodesic distance `radius` along mesh edges, sorted
+// by increasing distance (ties: smaller ids first).
+std::vector<std::tuple<double, int, int>> cone_pair_candidates(const TriMesh& mesh,
+                                                               const Connectivity& conn,
+                                                               const ConeSet& cones, double radius);
+
 // Pairs of cones (vertex ids, the one of positive index first) of opposite
-// index (valence 4 - k and 4 + k) within geodesic distance `radius` along
-// mesh edges, matched greedily by increasing distance (ties: smaller ids
-// first); every cone is in at most one pair.
+// index within geodesic distance `radius`: the candidates above matched
+// greedily by increasing distance; every cone is in at most one pair.
 std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Connectivity& conn,
                                                   const ConeSet& cones, double radius);
 

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "formats/errors.h"
-#include "tools/param/geodesic_ball.h"
+#include "tools/param/cone_cancel.h"
 
 namespace tmq {
 
@@ -20,18 +20,8 @@ StepwiseCancelResult cancel_stepwise(
   if (!(options.max_radius > 0)) return out;
   const int nv = mesh.num_vertices();
   // Every candidate pair within the largest radius: (distance, positive, negative).
-  std::vector<std::tuple<double, int, int>> candidates;
-  {
-    EdgeBalls balls(mesh, conn);
-    for (int c = 0; c < nv; ++c) {
-      if (!cones.is_cone[c] || cones.valence[c] >= 4) continue;  // positive index: valence < 4
-      const int want = 8 - cones.valence[c];
-      balls.visit(c, options.max_radius, [&](int u, double d) {
-        if (u != c && cones.is_cone[u] && cones.valence[u] == want) candidates.emplace_back(d, c, u);
-      });
-    }
-    std::sort(candidates.begin(), candidates.end());
-  }
+  const std::vector<std::tuple<double, int, int>> candidates =
+      cone_pair_candidates(mesh, conn, cones, options.max_radius);
   if (candidates.empty()) return out;
   const double step =
       options.step > 0 && options.step < options.max_radius ? options.step : options.max_radius;
