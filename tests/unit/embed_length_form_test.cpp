@@ -198,5 +198,49 @@ TEST(QuantizeSeparation, NoEmbeddingRowWhereTmqEmbedEmbedsTheOptimum) {
   }
 }
 
+// Coinciding traces (tmq-gen cones --n 12, an integer-grid map with cone pairs on one iso-line,
+// alpha 45): the straight embedding refuses the ILP's optimum (a separatrix with no straight
+// segment in its homotopy class) and that separatrix's displacement across depends on no
+// variable, so no row can separate it (embedding_rows throws). solve --mesh must still try
+// tmq-embed's run, which embeds the optimum by the chord route: no row, no round.
+TEST(QuantizeSeparation, InseparableSeparatrixIsLeftToTmqEmbedsRun) {
+  GenerateOptions o;
+  o.family = Family::cones;
+  o.params.n = 12;
+  TriMesh m = generate(o).mesh;
+  m.source = "test";
+  const SeamlessMesh s = make_seamless_mesh(std::move(m));
+  trace::TraceOptions to;
+  to.alpha = 45;
+  const TMesh traced = trace::build_tmesh(s, to);
+  TMesh plain = traced, checked = traced;
+  QuantizeOptions qo;
+  qo.max_rounds = 0;
+  const QuantizeRun first = run_quantize(plain, "test", qo);
+  ASSERT_TRUE(first.report.ok());
+  const QuantizedLayout layout = build_quantized_layout(plain);
+  EmbedOptions straight;
+  straight.alpha = 45;
+  std::vector<int> refused;
+  std::string reason;
+  try {
+    embed_layout(plain, layout, s, straight);
+  } catch (const SeparatrixError& e) {
+    refused = e.separatrices;
+    reason = e.reason;
+  }
+  ASSERT_FALSE(refused.empty()) << "the straight route embeds it: the input no longer has the case";
+  EXPECT_THROW(embedding_rows(plain, layout, first.model, refused, reason, 1, 0), AlgorithmError);
+  QuantizeOptions with_mesh;
+  with_mesh.mesh = &s;
+  const QuantizeRun run = run_quantize(checked, "test", with_mesh);
+  ASSERT_TRUE(run.report.ok());
+  EXPECT_EQ(run.embedding_check, "tmq-embed");
+  EXPECT_EQ(run.rounds, 0);
+  EXPECT_EQ(run.separation_rows, 0);
+  EXPECT_TRUE(run.layout_problem.empty()) << run.layout_problem;
+  for (size_t a = 0; a < traced.arcs.size(); ++a) EXPECT_EQ(checked.arcs[a].q, plain.arcs[a].q) << "arc " << a;
+}
+
 }  // namespace
 }  // namespace tmq

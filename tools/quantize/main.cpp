@@ -365,7 +365,7 @@ int main(int argc, char** argv) {
     warn_unknown(run.unknown_columns, run.lp_name);
     if (run.edited) warn_violated(run.model, run.violated_model_rows);
     if (!run.layout_problem.empty())
-      tmq::warn(kTool, "separation rounds stopped: the layout of the quantization cannot be built (" +
+      tmq::warn(kTool, "separation rounds stopped: the layout of the quantization cannot be built or embedded (" +
                            run.layout_problem + "); tmq-embed will refuse this T-mesh; output written (exit 8)");
     const bool ok = report_check(t, run.report);
     if (!ok && !run.edited)

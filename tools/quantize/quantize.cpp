@@ -163,9 +163,17 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
         run.embedding_check = "straight";
       } catch (const embed::SeparatrixError& e) {
         refused = true;
-        rows = embedding_rows(t, layout, run.model, e.separatrices, e.reason, run.rounds + 1,
-                              static_cast<int>(run.separation_rows));
-        if (rows.empty()) problem = e.what();
+        // The rows are made only here, but wanted only when tmq-embed's run refuses the solution
+        // too: a separatrix whose ends no quantization can separate (its displacement across
+        // depends on no variable: coinciding traces) is no reason to stop before that run, which
+        // may embed it another way (the chord route).
+        try {
+          rows = embedding_rows(t, layout, run.model, e.separatrices, e.reason, run.rounds + 1,
+                                static_cast<int>(run.separation_rows));
+          if (rows.empty()) problem = e.what();
+        } catch (const AlgorithmError& f) {
+          problem = f.what();
+        }
       } catch (const AlgorithmError& e) {
         refused = true;
         problem = e.what();
@@ -182,9 +190,10 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
           const embed::QuadOptions quads;  // tmq-embed's default density
           embed::run_embed(t, *options.mesh, full, &quads);
           embeds = true;
-        } catch (const Error&) {
+        } catch (const Error& e) {
           // tmq-embed refuses it too: the rows (or the problem) of the straight embedding
           ++refused_rounds;
+          if (!problem.empty()) problem += "; tmq-embed's run: " + std::string(e.what());
         }
         run.embedding_check = embeds ? "tmq-embed" : "refused";
         if (!embeds) {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bats
+# Coinciding traces (issue 12): tmq-gen cones at --n 12 is an integer-grid map
+# with cone pairs on one iso-line, so traces of two cones coincide and the
+# T-mesh has strips of width 0 between them. At alpha 45 the straight route
+# finds a separatrix (cone node 53 to 56) with no straight segment in its
+# homotopy class, and its displacement across depends on no ILP variable: no
+# separation row can exist for it. tmq-quantize solve --mesh used to stop there
+# (exit 7) before trying tmq-embed's run, which embeds that quantization by the
+# chord route; now the first solve is accepted with no separation row.
+
+load helpers
+
+setup() {
+  require_tool tmq-gen
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+}
+
+@test "coincide: cones --n 12 at alpha 45: solve --mesh adds no row, tmq-embed by the chord route, every layout check passes" {
+  run_tool 0 tmq-gen cones --n 12 -o "$tmpdir/c.obj"
+  run_tool 0 tmq-trace --alpha 45 "$tmpdir/c.obj" -o "$tmpdir/c.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/c.tmesh" --mesh "$tmpdir/c.obj" --stats -o "$tmpdir/c.q.tmesh"
+  [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/c.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c" --stats
+  [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  [[ "$output" != *" fail"* ]] || fail "$output"
+}
