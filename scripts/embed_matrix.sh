@@ -198,7 +198,10 @@ run_one() {  # input.obj alpha
   fi
   local err=""
   case "$stage" in
-    trace|quantize|embed) err=$(grep -v ': stats: ' "$d/$stage.err" | grep -m1 -i 'error\|refuse\|fail\|cannot' || tail -1 "$d/$stage.err") ;;
+    trace|quantize|embed)
+      # one process, no early-exiting pipe (under pipefail a SIGPIPE would pick the fallback line)
+      err=$(awk '!/: stats: / && tolower($0) ~ /error|refuse|fail|cannot/ {print; exit}' "$d/$stage.err")
+      [[ -n $err ]] || err=$(tail -1 "$d/$stage.err") ;;
     checks) err=$(python3 - "$d/metrics.json" <<'PY' 2>/dev/null || tail -1 "$d/metrics.err"
 import json, sys
 r = json.load(open(sys.argv[1]))

@@ -19,17 +19,22 @@
 : "${TMQ_BIN:?set TMQ_BIN before sourcing steps.bash}"
 
 # The subcommands a tool's --help lists (CLI11 "Subcommands:" section).
+# The help is read whole first: awk's early exit would otherwise kill the tool with
+# SIGPIPE, which fails the pipeline under pipefail at random.
 tool_subcommands() {
-  "$TMQ_BIN/$1" --help 2>/dev/null </dev/null |
-    awk 'toupper($0) ~ /^SUBCOMMANDS:/ {s = 1; next} s && (!NF || /^[^ ]/) {exit}
-         s && /^  [^ ]/ {print $1}'
+  local help
+  help=$("$TMQ_BIN/$1" --help 2>/dev/null </dev/null) || true
+  awk 'toupper($0) ~ /^SUBCOMMANDS:/ {s = 1; next} s && (!NF || /^[^ ]/) {exit}
+         s && /^  [^ ]/ {print $1}' <<<"$help"
 }
 
 have_command() {
   local tool=$1 sub=${2:-}
   [[ -x "$TMQ_BIN/$tool" ]] || return 1
   [[ -z "$sub" ]] && return 0
-  tool_subcommands "$tool" | grep -qx -- "$sub"
+  local subs
+  subs=$(tool_subcommands "$tool")
+  grep -qx -- "$sub" <<<"$subs"
 }
 
 trim() { local s=$1; s=${s#"${s%%[![:space:]]*}"}; echo "${s%"${s##*[![:space:]]}"}"; }
