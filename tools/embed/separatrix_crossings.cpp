@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "formats/errors.h"
+#include "formats/text_io.h"
 #include "tools/embed/embed_stages.h"
 
 namespace tmq::embed {
@@ -30,15 +31,24 @@ void Embedding::match_crossings() {
     again = false;
     try {
       meetings = find_meetings(M, lines, [this](int u) { return sep_name(u); });
-    } catch (const AlgorithmError&) {
+    } catch (const OverlapError& e) {
       // two lines overlap: with ends moved at cones on strips of width 0 (checked against the
       // lines of then, not against the routes some got back since), all of those routes back;
-      // else (with the corner split) ends that share a cone's edge of UV length 0 moved apart
+      // else (with the corner split) ends that share a cone's edge of UV length 0 moved apart;
+      // else the routes of the two from before their ends were moved at a cone (a corner split
+      // that put an end onto a mesh edge another separatrix runs along: coinciding traces, as
+      // in tmq-gen cones at --n 21), and the cones bent where a corner is wide again
       if (std::find(strip_moved.begin(), strip_moved.end(), 1) != strip_moved.end()) {
         for (int u = 0; u < S; ++u)
           if (strip_moved[u]) restore_route(u);
       } else if (!opt.split_corners || separated || !separate_strip_ends()) {
-        throw;
+        std::vector<int> undo;
+        for (int u : e.lines)
+          if (split_moves[u] > 0) undo.push_back(u);
+        if (undo.empty()) throw;
+        undo = with_bend_groups(undo);
+        for (int u : undo) restore_route(u);
+        bend_cones_of(undo);
       }
       separated = separated || std::find(strip_moved.begin(), strip_moved.end(), 1) != strip_moved.end();
       again = true;
@@ -51,7 +61,15 @@ void Embedding::match_crossings() {
       auto& v = along[s];
       std::sort(v.begin(), v.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       for (size_t i = 1; i < v.size(); ++i)
-        if (!(v[i - 1].first < v[i].first)) fail(sep_name(s) + ": three separatrices meet in one point");
+        if (!(v[i - 1].first < v[i].first)) {
+          // e.g. two layout nodes one point on the surface: a T-mesh patch of width 0 in the
+          // input (coinciding traces) quantized to a width above 0, its two sides one curve
+          const Meeting& m = meetings[v[i].second.first];
+          fail(sep_name(s) + ": three separatrices meet in one point (it meets separatrices " +
+               std::to_string(other(v[i - 1])) + " and " + std::to_string(other(v[i])) + " at (" +
+               format_double(m.at.x.x) + ", " + format_double(m.at.x.y) + ", " + format_double(m.at.x.z) +
+               "); a layout node is a crossing of two)");
+        }
     }
     for (int s = 0; s < S && !again; ++s) {
       if (bc.separatrices[s].kind == SeparatrixKind::boundary) continue;

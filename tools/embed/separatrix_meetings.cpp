@@ -113,7 +113,8 @@ std::vector<Meeting> find_meetings(const SeamlessMesh& M, const std::vector<Trac
         double tt;
         if (!intersect(a0, a1, b0, b1, X, tt)) {
           if (collinear(a0, a1, b0, b1))
-            throw AlgorithmError(sep_name(hits[a].first) + " and " + sep_name(hits[b].first) + " overlap (they run on one line)");
+            throw OverlapError(sep_name(hits[a].first) + " and " + sep_name(hits[b].first) + " overlap (they run on one line)",
+                               hits[a].first, hits[b].first);
           continue;
         }
         const Vec2 ua = M.uv(h), ub = M.uv(3 * (h / 3) + (h % 3 + 1) % 3);
@@ -143,7 +144,9 @@ std::vector<Meeting> find_meetings(const SeamlessMesh& M, const std::vector<Trac
       }
   }
   for (auto& [e, al] : edge_along)
-    if (al.size() > 1) throw AlgorithmError(sep_name(al[0].first) + " and " + sep_name(al[1].first) + " run along the same mesh edge");
+    if (al.size() > 1)
+      throw OverlapError(sep_name(al[0].first) + " and " + sep_name(al[1].first) + " run along the same mesh edge",
+                         al[0].first, al[1].first);
   for (auto& [f, chords] : face_chords)
     for (size_t a = 0; a < chords.size(); ++a)
       for (size_t b = a + 1; b < chords.size(); ++b) {
@@ -153,7 +156,8 @@ std::vector<Meeting> find_meetings(const SeamlessMesh& M, const std::vector<Trac
         double t1, t2;
         if (!intersect(g1.p0, g1.p1, g2.p0, g2.p1, X, t1)) {
           if (collinear(g1.p0, g1.p1, g2.p0, g2.p1))
-            throw AlgorithmError(sep_name(chords[a].first) + " and " + sep_name(chords[b].first) + " overlap in face " + std::to_string(f));
+            throw OverlapError(sep_name(chords[a].first) + " and " + sep_name(chords[b].first) + " overlap in face " + std::to_string(f),
+                               chords[a].first, chords[b].first);
           continue;
         }
         const Vec2 u0 = M.uv(3 * f), u1 = M.uv(3 * f + 1), u2 = M.uv(3 * f + 2);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/errors.h"
 #include "formats/seamless.h"
 #include "tools/embed/line_tracer.h"
 
@@ -28,8 +29,15 @@ struct Meeting {
   int node = -1;  // the layout node it is (set by the caller)
 };
 
+// Two lines that overlap (run on one line through a face or along the same
+// mesh edge): lines[0] and lines[1].
+struct OverlapError : AlgorithmError {
+  int lines[2];
+  OverlapError(const std::string& what, int a, int b) : AlgorithmError(what), lines{a, b} {}
+};
+
 // Every meeting of two of the lines (empty lines are skipped; the lines'
-// first and last points, their ends, are not meetings). Throws AlgorithmError
+// first and last points, their ends, are not meetings). Throws OverlapError
 // (naming the lines by `name`) when two lines overlap (run on one line
 // through a face or along the same mesh edge).
 std::vector<Meeting> find_meetings(const SeamlessMesh& mesh, const std::vector<TracedLine>& lines,
