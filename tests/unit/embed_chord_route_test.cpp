@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "formats/errors.h"
 #include "formats/predicates.h"
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
@@ -216,6 +218,33 @@ TEST(EmbedChordRoute, GridPointsOnFeatureAndBoundaryArcsAreOnTheirMeshEdges) {
     }
     EXPECT_GT(checked, 0) << "family " << static_cast<int>(fam);
   }
+}
+
+// tmq-gen cones --n 17 at alpha 45, quantized by the ILP alone: two layout nodes of separatrix 45
+// are one point of the input (coinciding traces), so the cells between them would have no width on
+// the surface. The chord route refuses that, naming the two nodes (before: it drew the cells, and
+// the lines' comparison failed later with "three separatrices meet in one point").
+TEST(EmbedChordRoute, RefusesCellsOfNoWidthNamingTheTwoNodes) {
+  const SeamlessMesh M = test::generated_mesh(Family::cones, 17);
+  trace::TraceOptions to;
+  to.alpha = 45;
+  TMesh t = trace::build_tmesh(M, to);
+  QuantizeOptions qo;
+  qo.max_rounds = 0;
+  ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+  const embed::QuantizedLayout l = embed::build_quantized_layout(t);
+  std::string what;
+  try {
+    embed::chord_routes(t, l, M);
+  } catch (const AlgorithmError& e) {
+    what = e.what();
+  }
+  ASSERT_NE(what.find("so the cells between them have no width on the surface"), std::string::npos) << what;
+  // two different layout nodes
+  const size_t a = what.find("layout node "), b = what.find(" and layout node ");
+  ASSERT_NE(a, std::string::npos) << what;
+  ASSERT_NE(b, std::string::npos) << what;
+  EXPECT_NE(std::stoi(what.substr(a + 12)), std::stoi(what.substr(b + 17))) << what;
 }
 
 }  // namespace

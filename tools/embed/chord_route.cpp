@@ -412,13 +412,17 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
   const long ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
   // the grid points of every separatrix, a layout node's with all its candidates
   std::vector<std::vector<Slot>> slots(S);
+  std::vector<std::vector<int>> slot_vertex(S), slot_arriving(S);  // per slot: its coarse vertex, the halfedge there
   std::vector<NodePath> paths(S);
   std::map<int, Key> choice;  // per layout node on a separatrix: its point
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;
     // views of coarse vertex from(h), in the chart of a cell's patch the development maps to by T
+    int at_vertex = -1, arriving = -1;  // the coarse vertex of the slots being added, the halfedge to it
     auto slot = [&](int vertex, std::vector<View> views, const Transition& T) {
+      slot_vertex[s].push_back(at_vertex);
+      slot_arriving[s].push_back(arriving);
       Slot x;
       NodePassage p;
       p.node = vertex;
@@ -435,6 +439,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     // development -> the charts of their cells' patches): at a layout node one point for every
     // separatrix through it, else as the patches of the two cells have it on their boundaries
     auto add = [&](int h, int hp, const Transition& T, const Transition& Tp) {
+      at_vertex = cq.from(h), arriving = hp;
       if (bc.vertex_node[cq.from(h)] >= 0) {
         size_t pick = 0;
         std::vector<View> views = vertex_views(layout, planner, fu, h, hp, &pick);
@@ -478,13 +483,38 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     const BaseSeparatrix& sp = bc.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;
     std::vector<Stop>& st = stops[s];
+    int st_vertex = -1;  // the coarse vertex of st.back()
     for (size_t i = 0; i < slots[s].size(); ++i) {
       const Slot& x = slots[s][i];
       const NodePassage& p = paths[s].passages[i];
       const long k = chosen_candidate(p, choice);
       if (k < 0) fail("layout node at coarse vertex " + std::to_string(p.node) + " has no point: a bug, please report");
-      if (!st.empty() && st.back().dev == p.dev[k]) continue;
+      if (!st.empty() && st.back().dev == p.dev[k]) {
+        // two coarse vertices one point: the cells between them have no width on the surface
+        if (slot_vertex[s][i] != st_vertex) {
+          auto named = [&](int v) {
+            const int n = bc.vertex_node[v];
+            return n >= 0 ? "layout node " + std::to_string(n) : "coarse vertex " + std::to_string(v);
+          };
+          // the T-mesh patches of the cells on both sides of the coarse halfedge arriving there
+          const int hp = slot_arriving[s][i];
+          std::string patches;
+          for (int g : {hp, cq.twin[hp]}) {
+            if (g < 0) continue;
+            const int P = cq.cells[g / 4].patch;
+            patches += (patches.empty() ? "" : " and ") + std::to_string(P) + " (" + format_double(t.patches[P].width) +
+                       " x " + format_double(t.patches[P].height) + " in the input, quantized " +
+                       std::to_string(fr.wq[P]) + " x " + std::to_string(fr.hq[P]) + ")";
+          }
+          fail("separatrix " + std::to_string(s) + ": its " + named(st_vertex) + " and " + named(slot_vertex[s][i]) +
+               " are one point of the input (face " + std::to_string(x.views[k].at.face) +
+               "), so the cells between them have no width on the surface; T-mesh patches " + patches +
+               " are on either side of it there");
+        }
+        continue;
+      }
       st.push_back({x.views[k].at, p.dev[k], x.to_dev[k]});
+      st_vertex = slot_vertex[s][i];
     }
     // A grid point on the straight line between its neighbours (the start, the end of an
     // interior separatrix) is on the route without being a waypoint: runs along an arc become

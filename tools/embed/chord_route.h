@@ -38,7 +38,11 @@
 //
 // Limit (refused with an AlgorithmError naming the arc): arcs of parametric
 // length 0 with q > 0 (a patch of width 0 in the input, as in integer-grid maps
-// whose cones share iso-lines) have no room for their interior grid points.
+// whose cones share iso-lines) have no room for their interior grid points;
+// two consecutive coarse vertices of a separatrix that are one point of the
+// input (traces that coincide, as tmq-gen cones --n 17 at alpha 45 has them)
+// would make cells of no width on the surface: refused naming the two (layout
+// nodes where they are) and the T-mesh patches on either side there.
 #pragma once
 #include <vector>
 
