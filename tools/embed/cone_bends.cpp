@@ -25,8 +25,8 @@ void Embedding::bend_cone(int v) {
   for (int s = 0; s < S; ++s) {
     const SeparatrixKind kind = bc.separatrices[s].kind;
     if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
-    if (lines[s].points.front().vertex == v) ends.push_back({s, true});
-    if (kind == SeparatrixKind::interior && lines[s].points.back().vertex == v) ends.push_back({s, false});
+    if (lines[s].points.front().vertex == v) ends.push_back({s, true, iso_turn[s][0]});
+    if (kind == SeparatrixKind::interior && lines[s].points.back().vertex == v) ends.push_back({s, false, iso_turn[s][1]});
   }
   const CornerBend bend = bend_cone_corners(M, v, lines, ends, kBendCornersFrom);
   if (bend.moved == 0) return;

@@ -17,6 +17,8 @@ constexpr double kRings = 8;
 constexpr int kTries = 4;
 constexpr int kSamples = 64;        // samples of a redrawn curve per R of its length, refined where needed
 constexpr int kMaxBisect = 30;
+// a mesh vertex the map moves less than this (edge lengths of its face) on the surface stays put
+constexpr double kFixedVertex = 1e-6;
 
 double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); }
 double smoothstep(double t) { return t * t * (3 - 2 * t); }
@@ -65,6 +67,23 @@ namespace {
 // along a mesh edge or the faces do not chain.
 bool redraw(const SeamlessMesh& M, const TracedLine& L, size_t j0, size_t j1, const Sample* first,
             const std::function<bool(int, Vec2, Sample&)>& map, double samples_per_unit, TracedLine& out) {
+  // A mesh vertex on the line (a waypoint of a bent or chord route) that the map leaves where it
+  // is: the redrawn curve goes through it too, and is redrawn on either side of it (a curve
+  // through a vertex has no chain of faces across edges there).
+  for (size_t k = j0 + 1; k < j1; ++k) {
+    const CurvePoint& p = L.points[k];
+    if (p.kind != CurvePoint::Kind::vertex) continue;
+    const int f = L.segments[k].face;
+    const Vec2 uv = curve_point_uv(M, p, f);
+    Sample s;
+    if (std::isnan(uv.u) || !map(f, uv, s)) continue;  // (the sampling below fails there, or passes it)
+    const Vec3 x = face_point(M, f, uv).x, y = face_point(M, s.face, s.uv).x;
+    const auto& F = M.mesh.faces[f];
+    const double scale = norm(M.mesh.positions[F[1]] - M.mesh.positions[F[0]]);
+    if (norm(y - x) < kFixedVertex * scale)
+      return redraw(M, L, j0, k, first, map, samples_per_unit, out) &&
+             redraw(M, L, k, j1, nullptr, map, samples_per_unit, out);
+  }
   // the original curve by its chart length
   std::vector<double> at{0};
   std::vector<Vec2> a, b;
@@ -227,21 +246,40 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
   if (out.widest_before < bend_from) return out;
   for (int j = 0; j + 1 < n; ++j)
     if (!(chart[order[j]] < chart[order[j + 1]])) return out;  // chart order = surface order
-  // the new directions: the chart wedges scaled to the surface angle, turned as little as can be
+  // The new directions: the wedges scaled to the surface angle, turned as little as can be;
+  // `pos` the ends' chart positions whose wedges are scaled (false when the order breaks).
   const double k = T3 / T2;
-  double shift = 0;
-  for (int i = 0; i < n; ++i) shift += surface[i] - k * chart[i];
-  shift /= n;
-  std::vector<double> target(n), ts(n);
-  for (int i = 0; i < n; ++i) {
-    const double s = shift + k * chart[i];
-    ts[i] = surface[i] + wrapped(s - surface[i], T3);
-    target[i] = chart[i] + wrapped(D.surface_to_chart(s) - chart[i], T2);
+  auto split = [&](const std::vector<double>& pos, std::vector<double>& target, std::vector<double>& ts) {
+    double shift = 0;
+    for (int i = 0; i < n; ++i) shift += surface[i] - k * pos[i];
+    shift /= n;
+    target.assign(n, 0), ts.assign(n, 0);
+    for (int i = 0; i < n; ++i) {
+      const double s = shift + k * pos[i];
+      ts[i] = surface[i] + wrapped(s - surface[i], T3);
+      target[i] = chart[i] + wrapped(D.surface_to_chart(s) - chart[i], T2);
+    }
+    for (int j = 0; j + 1 < n; ++j)
+      if (!(target[order[j]] < target[order[j + 1]])) return false;
+    return target[order[n - 1]] < target[order[0]] + T2;
+  };
+  // the wedges between the ends as drawn; where that leaves a corner at least bend_from wide (an
+  // end whose first chord is far off its iso-line, as the chord route's can be), the wedges
+  // between the ends' iso-lines, when those narrow it more
+  std::vector<double> target, ts;
+  double after = 1e300;
+  if (split(chart, target, ts)) after = widest(ts, T3) / kDeg;
+  if (!(after < bend_from)) {
+    std::vector<double> iso(n), target2, ts2;
+    for (int i = 0; i < n; ++i) iso[i] = chart[i] + ends[i].iso_turn;
+    bool ordered = true;
+    for (int j = 0; j + 1 < n; ++j) ordered = ordered && iso[order[j]] < iso[order[j + 1]];
+    ordered = ordered && iso[order[n - 1]] < iso[order[0]] + T2;
+    if (ordered && split(iso, target2, ts2)) {
+      const double after2 = widest(ts2, T3) / kDeg;
+      if (after2 < after) target = std::move(target2), ts = std::move(ts2), after = after2;
+    }
   }
-  for (int j = 0; j + 1 < n; ++j)
-    if (!(target[order[j]] < target[order[j + 1]])) return out;
-  if (!(target[order[n - 1]] < target[order[0]] + T2)) return out;
-  const double after = widest(ts, T3) / kDeg;
   if (!(after < out.widest_before)) return out;
   // psi: the circle map through (chart[i] -> target[i]), as the turn delta(phi) = psi(phi) - phi
   auto delta = [&](double phi) {

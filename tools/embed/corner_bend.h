@@ -8,7 +8,10 @@
 //   H(r, phi) = (r, phi + (1 - s(r)) (psi(phi) - phi)),
 // where psi is the piecewise linear map of the circle that takes each end's
 // direction to the one whose surface angle splits the cone's surface angle
-// in proportion to the chart angles between the ends, and s rises smoothly
+// in proportion to the chart angles between the ends (where that leaves a
+// corner at least bend_from wide: between the ends' iso-lines, when that
+// narrows it more; an end whose first piece is far off its iso-line, as a
+// chord route's first chord to a grid point can be), and s rises smoothly
 // from 0 (inside the first ring: the ends leave straight along their new
 // directions) to 1 at radius R (H is the identity from there on). For every r
 // the angle map is increasing, so H is a homeomorphism of the disk that fixes
@@ -16,7 +19,8 @@
 // of them keep their crossings, their order along each other and their cyclic
 // order at the cone. A separatrix's deviation d is a property of its end
 // nodes and does not change. The redrawn curves are sampled and cut into one
-// straight chord per face (exact positions are not claimed: the caller checks
+// straight chord per face (a mesh vertex on a line that H leaves in place, a
+// bent or chord route's waypoint, stays a point of the redrawn line) (exact positions are not claimed: the caller checks
 // the crossings again and takes the routes back when they differ).
 #pragma once
 #include <vector>
@@ -30,6 +34,7 @@ namespace tmq::embed {
 struct ConeEnd {
   int line = -1;
   bool at_start = true;
+  double iso_turn = 0;  // from its leaving direction to its iso-line (chart, radians, ccw)
 };
 
 struct CornerBend {
