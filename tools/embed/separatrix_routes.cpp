@@ -201,22 +201,27 @@ void Embedding::embed_separatrices() {
       continue;
     }
     const Vec2 pa = R.pa, pb = R.pb;
-    if (sp.kind == SeparatrixKind::to_boundary && ends[s].moved) {
-      // its end moved off the iso-line: bent round the cones the segment to it passes on the wrong side
-      std::vector<WrongCone> wrong_cones = wrong_cones_of(s, pa, pb, nullptr);
+    // A bent route: through a mesh vertex next to each given cone, on the layout's side of it
+    // (inside the cone's corner of the patch that has it), straight in between. Its deviation
+    // d is the same (the displacement between its ends). False when there is none.
+    const auto bend_round = [&](const std::vector<WrongCone>& wrong_cones) {
       std::vector<Waypoint> way;
-      if (!wrong_cones.empty() && wrong_cones.size() <= kMaxBentCones &&
-          bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way)) {
-        try {
-          lines[s] = trace_route(way, sep_name(s));
-          routes[s].way = way;
-          bent[s] = 1;
-          continue;
-        } catch (const AlgorithmError&) {
-          // no bent route: its straight segment below
-        }
+      if (wrong_cones.empty() || wrong_cones.size() > kMaxBentCones ||
+          !bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way))
+        return false;
+      try {
+        lines[s] = trace_route(way, sep_name(s));
+      } catch (const AlgorithmError&) {
+        return false;
       }
-    }
+      routes[s].way = way;
+      bent[s] = 1;
+      return true;
+    };
+    // its end moved off the iso-line: bent round the cones the segment to it passes on the
+    // wrong side (else its straight segment below)
+    if (sp.kind == SeparatrixKind::to_boundary && ends[s].moved && bend_round(wrong_cones_of(s, pa, pb, nullptr)))
+      continue;
     try {
       lines[s] = trace_route({}, sep_name(s) + (sp.kind == SeparatrixKind::interior
                                                     ? " [d " + format_double(ls.d) + ", " +
@@ -228,21 +233,7 @@ void Embedding::embed_separatrices() {
       // other side than the layout has them (then no straight segment is in its homotopy class).
       std::string wrong;
       const std::vector<WrongCone> wrong_cones = wrong_cones_of(s, pa, pb, &wrong);
-      // A bent route: through a mesh vertex next to each such cone, on the layout's side of it
-      // (inside the cone's corner of the patch that has it), straight in between. Its deviation
-      // d is the same (the displacement between its ends).
-      std::vector<Waypoint> way;
-      if (!wrong_cones.empty() && wrong_cones.size() <= kMaxBentCones &&
-          bent_route_waypoints(t, frames, M, pa, pb, wrong_cones, way)) {
-        try {
-          lines[s] = trace_route(way, sep_name(s));
-          routes[s].way = way;
-          bent[s] = 1;
-          continue;
-        } catch (const AlgorithmError&) {
-          // no bent route either: the separatrix is refused below
-        }
-      }
+      if (bend_round(wrong_cones)) continue;  // else no bent route either: refused below
       const std::string why = wrong.empty() ? ": its straight segment is not in its homotopy class"
                                             : "; its straight segment passes cone node(s) " + wrong +
                                                   " on the other side than the layout has them, so no straight segment "
