@@ -1,9 +1,11 @@
 #!/usr/bin/env bats
 # The chord route along feature curves beside strips of quantized width 0
 # (issue 12): the shared block through tmq-param --feature-angle 40 (skipped
-# without the data). Its creases are broken at released sliver edges into pieces
-# on iso-lines 4e-4 to 5e-3 apart, so motorcycles from the pieces' dangling ends
-# run beside the other pieces, and the ILP gives the thin strips between them
+# without the data). Its creases come out as pieces on iso-lines 1.8e-5 to 5e-3
+# apart (some released at slivers, more detected twice along sliver strips, two
+# chains about 2e-3 apart that break where the dihedral angle dips below 40
+# degrees), so motorcycles from the pieces' loose ends run beside the other
+# pieces, and the ILP gives the thin strips between them
 # width 0 (at alpha 5, 382 feature arcs with q > 0 have such a strip beside
 # them, 128 on both sides). The grid points of a feature separatrix were taken
 # from the cells on its left, whose patch side there is the motorcycle: the
