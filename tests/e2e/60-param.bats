@@ -259,6 +259,28 @@ PY
   [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
 }
 
+@test "param: libcgal-demo lion at alpha 35: the chord route's separatrices to the boundary end on their arc off their iso-line, d measured (it was refused at 0.0965 degrees)" {
+  # The straight route fails there (separatrices 45 and 139 end beyond cone 70's trace end);
+  # the chord route's last chords meet their boundary sides off the iso-lines. main's
+  # tmq-quantize stopped with exit 8, its check refusing separatrix 8 at d 0.0965 (layout: 0).
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  local p
+  p=$(cgal_mesh lion.off)
+  run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
+  run_tool 0 tmq-trace --alpha 35 "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/lion.q.tmesh" "$tmpdir/lion.obj" --prefix "$tmpdir/lion" --stats
+  [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
+  local moved
+  moved=$(sed -n 's/^tmq-embed: stats: boundary_ends_moved //p' <<<"$stderr")
+  ((moved >= 1)) || fail "no end moved: $stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/lion.layout" "$tmpdir/lion-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+}
+
 @test "param: same input, same bytes; stdin to stdout" {
   require_shared_data plain/rocker-arm2500.obj
   run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm2500.obj" -o "$tmpdir/a.obj"

@@ -19,8 +19,13 @@ namespace {
 // embedded on, whose parametrization is the input's): its polyline, developed through the input's
 // transitions, has the layout's d (0 for one that ends on the boundary: its iso-line), as
 // tmq-metrics layout recomputes it. A chord-route polyline that passes a cone on the other side
-// than its class, or that reaches the boundary away from its iso-line, would have another d.
-void check_homotopy(const SeamlessMesh& mesh, const Layout& L) {
+// than its class would have another d. One exception, `chord` (the chord route's result): a
+// separatrix to the boundary ends where its last chord meets its patch's boundary side, on the
+// boundary arc the layout gives it but in general off its iso-line (the end slides along that
+// side, the class is the same); its d is then that of the displacement to the end drawn, as for an
+// end moved by boundary_end.h, kept only if it is at most alpha (else refused here), and stored in
+// L (d and du dv); `moved` counts them.
+void check_homotopy(const SeamlessMesh& mesh, Layout& L, bool chord, int* moved) {
   for (size_t s = 0; s < L.separatrices.size(); ++s) {
     const LayoutSeparatrix& sp = L.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;
@@ -30,6 +35,20 @@ void check_homotopy(const SeamlessMesh& mesh, const Layout& L) {
         if (pts.empty() || p.face != pts.back().face || p.bary != pts.back().bary) pts.push_back(p);
     const double d = deviation_degrees(developed_displacement(mesh, pts, "separatrix " + std::to_string(s)));
     const double stored = sp.d;  // to the boundary: 0 on its iso-line, else to its end (boundary_end.h)
+    if (chord && sp.kind == SeparatrixKind::to_boundary && std::abs(d - stored) > kHomotopyTolerance) {
+      if (!(d <= L.alpha))
+        throw AlgorithmError("separatrix " + std::to_string(s) + " (from node " + std::to_string(sp.from) +
+                             ", to the boundary) is drawn by the chord route to an end on its boundary arc that "
+                             "deviates " + format_double(d) + " degrees, more than alpha = " + format_double(L.alpha));
+      const Vec2 D = developed_displacement(mesh, pts, "separatrix " + std::to_string(s));
+      // along: the axis of the start chart nearest the displacement; across: signed, to its left
+      const bool along_u = std::abs(D.u) >= std::abs(D.v);
+      const Vec2 e = along_u ? Vec2{D.u >= 0 ? 1.0 : -1.0, 0.0} : Vec2{0.0, D.v >= 0 ? 1.0 : -1.0};
+      L.separatrices[s].d = d;
+      L.separatrices[s].displacement = {e.u * D.u + e.v * D.v, e.u * D.v - e.v * D.u};
+      if (moved) ++*moved;
+      continue;
+    }
     if (std::abs(d - stored) > kHomotopyTolerance)
       throw AlgorithmError("separatrix " + std::to_string(s) + " (from node " + std::to_string(sp.from) + " to node " +
                            std::to_string(sp.to) + ") is drawn in another homotopy class: its polyline develops to d " +
@@ -50,7 +69,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   auto attempt = [&](const TMesh& tm, const SeamlessMesh& m) {
     EmbedRun r;
     r.embedded = embed_layout(tm, m, options, &r.stats);
-    check_homotopy(m, r.embedded.layout);
+    check_homotopy(m, r.embedded.layout, false, nullptr);
     if (quad_options) r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
     return r;
   };
@@ -63,7 +82,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     r.embedded = embed_layout(chords.finer.finer.tmesh, chords.finer.finer.mesh, co, &r.stats);
     if (quad_options) r.quads = make_quad_mesh(chords.finer.finer.mesh, r.embedded, qo, &r.quad_stats);
     layout_to_input(chords.finer.finer, r.embedded.layout);
-    check_homotopy(mesh, r.embedded.layout);
+    check_homotopy(mesh, r.embedded.layout, true, &r.stats.boundary_ends_moved);
     r.chord_route = true;
     r.chord_points = chords.points;
     r.chord_because = because;
