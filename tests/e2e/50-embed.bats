@@ -414,10 +414,69 @@ chord_same_as_straight() {
     assert_line --regexp '^verdict +all checks pass$'
     assert_line --regexp '^check patches are disks +pass'
   done
-  # its quad mesh: the one quad at a valence-1 cone has its two edges there on one arc, a
-  # quad folded onto itself (scaled Jacobian 0): refused, naming that cause
-  run_tool 7 tmq-embed "$tmpdir/f5.tmesh" "$tmpdir/fold.obj" --prefix "$tmpdir/f5"
-  [[ "$stderr" == *"is a cone of valence 1, the only quad there"* ]] || fail "stderr: $stderr"
+}
+
+# Per quad OBJ $1: the fold blocks (a vertex of 2 quads, both with one vertex of 3 quads), the
+# smallest scaled Jacobian of their quads and of all quads (as tmq-metrics measures it: the
+# quad's normal from its diagonals), as "blocks MIN_BLOCK MIN_ALL".
+fold_blocks_of() {
+  python3 - "$1" <<'PY'
+import sys, math
+V, F = [], []
+for l in open(sys.argv[1]):
+    t = l.split()
+    if t and t[0] == 'v': V.append([float(x) for x in t[1:4]])
+    if t and t[0] == 'f': F.append([int(x) - 1 for x in t[1:5]])
+sub = lambda a, b: [a[i] - b[i] for i in range(3)]
+cross = lambda a, b: [a[1]*b[2] - a[2]*b[1], a[2]*b[0] - a[0]*b[2], a[0]*b[1] - a[1]*b[0]]
+dot = lambda a, b: sum(a[i] * b[i] for i in range(3))
+def msj(f):
+    x = [V[v] for v in f]
+    n = cross(sub(x[2], x[0]), sub(x[3], x[1])); ln = math.sqrt(dot(n, n))
+    return min(dot(cross(sub(x[(c+1)%4], x[c]), sub(x[(c+3)%4], x[c])), n) / ln /
+               math.sqrt(dot(sub(x[(c+1)%4], x[c]), sub(x[(c+1)%4], x[c])) * dot(sub(x[(c+3)%4], x[c]), sub(x[(c+3)%4], x[c])))
+               for c in range(4))
+at = {}
+for i, f in enumerate(F):
+    for v in f: at.setdefault(v, []).append(i)
+blocks, worst = 0, 2
+for c, qs in at.items():
+    if len(qs) != 2: continue
+    w = [v for v in F[qs[0]] if v != c and v in F[qs[1]] and len(at[v]) == 3]
+    if len(w) != 1: continue
+    blocks += 1
+    worst = min([worst] + [msj(F[i]) for i in at[w[0]]])
+print(blocks, "%.4f" % worst, "%.4f" % min(msj(f) for f in F))
+PY
+}
+
+@test "embed: fold: a block of 3 quads at each valence-1 cone; the README pipe passes every check at alpha 5 and 45" {
+  require_tool tmq-quantize
+  require_tool tmq-metrics
+  # the grid cell at a valence-1 cone has its two edges there on one arc, a quad folded onto
+  # itself (was exit 7 "is a cone of valence 1, the only quad there", after trying 10 more
+  # resolutions, the subdivided input and the chord route): its 2 x 2 cells are written as 3
+  # quads round a new vertex (the cone then has 2 quads, the new vertex 3)
+  local a
+  tmq-gen fold -o "$tmpdir/fold.obj"
+  for a in 5 45; do
+    run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/fold.obj' | tmq-quantize solve - --mesh '$tmpdir/fold.obj' | tmq-embed - '$tmpdir/fold.obj' --prefix '$tmpdir/f$a' --stats"
+    [[ "$(stat_of fold_blocks)" == 2 ]] || fail "alpha $a: $(stat_of fold_blocks) fold blocks"
+    [[ "$(stat_of quad_resolution)" == "$(stat_of quad_resolution_asked)" ]] || fail "alpha $a: resolution raised: $stderr"
+    [[ "$stderr" != *"warning"* ]] || fail "alpha $a: $stderr"
+    run_tool 0 tmq-metrics layout "$tmpdir/f$a.layout" "$tmpdir/f$a-quads.obj"
+    assert_line --regexp '^verdict +all checks pass$'
+    assert_line --regexp '^check no inverted quad +pass'
+    assert_line --regexp '^check quad mesh base complex = #P +pass: .* has 2 patches, the layout 2; 2 of the layout.s 2 cones of valence 1 found as fold blocks'
+    local r
+    r=$(fold_blocks_of "$tmpdir/f$a-quads.obj")
+    # measured: 2 blocks, their quads' smallest scaled Jacobian 0.60 (all quads: 0.23, grid
+    # cells next to the blocks round the sharp cones)
+    awk -v r="$r" 'BEGIN { split(r, x, " "); exit !(x[1] == 2 && x[2] > 0.5 && x[3] > 0) }' || fail "alpha $a: blocks, min block, min all: $r"
+  done
+  # the JSON report has the quads' own count
+  run_tool 0 tmq-metrics layout "$tmpdir/f5.layout" "$tmpdir/f5-quads.obj" --json
+  [[ "$(json_value <(echo "$output") 'd["quad_base_complex_patches"]')" == 2 ]] || fail "$output"
 }
 
 @test "embed: separatrices across strips of width 0 (box --zero-strips): the pipe passes every check" {

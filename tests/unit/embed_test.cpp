@@ -165,11 +165,12 @@ TEST(EmbedPatchParam, APatchTouchingItselfIsCutAlongItsArcs) {
     for (const auto& tri : pp.tris) area += 0.5 * cross(pp.uv[tri[1]] - pp.uv[tri[0]], pp.uv[tri[2]] - pp.uv[tri[0]]);
     EXPECT_NEAR(area, W * H, 1e-9 * W * H);  // the triangles tile the rectangle once
   }
-  // the quad mesh: the one quad at a valence-1 cone has its two edges there on one arc
-  // (scaled Jacobian 0 whatever the map), which the quad check names
-  const Error e = test::catch_error([&] { embed::make_quad_mesh(m, r, {}, nullptr); });
-  EXPECT_EQ(e.code(), ExitCode::algorithm) << e.what();
-  EXPECT_NE(std::string(e.what()).find("is a cone of valence 1"), std::string::npos) << e.what();
+  // the quad mesh: the grid cell at a valence-1 cone would have its two edges there on one arc
+  // (scaled Jacobian 0 whatever the map); a fold block replaces it (embed_fold_block_test.cpp)
+  embed::QuadStats st;
+  const embed::QuadOutputs q = embed::make_quad_mesh(m, r, {}, &st);
+  EXPECT_EQ(st.fold_blocks, 2);
+  EXPECT_GT(st.msj_min, 0);
 }
 
 TEST(EmbedCoarseQuadMesh, FoldWithEveryArcZeroIsStillRefused) {

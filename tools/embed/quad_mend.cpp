@@ -328,14 +328,15 @@ struct Mender {
 MendStats mend_quads(QuadMesh& q, const SeamlessMesh& M, const Layout& L, const SplitMesh& S, const SplitCharts& C,
                      const std::vector<PatchParam>& params) {
   MendStats st;
-  for (double s : q.min_scaled_jacobian)
-    if (!(s > 0)) ++st.inverted_before;
+  auto fold = [&](size_t i) { return i < q.fold_cell.size() && q.fold_cell[i]; };  // replaced, not mended
+  for (size_t i = 0; i < q.quads.size(); ++i)
+    if (!(q.min_scaled_jacobian[i] > 0) && !fold(i)) ++st.inverted_before;
   if (st.inverted_before == 0) return st;
   Mender m(q, M, L, S, C, params);
   for (int pass = 0; pass < kMaxMendPasses; ++pass) {
     std::vector<int> bad;
     for (size_t i = 0; i < q.quads.size(); ++i)
-      if (!(q.min_scaled_jacobian[i] > 0)) bad.push_back(static_cast<int>(i));
+      if (!(q.min_scaled_jacobian[i] > 0) && !fold(i)) bad.push_back(static_cast<int>(i));
     if (bad.empty()) break;
     ++st.passes;
     bool any = false;

@@ -35,7 +35,8 @@ namespace tmq::embed {
 constexpr int kMaxMendPasses = 12;
 
 struct MendStats {
-  int inverted_before = 0;  // quads with minimum scaled Jacobian <= 0 as sampled
+  int inverted_before = 0;  // quads with minimum scaled Jacobian <= 0 as sampled (not the cells of fold
+                            // blocks, q.fold_cell, which it leaves: fold_block.h replaces them)
   int moved_vertices = 0;   // moves taken (a vertex may move more than once)
   int passes = 0;
 };

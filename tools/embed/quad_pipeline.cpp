@@ -7,6 +7,7 @@
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "formats/timing.h"
+#include "tools/embed/fold_block.h"
 #include "tools/embed/patch_param.h"
 #include "tools/embed/quad_layout_param.h"
 #include "tools/embed/quad_mend.h"
@@ -32,6 +33,8 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   int k0;
   if (opt.edge_length > 0) k0 = resolution_for_edge_length(L, opt.edge_length);
   else k0 = resolution_for_quads(L, opt.target_quads > 0 ? opt.target_quads : std::max<long>(1, M.num_faces() / 2));
+  const std::vector<FoldCorner> folds = find_fold_corners(L);
+  k0 = std::max(k0, fold_min_resolution(L, folds));  // every fold block fits
   {  // one work bound for every way of asking for a density
     double cells = 0;
     for (const LayoutPatch& p : L.patches) cells += static_cast<double>(p.width) * p.height;
@@ -49,20 +52,13 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
       const LayoutPatch& P = L.patches[p];
       const auto angles = patch_corner_angles(params[p], out.split, P);
       std::string why;
-      {  // a quad at a cone of valence 1 has its two edges there on one separatrix
-        const long WK = P.width * k, HK = P.height * k;
-        const long ci = q.quad_cell[i][0], cj = q.quad_cell[i][1];
-        const bool at_corner[4] = {ci == 0 && cj == 0, ci == WK - 1 && cj == 0, ci == WK - 1 && cj == HK - 1,
-                                   ci == 0 && cj == HK - 1};
-        for (int c = 0; c < 4 && why.empty(); ++c) {
-          const LayoutNode& N = L.nodes[P.corners[c]];
-          if (at_corner[c] && N.kind == LayoutNodeKind::cone && N.valence == 1)
-            why = "; its corner at node " + std::to_string(P.corners[c]) +
-                  " is a cone of valence 1, the only quad there, whose two edges at the cone are one edge (a "
-                  "quad folded onto itself: scaled Jacobian 0 at that corner in every embedding; the layout "
-                  "itself is written with -o alone)";
-        }
-      }
+      for (const FoldCorner& f : folds)  // a quad of a fold block (fold_block.h)
+        for (int a = 0; a <= 1 && why.empty(); ++a)
+          for (int b = 0; b <= 1 && why.empty(); ++b)
+            if (f.patch == p && fold_cell(P, f.corner, k, a, b) == q.quad_cell[i])
+              why = "; it is a quad of the fold block at node " + std::to_string(f.node) +
+                    " (a cone of valence 1: its 3 quads in place of the 2 x 2 grid cells at the patch's corner " +
+                    std::to_string(f.corner) + ")";
       for (int c = 0; c < 4 && why.empty(); ++c)
         if (angles[c].surface > 180) {
           const int node = P.corners[c];
@@ -98,12 +94,14 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   // distorted patch can be non-convex where finer ones are not)
   const int k_last = k0 + std::max(k0, kMaxExtraResolution);
   int k = k0;
-  int mended = 0, inverted_sampled = 0;
+  int mended = 0, inverted_sampled = 0, fold_blocks = 0;
   std::string first_problem;
   for (;; ++k) {
     out.quads = sample_quads(M, L, out.split, charts, params, k);
+    mark_fold_cells(out.quads, L, folds);
     const MendStats ms = mend_quads(out.quads, M, L, out.split, charts, params);
     mended = ms.moved_vertices, inverted_sampled = ms.inverted_before;
+    fold_blocks = write_fold_blocks(out.quads, M, L, params, folds);
     const std::string problem = first_inverted(out.quads, k);
     if (problem.empty()) break;
     if (first_problem.empty()) first_problem = problem;
@@ -133,6 +131,7 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
     stats->param_patches_blended = lps.patches_blended;
     stats->mended_vertices = mended;
     stats->inverted_sampled = inverted_sampled;
+    stats->fold_blocks = fold_blocks;
     stats->split_ms = split_ms;
     stats->param_ms = param_ms;
     stats->sample_ms = ms_since(t0);

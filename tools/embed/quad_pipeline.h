@@ -1,7 +1,8 @@
 // From the embedded layout to the layout-aligned quad mesh: split the mesh
 // along the arcs (mesh_split), map every patch onto its W x H rectangle
 // (patch_param), sample k x k quads per unit (quad_sampling), mend inverted ones
-// by moving their corners on the surface (quad_mend), and check that no
+// by moving their corners on the surface (quad_mend), write the 3 quads of a
+// fold block at every cone of valence 1 (fold_block), and check that no
 // quad is inverted (scaled Jacobian > 0 at every corner, in 3D).
 #pragma once
 #include <string>
@@ -36,6 +37,7 @@ struct QuadStats {
   int param_arcs_blended = 0, param_patches_blended = 0;  // see LayoutParamStats
   int inverted_sampled = 0;    // at k: quads inverted as sampled, before mend_quads (quad_mend.h)
   int mended_vertices = 0;     // at k: vertices mend_quads moved to mend them
+  int fold_blocks = 0;         // blocks of 3 quads at interior nodes of valence 1 (fold_block.h)
   double split_ms = 0, param_ms = 0, sample_ms = 0;
 };
 
@@ -49,6 +51,8 @@ struct QuadOutputs {
 // inverted at it, the next finer resolutions are tried, up to
 // k + max(k, kMaxExtraResolution) (a coarse quad spanning a strongly curved or
 // distorted part of a patch can be non-convex where finer ones are not).
+// At a cone of valence 1 the 2 x 2 cells of the patch's corner are written as a
+// fold block (fold_block.h; k at least fold_min_resolution).
 // Throws AlgorithmError naming the quad, its patch and cell, and the patch's
 // corner angles when a quad is inverted at all of them.
 constexpr int kMaxExtraResolution = 4;

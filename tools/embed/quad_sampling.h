@@ -35,7 +35,11 @@ struct QuadMesh {
   // j / (length*k) of its parametric length), then per patch p from patch_first_vertex[p] on its
   // inner grid points (i, j), 0 < i < W k, 0 < j < H k, j fastest; the quads of patch p from
   // patch_first_quad[p] on, cell (i, j) at patch_first_quad[p] + i H k + j.
+  // (As sampled; write_fold_blocks, fold_block.h, clears them when it changes the mesh.)
   std::vector<long> arc_first, patch_first_vertex, patch_first_quad;
+  // per quad: 1 for the cells a fold block will replace (mark_fold_cells, fold_block.h): mend_quads
+  // leaves them (empty: none)
+  std::vector<char> fold_cell;
   int k = 0;
 };
 

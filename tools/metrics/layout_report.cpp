@@ -329,7 +329,16 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
           std::to_string(seen.size()) + " of " + std::to_string(r.patches) + " patches have quads" +
               (stray ? ", " + std::to_string(stray) + " quads outside any patch group" : ""));
     // The quads' own base complex: an independent count of #P.
-    const QuadBaseComplex bc = quad_base_complex(qm);
+    // (a fold block of tmq-embed at an interior node of valence 1 counted as that node: quad_base_complex.h)
+    std::vector<Vec3> valence1;
+    for (const LayoutNode& n : L.nodes)
+      if (n.kind == LayoutNodeKind::cone && n.valence == 1) valence1.push_back(n.at.x);
+    const QuadBaseComplex bc = quad_base_complex(qm, valence1);
+    const std::string folds =
+        valence1.empty() ? std::string()
+                         : "; " + std::to_string(bc.fold_blocks) + " of the layout's " + std::to_string(valence1.size()) +
+                               " cones of valence 1 found as fold blocks (a quad vertex with 2 quads, both with one "
+                               "vertex of 3 quads) and counted as one irregular vertex with the one separatrix";
     if (!bc.manifold) {
       add(r, "quad mesh base complex = #P", CheckStatus::fail, "the quad mesh is not a manifold: " + bc.problem);
     } else if (input_feature_edges > 0) {
@@ -341,13 +350,13 @@ LayoutReport make_layout_report(const std::string& path, const LayoutReportOptio
               " feature edges: the layout's separatrices from feature nodes at regular vertices (where a feature "
               "curve ends, turns or meets another) do not show in the quads alone, whose base complex (from their " +
               std::to_string(bc.irregular_vertices) + " irregular vertices) has " + std::to_string(bc.patches) +
-              " patches, the layout " + std::to_string(r.patches));
+              " patches, the layout " + std::to_string(r.patches) + folds);
     } else {
       r.quad_base_complex_patches = bc.patches;
       add(r, "quad mesh base complex = #P", bc.patches == r.patches ? CheckStatus::pass : CheckStatus::fail,
           "the base complex of the " + std::to_string(bc.quads) + " quads alone (" +
               std::to_string(bc.irregular_vertices) + " irregular vertices) has " + std::to_string(bc.patches) +
-              " patches, the layout " + std::to_string(r.patches));
+              " patches, the layout " + std::to_string(r.patches) + folds);
     }
   } else {
     add(r, "no inverted quad", CheckStatus::skipped, "no quad mesh given");
