@@ -11,6 +11,7 @@
 #include "formats/errors.h"
 #include "formats/obj_io.h"
 #include "formats/text_io.h"
+#include "formats/tmesh.h"
 #include "tools/param/param.h"
 
 namespace {
@@ -82,10 +83,11 @@ int main(int argc, char** argv) {
     app.add_option("--curvature-exponent", opt.curvature_exponent,
                    "alignment weight |k1 - k2|^P (default 1)")
         ->check(CLI::Range(0.0, 10.0));
-    app.add_option("--cancel-cones", opt.cancel_cones,
+    auto* cancel_opt = app.add_option("--cancel-cones", opt.cancel_cones,
                    "on closed components without feature edges, cancel pairs of cones of "
                    "opposite index within this many target edge lengths (default " +
-                       tmq::format_double(tmq::kDefaultCancelCones) + "; 0 = off)")
+                       tmq::format_double(tmq::kDefaultCancelCones) + ", with --alpha " +
+                       tmq::format_double(tmq::kDefaultSelectCancelCones) + "; 0 = off)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--cancel-step", opt.cancel_step,
                    "the cancellation's radius grows by this many target edge lengths per stage; "
@@ -97,6 +99,13 @@ int main(int argc, char** argv) {
                    "after a cancellation, 1 = the smoothest field with the remaining cones, "
                    "0 = the one closest to the field before (default 1)")
         ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--alpha", opt.select_alpha,
+                   "choose the cone set by the layout it gives at this alpha (degrees, [1, 45]): "
+                   "the field with all its cones and each stage of the cancellation that kept a "
+                   "pair are traced and quantized as tmq-trace --alpha A | tmq-quantize solve "
+                   "--mesh would, and the one whose layout has the fewest patches is written "
+                   "(ties: fewer cones, then the smaller radius; each under --stats)")
+        ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
     app.add_option("--realign", opt.realign,
                    "after a cancellation, re-align the field to the principal directions "
                    "with its cones kept, at this multiple of the curvature weight (default 0 = off)")
@@ -119,6 +128,7 @@ int main(int argc, char** argv) {
     app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     opt.use_feature_lines = !no_lines;
+    if (opt.select_alpha > 0 && cancel_opt->count() == 0) opt.cancel_cones = tmq::kDefaultSelectCancelCones;
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;
     tmq::TriMesh mesh = tmq::read_mesh_file(input, ro);

@@ -12,6 +12,7 @@
 #include "formats/connectivity.h"
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "formats/tmesh.h"
 #include "tools/param/comb.h"
 #include "tools/param/cone_cancel.h"
 #include "tools/param/cones.h"
@@ -191,19 +192,77 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Com
   return st;
 }
 
+// The dyadic grid of an output whose largest |uv coordinate| is `extent`:
+// twice the one make_seamless_mesh() snaps to (formats/seamless.h), so that
+// its sanitization leaves it unchanged (0 for extent 0).
+double dyadic_grid(double extent) {
+  if (!(extent > 0)) return 0;
+  int ex;
+  const double mant = std::frexp(extent, &ex);
+  return std::ldexp(1.0, (mant == 0.5 ? ex - 1 : ex) - 29);
+}
+
+double uv_extent(const ComponentState& st) {
+  double extent = 0;
+  for (const Vec2& p : st.best.uv) extent = std::max({extent, std::fabs(p.u), std::fabs(p.v)});
+  return extent;
+}
+
+// The solution's uvs per wedge: on the grid when Q is dyadic and that folds no
+// more (exact = true), else as solved; flipped: the faces that fold.
+std::vector<Vec2> output_uv(const ComponentState& st, double grid, std::vector<int>& flipped,
+                            bool& exact) {
+  std::vector<Vec2> uv = st.best.uv;
+  flipped = st.best.flipped;
+  exact = false;
+  if (grid > 0 && st.solver->dyadic_shift() >= 0) {
+    std::vector<Vec2> rounded = st.solver->uv_of(st.solver->round_to_grid(st.best.y, grid));
+    std::vector<int> f2 = flipped_faces(st.comp->mesh, st.wedges, rounded);
+    if (f2.size() <= flipped.size()) {
+      uv = std::move(rounded);
+      flipped = std::move(f2);
+      exact = true;
+    }
+  }
+  return uv;
+}
+
+// The component alone as tmq-param would write it with the solution `st`
+// (its own grid; `features`: the feature edges kept as iso-lines, input ids).
+TriMesh component_output(const ComponentState& st, const std::vector<std::array<int, 2>>& features) {
+  const Component& comp = *st.comp;
+  TriMesh m = comp.mesh;
+  std::vector<int> flipped;
+  bool exact = false;
+  const std::vector<Vec2> uv = output_uv(st, dyadic_grid(uv_extent(st)), flipped, exact);
+  m.uvs.resize(3 * m.num_faces());
+  for (int c = 0; c < 3 * m.num_faces(); ++c) m.uvs[c] = uv[st.wedges.corner_wedge[c]];
+  auto local = [&](int v) {
+    return static_cast<int>(std::lower_bound(comp.vertex_id.begin(), comp.vertex_id.end(), v) -
+                            comp.vertex_id.begin());
+  };
+  m.feature_edges.clear();
+  m.feature_line.clear();
+  for (auto [a, b] : features) m.feature_edges.push_back({local(a), local(b)});
+  return m;
+}
+
 // Phase 1: one component's field and solution. On closed components without
 // fixed faces, cone pairs are cancelled radius by radius (stepwise_cancel.h):
 // a stage is kept when its field reaches its cones and its solution has no
 // more flipped triangles than the last one kept (the first: the field with
-// all its cones).
-std::unique_ptr<ComponentState> solve_with_cancellation(
-    const Component& comp, const ParamOptions& options, double h, ParamStats& stats,
+// all its cones). With options.select_alpha, the solution kept is the
+// candidate (K = 0 and each stage that kept a pair) whose layout at that alpha
+// has the fewest patches (cone_select.h); the last stage kept when none is
+// laid out.
+std::shared_ptr<ComponentState> solve_with_cancellation(
+    const Component& comp, int component, const ParamOptions& options, double h, ParamStats& stats,
     StageClock& clock, std::vector<std::array<int, 2>>& out_features) {
   const TriMesh& mesh = comp.mesh;
   const ComponentField cf = component_field(comp, options, h, stats, clock);
   ParamStats kept;
   std::vector<std::array<int, 2>> kept_features;
-  std::unique_ptr<ComponentState> st;  // the solution kept so far (none yet)
+  std::shared_ptr<ComponentState> st;  // the solution kept so far (none yet)
   auto solve_all_cones = [&] {
     st = solve_component(comp, cf, cf.field.angle, options, h, kept, clock, kept_features);
   };
@@ -240,8 +299,50 @@ std::unique_ptr<ComponentState> solve_with_cancellation(
       energy = cross_field_energy(mesh, cf.conn, cf.frames, angle);
       return true;
     };
-    const StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept);
-    stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
+    // --alpha: every candidate laid out, the best one so far kept.
+    const bool select = options.select_alpha > 0;
+    const size_t first = stats.cone_candidates.size();
+    struct Snapshot {
+      std::shared_ptr<ComponentState> st;
+      ParamStats kept;
+      std::vector<std::array<int, 2>> features;
+      double energy = 0;
+    } chosen;
+    int chosen_index = -1;
+    auto evaluate = [&](double radius, int pairs) {
+      ConeCandidate c;
+      c.component = component;
+      c.radius = radius * h;
+      c.pairs = pairs;
+      c.count = count_layout_patches(component_output(*st, kept_features), options.select_alpha);
+      stats.cone_candidates.push_back(c);
+      const std::vector<ConeCandidate> mine(stats.cone_candidates.begin() + first,
+                                            stats.cone_candidates.end());
+      const int best = pick_cone_candidate(mine);
+      if (best == static_cast<int>(mine.size()) - 1) {
+        chosen = {st, kept, kept_features, energy};
+        chosen_index = best;
+      }
+      clock.lap("select");
+    };
+    if (select) {
+      solve_all_cones();
+      evaluate(0, 0);
+    }
+    const StepwiseCancelResult r =
+        cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept,
+                        select ? std::function<void(double, int)>(evaluate)
+                               : std::function<void(double, int)>());
+    if (chosen_index >= 0) {
+      stats.cone_candidates[first + chosen_index].chosen = true;
+      st = chosen.st;
+      kept = std::move(chosen.kept);
+      kept_features = std::move(chosen.features);
+      energy = chosen.energy;
+      stats.cancelled_cone_pairs += stats.cone_candidates[first + chosen_index].pairs;
+    } else {
+      stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
+    }
     stats.cancel_trials += r.trials;
     stats.cancel_refused += r.refused;
   }
@@ -265,17 +366,10 @@ ComponentResult finish_component(ComponentState& st, double grid, ParamStats& st
   const Wedges& wedges = st.wedges;
   const CombedField& combed = st.combed;
   const IsoLines& iso = st.iso;
-  std::vector<Vec2> uv = st.best.uv;
-  std::vector<int> flipped = st.best.flipped;
-  if (grid > 0 && st.solver->dyadic_shift() >= 0) {
-    std::vector<Vec2> exact = st.solver->uv_of(st.solver->round_to_grid(st.best.y, grid));
-    std::vector<int> f2 = flipped_faces(mesh, wedges, exact);
-    if (f2.size() <= flipped.size()) {
-      uv = std::move(exact);
-      flipped = std::move(f2);
-      ++stats.exact_components;
-    }
-  }
+  std::vector<int> flipped;
+  bool exact = false;
+  const std::vector<Vec2> uv = output_uv(st, grid, flipped, exact);
+  if (exact) ++stats.exact_components;
   ComponentResult out;
   out.corner_uv.resize(3 * mesh.num_faces());
   for (int c = 0; c < 3 * mesh.num_faces(); ++c) out.corner_uv[c] = uv[wedges.corner_wedge[c]];
@@ -331,6 +425,9 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
     throw UsageError("--cancel-cones must be >= 0 and --cancel-smoothing in [0, 1]");
   if (!(options.cancel_step >= 0) || !std::isfinite(options.cancel_step))
     throw UsageError("--cancel-step must be a finite number >= 0");
+  if (options.select_alpha != 0 && !alpha_in_range(options.select_alpha))
+    throw UsageError("--alpha must be in [" + format_double(kAlphaMin) + ", " + format_double(kAlphaMax) +
+                     "] degrees");
   if (!(options.realign >= 0) || !std::isfinite(options.realign))
     throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
@@ -416,21 +513,15 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   // Every feature edge kept as an iso-line is written as an `l` line.
   result.mesh.feature_edges.clear();
   result.mesh.feature_line.clear();
-  std::vector<std::unique_ptr<ComponentState>> states;
-  for (const Component& comp : comps)
-    states.push_back(
-        solve_with_cancellation(comp, options, stats.h, stats, clock, result.mesh.feature_edges));
-  // One dyadic grid for the whole output, twice the one make_seamless_mesh()
-  // snaps to (formats/seamless.h), so that its sanitization leaves it unchanged.
+  std::vector<std::shared_ptr<ComponentState>> states;
+  stats.select_alpha = options.select_alpha;
+  for (int c = 0; c < ncomp; ++c)
+    states.push_back(solve_with_cancellation(comps[c], c, options, stats.h, stats, clock,
+                                             result.mesh.feature_edges));
+  // One dyadic grid for the whole output (dyadic_grid).
   double extent = 0;
-  for (const auto& st : states)
-    for (const Vec2& p : st->best.uv) extent = std::max({extent, std::fabs(p.u), std::fabs(p.v)});
-  double grid = 0;
-  if (extent > 0) {
-    int ex;
-    const double mant = std::frexp(extent, &ex);
-    grid = std::ldexp(1.0, (mant == 0.5 ? ex - 1 : ex) - 29);
-  }
+  for (const auto& st : states) extent = std::max(extent, uv_extent(*st));
+  const double grid = dyadic_grid(extent);
   stats.grid = grid;
   for (size_t c = 0; c < comps.size(); ++c) {
     const Component& comp = comps[c];
@@ -467,6 +558,20 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("cancelled_cone_pairs", std::to_string(s.cancelled_cone_pairs));
   line("cancel_trials", std::to_string(s.cancel_trials));
   line("cancel_refused", std::to_string(s.cancel_refused));
+  if (s.select_alpha > 0) {
+    line("select_alpha", format_double(s.select_alpha));
+    for (size_t i = 0; i < s.cone_candidates.size(); ++i) {
+      const ConeCandidate& c = s.cone_candidates[i];
+      char secs[32];
+      std::snprintf(secs, sizeof secs, "%.3f", c.count.seconds);
+      line("candidate_" + std::to_string(i),
+           "component " + std::to_string(c.component) + " K " + format_double(c.radius) + " pairs " +
+               std::to_string(c.pairs) + " cones " + std::to_string(c.count.cones) + " patches " +
+               (c.count.ok ? std::to_string(c.count.patches) : std::string("none")) + " d_max " +
+               (c.count.ok ? format_double(c.count.d_max) : std::string("none")) + " seconds " + secs +
+               (c.chosen ? " chosen" : ""));
+    }
+  }
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
   line("feature_graph_dropped", std::to_string(s.feature_graph_changes.size()));
@@ -524,6 +629,22 @@ std::string format_param_stats(const ParamStats& s) {
     << ncorners << " by valence {" << hist(s.boundary_corners) << "}, "
     << s.cancelled_cone_pairs << " cone pairs cancelled (" << s.cancel_trials << " trials, "
     << s.cancel_refused << " refused: cones unreached or more folds)\n";
+  if (s.select_alpha > 0) {
+    o << "  cone sets laid out at alpha " << format_double(s.select_alpha) << " (fewest patches kept):";
+    if (s.cone_candidates.empty()) o << " none (no component where cones are cancelled)";
+    o << "\n";
+    for (const ConeCandidate& c : s.cone_candidates) {
+      char secs[32];
+      std::snprintf(secs, sizeof secs, "%.2f", c.count.seconds);
+      o << "    component " << c.component << " K " << format_double(c.radius) << ": " << c.pairs
+        << " pairs cancelled, " << c.count.cones << " cones, ";
+      if (c.count.ok)
+        o << c.count.patches << " patches, d_max " << format_double(c.count.d_max);
+      else
+        o << "no layout (" << c.count.problem << ")";
+      o << ", " << secs << " s" << (c.chosen ? "  <- kept" : "") << "\n";
+    }
+  }
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
     << " feature edges released (they would fold), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "formats/mesh.h"
+#include "tools/param/cone_select.h"
 #include "tools/param/feature_graph.h"
 
 namespace tmq {
@@ -36,6 +37,9 @@ constexpr double kDefaultCancelCones = 2.0;
 // Default growth of the cancellation's radius per stage, in target edge
 // lengths (stepwise_cancel.h).
 constexpr double kDefaultCancelStep = 1.0;
+// With --alpha (cone_select.h): the default largest cancellation radius, in
+// target edge lengths, whose stages are the candidates.
+constexpr double kDefaultSelectCancelCones = 8.0;
 
 struct ParamOptions {
   double edge_length = 0;       // target edge length (model units); 0 = default
@@ -60,6 +64,10 @@ struct ParamOptions {
   double sliver_angle_deg = kDefaultSliverAngle;  // feature graph cleaning (feature_graph.h);
                                 // 0 = the feature edges as detected
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
+  double select_alpha = 0;      // > 0: on components where cones are cancelled, keep the
+                                // stage of the cancellation (K = 0 and each stage that kept a
+                                // pair, up to cancel_cones) whose layout at this alpha has the
+                                // fewest patches (cone_select.h); 0 = the last stage kept
 };
 
 struct ParamStats {
@@ -78,6 +86,8 @@ struct ParamStats {
   int cancel_refused = 0;               // trials not kept: the field did not reach its
                                         // cones, or its solution has more flipped
                                         // triangles than the last one kept
+  double select_alpha = 0;              // ParamOptions::select_alpha
+  std::vector<ConeCandidate> cone_candidates;  // with select_alpha: every candidate, in order
   double field_energy = 0;              // sum over components of the power-field energy
   int field_iterations = 0;             // inverse power iterations (max over components)
   int cut_edges = 0, chains = 0, wedges = 0;
@@ -120,7 +130,8 @@ std::string format_param_stats(const ParamStats& stats);
 
 // The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
 // "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
-// cancelled_cone_pairs, cancel_trials, cancel_refused, boundary_corners, feature_edges, feature_graph_dropped,
+// cancelled_cone_pairs, cancel_trials, cancel_refused, select_alpha,
+// candidate_<i> (with --alpha), boundary_corners, feature_edges, feature_graph_dropped,
 // released_features, cut_edges, edge_length,
 // solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,
 // cpu_total_ms.

@@ -15,7 +15,8 @@ StepwiseCancelResult cancel_stepwise(
     const TriMesh& mesh, const Connectivity& conn, const ConeSet& cones,
     const StepwiseCancelOptions& options,
     const std::function<std::vector<double>(const std::vector<int>&)>& field_for,
-    const std::function<bool(const std::vector<double>&)>& accept) {
+    const std::function<bool(const std::vector<double>&)>& accept,
+    const std::function<void(double radius, int pairs)>& after_stage) {
   StepwiseCancelResult out;
   if (!(options.max_radius > 0)) return out;
   const int nv = mesh.num_vertices();
@@ -70,15 +71,19 @@ StepwiseCancelResult cancel_stepwise(
       continue;
     }
     ++out.stages;
-    if (attempt(fresh)) continue;
-    if (fresh.size() == 1) {
-      refused.insert({fresh[0][0], fresh[0][1]});
-      continue;
+    const size_t kept_before = out.pairs.size();
+    if (!attempt(fresh)) {
+      if (fresh.size() == 1) {
+        refused.insert({fresh[0][0], fresh[0][1]});
+      } else {
+        for (const auto& p : fresh) {
+          if (used[p[0]] || used[p[1]]) continue;
+          if (!attempt({p})) refused.insert({p[0], p[1]});
+        }
+      }
     }
-    for (const auto& p : fresh) {
-      if (used[p[0]] || used[p[1]]) continue;
-      if (!attempt({p})) refused.insert({p[0], p[1]});
-    }
+    if (after_stage && out.pairs.size() > kept_before)
+      after_stage(radius, static_cast<int>(out.pairs.size()));
   }
   out.refused_pairs = static_cast<int>(refused.size());
   return out;

@@ -1,0 +1,115 @@
+// tmq-param --alpha: the cone set chosen by the layout it gives (tools/param/cone_select.h).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "formats/errors.h"
+#include "formats/mesh.h"
+#include "tests/unit/param_meshes.h"
+#include "tools/param/cone_select.h"
+#include "tools/param/param.h"
+
+namespace tmq {
+namespace {
+
+ConeCandidate candidate(double radius, int cones, long patches, bool ok = true) {
+  ConeCandidate c;
+  c.radius = radius;
+  c.count.cones = cones;
+  c.count.patches = patches;
+  c.count.ok = ok;
+  return c;
+}
+
+TEST(ParamConeSelect, PickTakesTheFewestPatchesThenFewerConesThenTheSmallerRadius) {
+  EXPECT_EQ(pick_cone_candidate({candidate(0, 98, 1612), candidate(2, 76, 1064), candidate(6, 42, 511),
+                                 candidate(8, 32, 611)}),
+            2);
+  // equal patches: fewer cones
+  EXPECT_EQ(pick_cone_candidate({candidate(0, 20, 100), candidate(2, 16, 100), candidate(4, 18, 100)}), 1);
+  // equal patches and cones: the smaller radius, whatever the order
+  EXPECT_EQ(pick_cone_candidate({candidate(4, 16, 100), candidate(2, 16, 100), candidate(3, 16, 100)}), 1);
+}
+
+TEST(ParamConeSelect, PickSkipsCandidatesWithoutLayout) {
+  EXPECT_EQ(pick_cone_candidate({candidate(0, 98, 10, false), candidate(2, 76, 1064)}), 1);
+  EXPECT_EQ(pick_cone_candidate({candidate(0, 98, 10, false), candidate(2, 76, 5, false)}), -1);
+  EXPECT_EQ(pick_cone_candidate({}), -1);
+}
+
+TEST(ParamConeSelect, TheCubesLayoutHasSixPatches) {
+  // tmq-param's cube: 8 cones of valence 3 at the corners, iso-lines along the
+  // edges; at any alpha the layout is the cube's six faces.
+  const ParamResult p = parametrize(test::subdivided_cube(6));
+  ASSERT_TRUE(p.flipped.empty());
+  for (double alpha : {5.0, 30.0}) {
+    const LayoutCount c = count_layout_patches(p.mesh, alpha);
+    ASSERT_TRUE(c.ok) << c.problem;
+    EXPECT_EQ(c.cones, 8);
+    EXPECT_EQ(c.patches, 6);
+    EXPECT_GE(c.d_max, 0);
+    EXPECT_LE(c.d_max, alpha);
+  }
+}
+
+TEST(ParamConeSelect, AParametrizationThePipeRefusesIsNoLayoutWithItsReason) {
+  // A torus with the grid's own uvs: seamless, integer translations, no cone;
+  // tmq-trace refuses a closed surface without cones.
+  const int n = 12, m = 6;
+  TriMesh t = test::torus(n, m);
+  t.uvs.resize(3 * t.num_faces());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int f = 2 * (i * m + j);
+      const Vec2 a{double(i), double(j)}, b{i + 1.0, double(j)}, c{i + 1.0, j + 1.0}, d{double(i), j + 1.0};
+      t.uvs[3 * f] = a, t.uvs[3 * f + 1] = b, t.uvs[3 * f + 2] = c;
+      t.uvs[3 * f + 3] = a, t.uvs[3 * f + 4] = c, t.uvs[3 * f + 5] = d;
+    }
+  const LayoutCount c = count_layout_patches(t, 15);
+  EXPECT_FALSE(c.ok);
+  EXPECT_EQ(c.patches, 0);
+  EXPECT_FALSE(c.problem.empty());
+}
+
+TEST(ParamConeSelect, TheWrittenCandidateIsTheOneWithTheFewestPatches) {
+  // The smoothest field of a torus of revolution has cone pairs (param_field_test);
+  // the cancellation's stages are the candidates.
+  ParamOptions o;
+  o.curvature_weight = 0;
+  o.cancel_cones = 8;
+  o.select_alpha = 15;
+  const TriMesh mesh = test::torus(24, 8);
+  const ParamResult r = parametrize(mesh, o);
+  const std::vector<ConeCandidate>& c = r.stats.cone_candidates;
+  ASSERT_GE(c.size(), 2u);
+  EXPECT_EQ(c[0].radius, 0);
+  EXPECT_EQ(c[0].pairs, 0);
+  const int chosen = pick_cone_candidate(c);
+  ASSERT_GE(chosen, 0);
+  for (size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c[i].chosen, static_cast<int>(i) == chosen) << i;
+    if (i > 0) EXPECT_GT(c[i].radius, c[i - 1].radius);
+    if (c[i].count.ok) EXPECT_GE(c[i].count.patches, c[chosen].count.patches);
+  }
+  EXPECT_EQ(r.stats.cancelled_cone_pairs, c[chosen].pairs);
+  // the output is the candidate that was laid out
+  const LayoutCount again = count_layout_patches(r.mesh, 15);
+  ASSERT_TRUE(again.ok) << again.problem;
+  EXPECT_EQ(again.patches, c[chosen].count.patches);
+  EXPECT_EQ(again.cones, c[chosen].count.cones);
+  // without --alpha: no candidate, the last stage kept
+  o.select_alpha = 0;
+  const ParamResult d = parametrize(mesh, o);
+  EXPECT_TRUE(d.stats.cone_candidates.empty());
+  EXPECT_EQ(d.stats.cancelled_cone_pairs, c.back().pairs);
+}
+
+TEST(ParamConeSelect, AlphaOutOfRangeIsAUsageError) {
+  ParamOptions o;
+  o.select_alpha = 60;
+  EXPECT_THROW(parametrize(test::subdivided_cube(2), o), UsageError);
+}
+
+}  // namespace
+}  // namespace tmq

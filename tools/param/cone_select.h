@@ -1,0 +1,50 @@
+// tmq-param --alpha (issue 14): a cone set chosen by the layout it gives.
+// The candidates are the stages of the stepwise cone cancellation
+// (stepwise_cancel.h): the field with all its cones (K = 0) and the result
+// after each stage that kept a pair (K = the stage's radius). Each candidate's
+// seamless parametrization is traced and quantized at the user's alpha by the
+// same library calls as `tmq-trace --alpha A | tmq-quantize solve - --mesh
+// IN.obj` (tools/trace, tools/quantize, with its separation rounds), and the
+// quantized layout's patches are counted on its base complex (the layout
+// tmq-embed writes). The candidate with the fewest patches is kept
+// (pick_cone_candidate).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "formats/mesh.h"
+
+namespace tmq {
+
+// What the pipe gives for one seamless parametrization at one alpha.
+struct LayoutCount {
+  bool ok = false;       // traced, quantized (optimal, checked, separation rounds done) and laid out
+  long patches = 0;      // layout patches (base complex of the quantized T-mesh), when ok
+  int cones = 0;         // cones the trace sees (interior vertices of valence != 4)
+  double d_max = -1;     // the layout's largest separatrix deviation, degrees (-1: not known)
+  std::string problem;   // why not ok
+  double seconds = 0;    // wall clock of the round trip, trace and quantization
+};
+
+// `mesh`: a triangle mesh with per-corner uvs (one component of tmq-param's
+// output, on its exact grid). It goes through the OBJ text tmq-param would
+// write and make_seamless_mesh, as tmq-trace reads it; then build_tmesh and
+// run_quantize with the mesh (tmq-quantize solve --mesh). Never throws for a
+// parametrization the pipe refuses: ok = false with the message.
+LayoutCount count_layout_patches(const TriMesh& mesh, double alpha);
+
+// One candidate cone set of a component.
+struct ConeCandidate {
+  int component = 0;
+  double radius = 0;     // K: the cancellation radius of its stage, in target edge lengths
+  int pairs = 0;         // cone pairs cancelled
+  LayoutCount count;
+  bool chosen = false;
+};
+
+// The index of the candidate to keep: among those with count.ok, the fewest
+// patches; ties: fewer cones, then the smaller radius, then the earlier one.
+// -1 when no candidate is ok.
+int pick_cone_candidate(const std::vector<ConeCandidate>& candidates);
+
+}  // namespace tmq
