@@ -61,7 +61,7 @@ check_param() {
 
 @test "param: --help names the options and an example pipeline; --version" {
   run_tool 0 tmq-param --help
-  for o in --edge-length --scale --curvature-weight --feature-angle --stats -o; do
+  for o in --edge-length --scale --curvature-weight --feature-angle --alpha --stats -o; do
     assert_output --partial -- "$o"
   done
   assert_output --partial "tmq-trace"
@@ -75,6 +75,8 @@ check_param() {
   run_tool 2 tmq-param --edge-length 1 --scale 2 x.obj
   run_tool 2 tmq-param --edge-length -1 x.obj
   run_tool 2 tmq-param --feature-angle 200 x.obj
+  run_tool 2 tmq-param --alpha 0.5 x.obj
+  run_tool 2 tmq-param --alpha 50 x.obj
 }
 
 @test "param: shared rocker-arm2500 (genus 1), bunny (genus 0), block (genus 3, CAD)" {
@@ -458,6 +460,57 @@ coarse_run() {
   run_tool 0 tmq-param --stats --cancel-cones 8 "$elk" -o "$tmpdir/e.obj"
   [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]] && ((BASH_REMATCH[1] <= 40)) || fail "$stderr"
   coarse_run "$elk" 15 560 --cancel-cones 8
+}
+
+# candidates_checked STDERR: the candidate_<i> lines of tmq-param --alpha --stats: at least
+# two, the chosen one has the fewest patches (CANDIDATE_MIN).
+candidates_checked() {
+  local min=-1 chosen=-1 n=0 line
+  while read -r line; do
+    [[ "$line" =~ candidate_[0-9]+\ component\ [0-9]+\ K\ ([0-9.]+)\ pairs\ [0-9]+\ cones\ [0-9]+\ patches\ ([0-9]+|none) ]] || fail "bad line: $line"
+    n=$((n + 1))
+    [[ ${BASH_REMATCH[2]} == none ]] && continue
+    ((min < 0 || BASH_REMATCH[2] < min)) && min=${BASH_REMATCH[2]}
+    [[ "$line" == *" chosen" ]] && chosen=${BASH_REMATCH[2]}
+  done < <(grep -o 'stats: candidate_.*' <<<"$1")
+  ((n >= 2)) || fail "$n candidates: $1"
+  ((chosen == min)) || fail "chosen $chosen patches, fewest $min: $1"
+  CANDIDATE_MIN=$min
+}
+
+@test "param: --alpha 15 chooses the cone set by its layout: tmq-gen sphere, #P 60 -> <= 39 (cancellation stages K 0, 2, 6, 8)" {
+  require_tool tmq-gen
+  require_tool tmq-embed
+  # measured: the default (K = 2) keeps 32 cones and gives 60 patches at alpha 15;
+  # the candidates give 540 / 60 / 51 / 39 patches at K 0 / 2 / 6 / 8 (152 / 32 / 16 / 8 cones).
+  run_tool 0 tmq-gen sphere --size medium -o "$tmpdir/sphere.obj"
+  run_tool 0 tmq-param --alpha 15 --stats "$tmpdir/sphere.obj" -o "$tmpdir/a.obj"
+  candidates_checked "$stderr"
+  [[ "$stderr" == *"stats: select_alpha 15"* ]] || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]] && ((BASH_REMATCH[1] <= 8)) || fail "$stderr"
+  run_tool 0 tmq-param --alpha 15 "$tmpdir/sphere.obj" -o "$tmpdir/b.obj"
+  cmp "$tmpdir/a.obj" "$tmpdir/b.obj" || fail "not deterministic"
+  coarse_run "$tmpdir/sphere.obj" 15 39 --alpha 15
+  ((COARSE_P == CANDIDATE_MIN)) || fail "the pipe gives $COARSE_P patches, tmq-param counted $CANDIDATE_MIN"
+  local chosen=$COARSE_P
+  coarse_run "$tmpdir/sphere.obj" 15 1000
+  ((chosen < COARSE_P)) || fail "#P $chosen with --alpha, $COARSE_P without"
+  # --cancel-cones 0: nothing to choose from, the output of --cancel-cones 0 alone
+  run_tool 0 tmq-param --alpha 15 --cancel-cones 0 --stats "$tmpdir/sphere.obj" -o "$tmpdir/c.obj"
+  [[ "$stderr" != *"candidate_"* ]] || fail "$stderr"
+  run_tool 0 tmq-param --cancel-cones 0 "$tmpdir/sphere.obj" -o "$tmpdir/d.obj"
+  cmp "$tmpdir/c.obj" "$tmpdir/d.obj" || fail "--alpha changed the output of --cancel-cones 0"
+}
+
+@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 500 (default 1064, paper 206)" {
+  require_tool tmq-embed
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 942 / 943 /
+  # 511 / 500 / 611 patches at alpha 10; K 7 (30 pairs, 38 cones) is kept.
+  run_tool 0 tmq-param --alpha 10 --stats "$elk" -o "$tmpdir/e.obj"
+  candidates_checked "$stderr"
+  coarse_run "$elk" 10 500 --alpha 10
 }
 
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {

@@ -105,6 +105,31 @@ TEST(ParamConeSelect, TheWrittenCandidateIsTheOneWithTheFewestPatches) {
   EXPECT_EQ(d.stats.cancelled_cone_pairs, c.back().pairs);
 }
 
+TEST(ParamConeSelect, EachTrialLaidOutKeepsOnlyTrialsThatAreTheBestSoFar) {
+  ParamOptions o;
+  o.curvature_weight = 0;
+  o.cancel_cones = 8;
+  o.select_alpha = 15;
+  o.select_each_trial = true;
+  const ParamResult r = parametrize(test::torus(24, 8), o);
+  const std::vector<ConeCandidate>& c = r.stats.cone_candidates;
+  ASSERT_GE(c.size(), 2u);
+  // one candidate per trial whose solution folds no more, plus K = 0
+  EXPECT_LE(static_cast<int>(c.size()), r.stats.cancel_trials + 1);
+  const int chosen = pick_cone_candidate(c);
+  ASSERT_GE(chosen, 0);
+  EXPECT_TRUE(c[chosen].chosen);
+  EXPECT_EQ(r.stats.cancelled_cone_pairs, c[chosen].pairs);
+  // measured: 93 patches with all 12 cones, 64 with both stages' pairs (the
+  // stages' choice above), 37 with one pair kept trial by trial
+  EXPECT_LT(c[chosen].count.patches, 64);
+  const LayoutCount again = count_layout_patches(r.mesh, 15);
+  ASSERT_TRUE(again.ok) << again.problem;
+  EXPECT_EQ(again.patches, c[chosen].count.patches);
+  o.select_alpha = 0;
+  EXPECT_THROW(parametrize(test::torus(24, 8), o), UsageError);
+}
+
 TEST(ParamConeSelect, AlphaOutOfRangeIsAUsageError) {
   ParamOptions o;
   o.select_alpha = 60;

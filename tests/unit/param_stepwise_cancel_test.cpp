@@ -94,7 +94,7 @@ TEST(ParamStepwiseCancel, PairsAreCancelledRadiusByRadiusNearestFirst) {
   EXPECT_EQ(compute_cones(t.mesh, t.conn, t.frames, kept).num_cones, 0);
 }
 
-TEST(ParamStepwiseCancel, AfterStageSeesEachStageThatKeptAPair) {
+TEST(ParamStepwiseCancel, TheCallbacksSeeEachStage) {
   // Stages at 1.5, 3, 4.5, 6 ring steps; the near pair (2 steps) is kept at
   // one stage, the far one (4 steps) at a later one; when the far one is
   // refused, only the near pair's stage is reported.
@@ -105,10 +105,12 @@ TEST(ParamStepwiseCancel, AfterStageSeesEachStageThatKeptAPair) {
   for (bool refuse_far : {false, true}) {
     Recorder rec{t, {}};
     std::vector<std::pair<double, int>> seen;
+    std::vector<double> begun;
     const StepwiseCancelResult r = cancel_stepwise(
         t.mesh, t.conn, t.cones, o, std::ref(rec),
         [&](const std::vector<double>&) { return !(refuse_far && cancels(rec.targets.back(), t.far)); },
-        [&](double radius, int pairs) { seen.push_back({radius, pairs}); });
+        StepwiseCancelCallbacks{[&](double radius) { begun.push_back(radius); },
+                                [&](double radius, int pairs) { seen.push_back({radius, pairs}); }});
     ASSERT_EQ(seen.size(), refuse_far ? 1u : 2u) << refuse_far;
     EXPECT_EQ(seen[0].second, 1);
     EXPECT_GE(seen[0].first, 1.5 * t.ring_step * (1 - 1e-12));
@@ -118,6 +120,8 @@ TEST(ParamStepwiseCancel, AfterStageSeesEachStageThatKeptAPair) {
       EXPECT_GT(seen[1].first, seen[0].first);
     }
     EXPECT_EQ(static_cast<int>(r.pairs.size()), seen.back().second);
+    EXPECT_EQ(static_cast<int>(begun.size()), r.stages);
+    EXPECT_EQ(begun[0], seen[0].first);
   }
 }
 

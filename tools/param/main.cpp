@@ -99,13 +99,18 @@ int main(int argc, char** argv) {
                    "after a cancellation, 1 = the smoothest field with the remaining cones, "
                    "0 = the one closest to the field before (default 1)")
         ->check(CLI::Range(0.0, 1.0));
-    app.add_option("--alpha", opt.select_alpha,
+    auto* alpha_opt = app.add_option("--alpha", opt.select_alpha,
                    "choose the cone set by the layout it gives at this alpha (degrees, [1, 45]): "
                    "the field with all its cones and each stage of the cancellation that kept a "
                    "pair are traced and quantized as tmq-trace --alpha A | tmq-quantize solve "
                    "--mesh would, and the one whose layout has the fewest patches is written "
                    "(ties: fewer cones, then the smaller radius; each under --stats)")
         ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
+    app.add_flag("--alpha-each-trial", opt.select_each_trial,
+                 "with --alpha: lay out every trial of the cancellation and keep it only when its "
+                 "layout is the best so far (fewer patches, or as many with fewer cones; a stage "
+                 "refused as a whole is retried pair by pair; slower)")
+        ->needs(alpha_opt);
     app.add_option("--realign", opt.realign,
                    "after a cancellation, re-align the field to the principal directions "
                    "with its cones kept, at this multiple of the curvature weight (default 0 = off)")

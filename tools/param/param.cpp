@@ -275,7 +275,12 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
     std::vector<std::complex<double>> q;  // principal directions, for --realign
     if (options.realign > 0 && cf.cfo.curvature_weight > 0)
       q = principal_direction_field(mesh, cf.conn, cf.frames, cf.cfo.curvature);
+    double stage_radius = 0;  // of the stage being tried (--alpha)
+    int trial_pairs = 0;      // pairs cancelled in the field of the last field_for call
     auto field_for = [&](const std::vector<int>& target) {
+      trial_pairs = 0;
+      for (size_t v = 0; v < target.size(); ++v) trial_pairs += cones.valence[v] != 4 && target[v] == 4;
+      trial_pairs /= 2;
       std::vector<double> angle =
           field_with_cones(mesh, cf.conn, cf.frames, cf.field.angle, target, options.cancel_smoothing)
               .angle;
@@ -285,22 +290,9 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       clock.lap("cones");
       return angle;
     };
-    auto accept = [&](const std::vector<double>& angle) {
-      ParamStats part;
-      std::vector<std::array<int, 2>> features;
-      auto trial = solve_component(comp, cf, angle, options, h, part, clock, features);
-      // The solution with all the field's cones is needed only to compare
-      // flips with (a trial without flips folds no more than any).
-      if (!trial->best.flipped.empty() && !st) solve_all_cones();
-      if (st && trial->best.flipped.size() > st->best.flipped.size()) return false;
-      st = std::move(trial);
-      kept = std::move(part);
-      kept_features = std::move(features);
-      energy = cross_field_energy(mesh, cf.conn, cf.frames, angle);
-      return true;
-    };
-    // --alpha: every candidate laid out, the best one so far kept.
+    // --alpha: candidates laid out (cone_select.h), the best one so far kept.
     const bool select = options.select_alpha > 0;
+    const bool each_trial = select && options.select_each_trial;
     const size_t first = stats.cone_candidates.size();
     struct Snapshot {
       std::shared_ptr<ComponentState> st;
@@ -309,30 +301,54 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       double energy = 0;
     } chosen;
     int chosen_index = -1;
-    auto evaluate = [&](double radius, int pairs) {
+    // Lays out `s`; true when it is the best candidate so far (then `chosen`).
+    auto evaluate = [&](const std::shared_ptr<ComponentState>& s, const ParamStats& s_stats,
+                        const std::vector<std::array<int, 2>>& s_features, double s_energy,
+                        double radius, int pairs) {
       ConeCandidate c;
       c.component = component;
       c.radius = radius * h;
       c.pairs = pairs;
-      c.count = count_layout_patches(component_output(*st, kept_features), options.select_alpha);
+      c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha);
       stats.cone_candidates.push_back(c);
       const std::vector<ConeCandidate> mine(stats.cone_candidates.begin() + first,
                                             stats.cone_candidates.end());
       const int best = pick_cone_candidate(mine);
-      if (best == static_cast<int>(mine.size()) - 1) {
-        chosen = {st, kept, kept_features, energy};
-        chosen_index = best;
-      }
       clock.lap("select");
+      if (best != static_cast<int>(mine.size()) - 1) return false;
+      chosen = {s, s_stats, s_features, s_energy};
+      chosen_index = best;
+      return true;
+    };
+    auto accept = [&](const std::vector<double>& angle) {
+      ParamStats part;
+      std::vector<std::array<int, 2>> features;
+      std::shared_ptr<ComponentState> trial =
+          solve_component(comp, cf, angle, options, h, part, clock, features);
+      // The solution with all the field's cones is needed only to compare
+      // flips with (a trial without flips folds no more than any).
+      if (!trial->best.flipped.empty() && !st) solve_all_cones();
+      if (st && trial->best.flipped.size() > st->best.flipped.size()) return false;
+      const double e = cross_field_energy(mesh, cf.conn, cf.frames, angle);
+      // --alpha with each trial laid out: kept only when its layout is the best so far.
+      if (each_trial && !evaluate(trial, part, features, e, stage_radius, trial_pairs)) return false;
+      st = std::move(trial);
+      kept = std::move(part);
+      kept_features = std::move(features);
+      energy = e;
+      return true;
     };
     if (select) {
       solve_all_cones();
-      evaluate(0, 0);
+      evaluate(st, kept, kept_features, energy, 0, 0);
     }
-    const StepwiseCancelResult r =
-        cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept,
-                        select ? std::function<void(double, int)>(evaluate)
-                               : std::function<void(double, int)>());
+    StepwiseCancelCallbacks cb;
+    if (select) cb.stage_begins = [&](double radius) { stage_radius = radius; };
+    if (select && !each_trial)
+      cb.after_stage = [&](double radius, int pairs) {
+        evaluate(st, kept, kept_features, energy, radius, pairs);
+      };
+    const StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
     if (chosen_index >= 0) {
       stats.cone_candidates[first + chosen_index].chosen = true;
       st = chosen.st;
@@ -428,6 +444,8 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   if (options.select_alpha != 0 && !alpha_in_range(options.select_alpha))
     throw UsageError("--alpha must be in [" + format_double(kAlphaMin) + ", " + format_double(kAlphaMax) +
                      "] degrees");
+  if (options.select_each_trial && !(options.select_alpha > 0))
+    throw UsageError("--alpha-each-trial needs --alpha");
   if (!(options.realign >= 0) || !std::isfinite(options.realign))
     throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||

@@ -68,6 +68,9 @@ struct ParamOptions {
                                 // stage of the cancellation (K = 0 and each stage that kept a
                                 // pair, up to cancel_cones) whose layout at this alpha has the
                                 // fewest patches (cone_select.h); 0 = the last stage kept
+  bool select_each_trial = false;  // with select_alpha: every trial of the cancellation is laid
+                                // out and kept only when its layout is the best so far (a
+                                // stage refused as a whole is retried pair by pair)
 };
 
 struct ParamStats {

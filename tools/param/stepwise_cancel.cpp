@@ -16,7 +16,7 @@ StepwiseCancelResult cancel_stepwise(
     const StepwiseCancelOptions& options,
     const std::function<std::vector<double>(const std::vector<int>&)>& field_for,
     const std::function<bool(const std::vector<double>&)>& accept,
-    const std::function<void(double radius, int pairs)>& after_stage) {
+    const StepwiseCancelCallbacks& callbacks) {
   StepwiseCancelResult out;
   if (!(options.max_radius > 0)) return out;
   const int nv = mesh.num_vertices();
@@ -71,6 +71,7 @@ StepwiseCancelResult cancel_stepwise(
       continue;
     }
     ++out.stages;
+    if (callbacks.stage_begins) callbacks.stage_begins(radius);
     const size_t kept_before = out.pairs.size();
     if (!attempt(fresh)) {
       if (fresh.size() == 1) {
@@ -82,8 +83,8 @@ StepwiseCancelResult cancel_stepwise(
         }
       }
     }
-    if (after_stage && out.pairs.size() > kept_before)
-      after_stage(radius, static_cast<int>(out.pairs.size()));
+    if (callbacks.after_stage && out.pairs.size() > kept_before)
+      callbacks.after_stage(radius, static_cast<int>(out.pairs.size()));
   }
   out.refused_pairs = static_cast<int>(refused.size());
   return out;

@@ -44,16 +44,21 @@ struct StepwiseCancelResult {
 // `accept` is called once per trial whose field reached its cones, with that
 // field; the field of the last call that returned true is the result (the
 // caller keeps it, with whatever it computed from it). Both callbacks see the
-// target valences of every pair kept so far plus the trial's. `after_stage`
-// (optional) is called after each stage that kept at least one new pair, with
-// the stage's radius (model units) and the number of pairs kept so far: the
-// last accepted field is then the result of a run with that max_radius (the
-// candidates of tmq-param --alpha, cone_select.h).
+// target valences of every pair kept so far plus the trial's.
+// The optional callbacks (tmq-param --alpha, cone_select.h): stage_begins
+// before the first trial of each stage that proposes pairs, with its radius
+// (model units); after_stage after each stage that kept at least one new
+// pair, with its radius and the number of pairs kept so far: the last
+// accepted field is then the result of a run with that max_radius.
+struct StepwiseCancelCallbacks {
+  std::function<void(double radius)> stage_begins;
+  std::function<void(double radius, int pairs)> after_stage;
+};
 StepwiseCancelResult cancel_stepwise(
     const TriMesh& mesh, const Connectivity& conn, const ConeSet& cones,
     const StepwiseCancelOptions& options,
     const std::function<std::vector<double>(const std::vector<int>&)>& field_for,
     const std::function<bool(const std::vector<double>&)>& accept,
-    const std::function<void(double radius, int pairs)>& after_stage = {});
+    const StepwiseCancelCallbacks& callbacks = {});
 
 }  // namespace tmq
