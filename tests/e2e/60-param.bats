@@ -77,6 +77,7 @@ check_param() {
   run_tool 2 tmq-param --feature-angle 200 x.obj
   run_tool 2 tmq-param --alpha 0.5 x.obj
   run_tool 2 tmq-param --alpha 50 x.obj
+  run_tool 2 tmq-param --alpha-each-trial x.obj
 }
 
 @test "param: shared rocker-arm2500 (genus 1), bunny (genus 0), block (genus 3, CAD)" {

@@ -43,6 +43,8 @@ const char* kFooter =
     "Examples:\n"
     "  tmq-param bunny.off -o bunny.obj --stats\n"
     "  tmq-param fandisk.off --feature-angle 40 -o fandisk.obj\n"
+    "  tmq-param --alpha 15 --stats rocker-arm.obj -o rocker.obj   # cone set chosen by its\n"
+    "    layout at alpha 15 (each candidate traced and quantized, listed under --stats)\n"
     "  tmq-param rocker-arm.obj -o rocker.obj && tmq-trace --alpha 15 rocker.obj |\n"
     "    tmq-quantize solve - | tmq-embed - rocker.obj --prefix rocker --stats\n"
     "\n"
