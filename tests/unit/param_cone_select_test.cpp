@@ -105,7 +105,7 @@ TEST(ParamConeSelect, TheWrittenCandidateIsTheOneWithTheFewestPatches) {
   EXPECT_EQ(d.stats.cancelled_cone_pairs, c.back().pairs);
 }
 
-TEST(ParamConeSelect, EachTrialLaidOutKeepsOnlyTrialsThatAreTheBestSoFar) {
+TEST(ParamConeSelect, EachTrialAddsAPassThatKeepsOnlyTrialsThatAreTheBestSoFar) {
   ParamOptions o;
   o.curvature_weight = 0;
   o.cancel_cones = 8;
@@ -120,9 +120,15 @@ TEST(ParamConeSelect, EachTrialLaidOutKeepsOnlyTrialsThatAreTheBestSoFar) {
   ASSERT_GE(chosen, 0);
   EXPECT_TRUE(c[chosen].chosen);
   EXPECT_EQ(r.stats.cancelled_cone_pairs, c[chosen].pairs);
+  // both passes: the stages' candidates, then the trials'
+  int stages = 0, trials = 0;
+  for (const ConeCandidate& x : c) (x.each_trial ? trials : stages) += 1;
+  EXPECT_GE(stages, 2);
+  EXPECT_GE(trials, 1);
   // measured: 93 patches with all 12 cones, 64 with both stages' pairs (the
   // stages' choice above), 37 with one pair kept trial by trial
   EXPECT_LT(c[chosen].count.patches, 64);
+  EXPECT_TRUE(c[chosen].each_trial);
   const LayoutCount again = count_layout_patches(r.mesh, 15);
   ASSERT_TRUE(again.ok) << again.problem;
   EXPECT_EQ(again.patches, c[chosen].count.patches);

@@ -38,6 +38,7 @@ struct ConeCandidate {
   int component = 0;
   double radius = 0;     // K: the cancellation radius of its stage, in target edge lengths
   int pairs = 0;         // cone pairs cancelled
+  bool each_trial = false;  // from the second pass of --alpha-each-trial (a trial, not a stage)
   LayoutCount count;
   bool chosen = false;
 };

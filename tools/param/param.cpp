@@ -292,8 +292,9 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
     };
     // --alpha: candidates laid out (cone_select.h), the best one so far kept.
     const bool select = options.select_alpha > 0;
-    const bool each_trial = select && options.select_each_trial;
+    bool each_trial = false;  // the second pass of --alpha-each-trial
     const size_t first = stats.cone_candidates.size();
+    size_t pass_first = first;
     struct Snapshot {
       std::shared_ptr<ComponentState> st;
       ParamStats kept;
@@ -301,7 +302,8 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       double energy = 0;
     } chosen;
     int chosen_index = -1;
-    // Lays out `s`; true when it is the best candidate so far (then `chosen`).
+    // Lays out `s`: `chosen` when it is the component's best candidate so far;
+    // true when it is the best of the current pass.
     auto evaluate = [&](const std::shared_ptr<ComponentState>& s, const ParamStats& s_stats,
                         const std::vector<std::array<int, 2>>& s_features, double s_energy,
                         double radius, int pairs) {
@@ -309,16 +311,20 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       c.component = component;
       c.radius = radius * h;
       c.pairs = pairs;
+      c.each_trial = each_trial;
       c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha);
       stats.cone_candidates.push_back(c);
-      const std::vector<ConeCandidate> mine(stats.cone_candidates.begin() + first,
-                                            stats.cone_candidates.end());
-      const int best = pick_cone_candidate(mine);
+      auto best_from = [&](size_t from) {
+        const std::vector<ConeCandidate> v(stats.cone_candidates.begin() + from,
+                                           stats.cone_candidates.end());
+        return pick_cone_candidate(v) == static_cast<int>(v.size()) - 1;
+      };
       clock.lap("select");
-      if (best != static_cast<int>(mine.size()) - 1) return false;
-      chosen = {s, s_stats, s_features, s_energy};
-      chosen_index = best;
-      return true;
+      if (best_from(first)) {
+        chosen = {s, s_stats, s_features, s_energy};
+        chosen_index = static_cast<int>(stats.cone_candidates.size() - 1 - first);
+      }
+      return best_from(pass_first);
     };
     auto accept = [&](const std::vector<double>& angle) {
       ParamStats part;
@@ -342,13 +348,30 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       solve_all_cones();
       evaluate(st, kept, kept_features, energy, 0, 0);
     }
+    const Snapshot all_cones = {st, kept, kept_features, energy};
     StepwiseCancelCallbacks cb;
-    if (select) cb.stage_begins = [&](double radius) { stage_radius = radius; };
-    if (select && !each_trial)
+    if (select) {
+      cb.stage_begins = [&](double radius) { stage_radius = radius; };
       cb.after_stage = [&](double radius, int pairs) {
         evaluate(st, kept, kept_features, energy, radius, pairs);
       };
-    const StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+    }
+    StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+    if (select && options.select_each_trial) {
+      // The second pass, from all the cones again: every trial laid out, kept
+      // only when it is the best of this pass (the candidates of both count).
+      each_trial = true;
+      pass_first = stats.cone_candidates.size();
+      st = all_cones.st;
+      kept = all_cones.kept;
+      kept_features = all_cones.features;
+      energy = all_cones.energy;
+      cb.after_stage = nullptr;
+      const StepwiseCancelResult r2 = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+      r.trials += r2.trials;
+      r.refused += r2.refused;
+      if (chosen_index < 0) r.pairs = r2.pairs;
+    }
     if (chosen_index >= 0) {
       stats.cone_candidates[first + chosen_index].chosen = true;
       st = chosen.st;
@@ -587,6 +610,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
                std::to_string(c.pairs) + " cones " + std::to_string(c.count.cones) + " patches " +
                (c.count.ok ? std::to_string(c.count.patches) : std::string("none")) + " d_max " +
                (c.count.ok ? format_double(c.count.d_max) : std::string("none")) + " seconds " + secs +
+               (c.each_trial ? " trial" : "") +
                (c.chosen ? " chosen" : ""));
     }
   }
@@ -654,7 +678,8 @@ std::string format_param_stats(const ParamStats& s) {
     for (const ConeCandidate& c : s.cone_candidates) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.2f", c.count.seconds);
-      o << "    component " << c.component << " K " << format_double(c.radius) << ": " << c.pairs
+      o << "    component " << c.component << (c.each_trial ? " trial" : "") << " K "
+        << format_double(c.radius) << ": " << c.pairs
         << " pairs cancelled, " << c.count.cones << " cones, ";
       if (c.count.ok)
         o << c.count.patches << " patches, d_max " << format_double(c.count.d_max);
