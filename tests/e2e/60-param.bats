@@ -496,6 +496,11 @@ candidates_checked() {
   local chosen=$COARSE_P
   coarse_run "$tmpdir/sphere.obj" 15 1000
   ((chosen < COARSE_P)) || fail "#P $chosen with --alpha, $COARSE_P without"
+  # --alpha-each-trial: a second pass, trial by trial; never more patches than the stages'
+  run_tool 0 tmq-param --alpha 15 --alpha-each-trial --stats "$tmpdir/sphere.obj" -o "$tmpdir/t.obj"
+  [[ "$stderr" == *" trial"* ]] || fail "no trial candidate: $stderr"
+  candidates_checked "$stderr"
+  ((CANDIDATE_MIN <= chosen)) || fail "--alpha-each-trial: $CANDIDATE_MIN patches, --alpha: $chosen"
   # --cancel-cones 0: nothing to choose from, the output of --cancel-cones 0 alone
   run_tool 0 tmq-param --alpha 15 --cancel-cones 0 --stats "$tmpdir/sphere.obj" -o "$tmpdir/c.obj"
   [[ "$stderr" != *"candidate_"* ]] || fail "$stderr"
