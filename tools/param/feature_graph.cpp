@@ -6,6 +6,7 @@
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
+#include "tools/param/crease_strips.h"
 
 namespace tmq {
 
@@ -119,7 +120,32 @@ FeatureGraphCleaning clean_feature_graph(const TriMesh& mesh, const Connectivity
       }
   }
 
-  // 3. spurs left by rules 1-2
+  // 3-4. creases detected twice along sliver strips; gaps below the threshold
+  if (options.crease_strips) {
+    std::vector<char> banned(fe.size(), 0);
+    for (size_t e = 0; e < fe.size(); ++e) banned[e] = feature[e] && !fe[e];
+    CreaseStripOptions so;
+    so.distance = kStripDistanceFraction * options.spur_length;
+    so.min_run = 0.5 * options.spur_length;
+    so.parallel_angle = sliver;
+    so.bridge_dihedral = kBridgeFraction * options.feature_angle_deg * M_PI / 180.0;
+    so.bridge_turn = kBridgeTurnDeg * M_PI / 180.0;
+    so.bridge_edges = kBridgeEdges;
+    const CreaseStripCounts sc = merge_crease_strips(mesh, conn, frames, so, banned, fe, lost, out.changes);
+    out.strips = sc.strips;
+    out.parallel_edges = sc.parallel_edges;
+    out.bridged_edges = sc.joins + sc.bridge_edges + sc.straightened;
+    out.straightened = sc.straightened;
+    std::fill(degree.begin(), degree.end(), 0);
+    for (int e = 0; e < conn.num_edges(); ++e)
+      if (fe[e]) {
+        const int h = conn.edge_halfedge[e];
+        ++degree[vertex(h)];
+        ++degree[vertex(next_halfedge(h))];
+      }
+  }
+
+  // 5. spurs left by rules 1-4
   if (options.spur_length > 0) {
     // the feature halfedge leaving v other than along `from` (an edge id, -1 = any)
     auto next_feature = [&](int v, int from) {
@@ -157,6 +183,7 @@ FeatureGraphCleaning clean_feature_graph(const TriMesh& mesh, const Connectivity
       out.spur_edges += static_cast<int>(chain.size());
     }
   }
+  for (const FeatureGraphChange& c : out.changes) out.dropped += !c.added;
   return out;
 }
 

@@ -36,8 +36,12 @@ const char* kFooter =
     "Features: edges with a dihedral angle above --feature-angle DEG (0 = off, the\n"
     "default) and the `l` lines of an OBJ input (unless --no-feature-lines), cleaned\n"
     "as curves (--sliver-angle): a crease drawn twice through sliver triangles keeps\n"
-    "one edge, a sliver cap with three feature edges loses its long edge, and the\n"
-    "spurs this leaves shorter than one target edge go (each change under --stats).\n"
+    "one edge, a sliver cap with three feature edges loses its long edge; a crease\n"
+    "detected twice along a strip of slivers (two nearly parallel chains closer than\n"
+    "5% of the target edge) keeps one chain, and a gap of up to 3 edges where a\n"
+    "crease's dihedral fell just below the angle (>= 0.8 of it) is bridged\n"
+    "(--no-crease-strips: not these two); the spurs this leaves shorter than one\n"
+    "target edge go (each change under --stats).\n"
     "\n"
     "Examples:\n"
     "  tmq-param bunny.off -o bunny.obj --stats\n"
@@ -59,7 +63,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", tmq::version_string());
     std::string input, output = "-";
     tmq::ParamOptions opt;
-    bool stats = false, no_lines = false, no_weld = false;
+    bool stats = false, no_lines = false, no_weld = false, no_strips = false;
     app.add_option("MESH", input, "input mesh: .obj, .off or .ply (- = OBJ on stdin)")
         ->required();
     app.add_option("-o,--output", output, "output OBJ file, - for stdout (default)");
@@ -111,6 +115,9 @@ int main(int argc, char** argv) {
                    "an angle over 180 - DEG a sliver cap (default " +
                        tmq::format_double(tmq::kDefaultSliverAngle) + "; 0 = no cleaning)")
         ->check(CLI::Range(0.0, 59.999));
+    app.add_flag("--no-crease-strips", no_strips,
+                 "feature graph cleaning without its sliver-strip rules: keep both chains of a "
+                 "crease detected twice along a strip of slivers, bridge no gaps");
     app.add_flag("--no-feature-lines", no_lines, "ignore the `l` lines of an OBJ input");
     app.add_option("--stiffening-rounds", opt.stiffening_rounds,
                    "re-solves of the flip-removal loop (default 10, 0 = none)")
@@ -119,6 +126,7 @@ int main(int argc, char** argv) {
     app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     opt.use_feature_lines = !no_lines;
+    opt.crease_strips = !no_strips;
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;
     tmq::TriMesh mesh = tmq::read_mesh_file(input, ro);

@@ -371,11 +371,18 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   FeatureGraphOptions go;
   go.sliver_angle_deg = options.sliver_angle_deg;
   go.spur_length = stats.edge_length;
+  go.feature_angle_deg = options.feature_angle_deg;
+  go.crease_strips = options.crease_strips;
   FeatureGraphCleaning cleaning = clean_feature_graph(input, conn, frames, detected, go);
   const std::vector<char>& feature = cleaning.feature;
   stats.feature_graph_caps = cleaning.caps;
   stats.feature_graph_doubled = cleaning.doubled;
   stats.feature_graph_spur_edges = cleaning.spur_edges;
+  stats.feature_graph_strips = cleaning.strips;
+  stats.feature_graph_parallel_edges = cleaning.parallel_edges;
+  stats.feature_graph_bridged = cleaning.bridged_edges;
+  stats.feature_graph_straightened = cleaning.straightened;
+  stats.feature_graph_dropped = cleaning.dropped;
   for (const FeatureGraphChange& c : cleaning.changes) stats.feature_graph_changes.push_back(c.reason);
   clock.lap("clean-up");
   // Split into components.
@@ -469,7 +476,9 @@ std::string format_param_stats_lines(const ParamStats& s) {
   line("cancel_refused", std::to_string(s.cancel_refused));
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
-  line("feature_graph_dropped", std::to_string(s.feature_graph_changes.size()));
+  line("feature_graph_dropped", std::to_string(s.feature_graph_dropped));
+  line("feature_graph_strips", std::to_string(s.feature_graph_strips));
+  line("feature_graph_bridged", std::to_string(s.feature_graph_bridged));
   line("released_features", std::to_string(s.released_features));
   line("cut_edges", std::to_string(s.cut_edges));
   line("edge_length", format_double(s.edge_length));
@@ -511,9 +520,12 @@ std::string format_param_stats(const ParamStats& s) {
   o << "  faces " << s.faces << ", vertices " << s.vertices << ", components " << s.components
     << ", boundary edges " << s.boundary_edges << ", feature edges " << s.feature_edges << "\n";
   if (!s.feature_graph_changes.empty()) {
-    o << "  feature graph: " << s.feature_graph_changes.size() << " feature edges dropped ("
+    o << "  feature graph: " << s.feature_graph_dropped << " feature edges dropped ("
       << s.feature_graph_caps << " sliver caps, " << s.feature_graph_doubled << " doubled creases, "
-      << s.feature_graph_spur_edges << " spur edges)\n";
+      << s.feature_graph_spur_edges << " spur edges, " << s.feature_graph_parallel_edges
+      << " beside a parallel chain in " << s.feature_graph_strips << " sliver strips, "
+      << s.feature_graph_straightened << " caps straightened), " << s.feature_graph_bridged
+      << " added (joins and bridges)\n";
     for (const std::string& c : s.feature_graph_changes) o << "    " << c << "\n";
   }
   o << "  target edge length " << format_double(s.edge_length) << " (h = " << format_double(s.h)

@@ -59,6 +59,7 @@ struct ParamOptions {
   bool use_feature_lines = true;  // OBJ `l` lines are features
   double sliver_angle_deg = kDefaultSliverAngle;  // feature graph cleaning (feature_graph.h);
                                 // 0 = the feature edges as detected
+  bool crease_strips = true;    // its rules 3-4 (crease_strips.h)
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
 };
 
@@ -67,6 +68,10 @@ struct ParamStats {
   int boundary_edges = 0, feature_edges = 0, fixed_faces = 0;  // feature_edges: as detected
   // The feature graph's cleaning (feature_graph.h): edges dropped per rule, one line per change.
   int feature_graph_caps = 0, feature_graph_doubled = 0, feature_graph_spur_edges = 0;
+  int feature_graph_strips = 0, feature_graph_parallel_edges = 0;  // crease_strips.h
+  int feature_graph_bridged = 0;  // edges added (crease_strips.h)
+  int feature_graph_straightened = 0;  // sliver caps at added edges straightened
+  int feature_graph_dropped = 0;  // edges dropped by all rules
   std::vector<std::string> feature_graph_changes;
   // Of the result (UV angle sums in quarter turns; equal to the field's where
   // no triangle is flipped):
@@ -121,6 +126,7 @@ std::string format_param_stats(const ParamStats& stats);
 // The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
 // "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
 // cancelled_cone_pairs, cancel_trials, cancel_refused, boundary_corners, feature_edges, feature_graph_dropped,
+// feature_graph_strips, feature_graph_bridged,
 // released_features, cut_edges, edge_length,
 // solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,
 // cpu_total_ms.
