@@ -25,7 +25,9 @@ setup() {
 }
 
 @test "chord features: shared block with --feature-angle 40 at alpha 5: the chord route's layout has every crease on its arcs, every check passes, same bytes again" {
-  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
+  # --no-crease-strips: the crease pieces beside thin strips this test is about
+  # (tmq-param now makes each strip one crease, 60-param.bats)
+  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 --no-crease-strips -o "$tmpdir/b.obj"
   run_tool 0 tmq-trace --alpha 5 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" -o "$tmpdir/b.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --chord-route -o "$tmpdir/b.layout" --stats

@@ -562,7 +562,7 @@ coarse_run() {
   # as detected (dihedral above 40), every cap has three feature edges: 48 + 6 * 2
   run_tool 0 tmq-param "$tmpdir/s.obj" --no-feature-lines --feature-angle 40 --stats -o "$tmpdir/p.obj"
   [[ "$stderr" == *"tmq-param: stats: feature_edges 60"* ]] || fail "$stderr"
-  [[ "$stderr" == *"feature graph: 12 feature edges dropped (6 sliver caps, 0 doubled creases, 0 spur edges)"* ]] || fail "$stderr"
+  [[ "$stderr" == *"feature graph: 12 feature edges dropped (6 sliver caps, 0 doubled creases, 0 spur edges, 0 beside a parallel chain in 0 sliver strips, 0 caps straightened), 0 added (joins and bridges)"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 12"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: released_features 0"* ]] || fail "$stderr"
   [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
@@ -608,7 +608,7 @@ PY
   run_tool 0 tmq-param --feature-angle 40 --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/block.obj"
   [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_edges 668"* ]] || fail "$stderr"
-  [[ "$stderr" == *"feature graph: 85 feature edges dropped (26 sliver caps, 47 doubled creases, 1 spur edges)"* ]] || fail "$stderr"
+  [[ "$stderr" == *"feature graph: 144 feature edges dropped (26 sliver caps, 47 doubled creases, 0 spur edges, 54 beside a parallel chain in 18 sliver strips, 3 caps straightened), 10 added (joins and bridges)"* ]] || fail "$stderr"
   # faces 641 and 644 (which fold as detected): the crease 340 - 302 - 304 is kept, the edges
   # of the slivers beside it (dihedral 178.4 deg, and the one then left to a dead end) go
   [[ "$stderr" == *"edge 340-342 dropped: it meets feature edge 302-340 at 3.65 deg in face 641"* ]] || fail "$stderr"
@@ -618,4 +618,71 @@ PY
   # as detected (--sliver-angle 0) faces 641 and 644 fold
   run_tool 8 tmq-param --feature-angle 40 --sliver-angle 0 "$SHARED_DATA/plain/block.off" -o "$tmpdir/block0.obj"
   [[ "$stderr" == *"faces 641 644"* ]] || fail "$stderr"
+}
+
+# Creases detected twice along strips of slivers (tools/param/crease_strips.h):
+# the block's rounded edges are strips of slivers about 2e-3 wide, both sides
+# marked by the dihedral test and broken where it dips below 40 degrees.
+@test "param: the shared block's creases detected twice along sliver strips become one crease each; the README pipe passes at alpha 5" {
+  require_shared_data plain/block.off
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  run_tool 0 tmq-param --feature-angle 40 --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/b.obj"
+  [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 144"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: feature_graph_strips 18"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: feature_graph_bridged 10"* ]] || fail "$stderr"
+  [[ "$stderr" == *"tmq-param: stats: released_features 21"* ]] || fail "$stderr"
+  [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
+  # along y = z = -10: the chain 362 .. 377 (the side that leaves the strip) goes
+  # beside 366 .. 392, whose end 366 is joined to 362 (dihedral 38.83 deg)
+  [[ "$stderr" == *"edge 365-367 dropped: with the chain of 13 edge(s) from vertex 366 to vertex 392, the chain of 7 edge(s) from vertex 362 to vertex 377 is one crease detected twice along a strip of slivers"* ]] || fail "$stderr"
+  [[ "$stderr" == *"edge 366-362 added: it joins the end 366 of the chain of 13 edge(s) from vertex 366 to vertex 392 to vertex 362"* ]] || fail "$stderr"
+  [[ "$stderr" == *"overlap side by side"* ]] || fail "$stderr"
+  check_param "$tmpdir/b.obj"
+  [[ $(grep -c '^l ' "$tmpdir/b.obj") == 513 ]] || fail "$(grep -c '^l ' "$tmpdir/b.obj") l lines"
+  # no two iso-line edges (sharing no vertex) within 5% of the target edge and 20 deg of parallel
+  python3 - "$tmpdir/b.obj" 0.0592 <<'PY' || fail "parallel iso-lines left"
+import math, sys
+V, L = [], []
+for line in open(sys.argv[1]):
+    p = line.split()
+    if p and p[0] == "v": V.append(tuple(map(float, p[1:4])))
+    elif p and p[0] == "l": L.append((int(p[1].split("/")[0]) - 1, int(p[2].split("/")[0]) - 1))
+eps = float(sys.argv[2])
+sub = lambda a, b: tuple(x - y for x, y in zip(a, b))
+dot = lambda a, b: sum(x * y for x, y in zip(a, b))
+def dist(p, a, b):
+    ab = sub(b, a); t = max(0.0, min(1.0, dot(sub(p, a), ab) / dot(ab, ab)))
+    return math.dist(p, tuple(x + t * y for x, y in zip(a, ab)))
+cells = {}
+key = lambda v: tuple(int(math.floor(c)) for c in V[v])
+for i, (a, b) in enumerate(L):
+    for v in (a, b): cells.setdefault(key(v), set()).add(i)
+bad = []
+for i, (a, b) in enumerate(L):
+    for v in (a, b):
+        k = key(v)
+        for d in [(x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1)]:
+            for j in cells.get(tuple(c + e for c, e in zip(k, d)), ()):
+                c, e = L[j]
+                if len({a, b, c, e}) < 4 or dist(V[v], V[c], V[e]) > eps: continue
+                u, w = sub(V[b], V[a]), sub(V[e], V[c])
+                if abs(dot(u, w)) / math.sqrt(dot(u, u) * dot(w, w)) > math.cos(math.radians(20)):
+                    bad.append((a, b, c, e))
+assert not bad, bad[:5]
+PY
+  run_tool 0 tmq-param --feature-angle 40 "$SHARED_DATA/plain/block.off" -o "$tmpdir/b2.obj"
+  cmp -s "$tmpdir/b.obj" "$tmpdir/b2.obj" || fail "not the same bytes on a second run"
+  # without the strip rules: the graph as before (562 iso-lines)
+  run_tool 0 tmq-param --feature-angle 40 --no-crease-strips --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/n.obj"
+  [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 85"* ]] || fail "$stderr"
+  [[ $(grep -c '^l ' "$tmpdir/n.obj") == 562 ]] || fail "$(grep -c '^l ' "$tmpdir/n.obj") l lines"
+  # the README pipe at alpha 5 (with the old graph: 50 separation rounds, exit 7)
+  run_tool 0 tmq-trace --alpha 5 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" -o "$tmpdir/b.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/P"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/P.layout" "$tmpdir/P-quads.obj" -o "$tmpdir/m.json"
+  [[ $(json_value "$tmpdir/m.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/m.json")"
 }
