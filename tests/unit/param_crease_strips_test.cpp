@@ -17,8 +17,8 @@ namespace {
 
 // A right-angled crease along x, its edge cut off by a chamfer of width w:
 // the plane z = 0 (y <= 0) meets the chamfer in line A = (i, 0, 0), i = 0..n,
-// at 42 degrees; the chamfer meets the plane y = w cos 42 (z up) in line
-// B = (j + 1/2, w cos 42, w sin 42), j = 0..n-1, at 48 degrees. The chamfer
+// at t = 42 degrees (by default); the chamfer meets the plane y = w cos t
+// (z up) in line B = (j + 1/2, w cos t, w sin t), j = 0..n-1, at 90 - t. The chamfer
 // is one strip of slivers between A and B (the staggered vertices of a CAD
 // mesh).
 struct Chamfer {
@@ -38,8 +38,8 @@ struct Chamfer {
     ADD_FAILURE() << "no edge " << p << "-" << q;
     return 0;
   }
-  explicit Chamfer(double w) {
-    const double c = std::cos(42 * M_PI / 180), s = std::sin(42 * M_PI / 180);
+  explicit Chamfer(double w, double t = 42) {
+    const double c = std::cos(t * M_PI / 180), s = std::sin(t * M_PI / 180);
     for (int i = 0; i <= n; ++i) mesh.positions.push_back({double(i), 0, 0});           // A
     for (int j = 0; j < n; ++j) mesh.positions.push_back({j + 0.5, w * c, w * s});      // B
     const int p1 = static_cast<int>(mesh.positions.size());  // rows y = -1, -2 of z = 0
@@ -116,9 +116,10 @@ TEST(ParamCreaseStrips, ChamferDetectedTwiceKeepsTheChainThatRunsPastTheStrip) {
   EXPECT_EQ(g.clean(fe).feature, r.feature);
 }
 
-TEST(ParamCreaseStrips, ShorterPieceOfTheStripThatLeavesItGoesAndTheKeptEndIsJoined) {
+TEST(ParamCreaseStrips, PieceInsideTheStripGoesNotTheChainThatLeavesIt) {
   // A only from a(1) to a(5) (inside the strip), B whole: A lies inside, B
-  // leaves the strip at both ends; A goes, nothing to join.
+  // leaves the strip at both ends; A goes (though its dihedral is the smaller
+  // here too), nothing to join.
   const Chamfer g(0.01);
   std::vector<char> fe(g.conn.num_edges(), 0);
   for (int i = 1; i < 5; ++i) fe[g.edge(g.a(i), g.a(i + 1))] = 1;
@@ -147,6 +148,31 @@ TEST(ParamCreaseStrips, OverlappingDeadEndsSideBySideBecomeOneCrease) {
   EXPECT_EQ(g.count(r.feature), 8);
   for (const FeatureGraphChange& c : r.changes)
     EXPECT_NE(c.reason.find("overlap side by side"), std::string::npos) << c.reason;
+}
+
+TEST(ParamCreaseStrips, WhereTheDroppedChainLeavesTheStripTheKeptEndIsJoinedToIt) {
+  // A from a(3) to a(8) (48 degrees), B from b(0) to b(6) (42 degrees): each
+  // leaves the strip once (a6-a7, b2-b3), so the smaller dihedral decides: B's
+  // run b3..b6 goes, and its edge b2-b3 where it leaves the strip; A's end a(3)
+  // is joined to b(2): one crease b0 - b1 - b2 - a3 - ... - a8.
+  const Chamfer g(0.01, 48);
+  std::vector<char> fe(g.conn.num_edges(), 0);
+  for (int i = 3; i < g.n; ++i) fe[g.edge(g.a(i), g.a(i + 1))] = 1;
+  for (int j = 0; j < 6; ++j) fe[g.edge(g.b(j), g.b(j + 1))] = 1;
+  const FeatureGraphCleaning r = g.clean(fe);
+  EXPECT_EQ(r.strips, 1);
+  EXPECT_EQ(r.parallel_edges, 4);
+  EXPECT_EQ(r.bridged_edges, 1);
+  EXPECT_EQ(r.spur_edges, 0);
+  EXPECT_TRUE(r.feature[g.edge(g.a(3), g.b(2))]);
+  for (int j = 2; j < 6; ++j) EXPECT_FALSE(r.feature[g.edge(g.b(j), g.b(j + 1))]) << j;
+  for (int j = 0; j < 2; ++j) EXPECT_TRUE(r.feature[g.edge(g.b(j), g.b(j + 1))]) << j;
+  for (int i = 3; i < g.n; ++i) EXPECT_TRUE(r.feature[g.edge(g.a(i), g.a(i + 1))]) << i;
+  EXPECT_EQ(g.count(r.feature), 8);
+  bool joined = false;
+  for (const FeatureGraphChange& c : r.changes)
+    joined |= c.added && c.reason.find("left the strip") != std::string::npos;
+  EXPECT_TRUE(joined);
 }
 
 TEST(ParamCreaseStrips, ChainsFartherApartThanTheStripDistanceStay) {

@@ -12,23 +12,31 @@
 //
 //  3. parallel: a vertex of chain C is beside chain D when it is a vertex of D,
 //     or a face at it has a vertex of D, with an edge of D there (not at the
-//     vertex) within `distance` of it and within sliver_angle of parallel to
+//     vertex) within `distance` of it and within parallel_angle of parallel to
 //     C's edges at it. Edges of C with both ends beside D (at least one by
 //     distance) are C's run beside D. When a run is at least `min_run` long or
-//     all of C, C and D are one crease: of the two, the chain whose edges near
-//     the other have the smaller mean dihedral angle (length-weighted) drops
-//     its run (equal: the shorter run drops, then the chain of the larger first
-//     edge id). Where the dropped chain leaves the strip (an edge p-q of it with
-//     p beside the kept chain, q not), the kept chain's dead end s next to q is
-//     joined to q by the mesh edge s-q instead of p-q (when that edge's
-//     dihedral is at least bridge_dihedral and it continues the kept chain
-//     within bridge_turn).
+//     all of C, C and D are one crease: of the two (both runs long enough), the
+//     chain that leaves the strip at fewer places (edges with one end beside
+//     the other chain) drops its run, else the one whose edges near the other
+//     have the smaller mean dihedral angle (length-weighted), else the shorter
+//     run, else the chain of the larger first edge id. Where the dropped chain
+//     leaves the strip (an edge p-q of it with p beside the kept chain, q not),
+//     the kept chain's dead end s next to q is joined to q by the mesh edge s-q
+//     instead of p-q, when s-q continues the kept chain within bridge_turn.
+//     Two chains with no such run whose dead ends s, t overlap side by side
+//     (each beside the other's last edge, arriving from opposite sides) lose
+//     the last edge of smaller dihedral (or the other, where only that one can
+//     be joined), the other end joined to its far vertex.
 //  4. bridge: two dead ends whose chains continue each other (each chain's
 //     last edge and every edge of the path within bridge_turn of one
 //     direction) joined by a mesh path of at most bridge_edges edges off the
 //     feature graph, each with a dihedral of at least bridge_dihedral, are one
 //     crease: the path becomes feature edges (fewest edges first, then the
-//     largest smallest dihedral). Edges dropped by rules 1-3 are never used.
+//     largest smallest dihedral). Edges dropped by rules 1-3 are never used,
+//     except that an added edge meeting a feature edge at the obtuse corner
+//     (at least 180 - parallel_angle) of a sliver cap whose long edge is no
+//     feature gives the crease to that long edge (the cap's three corners
+//     would be on one iso-line): "caps straightened".
 //
 // Each change is one FeatureGraphChange (rule parallel: dropped, rule bridge:
 // added). Deterministic: chains and vertices in index order.
