@@ -30,3 +30,29 @@ setup() {
   [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
   [[ "$output" != *" fail"* ]] || fail "$output"
 }
+
+# cones --n 14 at alpha 45, the smallest of the family that failed the README pipe: coinciding
+# traces put T-mesh nodes of one point of the input into two consecutive layout nodes of a
+# separatrix, and the chord route picked that point for both (cells of no width on the surface),
+# then, past that, a layout node's point further along the line of a patch side past its corner,
+# so that the piece to it crossed the separatrix along that side (three separatrices in one
+# point). tmq-quantize solve --mesh gave up after 2 rounds, exit 8 (the old build: "no route of
+# tmq-embed embeds it").
+@test "coincide: cones --n 14 at alpha 45 passes the README pipe by the chord route, #P 2176, every check passes" {
+  run_tool 0 tmq-gen cones --n 14 -o "$tmpdir/c.obj"
+  run_tool 0 tmq-trace --alpha 45 "$tmpdir/c.obj" -o "$tmpdir/c.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/c.tmesh" --mesh "$tmpdir/c.obj" --stats -o "$tmpdir/c.q.tmesh"
+  [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/c.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c" --stats
+  [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj" --json
+  python3 - "$output" <<'PY' || fail "$output"
+import json, sys
+m = json.loads(sys.argv[1])
+assert m["patches"] == 2176, m["patches"]
+assert m["quad_base_complex_patches"] == m["patches"], m
+assert m["d_max"] <= 45, m["d_max"]
+PY
+  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+}

@@ -220,11 +220,13 @@ TEST(EmbedChordRoute, GridPointsOnFeatureAndBoundaryArcsAreOnTheirMeshEdges) {
   }
 }
 
-// tmq-gen cones --n 17 at alpha 45, quantized by the ILP alone: two layout nodes of separatrix 45
-// are one point of the input (coinciding traces), so the cells between them would have no width on
-// the surface. The chord route refuses that, naming the two nodes (before: it drew the cells, and
-// the lines' comparison failed later with "three separatrices meet in one point").
-TEST(EmbedChordRoute, RefusesCellsOfNoWidthNamingTheTwoNodes) {
+// tmq-gen cones --n 17 at alpha 45, quantized by the ILP alone: two consecutive layout nodes of
+// separatrix 45 each merge a T-mesh node of one point of the input (coinciding traces). The
+// chord route used to pick that point for both, so that the cells between them had no width on
+// the surface, and refused ("layout node 2108 and layout node 1313 are one point of the input");
+// the choice of the nodes' points (node_points.h) now takes other candidates there: no waypoint
+// of any separatrix is on the point of the one before it (chord_routes threw before).
+TEST(EmbedChordRoute, ConsecutiveLayoutNodesTakeDifferentPointsWhereTracesCoincide) {
   const SeamlessMesh M = test::generated_mesh(Family::cones, 17);
   trace::TraceOptions to;
   to.alpha = 45;
@@ -233,18 +235,17 @@ TEST(EmbedChordRoute, RefusesCellsOfNoWidthNamingTheTwoNodes) {
   qo.max_rounds = 0;
   ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
   const embed::QuantizedLayout l = embed::build_quantized_layout(t);
-  std::string what;
-  try {
-    embed::chord_routes(t, l, M);
-  } catch (const AlgorithmError& e) {
-    what = e.what();
+  const embed::ChordRoutes routes = embed::chord_routes(t, l, M);
+  ASSERT_EQ(routes.ways.size(), l.bc.separatrices.size());
+  long waypoints = 0;
+  for (size_t s = 0; s < routes.ways.size(); ++s) {
+    const auto& w = routes.ways[s];
+    for (size_t i = 1; i < w.size(); ++i) EXPECT_FALSE(w[i].dev == w[i - 1].dev) << "separatrix " << s << " waypoint " << i;
+    for (size_t i = 0; i < w.size(); ++i) EXPECT_GE(w[i].vertex, 0) << "separatrix " << s << " waypoint " << i;
+    waypoints += static_cast<long>(w.size());
   }
-  ASSERT_NE(what.find("so the cells between them have no width on the surface"), std::string::npos) << what;
-  // two different layout nodes
-  const size_t a = what.find("layout node "), b = what.find(" and layout node ");
-  ASSERT_NE(a, std::string::npos) << what;
-  ASSERT_NE(b, std::string::npos) << what;
-  EXPECT_NE(std::stoi(what.substr(a + 12)), std::stoi(what.substr(b + 17))) << what;
+  EXPECT_GT(waypoints, 0);
+  EXPECT_GT(routes.points, 0);
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 // grid points merged into it (node_points.h): a separatrix along a strip of
 // quantized width 0, its nodes picked on alternate sides of the strip (the
 // zig-zag of the shared rocker arm at alpha 5), keeps to one side after the
-// choice; a node whose candidates give the same lengths keeps its default.
+// choice; a node whose candidates give the same lengths keeps its default;
+// no node goes onto the point of its neighbour along a separatrix (coinciding
+// traces, tmq-gen cones --n 14 at alpha 45), nor past a side of a piece's
+// patch that holds none of its points while another candidate is not.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,6 +111,137 @@ TEST(EmbedNodePoints, AFixedPassageHasOneCandidateAndANodeWithoutAChoiceNone) {
   EXPECT_EQ(embed::chosen_candidate(node, {}), -1);
   EXPECT_EQ(embed::chosen_candidate(node, {{5, {3, 1}}}), 0);
   EXPECT_EQ(embed::chosen_candidate(node, {{5, {4, 1}}}), -1);
+}
+
+// Two layout nodes A (0) and B (1) of a separatrix from (0, 0) to (6, 0): A merges grid points at
+// u = 2 and 3, B at u = 3 and 4 (T-mesh nodes of two coinciding traces at u = 3, in different
+// layout nodes). A separatrix across each, from (3, -3) to (3, 3), pulls both onto u = 3, where
+// the piece between them has length 0 (the cells between them no width on the surface).
+struct Coincide {
+  std::vector<NodePath> paths;
+  std::map<int, GridKey> choice;
+};
+
+Coincide coincide() {
+  Coincide c;
+  NodePath along;
+  along.start = {0, 0};
+  along.end = Vec2{6, 0};
+  NodePassage a, b;
+  a.node = 0, a.keys = {{-1 - 10, 0}, {-1 - 11, 0}}, a.dev = {{2, 0}, {3, 0}};
+  b.node = 1, b.keys = {{-1 - 12, 0}, {-1 - 13, 0}}, b.dev = {{3, 0}, {4, 0}};
+  along.passages = {a, b};
+  c.paths.push_back(along);
+  for (const NodePassage& p : {a, b}) {
+    NodePath cross;
+    cross.start = {3, -3};
+    cross.end = Vec2{3, 3};
+    cross.passages = {p};
+    c.paths.push_back(cross);
+  }
+  c.choice[0] = a.keys[1];  // both on u = 3
+  c.choice[1] = b.keys[0];
+  return c;
+}
+
+TEST(EmbedNodePoints, NoNodeGoesOntoThePointOfTheNodeBeforeOrAfterIt) {
+  Coincide c = coincide();
+  EXPECT_EQ(embed::shorten_node_points(c.paths, c.choice), 1);
+  // A (first by id) leaves u = 3 for u = 2: the separatrix runs 0, 2, 3, 6, every piece of length > 0
+  EXPECT_EQ(c.choice.at(0), GridKey(-1 - 10, 0));
+  EXPECT_EQ(c.choice.at(1), GridKey(-1 - 12, 0));
+  EXPECT_NEAR(length(c.paths[0], c.choice), 6, 1e-12);
+  EXPECT_EQ(embed::shorten_node_points(c.paths, c.choice), 0);
+  // started with A on u = 2 and B on u = 3 (no piece of length 0), the shorter crossing of A
+  // (onto u = 3) is not taken either
+  Coincide d = coincide();
+  d.choice[0] = d.paths[0].passages[0].keys[0];
+  EXPECT_EQ(embed::shorten_node_points(d.paths, d.choice), 0);
+  EXPECT_EQ(d.choice.at(0), GridKey(-1 - 10, 0));
+}
+
+TEST(EmbedNodePoints, WhereEveryCandidateIsOnTheNeighboursPointNothingMoves) {
+  Coincide c = coincide();
+  // both candidates of both nodes on u = 3: no choice avoids the piece of length 0 (the chord
+  // route refuses it, naming the two nodes)
+  for (int k : {0, 1}) c.paths[0].passages[k].dev = {{3, 0}, {3, 0}};
+  for (int k : {1, 2}) c.paths[k].passages[0].dev = {{3, 0}, {3, 0}};
+  const std::map<int, GridKey> before = c.choice;
+  EXPECT_EQ(embed::shorten_node_points(c.paths, c.choice), 0);
+  EXPECT_EQ(c.choice, before);
+}
+
+// A piece in a 1 x 6 patch (the bottom side from u = 0 to 1) to a layout node that merges its
+// bottom side's point at u = 0.5 with one further along that line, at u = 2 (a strip of width 0
+// in the input below, whose other side's grid point is there): past side 1 (u = W), which holds
+// no point of the node; a point across a strip of positive width below (v = -1.5) is beyond
+// side 0, which holds one.
+TEST(EmbedNodePoints, APointPastASideHoldingNoneOfTheNodesPointsIsOffThePatch) {
+  EXPECT_EQ(embed::beyond_free_side(1, 6, {{0.5, 0}, {2, 0}}), (std::vector<char>{0, 1}));
+  EXPECT_EQ(embed::beyond_free_side(1, 6, {{0.5, 0}, {0.5, -1.5}}), (std::vector<char>{0, 0}));
+  EXPECT_EQ(embed::beyond_free_side(1, 6, {{0.5, 0}, {0.5, 7}}), (std::vector<char>{0, 1}));
+  // a node at the corner (1, 1) of a 1 x 1 patch merging a 2 x 1 patch of quantized size 0 past
+  // it: beyond sides 1 and 2 (both hold the corner) or past the corner, none off
+  EXPECT_EQ(embed::beyond_free_side(1, 1, {{1, 2}, {1, 1}, {3, 1}, {3, 2}}), (std::vector<char>{0, 0, 0, 0}));
+  // the same seen from the patch whose corner (0, 0) it is
+  EXPECT_EQ(embed::beyond_free_side(1, 1, {{0, 0}, {-1, 0}, {-1, -2}, {0, -2}}), (std::vector<char>{0, 0, 0, 0}));
+  // with only the bottom side held, past the corner (beyond sides 0 and 1) is off
+  EXPECT_EQ(embed::beyond_free_side(2, 2, {{1, 0}, {3, -1}}), (std::vector<char>{0, 1}));
+  // within the roundings of the transitions (1e-9 of the patch's size): on the side
+  EXPECT_EQ(embed::beyond_free_side(1, 6, {{0.5, -1e-12}, {1 + 1e-12, 3}}), (std::vector<char>{0, 0}));
+}
+
+TEST(EmbedNodePoints, ACandidateWhosePieceLeavesItsPatchIsTakenOnlyWhenEveryOneDoes) {
+  // one separatrix from (0, 6) to (0, -3) through node 0: of its candidates, (0, 0) is the
+  // shorter, but a piece to it leaves its patch (off 1); (0.5, 0) is on the patch's side
+  NodePath P;
+  P.start = {0, 6};
+  P.end = Vec2{0, -3};
+  NodePassage p;
+  p.node = 0;
+  p.keys = {{-1 - 1, 0}, {-1 - 2, 0}};
+  p.dev = {{0.5, 0}, {0, 0}};
+  p.off = {0, 1};
+  P.passages = {p};
+  std::map<int, GridKey> choice{{0, p.keys[1]}};
+  std::vector<NodePath> paths{P};
+  EXPECT_EQ(embed::shorten_node_points(paths, choice), 1);
+  EXPECT_EQ(choice.at(0), p.keys[0]);
+  // both off: the shorter
+  paths[0].passages[0].off = {1, 1};
+  EXPECT_EQ(embed::shorten_node_points(paths, choice), 1);
+  EXPECT_EQ(choice.at(0), p.keys[1]);
+  // no marks at all (off empty): the shorter
+  paths[0].passages[0].off.clear();
+  choice[0] = p.keys[0];
+  EXPECT_EQ(embed::shorten_node_points(paths, choice), 1);
+  EXPECT_EQ(choice.at(0), p.keys[1]);
+}
+
+// A separatrix from (1, 0) to (3, 4), leaving and reaching its cones along +v, through layout
+// nodes 0 and 1 that each merge two points of a strip of quantized width 0: u = 1 or 3, at v = 2
+// and v = 3 (tmq-gen cones --n 16 at alpha 45). Through (1, 2) and (1, 3) it reaches its end along
+// (2, 1), 63 degrees off +v; through (1, 2) and (3, 3) it is as long and leaves and reaches both
+// cones along +v. By length alone the default stays; with the directions given, the second.
+TEST(EmbedNodePoints, WithTheDirectionsAtTheConesTheFirstAndLastPiecesKeepNearThem) {
+  NodePath P;
+  P.start = {1, 0};
+  P.end = Vec2{3, 4};
+  NodePassage a, b;
+  a.node = 0, a.keys = {{-1 - 10, 0}, {-1 - 11, 0}}, a.dev = {{1, 2}, {3, 2}};
+  b.node = 1, b.keys = {{-1 - 12, 0}, {-1 - 13, 0}}, b.dev = {{1, 3}, {3, 3}};
+  P.passages = {a, b};
+  std::vector<NodePath> paths{P};
+  std::map<int, GridKey> choice{{0, a.keys[0]}, {1, b.keys[0]}};
+  EXPECT_EQ(embed::shorten_node_points(paths, choice), 0);  // equal lengths: no move
+  EXPECT_EQ(choice.at(1), b.keys[0]);
+  paths[0].start_dir = {0, 1};
+  paths[0].end_dir = {0, 1};
+  EXPECT_EQ(embed::shorten_node_points(paths, choice), 1);
+  EXPECT_EQ(choice.at(0), a.keys[0]);
+  EXPECT_EQ(choice.at(1), b.keys[1]);
+  EXPECT_NEAR(length(paths[0], choice), 3 + std::sqrt(5.0), 1e-12);
+  EXPECT_EQ(embed::shorten_node_points(paths, choice), 0);
 }
 
 }  // namespace

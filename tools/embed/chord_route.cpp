@@ -378,6 +378,24 @@ std::vector<View> vertex_views(const QuantizedLayout& l, const Planner& planner,
   return out;
 }
 
+// The point x of a patch's chart lies on the boundary of its rectangle [0, W] x [0, H] (the grid
+// points are exact on their sides; 1e-9 of the patch's size for the roundings of the transitions).
+// Per candidate (dev, in the separatrix's development) of a layout node: how many of its pieces
+// (in the patch of cell g, T: the development -> that patch's chart) leave their patch beyond a
+// side that holds none of the node's points (node_points.h).
+std::vector<int> pieces_off_their_patch(const TMesh& t, const CoarseQuadMesh& cq, const std::vector<Vec2>& dev,
+                                        const std::vector<std::pair<int, Transition>>& pieces) {
+  std::vector<int> off(dev.size(), 0);
+  for (const auto& [g, T] : pieces) {
+    const TPatch& P = t.patches[cq.cells[g / 4].patch];
+    std::vector<Vec2> x;
+    for (const Vec2& d : dev) x.push_back(T.apply(d));
+    const std::vector<char> beyond = beyond_free_side(P.width, P.height, x);
+    for (size_t c = 0; c < dev.size(); ++c) off[c] += beyond[c];
+  }
+  return off;
+}
+
 // The grid points of one passage of a separatrix (one view for a fixed one, a layout node's
 // candidates), with their charts -> the separatrix's development.
 struct Slot {
@@ -392,7 +410,7 @@ GridPoint chord_grid_point(const TMesh& t, const QuantizedLayout& layout, const 
   return {v.at, v.face_to_patch};
 }
 
-ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& M) {
+ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& M, const ChordChoice& how) {
   const CoarseQuadMesh& cq = layout.cq;
   const BaseComplex& bc = layout.bc;
   const PatchFrames& fr = layout.frames;
@@ -420,7 +438,10 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     if (sp.kind == SeparatrixKind::boundary) continue;
     // views of coarse vertex from(h), in the chart of a cell's patch the development maps to by T
     int at_vertex = -1, arriving = -1;  // the coarse vertex of the slots being added, the halfedge to it
-    auto slot = [&](int vertex, std::vector<View> views, const Transition& T) {
+    // (for a layout node's candidates: whether each is on the boundary of the patches of the
+    // cells arriving, hp by Tp, and leaving, h by T, whose pieces must stay in them)
+    auto slot = [&](int vertex, std::vector<View> views, const Transition& T, int h = -1, int hp = -1,
+                    const Transition& Tp = Transition{}) {
       slot_vertex[s].push_back(at_vertex);
       slot_arriving[s].push_back(arriving);
       Slot x;
@@ -431,6 +452,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
         p.dev.push_back(x.to_dev.back().apply(v.at.uv));
         p.keys.push_back(v.key);
       }
+      if (h >= 0) p.off = pieces_off_their_patch(t, cq, p.dev, {{hp, Tp}, {h, T}});
       x.views = std::move(views);
       slots[s].push_back(std::move(x));
       paths[s].passages.push_back(std::move(p));
@@ -445,7 +467,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
         std::vector<View> views = vertex_views(layout, planner, fu, h, hp, &pick);
         if (views.empty()) return;
         choice.emplace(cq.from(h), views[pick].key);
-        slot(cq.from(h), std::move(views), T);
+        slot(cq.from(h), std::move(views), T, h, hp, Tp);
         return;
       }
       // Along a feature curve, its own grid point: a strip of quantized width 0 may lie between
@@ -475,8 +497,10 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     }
     const int hl = sp.halfedges.back();
     paths[s].start = cq.singular_position[sp.halfedges.front()];
+    if (how.ends_along) paths[s].start_dir = direction_vector(sp.halfedges.front() % 4);
     if (sp.kind == SeparatrixKind::interior) paths[s].end = prev.inverse().apply(cq.singular_position[CoarseQuadMesh::next(hl)]);
     out.end_direction[s] = prev.inverse().apply_vector(direction_vector(hl % 4));
+    if (how.ends_along && sp.kind == SeparatrixKind::interior) paths[s].end_dir = out.end_direction[s];
   }
   shorten_node_points(paths, choice);
   for (int s = 0; s < S; ++s) {

@@ -12,7 +12,10 @@
 // from the most cells round it, then the one of smallest id; then, node by
 // node, the one that makes the separatrices through it shortest in their
 // developments (node_points.h), so that a separatrix along a strip of q = 0
-// keeps to one side of it instead of zig-zagging across). A grid point on the straight line between its neighbours along
+// keeps to one side of it instead of zig-zagging across; never one on the
+// point of the node before or after it, and one whose pieces leave their
+// T-mesh patch past a side that holds none of the node's points only when
+// every candidate does). A grid point on the straight line between its neighbours along
 // the separatrix is no waypoint (runs along an arc are one piece). Each
 // piece is drawn as the straight chord of its patch's rectangle between its
 // ends: a rectangle is convex, so the chord exists and stays in its patch, and
@@ -40,9 +43,10 @@
 // length 0 with q > 0 (a patch of width 0 in the input, as in integer-grid maps
 // whose cones share iso-lines) have no room for their interior grid points;
 // two consecutive coarse vertices of a separatrix that are one point of the
-// input (traces that coincide, as tmq-gen cones --n 17 at alpha 45 has them)
-// would make cells of no width on the surface: refused naming the two (layout
-// nodes where they are) and the T-mesh patches on either side there.
+// input (traces that coincide, as tmq-gen cones --n 17 at alpha 45 has them;
+// at layout nodes only where no other candidate avoids it) would make cells of
+// no width on the surface: refused naming the two (layout nodes where they
+// are) and the T-mesh patches on either side there.
 #pragma once
 #include <vector>
 
@@ -70,7 +74,17 @@ struct GridPoint {
 };
 GridPoint chord_grid_point(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh, int P, long I, long J);
 
+// How the layout nodes' points are chosen (node_points.h).
+struct ChordChoice {
+  // before the lengths: the fewest first and last pieces of separatrices more than 15 degrees
+  // off their directions at their cones (run_embed's second try, where the first fails: a patch
+  // corner at a cone that the first or last piece opens to 180 degrees or more on the surface,
+  // next to another cone, where no corner bend fits; tmq-gen cones --n 16 at alpha 45)
+  bool ends_along = false;
+};
+
 // Throws AlgorithmError naming the arc or separatrix for the limits above.
-ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh);
+ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh,
+                         const ChordChoice& choice = {});
 
 }  // namespace tmq::embed

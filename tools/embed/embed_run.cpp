@@ -55,8 +55,8 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     return r;
   };
   // the chord route, on the input with its grid points made vertices
-  auto chord_attempt = [&](const std::string& because) {
-    const ChordRoutes chords = chord_routes(t, build_quantized_layout(t), mesh);
+  auto chord_choice = [&](const std::string& because, const ChordChoice& how) {
+    const ChordRoutes chords = chord_routes(t, build_quantized_layout(t), mesh, how);
     EmbedOptions co = options;
     co.chords = &chords;
     EmbedRun r;
@@ -67,7 +67,25 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     r.chord_route = true;
     r.chord_points = chords.points;
     r.chord_because = because;
+    r.chord_ends_along = how.ends_along;
     return r;
+  };
+  // the layout nodes' points chosen by length, else with the separatrices' first and last pieces
+  // near their directions at their cones first
+  auto chord_attempt = [&](const std::string& because) {
+    std::string first;
+    try {
+      return chord_choice(because, {});
+    } catch (const AlgorithmError& e) {
+      first = e.what();
+    }
+    ChordChoice along;
+    along.ends_along = true;
+    try {
+      return chord_choice(because, along);
+    } catch (const AlgorithmError& e) {
+      throw AlgorithmError(first + "; with the separatrices' first and last pieces along their directions: " + e.what());
+    }
   };
   if (options.chord_route_only) return chord_attempt("");
   std::string why;

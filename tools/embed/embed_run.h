@@ -34,6 +34,7 @@ struct EmbedRun {
   bool chord_route = false;        // embedded by the chord route (chord_route.h)
   long chord_points = 0;           // its grid points inserted into the input
   std::string chord_because;       // the errors of the straight route, when it was used
+  bool chord_ends_along = false;   // its second choice of the nodes' points (ChordChoice::ends_along)
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the

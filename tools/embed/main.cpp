@@ -116,7 +116,11 @@ int main(int argc, char** argv) {
     if (run.chord_route && !chord_route)
       tmq::warn("tmq-embed", "embedded by the chord route (every separatrix a chain of straight chords of the T-mesh "
                              "patches, on the input with their " + std::to_string(run.chord_points) +
-                             " grid points made vertices): the straight route failed: " + run.chord_because);
+                             " grid points made vertices" +
+                             (run.chord_ends_along ? std::string("; the layout nodes' points chosen for first and last pieces along "
+                                                                 "the separatrices' directions at their cones, as by length the chord route failed")
+                                                   : std::string()) +
+                             "): the straight route failed: " + run.chord_because);
     if (want_quads) {
       if (qs.flipped_triangles > 0)
         tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +
@@ -146,6 +150,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: subdivisions " << run.subdivisions << "\n"
                 << "tmq-embed: stats: chord_route " << (run.chord_route ? 1 : 0) << "\n"
                 << "tmq-embed: stats: chord_points " << run.chord_points << "\n"
+                << "tmq-embed: stats: chord_ends_along " << (run.chord_ends_along ? 1 : 0) << "\n"
                 << "tmq-embed: stats: arcs " << st.arcs << "\n"
                 << "tmq-embed: stats: d_max " << D(st.d_max) << "\n"
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"

@@ -1,6 +1,38 @@
 #include "tools/embed/node_points.h"
 
+#include <array>
+#include <cmath>
+
 namespace tmq::embed {
+
+namespace {
+
+// d is more than 15 degrees off direction dir (zero: no direction, never)
+bool is_steep(Vec2 dir, Vec2 d) {
+  constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees, as the chord route's
+  if (dir.u == 0 && dir.v == 0) return false;
+  return !(dot(dir, d) > 0 && std::abs(cross(dir, d)) <= kSteep * dot(dir, d));
+}
+
+}  // namespace
+
+std::vector<char> beyond_free_side(double W, double H, const std::vector<Vec2>& x) {
+  const double e = 1e-9 * (1 + W + H);  // the roundings of the transitions into the chart
+  std::array<bool, 4> held{};            // per side (0: v = 0, 1: u = W, 2: v = H, 3: u = 0)
+  std::vector<std::array<bool, 4>> beyond;
+  for (const Vec2& p : x) {
+    beyond.push_back({p.v < -e, p.u > W + e, p.v > H + e, p.u < -e});
+    const auto& b = beyond.back();
+    if (b[0] || b[1] || b[2] || b[3]) continue;
+    const std::array<bool, 4> on{std::fabs(p.v) <= e, std::fabs(p.u - W) <= e, std::fabs(p.v - H) <= e, std::fabs(p.u) <= e};
+    for (int k = 0; k < 4; ++k) held[k] = held[k] || on[k];
+  }
+  std::vector<char> out(x.size(), 0);
+  for (size_t c = 0; c < x.size(); ++c)
+    for (int k = 0; k < 4; ++k)
+      if (beyond[c][k] && !held[k]) out[c] = 1;
+  return out;
+}
 
 long chosen_candidate(const NodePassage& p, const std::map<int, GridKey>& choice) {
   if (p.node < 0) return 0;
@@ -31,13 +63,21 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
     *out = P.passages[i].dev[k];
     return true;
   };
+  // Candidates are ranked: first none of the node's pieces of length 0 (a move never makes one
+  // elsewhere: both ends of a piece are checked, so their count only falls), then the fewest
+  // pieces that leave their patch (NodePassage::off; it depends on the node's own point only), then
+  // the shortest; a move by length alone must gain more than kGain. Each move improves the
+  // node's rank and leaves the other nodes' counts as they were, so this ends.
   long moves = 0;
   for (int sweep = 0; sweep < kSweeps; ++sweep) {
     bool moved = false;
     for (const auto& [node, occ] : at) {
       const std::vector<GridKey>& keys = paths[occ[0].first].passages[occ[0].second].keys;
-      // the length of the pieces at the node's passages, per candidate (-1: not every passage has it)
+      // per candidate: the length of the pieces at the node's passages (-1: not every passage
+      // has it) and whether one of them has length 0
       std::vector<double> cost(keys.size(), -1);
+      std::vector<char> degenerate(keys.size(), 0);
+      std::vector<long> off(keys.size(), 0), steep(keys.size(), 0);
       long current = -1;
       for (size_t c = 0; c < keys.size(); ++c) {
         if (keys[c] == choice.at(node)) current = static_cast<long>(c);
@@ -53,15 +93,27 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
             ok = false;
             break;
           }
+          if (p.dev[j] == *a || (b && *b == p.dev[j])) degenerate[c] = 1;
+          if (!p.off.empty()) off[c] += p.off[j];
+          const NodePath& P = paths[s];
+          if (i == 0 && is_steep(P.start_dir, p.dev[j] - P.start)) ++steep[c];
+          if (b && i + 1 == static_cast<int>(P.passages.size()) && is_steep(P.end_dir, *b - p.dev[j])) ++steep[c];
           total += norm(p.dev[j] - *a);
           if (b) total += norm(*b - p.dev[j]);
         }
         if (ok) cost[c] = total;
       }
       if (current < 0 || cost[current] < 0) continue;
+      auto better = [&](size_t c, long than) {
+        if (cost[c] < 0 || degenerate[c]) return false;
+        if (degenerate[than]) return true;
+        if (off[c] != off[than]) return off[c] < off[than];
+        if (steep[c] != steep[than]) return steep[c] < steep[than];
+        return cost[c] < cost[than] - (than == current ? kGain : 0);
+      };
       long best = current;
       for (size_t c = 0; c < keys.size(); ++c)
-        if (cost[c] >= 0 && cost[c] < cost[best] - (best == current ? kGain : 0)) best = static_cast<long>(c);
+        if (better(c, best)) best = static_cast<long>(c);
       if (best != current) {
         choice[node] = keys[best];
         moved = true;
