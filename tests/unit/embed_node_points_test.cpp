@@ -244,5 +244,46 @@ TEST(EmbedNodePoints, WithTheDirectionsAtTheConesTheFirstAndLastPiecesKeepNearTh
   EXPECT_EQ(embed::shorten_node_points(paths, choice), 0);
 }
 
+// A separatrix from (1, 4) to (-8, 1) along a strip of quantized width 0 between v = 1 and v = 4
+// (tmq-gen cones --n 18 at alpha 35, separatrix 72): its nodes 0 .. 5 at u = 0, -1.5, -3, -4.5, -6,
+// -7 each merge a point on either side; nodes 2 and 3 sit on v = 1, the others on v = 4. Each of
+// nodes 2 and 3 alone is as long on either side (the other one holds it there), so single moves
+// leave the zig-zag; moved in pairs, the separatrix crosses the strip once.
+TEST(EmbedNodePoints, PairsOfNodesMoveTogetherOffAZigZag) {
+  NodePath P;
+  P.start = {1, 4};
+  P.end = Vec2{-8, 1};
+  const double u[6] = {0, -1.5, -3, -4.5, -6, -7};
+  std::map<int, GridKey> choice;
+  for (int n = 0; n < 6; ++n) {
+    NodePassage p;
+    p.node = n;
+    p.keys = {{-1 - (10 + n), 0}, {-1 - (20 + n), 0}};
+    p.dev = {{u[n], 1}, {u[n], 4}};
+    P.passages.push_back(p);
+    choice[n] = p.keys[n == 2 || n == 3 ? 0 : 1];
+  }
+  std::vector<NodePath> paths{P};
+  const double zigzag = length(P, choice);
+  std::map<int, GridKey> single = choice;
+  embed::shorten_node_points(paths, single);
+  EXPECT_EQ(single.at(2), P.passages[2].keys[0]);  // still on v = 1
+  EXPECT_EQ(single.at(3), P.passages[3].keys[0]);
+  EXPECT_NEAR(length(P, single), zigzag, 1e-12);
+  EXPECT_GT(embed::shorten_node_points(paths, choice, true), 0);
+  // one crossing of the strip, on a piece 1.5 long (the crossing costs sqrt(l^2 + 9) - l, less on
+  // a longer piece): v = 4 down to u = -4.5, then v = 1
+  long crossings = 0;
+  for (int n = 0; n < 6; ++n) {
+    const double v = P.passages[n].dev[embed::chosen_candidate(P.passages[n], choice)].v;
+    const double before = n == 0 ? 4.0 : P.passages[n - 1].dev[embed::chosen_candidate(P.passages[n - 1], choice)].v;
+    crossings += v != before;
+  }
+  EXPECT_EQ(crossings, 1);
+  EXPECT_NEAR(length(P, choice), 1 + 4.5 + std::sqrt(1.5 * 1.5 + 9) + 2, 1e-12);
+  EXPECT_LT(length(P, choice), zigzag - 1);
+  EXPECT_EQ(embed::shorten_node_points(paths, choice, true), 0);
+}
+
 }  // namespace
 }  // namespace tmq

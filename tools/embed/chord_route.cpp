@@ -502,7 +502,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     out.end_direction[s] = prev.inverse().apply_vector(direction_vector(hl % 4));
     if (how.ends_along && sp.kind == SeparatrixKind::interior) paths[s].end_dir = out.end_direction[s];
   }
-  shorten_node_points(paths, choice);
+  shorten_node_points(paths, choice, how.ends_along);
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;

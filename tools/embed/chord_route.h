@@ -79,7 +79,9 @@ struct ChordChoice {
   // before the lengths: the fewest first and last pieces of separatrices more than 15 degrees
   // off their directions at their cones (run_embed's second try, where the first fails: a patch
   // corner at a cone that the first or last piece opens to 180 degrees or more on the surface,
-  // next to another cone, where no corner bend fits; tmq-gen cones --n 16 at alpha 45)
+  // next to another cone, where no corner bend fits; tmq-gen cones --n 16 at alpha 45), and
+  // pairs of consecutive nodes moved together (shorten_node_points' pairs: tmq-gen cones --n 18
+  // at alpha 35)
   bool ends_along = false;
 };
 

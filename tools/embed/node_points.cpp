@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <initializer_list>
+#include <set>
 
 namespace tmq::embed {
 
@@ -43,7 +45,27 @@ long chosen_candidate(const NodePassage& p, const std::map<int, GridKey>& choice
   return -1;
 }
 
-long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridKey>& choice) {
+namespace {
+
+// A rank of layout nodes' points: pieces of length 0, pieces off their patch, steep end pieces,
+// length (lexicographic, the fewer the better).
+struct Rank {
+  bool ok = true;
+  long degenerate = 0, off = 0, steep = 0;
+  double length = 0;
+  bool better_than(const Rank& o, double gain) const {
+    if (!ok) return false;
+    if (!o.ok) return true;
+    if (degenerate != o.degenerate) return degenerate < o.degenerate;
+    if (off != o.off) return off < o.off;
+    if (steep != o.steep) return steep < o.steep;
+    return length < o.length - gain;
+  }
+};
+
+}  // namespace
+
+long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridKey>& choice, bool pairs) {
   constexpr double kGain = 1e-9;  // a move shortens by more than this
   constexpr int kSweeps = 100;
   // per layout node with more than one candidate: its passages (path, passage)
@@ -68,6 +90,35 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
   // pieces that leave their patch (NodePassage::off; it depends on the node's own point only), then
   // the shortest; a move by length alone must gain more than kGain. Each move improves the
   // node's rank and leaves the other nodes' counts as they were, so this ends.
+  // the rank of the current points of the given nodes (for the pair moves): every piece at one
+  // of their passages counted once
+  auto rank_of = [&](std::initializer_list<int> nodes) {
+    Rank r;
+    std::set<std::pair<int, int>> pieces;  // (path, index of the passage the piece starts at; -1: the start)
+    for (int node : nodes)
+      for (const auto& [s, i] : at.at(node)) {
+        const NodePath& P = paths[s];
+        const NodePassage& p = P.passages[i];
+        const long j = chosen_candidate(p, choice);
+        std::optional<Vec2> a, b;
+        if (j < 0 || !where(s, i - 1, &a) || !where(s, i + 1, &b) || !a) {
+          r.ok = false;
+          return r;
+        }
+        if (!p.off.empty()) r.off += p.off[j];
+        if (i == 0 && is_steep(P.start_dir, p.dev[j] - P.start)) ++r.steep;
+        if (b && i + 1 == static_cast<int>(P.passages.size()) && is_steep(P.end_dir, *b - p.dev[j])) ++r.steep;
+        if (pieces.insert({s, i - 1}).second) {
+          r.degenerate += p.dev[j] == *a;
+          r.length += norm(p.dev[j] - *a);
+        }
+        if (b && pieces.insert({s, i}).second) {
+          r.degenerate += *b == p.dev[j];
+          r.length += norm(*b - p.dev[j]);
+        }
+      }
+    return r;
+  };
   long moves = 0;
   for (int sweep = 0; sweep < kSweeps; ++sweep) {
     bool moved = false;
@@ -118,6 +169,32 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
         choice[node] = keys[best];
         moved = true;
         ++moves;
+      }
+    }
+    // pairs of consecutive nodes along a separatrix moved together (two nodes on one side of a
+    // strip of q = 0 between nodes on its other side: each alone is as long on either side)
+    for (int s = 0; pairs && s < static_cast<int>(paths.size()); ++s) {
+      const auto& ps = paths[s].passages;
+      for (size_t i = 0; i + 1 < ps.size(); ++i) {
+        const int n1 = ps[i].node, n2 = ps[i + 1].node;
+        if (n1 < 0 || n2 < 0 || n1 == n2 || !at.count(n1) || !at.count(n2)) continue;
+        const GridKey k1 = choice.at(n1), k2 = choice.at(n2);
+        const Rank now = rank_of({n1, n2});
+        if (!now.ok) continue;
+        Rank best = now;
+        GridKey b1 = k1, b2 = k2;
+        for (const GridKey& c1 : ps[i].keys)
+          for (const GridKey& c2 : ps[i + 1].keys) {
+            if (c1 == k1 && c2 == k2) continue;
+            choice[n1] = c1, choice[n2] = c2;
+            const Rank r = rank_of({n1, n2});
+            if (r.better_than(best, best.length == now.length ? kGain : 0)) best = r, b1 = c1, b2 = c2;
+          }
+        choice[n1] = b1, choice[n2] = b2;
+        if (!(b1 == k1 && b2 == k2)) {
+          moved = true;
+          ++moves;
+        }
       }
     }
     if (!moved) break;

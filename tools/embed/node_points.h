@@ -67,7 +67,11 @@ struct NodePath {
 
 // choice: per layout node, its point (in: the default, for every node with a passage; out: the
 // chosen one). Returns the number of moves.
-long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridKey>& choice);
+// pairs: after each sweep of single moves, pairs of consecutive nodes along a separatrix (both
+// with candidates) move together where that ranks them better (the chord route's second choice:
+// a separatrix along a strip of q = 0 whose two nodes in a row sit on the far side, each as long
+// on either side alone, zig-zags across it; tmq-gen cones --n 18 at alpha 35).
+long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridKey>& choice, bool pairs = false);
 
 // The candidates x of a layout node in the chart of a T-mesh patch, the rectangle [0, W] x [0, H]
 // (the node is on its boundary: some candidate is on a side or a corner): per candidate, 1 when it
