@@ -10,10 +10,10 @@
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "tools/embed/chord_route.h"
+#include "tools/embed/separatrix_relax.h"
 #include "tools/embed/subdivide.h"
 
 namespace tmq::embed {
-namespace {
 
 // Every separatrix drawn as the layout has it (checked on every route's result, on the mesh it was
 // embedded on, whose parametrization is the input's): its polyline, developed through the input's
@@ -38,8 +38,6 @@ void check_homotopy(const SeamlessMesh& mesh, const Layout& L) {
   }
 }
 
-}  // namespace
-
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                    const QuadOptions* quad_options) {
   QuadOptions qo;
@@ -51,7 +49,10 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     EmbedRun r;
     r.embedded = embed_layout(tm, m, options, &r.stats);
     check_homotopy(m, r.embedded.layout);
-    if (quad_options) r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
+    if (quad_options) {
+      r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
+      if (qo.relax_passes > 0) relax_separatrices(m, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
+    }
     return r;
   };
   // the chord route, on the input with its grid points made vertices
@@ -61,7 +62,11 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     co.chords = &chords;
     EmbedRun r;
     r.embedded = embed_layout(chords.finer.finer.tmesh, chords.finer.finer.mesh, co, &r.stats);
-    if (quad_options) r.quads = make_quad_mesh(chords.finer.finer.mesh, r.embedded, qo, &r.quad_stats);
+    if (quad_options) {
+      r.quads = make_quad_mesh(chords.finer.finer.mesh, r.embedded, qo, &r.quad_stats);
+      if (qo.relax_passes > 0)
+        relax_separatrices(chords.finer.finer.mesh, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
+    }
     layout_to_input(chords.finer.finer, r.embedded.layout);
     check_homotopy(mesh, r.embedded.layout);
     r.chord_route = true;

@@ -14,6 +14,7 @@
 
 #include "tools/embed/embed.h"
 #include "tools/embed/quad_pipeline.h"
+#include "tools/embed/separatrix_relax.h"
 
 namespace tmq::embed {
 
@@ -24,11 +25,16 @@ constexpr int kMaxSubdivisions = 1;
 // (AlgorithmError naming the separatrix) and the next one is tried.
 constexpr double kHomotopyTolerance = 1e-6;
 
+// Throws AlgorithmError naming the first separatrix whose polyline (boundary separatrices aside)
+// does not develop to the layout's d within kHomotopyTolerance on `mesh`.
+void check_homotopy(const SeamlessMesh& mesh, const Layout& layout);
+
 struct EmbedRun {
   EmbedResult embedded;   // its layout on the input mesh (its arc curves on the mesh used)
   QuadOutputs quads;      // empty unless asked
   EmbedStats stats;
   QuadStats quad_stats;
+  RelaxStats relax;       // the separatrix relaxation (separatrix_relax.h; quads only)
   int subdivisions = 0;   // times the input was subdivided
   std::string subdivided_because;  // the error on the input, when subdivided
   bool chord_route = false;        // embedded by the chord route (chord_route.h)

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   long quads = 0;
   double edge_length = 0;
   bool stats = false, no_weld = false, chord_route = false, chart_param = false;
+  int relax_passes = 0;
   double alpha = 0;
   app.add_option("tmesh", tmesh_path, "quantized T-mesh (tmq-quantize solve), '-' for stdin")->required();
   app.add_option("mesh", mesh_path, "the seamless mesh it was traced from (OBJ)")->required();
@@ -70,6 +71,12 @@ int main(int argc, char** argv) {
   app.add_flag("--chart-param", chart_param,
                "map every patch onto its rectangle on its own (mean-value weights of the chart, each arc spread by its "
                "UV arc length), not by the parametrization of the whole layout optimized for the quads");
+  app.add_option("--relax-passes", relax_passes,
+                 "relax the separatrices on the surface in up to N passes (default 0: off): each arc redrawn as a level "
+                 "line of the cotangent-harmonic map of its two patches where that samples better quads there, a pass "
+                 "kept only if the quads' MSJ_avg rises (same nodes, crossings, homotopy classes and d); costs several "
+                 "times the quad mesh's time")
+      ->check(CLI::Range(0, 10));
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");
   app.set_version_flag("--version", tmq::version_string());
   app.footer("Exit codes: 0 ok, 2 usage, 3 I/O, 4 parse, 5 topology, 6 parametrization, 7 a layout check failed\n"
@@ -102,6 +109,7 @@ int main(int argc, char** argv) {
     qopt.target_quads = quads;
     qopt.edge_length = edge_length;
     qopt.optimize_param = !chart_param;
+    qopt.relax_passes = relax_passes;
     tmq::embed::EmbedRun run = tmq::embed::run_embed(t, mesh, opt, want_quads ? &qopt : nullptr);
     tmq::embed::EmbedResult& r = run.embedded;
     const tmq::embed::EmbedStats& st = run.stats;
@@ -167,7 +175,11 @@ int main(int argc, char** argv) {
                   << "tmq-embed: stats: param_arcs_blended " << qs.param_arcs_blended << "\n"
                   << "tmq-embed: stats: param_patches_blended " << qs.param_patches_blended << "\n"
                   << "tmq-embed: stats: param_ms " << D(qs.param_ms) << "\n"
-                  << "tmq-embed: stats: sample_ms " << D(qs.sample_ms) << "\n";
+                  << "tmq-embed: stats: sample_ms " << D(qs.sample_ms) << "\n"
+                  << "tmq-embed: stats: relax_passes_kept " << run.relax.passes_kept << "\n"
+                  << "tmq-embed: stats: relax_arcs_moved " << run.relax.arcs_moved << "\n"
+                  << "tmq-embed: stats: relax_msj_before " << D(run.relax.msj_before) << "\n"
+                  << "tmq-embed: stats: relax_ms " << D(run.relax.ms) << "\n";
     }
     return 0;
   });

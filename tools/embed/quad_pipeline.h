@@ -23,6 +23,9 @@ struct QuadOptions {
   // the patch maps: optimized over the whole layout (quad_layout_param.h), else
   // each patch's own mean-value map with the arcs spread by their UV arc length
   bool optimize_param = true;
+  // run_embed only: passes of the separatrix relaxation (separatrix_relax.h) after the quad
+  // mesh; 0: the separatrices stay as embedded (tmq-embed --relax-passes)
+  int relax_passes = 0;
 };
 
 struct QuadStats {

@@ -1,0 +1,80 @@
+#!/usr/bin/env bats
+# tmq-embed --relax-passes N (tools/embed/separatrix_relax.h, issue 14): every
+# arc redrawn inside its two patches as a level line of their cotangent-harmonic
+# map where that samples better quads, a pass kept only if MSJ_avg rises. The
+# layout (nodes, arcs, patches, d) stays; only where the arcs run moves.
+#  * tmq-gen cube --twist-cones 2 quantized by arc length: MSJ_avg 0.956 as
+#    embedded, 0.973 after one pass, 0.975 after two (measured);
+#  * the shared rocker arm through tmq-param at alpha 15 (skipped without the
+#    data): 0.9473 -> 0.9494 after one pass, the same 153 patches and d_max.
+
+load helpers
+
+setup() {
+  require_tool tmq-embed
+  require_tool tmq-trace
+  require_tool tmq-gen
+  require_tool tmq-metrics
+}
+
+quantize_by_length() {
+  awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = $5; n--} {print}'
+}
+
+stat_of() {
+  sed -n "s/^tmq-embed: stats: $1 //p" <<<"$stderr"
+}
+
+@test "relax: the twisted cube: two passes raise MSJ_avg from 0.956 to >= 0.974 with the same layout, every check passing, same bytes again" {
+  tmq-gen cube --twist-cones 2 -o "$tmpdir/tc.obj"
+  tmq-trace --alpha 15 "$tmpdir/tc.obj" | quantize_by_length >"$tmpdir/tc.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/a" --stats
+  local before=$(stat_of msj_avg) k=$(stat_of quad_resolution)
+  [[ "$(stat_of relax_passes_kept)" == 0 ]]
+  awk -v s="$before" 'BEGIN { exit !(s < 0.96) }' || fail "as embedded: msj_avg $before"
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/b" --stats --relax-passes 2
+  awk -v s="$(stat_of msj_avg)" 'BEGIN { exit !(s >= 0.974) }' || fail "relaxed: msj_avg $(stat_of msj_avg)"
+  [[ "$(stat_of relax_passes_kept)" == 2 ]] || fail "$(stat_of relax_passes_kept) passes kept"
+  [[ "$(stat_of relax_msj_before)" == "$before" ]]
+  [[ "$(stat_of quad_resolution)" == "$k" ]]
+  [[ "$(stat_of patches)" == 6 && "$(stat_of d_max)" == 0 ]]
+  run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj"
+  assert_output --partial "all checks pass"
+  # the arcs moved; nodes, arcs and patches did not
+  ! cmp -s "$tmpdir/a.layout" "$tmpdir/b.layout"
+  diff <(sed -n '/^nodes/,/^separatrices/p' "$tmpdir/a.layout") <(sed -n '/^nodes/,/^separatrices/p' "$tmpdir/b.layout")
+  diff <(sed -n '/^separatrices/,/^arcs/p' "$tmpdir/a.layout") <(sed -n '/^separatrices/,/^arcs/p' "$tmpdir/b.layout")
+  diff <(sed -n '/^patches/,$p' "$tmpdir/a.layout") <(sed -n '/^patches/,$p' "$tmpdir/b.layout")
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/c" --relax-passes 2
+  cmp "$tmpdir/b.layout" "$tmpdir/c.layout"
+  cmp "$tmpdir/b-quads.obj" "$tmpdir/c-quads.obj"
+}
+
+@test "relax: --relax-passes takes 0 to 10; the plain cube's squares keep their arcs" {
+  tmq-gen cube -o "$tmpdir/c.obj"
+  tmq-trace --alpha 15 "$tmpdir/c.obj" | quantize_by_length >"$tmpdir/c.tmesh"
+  run_tool 2 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/c.obj" --relax-passes 11
+  run_tool 2 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/c.obj" --relax-passes -1
+  run_tool 0 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c" --relax-passes 3 --stats
+  [[ "$(stat_of relax_passes_kept)" == 0 && "$(stat_of relax_arcs_moved)" == 0 ]] || fail "$stderr"
+  [[ "$(stat_of relax_msj_before)" == "$(stat_of msj_avg)" ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/d"
+  cmp "$tmpdir/c.layout" "$tmpdir/d.layout"
+}
+
+@test "relax: shared rocker arm at alpha 15: one pass raises MSJ_avg to >= 0.9493 with the same patches and d_max" {
+  require_tool tmq-param
+  require_tool tmq-quantize
+  require_shared_data plain/rocker-arm.obj
+  run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" -o "$tmpdir/r.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/a" --stats
+  local before=$(stat_of msj_avg) patches=$(stat_of patches) dmax=$(stat_of d_max)
+  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/b" --stats --relax-passes 1
+  awk -v s="$(stat_of msj_avg)" -v b="$before" 'BEGIN { exit !(s >= 0.9493 && s > b) }' ||
+    fail "relaxed: msj_avg $(stat_of msj_avg), before $before"
+  [[ "$(stat_of patches)" == "$patches" && "$(stat_of d_max)" == "$dmax" ]]
+  run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj"
+  assert_output --partial "all checks pass"
+}
