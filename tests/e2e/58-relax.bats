@@ -1,12 +1,14 @@
 #!/usr/bin/env bats
 # tmq-embed --relax-passes N (tools/embed/separatrix_relax.h, issue 14): every
 # arc redrawn inside its two patches as a level line of their cotangent-harmonic
-# map where that samples better quads, a pass kept only if MSJ_avg rises. The
-# layout (nodes, arcs, patches, d) stays; only where the arcs run moves.
-#  * tmq-gen cube --twist-cones 2 quantized by arc length: MSJ_avg 0.956 as
-#    embedded, 0.973 after one pass, 0.975 after two (measured);
+# map where that samples better quads, a pass kept only if MSJ_avg rises and
+# msj_min does not fall. The layout (nodes, arcs, patches, d) stays; only where
+# the arcs run moves.
+#  * tmq-gen cube --twist-cones 2 quantized by arc length: MSJ_avg 0.9558 (min
+#    0.237) as embedded, 0.9733 after one pass, 0.9735 (min 0.522) after two;
 #  * the shared rocker arm through tmq-param at alpha 15 (skipped without the
-#    data): 0.9473 -> 0.9494 after one pass, the same 153 patches and d_max.
+#    data): 0.9473 -> 0.9490 after one pass (min 0.3812 -> 0.3813), the same
+#    153 patches and d_max (measured).
 
 load helpers
 
@@ -25,15 +27,16 @@ stat_of() {
   sed -n "s/^tmq-embed: stats: $1 //p" <<<"$stderr"
 }
 
-@test "relax: the twisted cube: two passes raise MSJ_avg from 0.956 to >= 0.974 with the same layout, every check passing, same bytes again" {
+@test "relax: the twisted cube: two passes raise MSJ_avg from 0.956 to >= 0.973 with the same layout, every check passing, same bytes again" {
   tmq-gen cube --twist-cones 2 -o "$tmpdir/tc.obj"
   tmq-trace --alpha 15 "$tmpdir/tc.obj" | quantize_by_length >"$tmpdir/tc.tmesh"
   run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/a" --stats
-  local before=$(stat_of msj_avg) k=$(stat_of quad_resolution)
+  local before=$(stat_of msj_avg) k=$(stat_of quad_resolution) min=$(stat_of msj_min)
   [[ "$(stat_of relax_passes_kept)" == 0 ]]
   awk -v s="$before" 'BEGIN { exit !(s < 0.96) }' || fail "as embedded: msj_avg $before"
   run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/b" --stats --relax-passes 2
-  awk -v s="$(stat_of msj_avg)" 'BEGIN { exit !(s >= 0.974) }' || fail "relaxed: msj_avg $(stat_of msj_avg)"
+  awk -v s="$(stat_of msj_avg)" 'BEGIN { exit !(s >= 0.973) }' || fail "relaxed: msj_avg $(stat_of msj_avg)"
+  awk -v s="$(stat_of msj_min)" -v b="$min" 'BEGIN { exit !(s >= b) }' || fail "relaxed: msj_min $(stat_of msj_min), before $min"
   [[ "$(stat_of relax_passes_kept)" == 2 ]] || fail "$(stat_of relax_passes_kept) passes kept"
   [[ "$(stat_of relax_msj_before)" == "$before" ]]
   [[ "$(stat_of quad_resolution)" == "$k" ]]
@@ -62,7 +65,7 @@ stat_of() {
   cmp "$tmpdir/c.layout" "$tmpdir/d.layout"
 }
 
-@test "relax: shared rocker arm at alpha 15: one pass raises MSJ_avg to >= 0.9493 with the same patches and d_max" {
+@test "relax: shared rocker arm at alpha 15: one pass raises MSJ_avg to >= 0.9489 with the same patches, d_max and no lower msj_min" {
   require_tool tmq-param
   require_tool tmq-quantize
   require_shared_data plain/rocker-arm.obj
@@ -70,10 +73,11 @@ stat_of() {
   run_tool 0 tmq-trace --alpha 15 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" -o "$tmpdir/r.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/a" --stats
-  local before=$(stat_of msj_avg) patches=$(stat_of patches) dmax=$(stat_of d_max)
+  local before=$(stat_of msj_avg) patches=$(stat_of patches) dmax=$(stat_of d_max) min=$(stat_of msj_min)
   run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/b" --stats --relax-passes 1
-  awk -v s="$(stat_of msj_avg)" -v b="$before" 'BEGIN { exit !(s >= 0.9493 && s > b) }' ||
+  awk -v s="$(stat_of msj_avg)" -v b="$before" 'BEGIN { exit !(s >= 0.9489 && s > b) }' ||
     fail "relaxed: msj_avg $(stat_of msj_avg), before $before"
+  awk -v s="$(stat_of msj_min)" -v b="$min" 'BEGIN { exit !(s >= b) }' || fail "relaxed: msj_min $(stat_of msj_min), before $min"
   [[ "$(stat_of patches)" == "$patches" && "$(stat_of d_max)" == "$dmax" ]]
   run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj"
   assert_output --partial "all checks pass"

@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
   app.add_option("--relax-passes", relax_passes,
                  "relax the separatrices on the surface in up to N passes (default 0: off): each arc redrawn as a level "
                  "line of the cotangent-harmonic map of its two patches where that samples better quads there, a pass "
-                 "kept only if the quads' MSJ_avg rises (same nodes, crossings, homotopy classes and d); costs several "
+                 "kept only if the quads' MSJ_avg rises and their minimum does not fall (same nodes, crossings, homotopy "
+                 "classes and d); costs several "
                  "times the quad mesh's time")
       ->check(CLI::Range(0, 10));
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");

@@ -486,8 +486,9 @@ void relax_separatrices(const SeamlessMesh& M, EmbedResult& E, const QuadOptions
       }
     }
     if (broken || moved == 0) break;
-    // the pass kept when its MSJ_avg is higher; else, twice at most, the arcs whose two patches'
-    // MSJ fell taken back and tried again
+    // the pass kept when its MSJ_avg is higher and its msj_min no lower; else, twice at most, the
+    // arcs whose two patches' MSJ_avg fell, or beside the patch of a worst quad worse than before,
+    // taken back and tried again
     std::vector<int> moved_arcs;
     for (int a = 0; a < A; ++a)
       if (trial.arc_curves[a].points.size() != E.arc_curves[a].points.size() ||
@@ -507,7 +508,8 @@ void relax_separatrices(const SeamlessMesh& M, EmbedResult& E, const QuadOptions
         break;
       }
       if (qs.k != stats.k) break;
-      if (qs.msj_avg > stats.msj_avg) {
+      const bool min_kept = qs.msj_min >= stats.msj_min;
+      if (qs.msj_avg > stats.msj_avg && min_kept) {
         E = std::move(trial);
         quads = std::move(q);
         stats = qs;
@@ -525,10 +527,17 @@ void relax_separatrices(const SeamlessMesh& M, EmbedResult& E, const QuadOptions
         return sum;
       };
       const std::vector<double> before = per_patch(quads.quads), after = per_patch(q.quads);
+      int worst = -1;  // the patch of the worst quad, when that got worse than the worst before
+      if (!min_kept)
+        for (size_t i = 0; i < q.quads.quads.size(); ++i)
+          if (q.quads.min_scaled_jacobian[i] == qs.msj_min) {
+            worst = q.quads.quad_patch[i];
+            break;
+          }
       std::vector<int> still;
       for (int a : moved_arcs) {
         const int p1 = beside[a][0], p2 = beside[a][1];
-        if (after[p1] < before[p1] - 1e-4 || after[p2] < before[p2] - 1e-4) {
+        if (after[p1] < before[p1] - 1e-4 || after[p2] < before[p2] - 1e-4 || p1 == worst || p2 == worst) {
           trial.arc_curves[a] = E.arc_curves[a];
           trial.layout.arcs[a].polyline = E.layout.arcs[a].polyline;
         } else {

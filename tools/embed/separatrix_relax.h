@@ -19,9 +19,9 @@
 //     input's chords between the points where that path crosses input edges
 //     (mesh_split's form of an arc curve).
 // relax_separatrices sweeps the arcs in passes; a pass is kept only if the
-// quad mesh made from it (quad_pipeline.h) has a higher MSJ_avg at the same
-// resolution and every check passes (the mesh splits into the layout's
-// patches, no quad is inverted, every separatrix develops to its d).
+// quad mesh made from it (quad_pipeline.h) has a higher MSJ_avg and no lower
+// msj_min at the same resolution and every check passes (the mesh splits into
+// the layout's patches, no quad is inverted, every separatrix develops to its d).
 #pragma once
 #include <string>
 #include <vector>
@@ -51,8 +51,10 @@ struct RelaxStats {
 };
 
 // Up to `passes` passes over the arcs (ascending, in batches of arcs with no patch in common,
-// each batch on the maps of the last); E, quads and stats become those of the last kept pass
-// (unchanged when none is kept). `quads` and `stats` must be make_quad_mesh's on E.
+// each batch on the maps of the last); a pass not kept is tried again twice without the arcs
+// whose patches got worse quads, and ends the relaxation when it still is not kept. E, quads and
+// stats become those of the last kept pass (unchanged when none is kept). `quads` and `stats`
+// must be make_quad_mesh's on E.
 void relax_separatrices(const SeamlessMesh& M, EmbedResult& E, const QuadOptions& options, int passes,
                         QuadOutputs& quads, QuadStats& stats, RelaxStats* relax = nullptr);
 
