@@ -65,6 +65,7 @@ $(FORMATS_LIB): $(FORMATS_OBJ)
 USES_metrics  ?=
 USES_embed    ?=
 USES_quantize ?= embed
+USES_repair   ?= param
 uses = $(foreach u,$(USES_$(1)),$(BUILD)/libtmq_$(u).a)
 
 define TOOL_RULES

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "formats/seamless.h"
+#include "tools/repair/realign.h"
 #include "tools/repair/untangle.h"
 
 namespace tmq::repair {
@@ -44,6 +45,9 @@ struct RepairOptions {
   int max_rings = 24;             // largest k tried
   int max_region_faces = 20000;   // largest region tried (faces)
   UntangleOptions untangle;       // where mean-value placement leaves a fold
+  bool align = true;              // re-align a boundary that is not on iso-lines first
+                                  // (realign.h; repair_run.h), else refuse it
+  RealignOptions realign;
 };
 
 // One repaired region.

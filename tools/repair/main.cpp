@@ -25,16 +25,28 @@ const char* kDescription =
     "transitions, seams, boundaries and feature curves are kept; nothing outside the\n"
     "regions changes. One line per region on stderr: faces changed, largest UV change,\n"
     "angle distortion before and after, method, the cones in it (valence in the folded chart>repaired),\n"
-    "time.\n";
+    "time.\n"
+    "A parametrization whose boundary (or feature) edges are not on iso-lines is first\n"
+    "re-aligned (unless --no-align): solved again on its own cross field (the direction of\n"
+    "grad u per face, combed by the input's transitions: the input's cones and valences are\n"
+    "kept, and checked), each boundary edge snapped to the field axis it follows (corners\n"
+    "where the snapped direction turns), with tmq-param's exact seamless solve (Poisson\n"
+    "energy, exact seamless and iso-line constraints, flips reduced by stiffening) at the\n"
+    "input's scale (sqrt of UV area / 3D area); all UVs change, the folds repaired are then\n"
+    "those of the re-aligned map. One line on stderr says so: edges misaligned before and\n"
+    "after, boundary corners, cones, time. An aligned input is not touched by this step.\n";
 
 const char* kFooter =
     "Examples:\n"
     "  tmq-repair duck.obj -o duck-repaired.obj\n"
     "  tmq-repair duck.obj | tmq-trace --alpha 15 - -o duck.tmesh\n"
+    "  tmq-repair lilium-param.obj -o lilium-aligned.obj --stats\n"
     "\n"
     "Exit codes: 0 ok (also when there is nothing to repair), 2 usage, 3 I/O, 4 parse,\n"
     "5 topology, 6 a fold that cannot be repaired locally (named with its faces; nothing\n"
-    "is written) or another parametrization defect, 7 internal check failed.";
+    "is written), a boundary that cannot be re-aligned (several components, a map that\n"
+    "turns by 45 degrees or more against its transition across an edge; named), or another\n"
+    "parametrization defect, 7 internal check failed.";
 
 }  // namespace
 
@@ -63,11 +75,15 @@ int main(int argc, char** argv) {
                    "iterations of that smoothing per region (default 300)")
         ->check(CLI::Range(0, 1000000));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
+    bool no_align = false;
+    app.add_flag("--no-align", no_align,
+                 "only repair folds: refuse a boundary that is not on iso-lines instead of re-aligning it");
     app.add_flag("--stats", stats, "print counts and the time on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     opt.untangle.smoothing = smooth == "none"        ? tmq::repair::Smoothing::none
                              : smooth == "dirichlet" ? tmq::repair::Smoothing::symmetric_dirichlet
                                                      : tmq::repair::Smoothing::conformal;
+    opt.align = !no_align;
     tmq::MeshReadOptions ro;
     ro.weld = !no_weld;
     const tmq::repair::RepairRun run = tmq::repair::repair_mesh(tmq::read_mesh_file(input, ro), opt);
@@ -75,8 +91,11 @@ int main(int argc, char** argv) {
     wo.share_identical_uvs = true;
     const std::string base = input.substr(input.find_last_of('/') + 1);
     wo.comment = "tmq-repair: " + (input == "-" ? std::string("stdin") : base) + " with " +
+                 (run.realigned ? "re-aligned to iso-lines (" + std::to_string(run.align.misaligned_before) +
+                                      " boundary/feature edges were off them) and " : std::string()) +
                  std::to_string(run.result.folded_before) + " folded triangles repaired (" + tmq::version_string() + ")";
     tmq::write_text_atomically(output, [&](std::ostream& out) { tmq::write_obj(out, run.mesh, wo); });
+    if (run.realigned) std::cerr << "tmq-repair: " << tmq::repair::describe_realignment(run) << "\n";
     const std::string regions = tmq::repair::describe_regions(run.result);
     size_t b = 0;
     while (b < regions.size()) {
@@ -89,6 +108,13 @@ int main(int argc, char** argv) {
                 << "tmq-repair: stats: folded_after " << run.folded_after << "\n"
                 << "tmq-repair: stats: regions " << run.result.regions.size() << "\n"
                 << "tmq-repair: stats: repair_ms " << tmq::format_double(run.ms) << "\n";
+    if (stats && run.realigned)
+      std::cerr << "tmq-repair: stats: misaligned_before " << run.align.misaligned_before << "\n"
+                << "tmq-repair: stats: misaligned_after " << run.misaligned_after << "\n"
+                << "tmq-repair: stats: boundary_corners " << run.align.corners << "\n"
+                << "tmq-repair: stats: cones " << run.align.cones << "\n"
+                << "tmq-repair: stats: align_flips " << run.align.flips << "\n"
+                << "tmq-repair: stats: align_ms " << tmq::format_double(run.align.ms) << "\n";
     return 0;
   });
 }

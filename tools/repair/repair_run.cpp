@@ -28,7 +28,18 @@ RepairRun repair_mesh(TriMesh input, const RepairOptions& options) {
   const auto t0 = Clock::now();
   SeamlessOptions so;
   so.allow_folds = true;
+  if (options.align) {
+    SeamlessOptions sa = so;
+    sa.allow_unaligned_boundary = true;
+    SeamlessMesh U = make_seamless_mesh(input, sa);
+    if (!U.report.unaligned_edges.empty()) {
+      input.uvs = realign_boundary(U, run.align, options.realign);
+      run.realigned = true;
+    }
+  }
+  // (the re-aligned map is read as tmq-trace reads it: refused if still unaligned)
   const SeamlessMesh M = make_seamless_mesh(input, so);
+  if (run.realigned) run.misaligned_after = static_cast<int>(M.report.unaligned_edges.size());
   if (M.num_faces() != input.num_faces() || M.mesh.uvs.size() != input.uvs.size())
     throw AlgorithmError("the seamless model does not keep the input's corners", input.source);
   run.result = repair_folds(M, input.uvs, options);
@@ -51,6 +62,23 @@ RepairRun repair_mesh(TriMesh input, const RepairOptions& options) {
                          input.source);
   run.mesh = std::move(input);
   return run;
+}
+
+std::string describe_realignment(const RepairRun& run) {
+  if (!run.realigned) return "";
+  const RealignReport& a = run.align;
+  std::ostringstream s;
+  s << "boundary re-aligned on the input's field: " << a.misaligned_before
+    << " boundary/feature edges off their iso-line before (misalignment up to "
+    << format_double(a.misalignment_before) << " = " << format_double(a.misalignment_before / a.uv_extent)
+    << " x UV extent, largest min(|du|,|dv|)/|d| " << format_double(a.misalignment_ratio_before) << "), " << run.misaligned_after << " after; " << a.iso_edges << " iso edges, " << a.corners
+    << " boundary corners, " << a.turned_edges << " edges turned at cusps, " << a.cusps << " cusps left, "
+    << a.released_features << " feature edges released; " << a.cones << " cones kept; scale "
+    << format_double(a.h) << "; " << (a.exact ? "exact" : "not exact") << "; " << a.flips
+    << " folded triangles after the solve (flips per solve:";
+  for (int n : a.flips_per_round) s << " " << n;
+  s << "); " << format_tenths(a.ms) << " ms";
+  return s.str();
 }
 
 std::string describe_regions(const RepairResult& r) {
