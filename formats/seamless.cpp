@@ -411,7 +411,8 @@ SeamlessMesh make_seamless_mesh(TriMesh mesh, const SeamlessOptions& opt) {
            fmt(mis_of(sorted[i]) / extent) + ")";
     }
     if (sorted.size() > 10) s += "; ...";
-    s += "; re-parametrize with the boundary aligned to iso-lines (e.g. tmq-param, which "
+    s += "; tmq-repair re-aligns it (solved again on the map's own field, cones kept), or "
+         "re-parametrize with the boundary aligned to iso-lines (e.g. tmq-param, which "
          "constrains boundary and feature edges), or pass --allow-unaligned-boundary to "
          "only report it";
     defect(ExitCode::parametrization, s);

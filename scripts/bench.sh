@@ -178,7 +178,7 @@ else
   add_model horse-rot-2025 "$seamless/horsers-param-rot-seamless_2025.obj" seamless
   add_model horse-full "$seamless/horsers-param-full-seamless_2018.obj" seamless
   add_model spherer "$seamless/spherer-param.obj" seamless
-  add_model lilium "$seamless/lilium-param.obj" seamless
+  add_model lilium "$seamless/lilium-param.obj" repair
   add_model duck "$seamless/duck_miq_4_param.obj" repair
   add_model rocker-arm "$plain/rocker-arm.obj" plain
   add_model block "$plain/block.off" plain
@@ -195,7 +195,7 @@ declare -A T1_ALPHAS=([rocker-arm]="15" [rocker-arm2500]="15" [block]="35" [duck
                       [bunny]="20" [cones5]="45" [cones21]="45" [cones44]="45")
 
 # prepare MODEL: the seamless mesh in inputs/MODEL.obj (tmq-param for plain
-# meshes, tmq-repair for folded ones, tmq-gen); its stages in inputs/MODEL/.
+# meshes, tmq-repair for folded or unaligned ones, tmq-gen); its stages in inputs/MODEL/.
 prepare() {
   local m=$1 src=${SRC[$1]} kind=${KIND[$1]} d="$OUT/inputs/$1"
   mkdir -p "$d"

@@ -126,3 +126,49 @@ setup() {
   [[ "$stderr" == *"plain.obj: the mesh has no UVs"* ]] || fail "$stderr"
   run_tool 2 tmq-repair "$tmpdir/plain.obj" --max-rings 0
 }
+
+@test "repair: a boundary off its iso-lines is re-aligned on the input's field (rotated tmq-gen box; --no-align refuses it)" {
+  tmq-gen box --n 3 -o "$tmpdir/box.obj"
+  # every UV turned by 5 degrees: still exactly seamless, no boundary edge on an iso-line
+  awk '/^vt / {c = cos(5 * atan2(0, -1) / 180); s = sin(5 * atan2(0, -1) / 180);
+               printf "vt %.17g %.17g\n", c * $2 - s * $3, s * $2 + c * $3; next} {print}' \
+    "$tmpdir/box.obj" > "$tmpdir/rot.obj"
+  run_tool 6 tmq-trace --alpha 15 "$tmpdir/rot.obj" -o "$tmpdir/x.tmesh"
+  [[ "$stderr" == *"boundary not aligned"* ]] || fail "$stderr"
+  run_tool 6 tmq-repair --no-align "$tmpdir/rot.obj" -o "$tmpdir/no.obj"
+  [[ "$stderr" == *"boundary not aligned"* && ! -e "$tmpdir/no.obj" ]] || fail "$stderr"
+  run_tool 0 tmq-repair "$tmpdir/rot.obj" -o "$tmpdir/al.obj" --stats
+  [[ "$stderr" == *"boundary re-aligned on the input's field: 12 boundary/feature edges off their iso-line before"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: misaligned_after 0"* && "$stderr" == *"stats: cones 4"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics input --json "$tmpdir/al.obj"
+  [[ "$output" == *'"verdict": "ok'* ]] || fail "$output"
+  # the cones and boundary corners of the unrotated box
+  run_tool 0 tmq-metrics input "$tmpdir/box.obj"
+  local want=$(grep -E '^(cones|boundary corners) ' <<<"$output")
+  run_tool 0 tmq-metrics input "$tmpdir/al.obj"
+  [[ "$(grep -E '^(cones|boundary corners) ' <<<"$output")" == "$want" ]] || fail "$output / want $want"
+  run_tool 0 tmq-repair "$tmpdir/rot.obj" -o "$tmpdir/al2.obj"
+  cmp "$tmpdir/al.obj" "$tmpdir/al2.obj"
+}
+
+@test "repair: the shared lilium (boundary off its iso-lines) is re-aligned; checker, tmq-metrics input and the pipe at alpha 25 pass" {
+  require_shared_data seamless/lilium-param.obj
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  local L="$SHARED_DATA/seamless/lilium-param.obj"
+  run_tool 0 tmq-repair "$L" -o "$tmpdir/L.obj" --stats
+  [[ "$stderr" == *"boundary re-aligned on the input's field: 186 boundary/feature edges off their iso-line before"* ]] || fail "$stderr"
+  [[ "$stderr" == *"stats: misaligned_after 0"* && "$stderr" == *"stats: cones 8"* && "$stderr" == *"stats: folded_after 0"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics input "$tmpdir/L.obj"
+  [[ "$output" == *"cones                 8 (valence 3 x 6, valence 5 x 2)"* ]] || fail "$output"
+  [[ "$output" == *"verdict               ok"* ]] || fail "$output"
+  if [[ -f "$CHECK_SEAMLESS" ]]; then
+    run python3 "$CHECK_SEAMLESS" --weld "$tmpdir/L.obj"
+    [[ "$output" == *"n_flipped_uv                       0"* ]] || fail "checker: $output"
+    [[ "$output" == *"boundary_max_misalignment          0.0"* ]] || fail "checker: $output"
+    [[ "$output" == *"clean_interior_cone_index_hist     {'3': 6, '5': 2}"* ]] || fail "checker: $output"
+  fi
+  run_tool 0 bash -c "tmq-trace --alpha 25 '$tmpdir/L.obj' | tmq-quantize solve - --mesh '$tmpdir/L.obj' | tmq-embed - '$tmpdir/L.obj' --prefix '$tmpdir/P'"
+  run_tool 0 tmq-metrics layout "$tmpdir/P.layout" "$tmpdir/P-quads.obj"
+}
