@@ -13,6 +13,8 @@
 #include "formats/predicates.h"
 #include "formats/seamless.h"
 #include "tools/gen/generate.h"
+#include "tools/param/field_solve.h"
+#include "tools/param/frames.h"
 #include "tools/repair/repair_run.h"
 
 namespace {
@@ -133,4 +135,47 @@ TEST(RepairRealign, SeveralComponentsAreRefusedWithAMessage) {
     EXPECT_EQ(static_cast<int>(e.code()), kParametrization);
     EXPECT_NE(std::string(e.what()).find("2 connected components"), std::string::npos) << e.what();
   }
+}
+
+TEST(RepairRealign, FieldOfAUvMapIsTheDirectionOfGradU) {
+  tmq::TriMesh m;
+  m.positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}};
+  m.faces = {{0, 1, 2}};
+  const tmq::FaceFrames frames = tmq::compute_face_frames(m);  // e1 along x, e2 along y
+  const double t = 0.3;
+  std::vector<tmq::Vec2> uv;
+  for (const tmq::Vec3& p : m.positions)  // uv = R(t) (x, y): grad u = (cos t, -sin t)
+    uv.push_back({std::cos(t) * p.x - std::sin(t) * p.y, std::sin(t) * p.x + std::cos(t) * p.y});
+  EXPECT_NEAR(tmq::field_of_uv_map(frames, uv)[0], -t, 1e-12);
+  // u constant (a segment in UV): grad v turned by -pi/2; v = y gives the x axis
+  for (size_t i = 0; i < uv.size(); ++i) uv[i] = {1.0, m.positions[i].y};
+  EXPECT_NEAR(tmq::field_of_uv_map(frames, uv)[0], 0.0, 1e-12);
+  for (size_t i = 0; i < uv.size(); ++i) uv[i] = {1.0, m.positions[i].x};  // v = x: grad v along x
+  EXPECT_NEAR(tmq::field_of_uv_map(frames, uv)[0], -M_PI / 2, 1e-12);
+}
+
+TEST(RepairRealign, FoldsAreRepairedBeforeTheFieldIsReadOffTheMap) {
+  tmq::GenerateOptions o;
+  o.family = tmq::Family::box;
+  o.params.n = 4;
+  o.fold_cones = 2;
+  o.seed = 2;
+  tmq::TriMesh m = tmq::generate(o).mesh;
+  m.source = "test";
+  tmq::SeamlessOptions so;
+  so.allow_folds = true;
+  ASSERT_GT(tmq::make_seamless_mesh(m, so).folded_faces.size(), 0u);
+  const tmq::repair::RepairRun run = tmq::repair::repair_mesh(rotated(m, 5.0));
+  EXPECT_TRUE(run.realigned);
+  EXPECT_GT(run.before_align.folded_before, 0);
+  EXPECT_EQ(run.folded_after, 0);
+  EXPECT_EQ(run.misaligned_after, 0);
+  const tmq::SeamlessMesh A = tmq::make_seamless_mesh(run.mesh);
+  int cones = 0;
+  for (int v = 0; v < A.num_vertices(); ++v)
+    if (A.vertex_kind[v] == tmq::VertexKind::cone) {
+      ++cones;
+      EXPECT_EQ(A.vertex_valence[v], 3) << "vertex " << v;
+    }
+  EXPECT_EQ(cones, 4);
 }

@@ -17,14 +17,20 @@ std::vector<double> field_of_uv_map(const FaceFrames& frames, const std::vector<
   for (int f = 0; f < nf; ++f) {
     // corner 0 at the frame's origin: [x1 y1; x2 y2] g = [u1 - u0; u2 - u0]
     const Vec2 p1 = frames.corner_xy[f][1], p2 = frames.corner_xy[f][2];
-    const double du1 = corner_uv[3 * f + 1].u - corner_uv[3 * f].u;
-    const double du2 = corner_uv[3 * f + 2].u - corner_uv[3 * f].u;
     const double det = p1.u * p2.v - p1.v * p2.u;
     if (det == 0) continue;
-    const double gx = (du1 * p2.v - du2 * p1.v) / det;
-    const double gy = (p1.u * du2 - p2.u * du1) / det;
-    if (gx == 0 && gy == 0) continue;
-    angle[f] = std::atan2(gy, gx);
+    auto gradient = [&](int axis) {
+      const double d1 = corner_uv[3 * f + 1][axis] - corner_uv[3 * f][axis];
+      const double d2 = corner_uv[3 * f + 2][axis] - corner_uv[3 * f][axis];
+      return Vec2{(d1 * p2.v - d2 * p1.v) / det, (p1.u * d2 - p2.u * d1) / det};
+    };
+    const Vec2 gu = gradient(0);
+    if (gu.u != 0 || gu.v != 0) {
+      angle[f] = std::atan2(gu.v, gu.u);
+    } else {  // u constant on the face (a zero-area UV triangle): grad v turned by -pi/2
+      const Vec2 gv = gradient(1);
+      if (gv.u != 0 || gv.v != 0) angle[f] = std::atan2(-gv.u, gv.v);
+    }
   }
   return angle;
 }

@@ -20,8 +20,9 @@
 namespace tmq {
 
 // Per face: the angle (in the face frame) of grad u of the map given by the
-// corner uvs (3 per face), i.e. the direction across the u iso-lines. Faces
-// whose map is degenerate (grad u = 0) get angle 0.
+// corner uvs (3 per face), i.e. the direction across the u iso-lines; where
+// u is constant on a face (a zero-area UV triangle), grad v turned by -pi/2;
+// where both are 0, angle 0.
 std::vector<double> field_of_uv_map(const FaceFrames& frames, const std::vector<Vec2>& corner_uv);
 
 // The grid tmq-param writes an exact output on, for UVs up to `extent` in

@@ -32,9 +32,10 @@ const char* kDescription =
     "kept, and checked), each boundary edge snapped to the field axis it follows (corners\n"
     "where the snapped direction turns), with tmq-param's exact seamless solve (Poisson\n"
     "energy, exact seamless and iso-line constraints, flips reduced by stiffening) at the\n"
-    "input's scale (sqrt of UV area / 3D area); all UVs change, the folds repaired are then\n"
-    "those of the re-aligned map. One line on stderr says so: edges misaligned before and\n"
-    "after, boundary corners, cones, time. An aligned input is not touched by this step.\n";
+    "input's scale (sqrt of UV area / 3D area); all UVs change. The input's folds are\n"
+    "repaired before (the field is read off the map), those the solve leaves after. One\n"
+    "line on stderr says so: edges misaligned before and after, boundary corners, cones,\n"
+    "time. An aligned input is not touched by this step.\n";
 
 const char* kFooter =
     "Examples:\n"
@@ -93,20 +94,25 @@ int main(int argc, char** argv) {
     wo.comment = "tmq-repair: " + (input == "-" ? std::string("stdin") : base) + " with " +
                  (run.realigned ? "re-aligned to iso-lines (" + std::to_string(run.align.misaligned_before) +
                                       " boundary/feature edges were off them) and " : std::string()) +
-                 std::to_string(run.result.folded_before) + " folded triangles repaired (" + tmq::version_string() + ")";
+                 std::to_string(run.before_align.folded_before + run.result.folded_before) +
+                 " folded triangles repaired (" + tmq::version_string() + ")";
     tmq::write_text_atomically(output, [&](std::ostream& out) { tmq::write_obj(out, run.mesh, wo); });
+    auto print_lines = [](const std::string& lines) {
+      size_t b = 0;
+      while (b < lines.size()) {
+        const size_t e = lines.find('\n', b);
+        std::cerr << "tmq-repair: " << lines.substr(b, e - b) << "\n";
+        b = e + 1;
+      }
+    };
+    print_lines(tmq::repair::describe_regions(run.before_align, "before re-alignment: "));
     if (run.realigned) std::cerr << "tmq-repair: " << tmq::repair::describe_realignment(run) << "\n";
-    const std::string regions = tmq::repair::describe_regions(run.result);
-    size_t b = 0;
-    while (b < regions.size()) {
-      const size_t e = regions.find('\n', b);
-      std::cerr << "tmq-repair: " << regions.substr(b, e - b) << "\n";
-      b = e + 1;
-    }
+    print_lines(tmq::repair::describe_regions(run.result, run.realigned ? "after re-alignment: " : ""));
     if (stats)
-      std::cerr << "tmq-repair: stats: folded_before " << run.result.folded_before << "\n"
+      std::cerr << "tmq-repair: stats: folded_before "
+                << (run.realigned ? run.before_align.folded_before : run.result.folded_before) << "\n"
                 << "tmq-repair: stats: folded_after " << run.folded_after << "\n"
-                << "tmq-repair: stats: regions " << run.result.regions.size() << "\n"
+                << "tmq-repair: stats: regions " << run.before_align.regions.size() + run.result.regions.size() << "\n"
                 << "tmq-repair: stats: repair_ms " << tmq::format_double(run.ms) << "\n";
     if (stats && run.realigned)
       std::cerr << "tmq-repair: stats: misaligned_before " << run.align.misaligned_before << "\n"

@@ -32,7 +32,36 @@ std::vector<Vec2> realign_boundary(const SeamlessMesh& M, RealignReport& report,
             "(tmq-param), or pass --no-align; nothing written",
         mesh.source);
   const FaceFrames frames = compute_face_frames(mesh);
-  const std::vector<double> angle = field_of_uv_map(frames, mesh.uvs);
+  std::vector<double> angle = field_of_uv_map(frames, mesh.uvs);
+  // Folded and zero-area UV triangles have no direction of their own: theirs is
+  // carried in from a neighbour through the transition (period jump exact,
+  // no turn against transport), breadth-first from the faces with a positive
+  // area, in face order.
+  const int nf = mesh.num_faces();
+  std::vector<char> known(nf, 1);
+  for (int f : M.folded_faces) known[f] = 0;
+  for (int f : M.degenerate_faces) known[f] = 0;
+  std::vector<int> queue;
+  for (int f = 0; f < nf; ++f)
+    if (known[f]) queue.push_back(f);
+  if (queue.empty())
+    throw ParametrizationError("cannot re-align the boundary: no UV triangle has a positive area; nothing written",
+                               mesh.source);
+  for (size_t i = 0; i < queue.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int h = 3 * queue[i] + k, t = conn.twin[h];
+      if (t < 0 || known[face_of(t)]) continue;
+      const int f = face_of(t);
+      angle[f] = wrap_angle(angle[queue[i]] + frames.transport_angle(h, conn.twin) -
+                            M_PI / 2 * static_cast<double>(M.transition[h].r));
+      known[f] = 1;
+      queue.push_back(f);
+    }
+  std::vector<char> unreliable(mesh.num_vertices(), 0);  // a vertex of such a triangle
+  for (int f : M.folded_faces)
+    for (int v : mesh.faces[f]) unreliable[v] = 1;
+  for (int f : M.degenerate_faces)
+    for (int v : mesh.faces[f]) unreliable[v] = 1;
   // 1. the field's period jumps are the input's transitions
   for (int h = 0; h < 3 * mesh.num_faces(); ++h) {
     const int t = conn.twin[h];
@@ -67,7 +96,9 @@ std::vector<Vec2> realign_boundary(const SeamlessMesh& M, RealignReport& report,
   // the input's cones, with the input's valences
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (conn.vertex_halfedge[v] < 0 || conn.vertex_on_boundary[v]) continue;
-    if (r.cones.valence[v] != M.vertex_valence[v])
+    // (where a folded or zero-area triangle spoils the UV angle sum, the
+    // transitions, kept exactly, fix the valence modulo 4)
+    if (!unreliable[v] && r.cones.valence[v] != M.vertex_valence[v])
       throw ParametrizationError(
           "cannot re-align the boundary: vertex " + std::to_string(v) + " has valence " +
               std::to_string(r.cones.valence[v]) + " in the field of the input's map but its UV angle sum is " +

@@ -5,7 +5,8 @@
 // The parametrization is solved again on the input's own cross field, so that
 // its singularity structure does not change:
 //   1. field: per face the direction of grad u of the input's UV map
-//      (field_of_uv_map); its period jumps must be the input's transitions
+//      (field_of_uv_map); a folded or zero-area UV triangle takes its
+//      neighbour's, carried through the transition; its period jumps must be the input's transitions
 //      (every interior edge: jump == -rotation mod 4), so the field is combed
 //      by them and has the input's cones with the input's valences (both are
 //      checked; a mismatch is refused, naming the edge or vertex);

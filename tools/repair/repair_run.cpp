@@ -20,6 +20,17 @@ std::string face_list(const TriMesh& m, const std::vector<int>& faces) {
 
 }  // namespace
 
+// Throws ParametrizationError naming every group of `r` that failed (none: returns).
+void refuse_failures(const RepairResult& r, const TriMesh& input) {
+  if (r.failures.empty()) return;
+  std::string s = std::to_string(r.failures.size()) + " of " + std::to_string(r.failures.size() + r.regions.size()) +
+                  " groups of folded triangles cannot be repaired locally:";
+  for (const RepairFailure& f : r.failures) s += " [" + face_list(input, f.folded_faces) + ": " + f.reason + "]";
+  s += "; a fold next to a cone usually means the input misplaced the cone: re-parametrize the mesh "
+       "(tmq-param), or raise --max-rings / --max-region-faces; nothing written";
+  throw ParametrizationError(s, input.source);
+}
+
 RepairRun repair_mesh(TriMesh input, const RepairOptions& options) {
   if (!input.has_uvs())
     throw ParametrizationError("the mesh has no UVs: nothing to repair (tmq-param makes a parametrization)",
@@ -33,6 +44,13 @@ RepairRun repair_mesh(TriMesh input, const RepairOptions& options) {
     sa.allow_unaligned_boundary = true;
     SeamlessMesh U = make_seamless_mesh(input, sa);
     if (!U.report.unaligned_edges.empty()) {
+      // The field is read off the map: its folds first (the boundary stays where it is).
+      if (!U.folded_faces.empty()) {
+        run.before_align = repair_folds(U, input.uvs, options);
+        refuse_failures(run.before_align, input);
+        input.uvs = run.before_align.uvs;
+        U = make_seamless_mesh(input, sa);  // (boundary and feature vertices did not move)
+      }
       input.uvs = realign_boundary(U, run.align, options.realign);
       run.realigned = true;
     }
@@ -44,15 +62,7 @@ RepairRun repair_mesh(TriMesh input, const RepairOptions& options) {
     throw AlgorithmError("the seamless model does not keep the input's corners", input.source);
   run.result = repair_folds(M, input.uvs, options);
   run.ms = ms_since(t0);
-  if (!run.result.failures.empty()) {
-    std::string s = std::to_string(run.result.failures.size()) + " of " +
-                    std::to_string(run.result.failures.size() + run.result.regions.size()) +
-                    " groups of folded triangles cannot be repaired locally:";
-    for (const RepairFailure& f : run.result.failures) s += " [" + face_list(input, f.folded_faces) + ": " + f.reason + "]";
-    s += "; a fold next to a cone usually means the input misplaced the cone: re-parametrize the mesh "
-         "(tmq-param), or raise --max-rings / --max-region-faces; nothing written";
-    throw ParametrizationError(s, input.source);
-  }
+  refuse_failures(run.result, input);
   input.uvs = run.result.uvs;
   // read back as tmq-trace will: sanitized, then the exact sign of every triangle
   run.folded_after = static_cast<int>(make_seamless_mesh(input, so).folded_faces.size());
@@ -81,11 +91,11 @@ std::string describe_realignment(const RepairRun& run) {
   return s.str();
 }
 
-std::string describe_regions(const RepairResult& r) {
+std::string describe_regions(const RepairResult& r, const std::string& prefix) {
   std::ostringstream s;
   for (size_t i = 0; i < r.regions.size(); ++i) {
     const RegionReport& g = r.regions[i];
-    s << "region " << i << ": " << g.folded_faces.size() << " folded face" << (g.folded_faces.size() == 1 ? "" : "s")
+    s << prefix << "region " << i << ": " << g.folded_faces.size() << " folded face" << (g.folded_faces.size() == 1 ? "" : "s")
       << " (";
     for (size_t k = 0; k < g.folded_faces.size() && k < 8; ++k) s << (k ? " " : "") << g.folded_faces[k];
     if (g.folded_faces.size() > 8) s << " ...";
