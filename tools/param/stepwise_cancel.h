@@ -45,10 +45,20 @@ struct StepwiseCancelResult {
 // field; the field of the last call that returned true is the result (the
 // caller keeps it, with whatever it computed from it). Both callbacks see the
 // target valences of every pair kept so far plus the trial's.
+// The optional callbacks (tmq-param --alpha, cone_select.h): stage_begins
+// before the first trial of each stage that proposes pairs, with its radius
+// (model units); after_stage after each stage that kept at least one new
+// pair, with its radius and the number of pairs kept so far: the last
+// accepted field is then the result of a run with that max_radius.
+struct StepwiseCancelCallbacks {
+  std::function<void(double radius)> stage_begins;
+  std::function<void(double radius, int pairs)> after_stage;
+};
 StepwiseCancelResult cancel_stepwise(
     const TriMesh& mesh, const Connectivity& conn, const ConeSet& cones,
     const StepwiseCancelOptions& options,
     const std::function<std::vector<double>(const std::vector<int>&)>& field_for,
-    const std::function<bool(const std::vector<double>&)>& accept);
+    const std::function<bool(const std::vector<double>&)>& accept,
+    const StepwiseCancelCallbacks& callbacks = {});
 
 }  // namespace tmq
