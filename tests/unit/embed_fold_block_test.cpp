@@ -141,7 +141,9 @@ TEST(EmbedFoldBlock, TheFoldsQuadMeshHasTwoQuadsAtEachValenceOneCone) {
       // the block's 3 quads (those at w) are good quads
       for (size_t i = 0; i < q.quads.size(); ++i)
         for (int c = 0; c < 4; ++c)
-          if (q.quads[i][c] == w) EXPECT_GT(q.min_scaled_jacobian[i], 0.5) << "node " << n << " quad " << i;
+          if (q.quads[i][c] == w) {
+            EXPECT_GT(q.min_scaled_jacobian[i], 0.5) << "node " << n << " quad " << i;
+          }
     }
     // the quads' base complex, from the quads alone: the pairs counted as the layout's nodes of
     // valence 1 give its 2 patches; counted on their own, each pair adds separatrices

@@ -310,7 +310,9 @@ TEST(EmbedLayoutParam, NoTriangleFlipsAndEveryArcKeepsItsOrder) {
     EXPECT_EQ(acc.front(), 0);
     EXPECT_EQ(acc.back(), 1);
     for (size_t j = 1; j < acc.size(); ++j)
-      if (vs[j] != vs[j - 1]) EXPECT_GT(acc[j], acc[j - 1]) << "arc " << a << " point " << j;
+      if (vs[j] != vs[j - 1]) {
+        EXPECT_GT(acc[j], acc[j - 1]) << "arc " << a << " point " << j;
+      }
   }
 }
 
