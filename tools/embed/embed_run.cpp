@@ -19,13 +19,15 @@ namespace tmq::embed {
 // embedded on, whose parametrization is the input's): its polyline, developed through the input's
 // transitions, has the layout's d (0 for one that ends on the boundary: its iso-line), as
 // tmq-metrics layout recomputes it. A chord-route polyline that passes a cone on the other side
-// than its class would have another d. One exception, `chord` (the chord route's result): a
+// than its class would have another d. One exception, `chord` (the chord route's result, the layout written to): a
 // separatrix to the boundary ends where its last chord meets its patch's boundary side, on the
 // boundary arc the layout gives it but in general off its iso-line (the end slides along that
 // side, the class is the same); its d is then that of the displacement to the end drawn, as for an
 // end moved by boundary_end.h, kept only if it is at most alpha (else refused here), and stored in
 // L (d and du dv); `moved` counts them.
-void check_homotopy(const SeamlessMesh& mesh, Layout& L, bool chord, int* moved) {
+namespace {
+
+void check_homotopy_of(const SeamlessMesh& mesh, const Layout& L, Layout* chord, int* moved) {
   for (size_t s = 0; s < L.separatrices.size(); ++s) {
     const LayoutSeparatrix& sp = L.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;
@@ -44,8 +46,8 @@ void check_homotopy(const SeamlessMesh& mesh, Layout& L, bool chord, int* moved)
       // along: the axis of the start chart nearest the displacement; across: signed, to its left
       const bool along_u = std::abs(D.u) >= std::abs(D.v);
       const Vec2 e = along_u ? Vec2{D.u >= 0 ? 1.0 : -1.0, 0.0} : Vec2{0.0, D.v >= 0 ? 1.0 : -1.0};
-      L.separatrices[s].d = d;
-      L.separatrices[s].displacement = {e.u * D.u + e.v * D.v, e.u * D.v - e.v * D.u};
+      chord->separatrices[s].d = d;
+      chord->separatrices[s].displacement = {e.u * D.u + e.v * D.v, e.u * D.v - e.v * D.u};
       if (moved) ++*moved;
       continue;
     }
@@ -55,6 +57,14 @@ void check_homotopy(const SeamlessMesh& mesh, Layout& L, bool chord, int* moved)
                            format_double(d) + " degrees, the layout's d is " + format_double(stored) +
                            (sp.kind == SeparatrixKind::interior ? "" : " (it ends on the boundary)"));
   }
+}
+
+}  // namespace
+
+void check_homotopy(const SeamlessMesh& mesh, const Layout& layout) { check_homotopy_of(mesh, layout, nullptr, nullptr); }
+
+void check_chord_homotopy(const SeamlessMesh& mesh, Layout& layout, int* moved) {
+  check_homotopy_of(mesh, layout, &layout, moved);
 }
 
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
@@ -67,7 +77,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   auto attempt = [&](const TMesh& tm, const SeamlessMesh& m) {
     EmbedRun r;
     r.embedded = embed_layout(tm, m, options, &r.stats);
-    check_homotopy(m, r.embedded.layout, false, nullptr);
+    check_homotopy(m, r.embedded.layout);
     if (quad_options) {
       r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
       if (qo.relax_passes > 0) relax_separatrices(m, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
@@ -87,7 +97,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
         relax_separatrices(chords.finer.finer.mesh, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
     }
     layout_to_input(chords.finer.finer, r.embedded.layout);
-    check_homotopy(mesh, r.embedded.layout, true, &r.stats.boundary_ends_moved);
+    check_chord_homotopy(mesh, r.embedded.layout, &r.stats.boundary_ends_moved);
     r.chord_route = true;
     r.chord_points = chords.points;
     r.chord_because = because;

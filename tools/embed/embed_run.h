@@ -26,11 +26,12 @@ constexpr int kMaxSubdivisions = 1;
 constexpr double kHomotopyTolerance = 1e-6;
 
 // Throws AlgorithmError naming the first separatrix whose polyline (boundary separatrices aside)
-// does not develop to the layout's d within kHomotopyTolerance on `mesh`. With `chord` (the
-// chord route's result) a separatrix to the boundary may end off its iso-line on its boundary
-// arc: its measured d (at most alpha, else AlgorithmError) is stored in `layout`, counted in
-// `moved` (embed_run.cpp says why).
-void check_homotopy(const SeamlessMesh& mesh, Layout& layout, bool chord = false, int* moved = nullptr);
+// does not develop to the layout's d within kHomotopyTolerance on `mesh`.
+void check_homotopy(const SeamlessMesh& mesh, const Layout& layout);
+// The same for the chord route's result, where a separatrix to the boundary may end off its
+// iso-line on its boundary arc: its measured d (at most alpha, else AlgorithmError) is stored in
+// `layout` (d and du dv) and counted in `moved` (embed_run.cpp says why).
+void check_chord_homotopy(const SeamlessMesh& mesh, Layout& layout, int* moved);
 
 struct EmbedRun {
   EmbedResult embedded;   // its layout on the input mesh (its arc curves on the mesh used)
