@@ -33,6 +33,12 @@ std::string read_text_file(const std::string& path) {
   return s;
 }
 
+std::string format_degrees_2(double radians) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", radians * 180.0 / M_PI);
+  return buf;
+}
+
 std::string format_double(double x) {
   if (x == 0) return "0";  // also folds -0 to 0: same bytes for the same value
   char buf[64];

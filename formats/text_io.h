@@ -23,6 +23,8 @@ std::string read_text_file(const std::string& path);
 std::string format_double(double x);
 // x rounded to one decimal, then as format_double ("209.9", "90"): angles in messages.
 inline std::string format_tenths(double x) { return format_double(std::round(x * 10) / 10); }
+// An angle given in radians, in degrees with two decimals ("36.50"): feature-graph messages.
+std::string format_degrees_2(double radians);
 
 // Parses a whole token as a finite or non-finite double / integer.
 // Returns false if the token is not a complete number.

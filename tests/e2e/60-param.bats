@@ -240,10 +240,9 @@ PY
   [[ "$stderr" == *"tmq-embed: stats: patches "* ]] || fail "$stderr"
 }
 
-@test "param: libcgal-demo lion at alpha 45: separatrices to the boundary whose iso-line misses their boundary arc end on it (no embedding rows)" {
-  # The quantization has two separatrices from boundary corners on the other side of a cone's
-  # trace than their iso-lines (next to boundary arcs of q = 0): main's tmq-quantize stopped
-  # with exit 8 ("is not embedded like the layout") after embedding rows.
+# lion_quantize ALPHA: the libcgal-demo lion through tmq-param, tmq-trace and tmq-quantize solve
+# --mesh --stats (its stderr left in $stderr), or skip.
+lion_quantize() {
   require_tool tmq-trace
   require_tool tmq-quantize
   require_tool tmq-embed
@@ -251,10 +250,15 @@ PY
   local p
   p=$(cgal_mesh lion.off)
   run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
-  run_tool 0 tmq-trace --alpha 45 "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
+  run_tool 0 tmq-trace --alpha "$1" "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh" --stats
-  [[ "$stderr" == *"stats: separation_rows_embedding 0"* ]] || fail "$stderr"
+}
+
+# lion_embed_moved: tmq-embed on lion_quantize's output (its stderr kept in $embed_stderr), at
+# least one separatrix to the boundary ending off its iso-line, every tmq-metrics layout check.
+lion_embed_moved() {
   run_tool 0 tmq-embed "$tmpdir/lion.q.tmesh" "$tmpdir/lion.obj" --prefix "$tmpdir/lion" --stats
+  embed_stderr=$stderr
   local moved
   moved=$(sed -n 's/^tmq-embed: stats: boundary_ends_moved //p' <<<"$stderr")
   ((moved >= 1)) || fail "no end moved: $stderr"
@@ -262,26 +266,22 @@ PY
   [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
 }
 
+@test "param: libcgal-demo lion at alpha 45: separatrices to the boundary whose iso-line misses their boundary arc end on it (no embedding rows)" {
+  # The quantization has two separatrices from boundary corners on the other side of a cone's
+  # trace than their iso-lines (next to boundary arcs of q = 0): main's tmq-quantize stopped
+  # with exit 8 ("is not embedded like the layout") after embedding rows.
+  lion_quantize 45
+  [[ "$stderr" == *"stats: separation_rows_embedding 0"* ]] || fail "$stderr"
+  lion_embed_moved
+}
+
 @test "param: libcgal-demo lion at alpha 35: the chord route's separatrices to the boundary end on their arc off their iso-line, d measured (it was refused at 0.0965 degrees)" {
   # The straight route fails there (separatrices 45 and 139 end beyond cone 70's trace end);
   # the chord route's last chords meet their boundary sides off the iso-lines. main's
   # tmq-quantize stopped with exit 8, its check refusing separatrix 8 at d 0.0965 (layout: 0).
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
-  local p
-  p=$(cgal_mesh lion.off)
-  run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
-  run_tool 0 tmq-trace --alpha 35 "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh"
-  run_tool 0 tmq-embed "$tmpdir/lion.q.tmesh" "$tmpdir/lion.obj" --prefix "$tmpdir/lion" --stats
-  [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
-  local moved
-  moved=$(sed -n 's/^tmq-embed: stats: boundary_ends_moved //p' <<<"$stderr")
-  ((moved >= 1)) || fail "no end moved: $stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/lion.layout" "$tmpdir/lion-quads.obj"
-  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  lion_quantize 35
+  lion_embed_moved
+  [[ "$embed_stderr" == *"stats: chord_route 1"* ]] || fail "$embed_stderr"
 }
 
 @test "param: same input, same bytes; stdin to stdout" {

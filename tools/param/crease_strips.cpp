@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "formats/text_io.h"
@@ -10,12 +9,6 @@
 namespace tmq {
 
 namespace {
-
-std::string deg_text(double radians) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", radians * 180.0 / M_PI);
-  return buf;
-}
 
 // The angle between two directions (0..pi), or between two lines (0..pi/2).
 double direction_angle(Vec3 a, Vec3 b) {
@@ -141,7 +134,7 @@ class Strips {
             continue;
           const std::string why = "the added edge " + name(e) + " and edge " +
                                   name(e1 == e ? e2 : e1) + " meet at " +
-                                  deg_text(frames_.corner_angle[c]) + " deg at vertex " +
+                                  format_degrees_2(frames_.corner_angle[c]) + " deg at vertex " +
                                   std::to_string(m) + " of the sliver cap " + std::to_string(f) +
                                   " (its three corners would be on one iso-line)";
           drop(e1, FeatureGraphChange::Rule::bridge, why + "; its long edge carries the crease");
@@ -314,8 +307,8 @@ class Strips {
         } else if (sc.near_dihedral != sd.near_dihedral) {
           drop_c = sc.near_dihedral < sd.near_dihedral;
           why = "its mean dihedral angle there is the smaller (" +
-                deg_text(std::min(sc.near_dihedral, sd.near_dihedral)) + " vs " +
-                deg_text(std::max(sc.near_dihedral, sd.near_dihedral)) + " deg)";
+                format_degrees_2(std::min(sc.near_dihedral, sd.near_dihedral)) + " vs " +
+                format_degrees_2(std::max(sc.near_dihedral, sd.near_dihedral)) + " deg)";
         } else if (sc.run_length != sd.run_length) {
           drop_c = sc.run_length < sd.run_length;
           why = "its run is the shorter";
@@ -375,7 +368,7 @@ class Strips {
       add(best_edge, FeatureGraphChange::Rule::bridge,
           "it joins the end " + std::to_string(best) + " of " + describe(k) + " to vertex " +
               std::to_string(q) + ", where the chain dropped beside it left the strip (dihedral " +
-              deg_text(dihedral(best_edge)) + " deg)");
+              format_degrees_2(dihedral(best_edge)) + " deg)");
       ++counts_.joins;
     }
   }
@@ -430,7 +423,7 @@ class Strips {
             " overlap side by side (each beside the other's last edge, within " +
             format_double(o_.distance) + "): one crease detected twice along a strip of slivers";
         drop(drop_edge, FeatureGraphChange::Rule::parallel,
-             why + "; its dihedral " + deg_text(dihedral(drop_edge)) + " deg is the " +
+             why + "; its dihedral " + format_degrees_2(dihedral(drop_edge)) + " deg is the " +
                  (keep_s == prefer_s ? "smaller" : "larger, but only the other end can be joined"));
         add(join, FeatureGraphChange::Rule::bridge,
             why + "; it joins the end " + std::to_string(kept_end) + " to vertex " +
@@ -490,7 +483,7 @@ class Strips {
             "the dead ends " + std::to_string(v) + " and " + std::to_string(best_end) +
                 " continue one crease, broken where its dihedral fell below the threshold; a path of " +
                 std::to_string(best_edges.size()) + " edge(s) with dihedral angles of at least " +
-                deg_text(best_min) + " deg joins them");
+                format_degrees_2(best_min) + " deg joins them");
       ++counts_.bridges;
       counts_.bridge_edges += static_cast<int>(best_edges.size());
     }

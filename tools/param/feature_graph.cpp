@@ -2,23 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "tools/param/crease_strips.h"
 
 namespace tmq {
-
-namespace {
-
-std::string degrees(double radians) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", radians * 180.0 / M_PI);
-  return buf;
-}
-
-}  // namespace
 
 FeatureGraphCleaning clean_feature_graph(const TriMesh& mesh, const Connectivity& conn,
                                          const FaceFrames& frames,
@@ -69,7 +58,7 @@ FeatureGraphCleaning clean_feature_graph(const TriMesh& mesh, const Connectivity
     const int base = 3 * f + (k + 1) % 3;  // the edge opposite the obtuse corner
     const int m = vertex(3 * f + k);
     const std::string cap = "face " + std::to_string(f) + " has three feature edges and an angle of " +
-                            degrees(frames.corner_angle[3 * f + k]) + " deg at vertex " +
+                            format_degrees_2(frames.corner_angle[3 * f + k]) + " deg at vertex " +
                             std::to_string(m) + " (a sliver cap)";
     if (degree[m] == 2) {
       // no curve leaves the cap at m: the crease runs straight past it, along the long edge
@@ -104,8 +93,8 @@ FeatureGraphCleaning clean_feature_graph(const TriMesh& mesh, const Connectivity
           const double dp = dihedral(out_h), dq = dihedral(in_h);
           if (dp != dq) {
             h = dp > dq ? out_h : in_h;
-            why = "its dihedral angle " + degrees(std::max(dp, dq)) + " deg exceeds the other's " +
-                  degrees(std::min(dp, dq)) + " deg";
+            why = "its dihedral angle " + format_degrees_2(std::max(dp, dq)) + " deg exceeds the other's " +
+                  format_degrees_2(std::min(dp, dq)) + " deg";
           } else {
             h = length(out_h) >= length(in_h) ? out_h : in_h;
             why = "the longer of the two";
@@ -113,7 +102,7 @@ FeatureGraphCleaning clean_feature_graph(const TriMesh& mesh, const Connectivity
         }
         const int other = h == out_h ? in_h : out_h;
         drop(h, FeatureGraphChange::Rule::doubled, f,
-             "it meets feature edge " + edge_name(other) + " at " + degrees(frames.corner_angle[c]) +
+             "it meets feature edge " + edge_name(other) + " at " + format_degrees_2(frames.corner_angle[c]) +
                  " deg in face " + std::to_string(f) + " (one crease drawn twice) and " + why);
         ++out.doubled;
         changed = true;
