@@ -33,7 +33,7 @@ setup() {
   run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --chord-route -o "$tmpdir/b.layout" --stats
   [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
   run_tool 0 tmq-metrics layout "$tmpdir/b.layout"
-  [[ "$output" == *"check features on layout arcs"*"pass: all 562 feature edges lie on layout arcs"* ]] || fail "$output"
+  [[ "$output" == *"check features on layout arcs"*"pass: all 559 feature edges lie on layout arcs"* ]] || fail "$output"
   [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
   run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --chord-route -o "$tmpdir/again.layout"
   cmp -s "$tmpdir/b.layout" "$tmpdir/again.layout" || fail "the layout differs on a second run"

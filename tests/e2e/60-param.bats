@@ -714,7 +714,10 @@ PY
   [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 144"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_strips 18"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_bridged 10"* ]] || fail "$stderr"
-  [[ "$stderr" == *"tmq-param: stats: released_features 21"* ]] || fail "$stderr"
+  # 21 that would fold, and the 3 edges left as isolated creases shorter than one target edge
+  # (fold-over slivers, dihedral 130-170 deg: the next test)
+  [[ "$stderr" == *"tmq-param: stats: released_features 24"* ]] || fail "$stderr"
+  [[ "$stderr" == *"24 feature edges released (21 would fold, 3 of isolated creases shorter than one target edge)"* ]] || fail "$stderr"
   [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
   # along y = z = -10: the chain 362 .. 377 (the side that leaves the strip) goes
   # beside 366 .. 392, whose end 366 is joined to 362 (dihedral 38.83 deg)
@@ -722,7 +725,7 @@ PY
   [[ "$stderr" == *"edge 366-362 added: it joins the end 366 of the chain of 13 edge(s) from vertex 366 to vertex 392 to vertex 362"* ]] || fail "$stderr"
   [[ "$stderr" == *"overlap side by side"* ]] || fail "$stderr"
   check_param "$tmpdir/b.obj"
-  [[ $(grep -c '^l ' "$tmpdir/b.obj") == 513 ]] || fail "$(grep -c '^l ' "$tmpdir/b.obj") l lines"
+  [[ $(grep -c '^l ' "$tmpdir/b.obj") == 510 ]] || fail "$(grep -c '^l ' "$tmpdir/b.obj") l lines"
   # no two iso-line edges (sharing no vertex) within 5% of the target edge and 20 deg of parallel
   python3 - "$tmpdir/b.obj" 0.0592 <<'PY' || fail "parallel iso-lines left"
 import math, sys
@@ -756,14 +759,44 @@ assert not bad, bad[:5]
 PY
   run_tool 0 tmq-param --feature-angle 40 "$SHARED_DATA/plain/block.off" -o "$tmpdir/b2.obj"
   cmp -s "$tmpdir/b.obj" "$tmpdir/b2.obj" || fail "not the same bytes on a second run"
-  # without the strip rules: the graph as before (562 iso-lines)
+  # without the strip rules: the graph as before (562 iso-lines, 559 after the isolated creases)
   run_tool 0 tmq-param --feature-angle 40 --no-crease-strips --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/n.obj"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 85"* ]] || fail "$stderr"
-  [[ $(grep -c '^l ' "$tmpdir/n.obj") == 562 ]] || fail "$(grep -c '^l ' "$tmpdir/n.obj") l lines"
+  [[ $(grep -c '^l ' "$tmpdir/n.obj") == 559 ]] || fail "$(grep -c '^l ' "$tmpdir/n.obj") l lines"
   # the README pipe at alpha 5 (with the old graph: 50 separation rounds, exit 7)
   run_tool 0 tmq-trace --alpha 5 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" -o "$tmpdir/b.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/P"
   run_tool 0 tmq-metrics layout --json "$tmpdir/P.layout" "$tmpdir/P-quads.obj" -o "$tmpdir/m.json"
   [[ $(json_value "$tmpdir/m.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/m.json")"
+}
+
+# Isolated creases shorter than one target edge (tools/param/iso_lines.h,
+# release_isolated_creases): after the iso-line sectors released what would fold, the
+# block kept 3 single feature edges with two dead ends, 0.94 to 1.18 long (target edge
+# 1.18), at fold-over slivers of its triangulation (dihedral 130-170 deg; edge
+# 1344-1347 beside faces 2622 and 2624 near (0.9, -10, 5.9), folded 177 deg onto the
+# face y = -10). The ILP quantized each to 0 and its edge lay on no layout arc: the
+# README pipe failed tmq-metrics' check "features on layout arcs" at alpha 15, 25
+# (1 edge: 1344-1347) and 45 (3: 314-357 ...). They are released now.
+@test "param: the shared block with --feature-angle 40: isolated creases shorter than one edge released; the README pipe passes at alpha 15 and 45" {
+  require_shared_data plain/block.off
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  run_tool 0 tmq-param --feature-angle 40 "$SHARED_DATA/plain/block.off" -o "$tmpdir/b.obj"
+  # the three pieces are no feature lines any more (vertex ids 1-based in the OBJ)
+  for l in "l 1345 1348" "l 1348 1345" "l 315 358" "l 358 315" "l 657 851" "l 851 657"; do
+    grep -qx "$l" "$tmpdir/b.obj" && fail "feature line '$l' left"
+  done
+  local a
+  for a in 15 45; do
+    run_tool 0 tmq-trace --alpha $a "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
+    run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" -o "$tmpdir/b.q.tmesh"
+    run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/P"
+    run_tool 0 tmq-metrics layout --json "$tmpdir/P.layout" "$tmpdir/P-quads.obj" -o "$tmpdir/m.json"
+    [[ $(json_value "$tmpdir/m.json" 'd["all_pass"]') == true ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
+    [[ $(json_value "$tmpdir/m.json" 'd["d_max"] <= '$a) == true ]] || fail "alpha $a: $(cat "$tmpdir/m.json")"
+  done
 }

@@ -1,5 +1,7 @@
 #include "tools/param/iso_lines.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "tools/param/cones.h"
@@ -214,6 +216,55 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
           (s.valence >= 2 && face_of(s.first_halfedge) == face_of(s.last_halfedge)))
         ++r.cusps;
   return r;
+}
+
+int release_isolated_creases(const TriMesh& mesh, const Connectivity& conn,
+                             const std::vector<char>& edge_is_feature, double max_length,
+                             IsoRelaxation& r) {
+  const int ne = conn.num_edges(), nv = mesh.num_vertices();
+  auto ends = [&](int e) {
+    const int h = conn.edge_halfedge[e];
+    const auto& f = mesh.faces[face_of(h)];
+    return std::array<int, 2>{f[h % 3], f[(h % 3 + 1) % 3]};
+  };
+  std::vector<int> iso_degree(nv, 0);
+  std::vector<std::vector<int>> crease_edges(nv);  // feature iso edges at each vertex
+  for (int e = 0; e < ne; ++e) {
+    if (!r.edge_is_iso[e]) continue;
+    for (int v : ends(e)) {
+      ++iso_degree[v];
+      if (edge_is_feature[e]) crease_edges[v].push_back(e);
+    }
+  }
+  std::vector<char> seen(ne, 0);
+  int released = 0;
+  for (int e0 = 0; e0 < ne; ++e0) {
+    if (seen[e0] || !edge_is_feature[e0] || !r.edge_is_iso[e0]) continue;
+    // the feature curve through e0: walk its edges (a component of feature iso edges)
+    std::vector<int> curve{e0}, stack{e0};
+    seen[e0] = 1;
+    bool path = true;
+    int dead_ends = 0;
+    double length = 0;
+    while (!stack.empty()) {
+      const int e = stack.back();
+      stack.pop_back();
+      const auto [a, b] = ends(e);
+      length += norm(mesh.positions[b] - mesh.positions[a]);
+      for (int v : {a, b}) {
+        if (iso_degree[v] > 2 || static_cast<int>(crease_edges[v].size()) != iso_degree[v]) path = false;
+        dead_ends += iso_degree[v] == 1;
+        for (int g : crease_edges[v])
+          if (!seen[g]) seen[g] = 1, curve.push_back(g), stack.push_back(g);
+      }
+    }
+    if (!path || dead_ends != 2 || !(length < max_length)) continue;
+    std::sort(curve.begin(), curve.end());
+    for (int e : curve) r.edge_is_iso[e] = 0, r.released.push_back(e);
+    released += static_cast<int>(curve.size());
+  }
+  r.isolated += released;
+  return released;
 }
 
 IsoLines assign_iso_lines(const Connectivity& conn, const FaceFrames& frames,

@@ -32,6 +32,7 @@ struct IsoRelaxation {
   std::vector<int> turned;         // boundary edges turned to the other axis (cusps)
   std::vector<long> snaps;         // per halfedge: iso_snaps(), with the turns applied
   int cusps = 0;                   // boundary sectors of valence <= 0 left
+  int isolated = 0;                // of `released`: edges of isolated short creases
 };
 
 // The halfedge of edge e whose face's chart holds its iso constraint: one
@@ -50,6 +51,19 @@ IsoRelaxation relax_iso_edges(const TriMesh& mesh, const Connectivity& conn,
                               const FaceFrames& frames, const std::vector<double>& field_angle,
                               const FieldConstraints& constraints,
                               const std::vector<char>& edge_is_feature);
+
+// After relax_iso_edges: a whole feature curve left with two dead ends (its
+// ends meet no other iso edge, boundary or feature) shorter than max_length
+// (model units) is released too, its edges in id order appended to
+// r.released and counted in r.isolated. Releases above split creases: on a
+// CAD triangulation such a piece is the edge of a fold-over sliver (a face
+// folded back onto its neighbours, dihedral 130-180 degrees), no crease of the
+// shape, and a layout of patches the target edge long keeps no arc that short
+// (the ILP quantizes it to 0, so its edge lies on no layout arc). Returns the
+// number of edges released.
+int release_isolated_creases(const TriMesh& mesh, const Connectivity& conn,
+                             const std::vector<char>& edge_is_feature, double max_length,
+                             IsoRelaxation& r);
 
 // Valences of the sectors of vertex v bounded by iso edges, counter-clockwise
 // from the first (for a boundary vertex: from its outgoing boundary edge).

@@ -121,6 +121,7 @@ ComponentField component_field(const Component& comp, const ParamOptions& option
 // the solve that is kept.
 void add_solve_stats(ParamStats& total, const ParamStats& s) {
   total.released_features += s.released_features;
+  total.released_isolated += s.released_isolated;
   total.cusps += s.cusps;
   total.turned_boundary_edges += s.turned_boundary_edges;
   total.cut_edges += s.cut_edges;
@@ -153,8 +154,10 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Com
   const std::vector<char>& feature = cf.feature;
   const ConeSet cones = compute_cones(mesh, conn, frames, angle);
   clock.lap("cones");
-  const IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, angle, constraints, feature);
+  IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, angle, constraints, feature);
+  release_isolated_creases(mesh, conn, feature, 1.0 / h, relaxed);  // shorter than one target edge
   stats.released_features += static_cast<int>(relaxed.released.size());
+  stats.released_isolated += relaxed.isolated;
   stats.cusps += relaxed.cusps;
   stats.turned_boundary_edges += static_cast<int>(relaxed.turned.size());
   for (int e = 0; e < conn.num_edges(); ++e)
@@ -701,7 +704,8 @@ std::string format_param_stats(const ParamStats& s) {
     }
   }
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
-    << " feature edges released (they would fold), " << s.turned_boundary_edges
+    << " feature edges released (" << s.released_features - s.released_isolated << " would fold, "
+    << s.released_isolated << " of isolated creases shorter than one target edge), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";
   o << "  cut: " << s.cut_edges << " edges in " << s.chains << " chains, " << s.wedges
     << " cut-mesh vertices\n";

@@ -101,6 +101,7 @@ struct ParamStats {
   int cut_edges = 0, chains = 0, wedges = 0;
   int constraint_rows = 0, dependent_rows = 0, free_unknowns = 0, iso_edges = 0;
   int released_features = 0;            // feature edges not kept as iso-lines (iso_lines.h)
+  int released_isolated = 0;            // of them: isolated creases shorter than one target edge
   int turned_boundary_edges = 0;        // boundary edges turned to the other axis at cusps
   int cusps = 0;                        // boundary sectors of valence <= 0 left
   int flips = 0;                        // flipped or degenerate UV triangles in the output
