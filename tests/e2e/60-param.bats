@@ -78,6 +78,8 @@ check_param() {
   run_tool 2 tmq-param --alpha 0.5 x.obj
   run_tool 2 tmq-param --alpha 50 x.obj
   run_tool 2 tmq-param --alpha-each-trial x.obj
+  run_tool 2 tmq-param --align-cones 45 x.obj
+  run_tool 2 tmq-param --align-distance 4 x.obj
 }
 
 @test "param: shared rocker-arm2500 (genus 1), bunny (genus 0), block (genus 3, CAD)" {
@@ -420,6 +422,20 @@ coarse_run() {
   local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
   coarse_run "$elk" 15 940
+}
+
+@test "param: --align-cones 30: the shared fertility at alpha 30, #P <= 120 (142 without; paper 105), the pairs on shared iso-lines, seamless, flip-free" {
+  require_shared_data plain/fertility.obj
+  require_tool tmq-embed
+  local m="$SHARED_DATA/plain/fertility.obj"
+  run_tool 0 tmq-param --align-cones 30 --stats "$m" -o "$tmpdir/al.obj"
+  [[ "$stderr" =~ stats:\ align_kept\ ([0-9]+) ]] || fail "$stderr"
+  ((BASH_REMATCH[1] >= 5)) || fail "only ${BASH_REMATCH[1]} pairs aligned"
+  [[ "$stderr" =~ stats:\ align_residual\ ([0-9.e+-]+) ]] || fail "$stderr"
+  python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) <= 1e-9 else 1)" "${BASH_REMATCH[1]}" ||
+    fail "alignment residual ${BASH_REMATCH[1]}"
+  check_param "$tmpdir/al.obj"
+  coarse_run "$m" 30 120 --align-cones 30
 }
 
 @test "param: the default field is coarser than the former one: the shared bunny at alpha 35, cone pairs cancelled" {

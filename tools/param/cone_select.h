@@ -39,6 +39,7 @@ struct ConeCandidate {
   double radius = 0;     // K: the cancellation radius of its stage, in target edge lengths
   int pairs = 0;         // cone pairs cancelled
   bool each_trial = false;  // from the second pass of --alpha-each-trial (a trial, not a stage)
+  int aligned = 0;       // cone pairs aligned (--align-cones, cone_align.h) on the kept stage; 0 = none
   LayoutCount count;
   bool chosen = false;
 };

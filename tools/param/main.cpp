@@ -117,6 +117,18 @@ int main(int argc, char** argv) {
                  "layout is the best so far (fewer patches, or as many with fewer cones; a stage "
                  "refused as a whole is retried pair by pair; slower)")
         ->needs(alpha_opt);
+    auto* align_opt = app.add_option("--align-cones", opt.align_cones_deg,
+                   "after the solve, make pairs of cones whose iso-line nearly passes the other "
+                   "(atan(|across| / along) <= DEG, degrees in (0, 45)) share it exactly and solve "
+                   "again; kept when it folds no more, else the best aligned half, down to none "
+                   "(default 0 = off; an experiment, pairs under --stats)")
+        ->check(CLI::Range(0.0, 44.999));
+    app.add_option("--align-distance", opt.align_distance,
+                   "with --align-cones: the largest distance along the iso-line, in target edge "
+                   "lengths (default " +
+                       tmq::format_double(tmq::kDefaultAlignDistance) + ")")
+        ->check(CLI::PositiveNumber)
+        ->needs(align_opt);
     app.add_option("--realign", opt.realign,
                    "after a cancellation, re-align the field to the principal directions "
                    "with its cones kept, at this multiple of the curvature weight (default 0 = off)")

@@ -14,6 +14,7 @@
 #include "formats/text_io.h"
 #include "formats/tmesh.h"
 #include "tools/param/comb.h"
+#include "tools/param/cone_align.h"
 #include "tools/param/cone_cancel.h"
 #include "tools/param/cones.h"
 #include "tools/param/cross_field.h"
@@ -73,6 +74,7 @@ struct ComponentState {
   Wedges wedges;
   CombedField combed;
   IsoLines iso;
+  std::vector<char> is_cone;  // per vertex, of the field solved
   std::unique_ptr<SeamlessSolver> solver;
   StiffeningResult best;
 };
@@ -176,6 +178,7 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Com
   st->combed = comb_field(mesh, conn, frames, angle, cut);
   clock.lap("comb");
   st->iso = assign_iso_lines(conn, frames, angle, st->combed.angle, constraints, relaxed);
+  st->is_cone = cones.is_cone;
   st->solver = std::make_unique<SeamlessSolver>(mesh, conn, frames, st->combed, cut, wedges,
                                                 cones.is_cone, st->iso);
   SeamlessSolver& solver = *st->solver;
@@ -247,6 +250,104 @@ TriMesh component_output(const ComponentState& st, const std::vector<std::array<
   return m;
 }
 
+// --align-cones (cone_align.h): the pairs found on st's solution become exact
+// rows of a new solve, kept when it folds no more than st's solution. When it
+// folds more, the pairs whose cones or face path touch a folded face (or a
+// face sharing a vertex with one) are dropped and the rest solved again (up
+// to kAlignRetries times); after that, the best aligned half, down to none.
+constexpr int kAlignRetries = 4;
+
+struct AlignOutcome {
+  std::shared_ptr<ComponentState> st;  // the aligned solution (null: no pair kept)
+  int kept = 0, dependent = 0;
+  double residual = 0;
+  std::vector<std::string> pairs;      // as ParamStats::align_pairs
+};
+
+AlignOutcome align_component(const ComponentState& st, int component, const ParamOptions& options,
+                             double h, ParamStats& stats, StageClock& clock) {
+  AlignOutcome out;
+  const TriMesh& mesh = st.comp->mesh;
+  ConeAlignOptions ao;
+  ao.max_angle_deg = options.align_cones_deg;
+  ao.max_along = options.align_distance;
+  std::vector<ConeAlignment> pairs =
+      find_cone_alignments(mesh, st.conn, st.combed, st.wedges, st.best.uv, st.is_cone, ao);
+  stats.align_found += static_cast<int>(pairs.size());
+  clock.lap("align");
+  // Whether a pair's row depends on a vertex marked in `near`: its cones and
+  // the corners of its path's faces.
+  auto touches = [&](const ConeAlignment& p, const std::vector<char>& near) {
+    auto face_near = [&](int f) {
+      for (int v : mesh.faces[f])
+        if (near[v]) return true;
+      return false;
+    };
+    if (near[p.cone_a] || near[p.cone_b] || face_near(face_of(p.row.corner_a)) ||
+        face_near(face_of(p.row.corner_b)))
+      return true;
+    for (int hh : p.row.crossings)
+      if (face_near(face_of(hh))) return true;
+    return false;
+  };
+  int retries = 0;
+  size_t n = pairs.size();
+  while (n > 0) {
+    std::vector<AlignmentRow> rows;
+    for (size_t i = 0; i < n; ++i) rows.push_back(pairs[i].row);
+    auto solver = std::make_unique<SeamlessSolver>(mesh, st.conn, st.frames, st.combed, st.cut,
+                                                   st.wedges, st.is_cone, st.iso, rows);
+    StiffeningOptions so;
+    so.max_rounds = options.stiffening_rounds;
+    StiffeningResult best = solve_with_stiffening(*solver, mesh, st.conn, st.frames, st.wedges, h, so);
+    ++stats.align_solves;
+    clock.lap("align");
+    if (best.flipped.size() > st.best.flipped.size()) {
+      if (retries < kAlignRetries && n == pairs.size()) {
+        ++retries;
+        std::vector<char> near(mesh.num_vertices(), 0);
+        for (int f : best.flipped)
+          for (int v : mesh.faces[f]) near[v] = 1;
+        std::vector<ConeAlignment> rest;
+        for (ConeAlignment& p : pairs)
+          if (!touches(p, near)) rest.push_back(std::move(p));
+        pairs = std::move(rest);
+        n = pairs.size();
+      } else {
+        n /= 2;
+      }
+      continue;
+    }
+    out.kept = static_cast<int>(n);
+    out.dependent = solver->stats().num_alignment_dependent;
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 d = carried_offset(st.conn, st.combed, st.wedges, best.uv, pairs[i].row);
+      out.residual = std::max(out.residual, std::fabs(d[pairs[i].row.axis]));
+      out.pairs.push_back("component " + std::to_string(component) + " cones " +
+                          std::to_string(st.comp->vertex_id[pairs[i].cone_a]) + " " +
+                          std::to_string(st.comp->vertex_id[pairs[i].cone_b]) + " across " +
+                          format_double(pairs[i].across) + " along " +
+                          format_double(pairs[i].along));
+    }
+    auto a = std::make_shared<ComponentState>();
+    a->comp = st.comp;
+    a->conn = st.conn;
+    a->frames = st.frames;
+    a->cut = st.cut;
+    a->wedges = st.wedges;
+    a->combed = st.combed;
+    a->iso = st.iso;
+    a->is_cone = st.is_cone;
+    // The solver refers to st's members: rebuilt on the copy's.
+    a->solver = std::make_unique<SeamlessSolver>(mesh, a->conn, a->frames, a->combed, a->cut,
+                                                 a->wedges, a->is_cone, a->iso, rows);
+    a->best = std::move(best);
+    out.st = std::move(a);
+    return out;
+  }
+  return out;
+}
+
 // Phase 1: one component's field and solution. On closed components without
 // fixed faces, cone pairs are cancelled radius by radius (stepwise_cancel.h):
 // a stage is kept when its field reaches its cones and its solution has no
@@ -267,6 +368,7 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
     st = solve_component(comp, cf, cf.field.angle, options, h, kept, clock, kept_features);
   };
   double energy = cf.field.energy;
+  int chosen_candidate = -1;  // --alpha: the kept candidate's index in stats.cone_candidates
   if (options.cancel_cones > 0 && cf.cancellable) {
     const ConeSet cones = compute_cones(mesh, cf.conn, cf.frames, cf.field.angle);
     StepwiseCancelOptions sco;
@@ -301,7 +403,7 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       std::vector<std::array<int, 2>> features;
       double energy = 0;
     } chosen;
-    int chosen_index = -1;
+    int chosen_index = -1;  // among this component's candidates
     // Lays out `s`: `chosen` when it is the component's best candidate so far;
     // true when it is the best of the current pass.
     auto evaluate = [&](const std::shared_ptr<ComponentState>& s, const ParamStats& s_stats,
@@ -373,6 +475,7 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       if (chosen_index < 0) r.pairs = r2.pairs;
     }
     if (chosen_index >= 0) {
+      chosen_candidate = static_cast<int>(first) + chosen_index;
       stats.cone_candidates[first + chosen_index].chosen = true;
       st = chosen.st;
       kept = std::move(chosen.kept);
@@ -386,6 +489,34 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
     stats.cancel_refused += r.refused;
   }
   if (!st) solve_all_cones();
+  if (options.align_cones_deg > 0) {
+    // --align-cones on the solution kept; with --alpha a candidate too: kept
+    // only when its layout has fewer patches than the stage it aligns.
+    AlignOutcome al = align_component(*st, component, options, h, stats, clock);
+    bool keep = static_cast<bool>(al.st);
+    if (keep && chosen_candidate >= 0) {
+      ConeCandidate c = stats.cone_candidates[chosen_candidate];
+      c.each_trial = false;
+      c.aligned = al.kept;
+      c.chosen = false;
+      c.count = count_layout_patches(component_output(*al.st, kept_features), options.select_alpha);
+      clock.lap("select");
+      const ConeCandidate& was = stats.cone_candidates[chosen_candidate];
+      keep = c.count.ok && (!was.count.ok || c.count.patches < was.count.patches);
+      if (keep) {
+        stats.cone_candidates[chosen_candidate].chosen = false;
+        c.chosen = true;
+      }
+      stats.cone_candidates.push_back(c);
+    }
+    if (keep) {
+      st = std::move(al.st);
+      stats.align_kept += al.kept;
+      stats.align_dependent += al.dependent;
+      stats.align_residual = std::max(stats.align_residual, al.residual);
+      for (std::string& p : al.pairs) stats.align_pairs.push_back(std::move(p));
+    }
+  }
   add_solve_stats(stats, kept);
   stats.field_energy += energy;
   out_features.insert(out_features.end(), kept_features.begin(), kept_features.end());
@@ -469,6 +600,9 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
                      "] degrees");
   if (options.select_each_trial && !(options.select_alpha > 0))
     throw UsageError("--alpha-each-trial needs --alpha");
+  if (!(options.align_cones_deg >= 0 && options.align_cones_deg < 45) ||
+      !(options.align_distance > 0) || !std::isfinite(options.align_distance))
+    throw UsageError("--align-cones must be in [0, 45) degrees and --align-distance a positive number");
   if (!(options.realign >= 0) || !std::isfinite(options.realign))
     throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
@@ -563,6 +697,7 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   result.mesh.feature_line.clear();
   std::vector<std::shared_ptr<ComponentState>> states;
   stats.select_alpha = options.select_alpha;
+  stats.align_cones_deg = options.align_cones_deg;
   for (int c = 0; c < ncomp; ++c)
     states.push_back(solve_with_cancellation(comps[c], c, options, stats.h, stats, clock,
                                              result.mesh.feature_edges));
@@ -618,8 +753,19 @@ std::string format_param_stats_lines(const ParamStats& s) {
                (c.count.ok ? std::to_string(c.count.patches) : std::string("none")) + " d_max " +
                (c.count.ok ? format_double(c.count.d_max) : std::string("none")) + " seconds " + secs +
                (c.each_trial ? " trial" : "") +
+               (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : "") +
                (c.chosen ? " chosen" : ""));
     }
+  }
+  if (s.align_cones_deg > 0) {
+    line("align_cones", format_double(s.align_cones_deg));
+    line("align_found", std::to_string(s.align_found));
+    line("align_kept", std::to_string(s.align_kept));
+    line("align_dependent", std::to_string(s.align_dependent));
+    line("align_solves", std::to_string(s.align_solves));
+    line("align_residual", format_double(s.align_residual));
+    for (size_t i = 0; i < s.align_pairs.size(); ++i)
+      line("align_pair_" + std::to_string(i), s.align_pairs[i]);
   }
   line("boundary_corners", std::to_string(count(s.boundary_corners)));
   line("feature_edges", std::to_string(s.feature_edges));
@@ -690,7 +836,8 @@ std::string format_param_stats(const ParamStats& s) {
     for (const ConeCandidate& c : s.cone_candidates) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.2f", c.count.seconds);
-      o << "    component " << c.component << (c.each_trial ? " trial" : "") << " K "
+      o << "    component " << c.component << (c.each_trial ? " trial" : "")
+        << (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : std::string()) << " K "
         << format_double(c.radius) << ": " << c.pairs
         << " pairs cancelled, " << c.count.cones << " cones, ";
       if (c.count.ok)
@@ -700,6 +847,11 @@ std::string format_param_stats(const ParamStats& s) {
       o << ", " << secs << " s" << (c.chosen ? "  <- kept" : "") << "\n";
     }
   }
+  if (s.align_cones_deg > 0)
+    o << "  cone alignment within " << format_double(s.align_cones_deg) << " degrees: "
+      << s.align_found << " pairs found, " << s.align_kept << " kept (" << s.align_dependent
+      << " already implied), " << s.align_solves << " solves, residual "
+      << format_double(s.align_residual) << "\n";
   o << "  iso-lines: " << s.iso_edges << " boundary/feature edges, " << s.released_features
     << " feature edges released (they would fold), " << s.turned_boundary_edges
     << " boundary edges turned at cusps, " << s.cusps << " cusps left\n";

@@ -41,6 +41,10 @@ constexpr double kDefaultCancelStep = 1.0;
 // target edge lengths, whose stages are the candidates.
 constexpr double kDefaultSelectCancelCones = 8.0;
 
+// Default largest distance along the iso-line of a cone alignment, in target
+// edge lengths (cone_align.h).
+constexpr double kDefaultAlignDistance = 8.0;
+
 struct ParamOptions {
   double edge_length = 0;       // target edge length (model units); 0 = default
   double scale = 0;             // or h directly (UV units per model unit); 0 = unused
@@ -69,6 +73,9 @@ struct ParamOptions {
                                 // stage of the cancellation (K = 0 and each stage that kept a
                                 // pair, up to cancel_cones) whose layout at this alpha has the
                                 // fewest patches (cone_select.h); 0 = the last stage kept
+  double align_cones_deg = 0;   // > 0: cone alignment (cone_align.h) with this largest angle
+                                // atan(|across| / |along|), degrees; 0 = off
+  double align_distance = kDefaultAlignDistance;  // its largest |along|, target edge lengths
   bool select_each_trial = false;  // with select_alpha: every trial of the cancellation is laid
                                 // out and kept only when its layout is the best so far (a
                                 // stage refused as a whole is retried pair by pair)
@@ -95,6 +102,13 @@ struct ParamStats {
                                         // cones, or its solution has more flipped
                                         // triangles than the last one kept
   double select_alpha = 0;              // ParamOptions::select_alpha
+  double align_cones_deg = 0;           // ParamOptions::align_cones_deg
+  int align_found = 0;                  // cone pairs chosen (cone_align.h), all components
+  int align_kept = 0;                   // of them: in the output (its solve folds no more)
+  int align_dependent = 0;              // kept rows already implied by the others
+  double align_residual = 0;            // max |across| of the kept pairs after the solve
+  int align_solves = 0;                 // solves with alignment rows (each with stiffening)
+  std::vector<std::string> align_pairs; // per kept pair: "component a b across along"
   std::vector<ConeCandidate> cone_candidates;  // with select_alpha: every candidate, in order
   double field_energy = 0;              // sum over components of the power-field energy
   int field_iterations = 0;             // inverse power iterations (max over components)
@@ -139,7 +153,8 @@ std::string format_param_stats(const ParamStats& stats);
 // The same as `tmq-param: stats: <key> <value>` lines (formats/FORMATS.md,
 // "Stats logs"): faces, vertices, components, cones, cones_valence_<k>,
 // cancelled_cone_pairs, cancel_trials, cancel_refused, select_alpha,
-// candidate_<i> (with --alpha), boundary_corners, feature_edges, feature_graph_dropped,
+// candidate_<i> (with --alpha), align_cones, align_found, align_kept,
+// align_dependent, align_solves, align_pair_<i> (with --align-cones), boundary_corners, feature_edges, feature_graph_dropped,
 // feature_graph_strips, feature_graph_bridged,
 // released_features, cut_edges, edge_length,
 // solves, flips, seam_residual, uv_extent, time_<stage>_ms, time_total_ms,

@@ -52,7 +52,8 @@ SeamlessSolver::~SeamlessSolver() = default;
 SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
                                const FaceFrames& frames, const CombedField& field,
                                const CutGraph& cut, const Wedges& wedges,
-                               const std::vector<char>& is_cone, const IsoLines& iso)
+                               const std::vector<char>& is_cone, const IsoLines& iso,
+                               const std::vector<AlignmentRow>& alignments)
     : mesh_(mesh), frames_(frames), field_(field), wedges_(wedges) {
   const int nv = mesh.num_vertices(), nw = wedges.count();
   const int nc = static_cast<int>(cut.chains.size());
@@ -62,6 +63,25 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
   const int nvars = 2 * nv + 2 * nc;
   auto y_var = [&](int v, int axis) { return 2 * v + axis; };
   auto t_var = [&](int c, int axis) { return t_base + 2 * c + axis; };
+  // The expression `cur` of a uv in the chart of face `from` rewritten in the
+  // chart of the face across edge e (unchanged when e is not cut).
+  auto carry_across = [&](WedgeExpr& cur, int e, int from) {
+    if (!cut.edge_is_cut[e]) return;
+    const int c = cut.edge_chain[e];
+    const int hc = cut.edge_chain_halfedge[e];
+    const int r = field.rotation[hc];
+    if (from == face_of(hc)) {  // left -> right: W' = R^r W + t
+      cur.a += r;
+      for (auto& term : cur.t) term.second += r;
+      cur.t.push_back({c, 0});
+    } else {  // right -> left: W' = R^-r (W - t)
+      cur.a -= r;
+      for (auto& term : cur.t) term.second -= r;
+      cur.t.push_back({c, 2 - r});
+    }
+    cur.a = ((cur.a % 4) + 4) % 4;
+    for (auto& term : cur.t) term.second = ((term.second % 4) + 4) % 4;
+  };
 
   // 1. Wedge expressions by walking each fan; closure rows at cut vertices.
   std::vector<WedgeExpr> wexpr(nw);
@@ -98,22 +118,7 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
       }
     WedgeExpr cur;
     auto cross_into = [&](int h_from, int h_to) {
-      const int e = conn.edge_of[h_to];
-      if (!cut.edge_is_cut[e]) return;
-      const int c = cut.edge_chain[e];
-      const int hc = cut.edge_chain_halfedge[e];
-      const int r = field.rotation[hc];
-      if (face_of(h_from) == face_of(hc)) {  // left -> right: W' = R^r W + t
-        cur.a += r;
-        for (auto& term : cur.t) term.second += r;
-        cur.t.push_back({c, 0});
-      } else {  // right -> left: W' = R^-r (W - t)
-        cur.a -= r;
-        for (auto& term : cur.t) term.second -= r;
-        cur.t.push_back({c, 2 - r});
-      }
-      cur.a = ((cur.a % 4) + 4) % 4;
-      for (auto& term : cur.t) term.second = ((term.second % 4) + 4) % 4;
+      carry_across(cur, conn.edge_of[h_to], face_of(h_from));
     };
     for (int j = 0; j < m; ++j) {
       const int h = fan[(first + j) % m];
@@ -143,13 +148,39 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     coord_row(wexpr[wb], wedges.wedge_vertex[wb], axis, -1.0, row);
     if (!row.empty()) rows.push_back(std::move(row));
   }
+  // Cone alignment rows (after all others, so that a row already implied by
+  // them is the one found dependent).
+  const size_t first_alignment = rows.size();
+  for (const AlignmentRow& al : alignments) {
+    if (al.corner_a < 0 || al.corner_b < 0 || al.axis < 0 || al.axis > 1)
+      throw AlgorithmError("seamless solve: malformed cone alignment row", mesh.source);
+    WedgeExpr eb = wexpr[wedges.corner_wedge[al.corner_b]];
+    int face = face_of(al.corner_b);
+    for (int h : al.crossings) {
+      if (face_of(h) != face || conn.twin[h] < 0)
+        throw AlgorithmError("seamless solve: a cone alignment path is not a face path",
+                             mesh.source);
+      carry_across(eb, conn.edge_of[h], face);
+      face = face_of(conn.twin[h]);
+    }
+    if (face != face_of(al.corner_a))
+      throw AlgorithmError("seamless solve: a cone alignment path ends in the wrong face",
+                           mesh.source);
+    const int wa = wedges.corner_wedge[al.corner_a];
+    Row row;
+    coord_row(eb, wedges.wedge_vertex[wedges.corner_wedge[al.corner_b]], al.axis, 1.0, row);
+    coord_row(wexpr[wa], wedges.wedge_vertex[wa], al.axis, -1.0, row);
+    rows.push_back(std::move(row));  // an empty row counts as dependent below
+  }
+  stats_.num_alignment_rows = static_cast<int>(alignments.size());
   stats_.num_rows = static_cast<int>(rows.size());
 
   // 2. Sparse Gauss-Jordan elimination of the rows.
   std::vector<int> step(nvars, -1);
   std::vector<Expr> expr(nvars);
   std::vector<int> order;  // eliminated variables in elimination order
-  for (Row& row : rows) {
+  for (size_t ri = 0; ri < rows.size(); ++ri) {
+    Row& row = rows[ri];
     // Substitute eliminated variables, earliest eliminated first.
     while (true) {
       int best = -1;
@@ -162,6 +193,7 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
     }
     if (row.empty()) {
       ++stats_.num_dependent;
+      if (ri >= first_alignment) ++stats_.num_alignment_dependent;
       continue;
     }
     // Pivot: a coefficient that is a power of two (then the elimination stays

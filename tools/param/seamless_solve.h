@@ -9,7 +9,10 @@
 //    chain, uv(right wedge of x) = rotate(uv(left wedge of x), r_c) + t_c;
 //  * iso-lines: every boundary and feature edge keeps one coordinate constant
 //    (the one across the field axis it follows);
-//  * one anchor vertex at (0, 0).
+//  * one anchor vertex at (0, 0);
+//  * optional cone alignments (cone_align.h): one coordinate of a corner b,
+//    carried into the chart of a face of corner a along a face path through
+//    the exact transitions of the cut edges it crosses, equals a's.
 // They are eliminated exactly: each wedge is written as rotate(Y_v, a) plus a
 // sum of rotated chain translations (walking its vertex's fan from a reference
 // wedge), which leaves as rows the closure of every interior cut vertex, the
@@ -35,6 +38,17 @@
 
 namespace tmq {
 
+// One extra row: coordinate `axis` (in the chart of face(corner_a)) of the uv
+// at corner_b, carried along the face path from face(corner_b) to
+// face(corner_a), equals that of corner_a. crossings: the halfedges crossed,
+// in order from face(corner_b), each in the face being left (its twin in the
+// next face of the path; empty when both corners are in one face).
+struct AlignmentRow {
+  int corner_a = -1, corner_b = -1;
+  std::vector<int> crossings;
+  int axis = 0;
+};
+
 struct SeamlessStats {
   int num_wedges = 0;
   int num_chains = 0;
@@ -42,6 +56,8 @@ struct SeamlessStats {
   int num_dependent = 0;   // rows found dependent and dropped
   int num_free = 0;        // free scalar unknowns after elimination
   int num_iso_edges = 0;   // boundary + feature edges constrained to iso-lines
+  int num_alignment_rows = 0;  // AlignmentRow rows given
+  int num_alignment_dependent = 0;  // of them: found dependent (already implied) and dropped
 };
 
 class SeamlessSolver {
@@ -51,7 +67,8 @@ class SeamlessSolver {
   // The references must outlive the solver.
   SeamlessSolver(const TriMesh& mesh, const Connectivity& conn, const FaceFrames& frames,
                  const CombedField& field, const CutGraph& cut, const Wedges& wedges,
-                 const std::vector<char>& is_cone, const IsoLines& iso);
+                 const std::vector<char>& is_cone, const IsoLines& iso,
+                 const std::vector<AlignmentRow>& alignments = {});
   ~SeamlessSolver();
 
   // Minimizes the energy with per-face weights w_f (> 0) and scale h.
