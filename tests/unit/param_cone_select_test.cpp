@@ -89,8 +89,12 @@ TEST(ParamConeSelect, TheWrittenCandidateIsTheOneWithTheFewestPatches) {
   ASSERT_GE(chosen, 0);
   for (size_t i = 0; i < c.size(); ++i) {
     EXPECT_EQ(c[i].chosen, static_cast<int>(i) == chosen) << i;
-    if (i > 0) EXPECT_GT(c[i].radius, c[i - 1].radius);
-    if (c[i].count.ok) EXPECT_GE(c[i].count.patches, c[chosen].count.patches);
+    if (i > 0) {
+      EXPECT_GT(c[i].radius, c[i - 1].radius);
+    }
+    if (c[i].count.ok) {
+      EXPECT_GE(c[i].count.patches, c[chosen].count.patches);
+    }
   }
   EXPECT_EQ(r.stats.cancelled_cone_pairs, c[chosen].pairs);
   // the output is the candidate that was laid out
