@@ -20,6 +20,7 @@
 #include "tools/param/cut_graph.h"
 #include "tools/param/feature_graph.h"
 #include "tools/param/features.h"
+#include "tools/param/field_solve.h"
 #include "tools/param/flips.h"
 #include "tools/param/frames.h"
 #include "tools/param/iso_lines.h"
@@ -62,19 +63,13 @@ struct Component {
   std::vector<int> vertex_id;  // sub vertex -> input vertex
 };
 
-// Everything one component's solution needs until the output is written
-// (the solver keeps references to the other members: held by pointer).
+// Everything one component's solution needs until the output is written (the
+// solver refers to conn and frames: held by pointer).
 struct ComponentState {
   const Component* comp = nullptr;
   Connectivity conn;
   FaceFrames frames;
-  CutGraph cut;
-  Wedges wedges;
-  CombedField combed;
-  IsoLines iso;
-  std::vector<char> is_cone;  // per vertex, of the field solved
-  std::unique_ptr<SeamlessSolver> solver;
-  StiffeningResult best;
+  std::unique_ptr<FieldSolution> sol;
 };
 
 // A component's cross field before any cone cancellation.
@@ -149,86 +144,31 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Com
   st->conn = cf.conn;
   st->frames = cf.frames;
   const Connectivity& conn = st->conn;
-  const FaceFrames& frames = st->frames;
-  const FieldConstraints& constraints = cf.constraints;
-  const std::vector<char>& feature = cf.feature;
-  const ConeSet cones = compute_cones(mesh, conn, frames, angle);
-  clock.lap("cones");
-  IsoRelaxation relaxed = relax_iso_edges(mesh, conn, frames, angle, constraints, feature);
-  release_isolated_creases(mesh, conn, feature, 1.0 / h, relaxed);  // shorter than one target edge
-  stats.released_features += static_cast<int>(relaxed.released.size());
-  stats.released_isolated += relaxed.isolated;
-  stats.cusps += relaxed.cusps;
-  stats.turned_boundary_edges += static_cast<int>(relaxed.turned.size());
+  FieldSolveOptions fo;
+  fo.stiffening_rounds = options.stiffening_rounds;
+  fo.isolated_crease_length = 1.0 / h;  // shorter than one target edge
+  fo.step_done = [&](const char* step) { clock.lap(step); };
+  st->sol = solve_field(mesh, conn, st->frames, angle, cf.constraints, cf.feature, h, fo);
+  const FieldSolution& s = *st->sol;
+  stats.released_features += static_cast<int>(s.relaxed.released.size());
+  stats.released_isolated += s.relaxed.isolated;
+  stats.cusps += s.relaxed.cusps;
+  stats.turned_boundary_edges += static_cast<int>(s.relaxed.turned.size());
   for (int e = 0; e < conn.num_edges(); ++e)
-    if (feature[e] && relaxed.edge_is_iso[e]) {
+    if (cf.feature[e] && s.relaxed.edge_is_iso[e]) {
       const int he = conn.edge_halfedge[e];
       out_features.push_back({comp.vertex_id[mesh.faces[face_of(he)][he % 3]],
                               comp.vertex_id[mesh.faces[face_of(he)][(he % 3 + 1) % 3]]});
     }
-  clock.lap("iso-lines");
-  st->cut = compute_cut_graph(mesh, conn, cones.is_cone);
-  st->wedges = compute_wedges(mesh, conn, st->cut);
-  const CutGraph& cut = st->cut;
-  const Wedges& wedges = st->wedges;
-  check_cut_mesh_is_disk(mesh, conn, cut, wedges);
-  stats.cut_edges += cut.num_cut_edges;
-  stats.chains += static_cast<int>(cut.chains.size());
-  stats.wedges += wedges.count();
-  clock.lap("cut graph");
-  st->combed = comb_field(mesh, conn, frames, angle, cut);
-  clock.lap("comb");
-  st->iso = assign_iso_lines(conn, frames, angle, st->combed.angle, constraints, relaxed);
-  st->is_cone = cones.is_cone;
-  st->solver = std::make_unique<SeamlessSolver>(mesh, conn, frames, st->combed, cut, wedges,
-                                                cones.is_cone, st->iso);
-  SeamlessSolver& solver = *st->solver;
-  stats.constraint_rows += solver.stats().num_rows;
-  stats.dependent_rows += solver.stats().num_dependent;
-  stats.free_unknowns += solver.stats().num_free;
-  stats.iso_edges += solver.stats().num_iso_edges;
-  clock.lap("constraints");
-  StiffeningOptions so;
-  so.max_rounds = options.stiffening_rounds;
-  st->best = solve_with_stiffening(solver, mesh, conn, frames, wedges, h, so);
-  stats.flips_per_round.push_back(st->best.flips_per_round);
-  clock.lap("poisson");
+  stats.cut_edges += s.cut.num_cut_edges;
+  stats.chains += static_cast<int>(s.cut.chains.size());
+  stats.wedges += s.wedges.count();
+  stats.constraint_rows += s.solver->stats().num_rows;
+  stats.dependent_rows += s.solver->stats().num_dependent;
+  stats.free_unknowns += s.solver->stats().num_free;
+  stats.iso_edges += s.solver->stats().num_iso_edges;
+  stats.flips_per_round.push_back(s.best.flips_per_round);
   return st;
-}
-
-// The dyadic grid of an output whose largest |uv coordinate| is `extent`:
-// twice the one make_seamless_mesh() snaps to (formats/seamless.h), so that
-// its sanitization leaves it unchanged (0 for extent 0).
-double dyadic_grid(double extent) {
-  if (!(extent > 0)) return 0;
-  int ex;
-  const double mant = std::frexp(extent, &ex);
-  return std::ldexp(1.0, (mant == 0.5 ? ex - 1 : ex) - 29);
-}
-
-double uv_extent(const ComponentState& st) {
-  double extent = 0;
-  for (const Vec2& p : st.best.uv) extent = std::max({extent, std::fabs(p.u), std::fabs(p.v)});
-  return extent;
-}
-
-// The solution's uvs per wedge: on the grid when Q is dyadic and that folds no
-// more (exact = true), else as solved; flipped: the faces that fold.
-std::vector<Vec2> output_uv(const ComponentState& st, double grid, std::vector<int>& flipped,
-                            bool& exact) {
-  std::vector<Vec2> uv = st.best.uv;
-  flipped = st.best.flipped;
-  exact = false;
-  if (grid > 0 && st.solver->dyadic_shift() >= 0) {
-    std::vector<Vec2> rounded = st.solver->uv_of(st.solver->round_to_grid(st.best.y, grid));
-    std::vector<int> f2 = flipped_faces(st.comp->mesh, st.wedges, rounded);
-    if (f2.size() <= flipped.size()) {
-      uv = std::move(rounded);
-      flipped = std::move(f2);
-      exact = true;
-    }
-  }
-  return uv;
 }
 
 // The component alone as tmq-param would write it with the solution `st`
@@ -236,11 +176,7 @@ std::vector<Vec2> output_uv(const ComponentState& st, double grid, std::vector<i
 TriMesh component_output(const ComponentState& st, const std::vector<std::array<int, 2>>& features) {
   const Component& comp = *st.comp;
   TriMesh m = comp.mesh;
-  std::vector<int> flipped;
-  bool exact = false;
-  const std::vector<Vec2> uv = output_uv(st, dyadic_grid(uv_extent(st)), flipped, exact);
-  m.uvs.resize(3 * m.num_faces());
-  for (int c = 0; c < 3 * m.num_faces(); ++c) m.uvs[c] = uv[st.wedges.corner_wedge[c]];
+  m.uvs = output_on_grid(comp.mesh, st.conn, *st.sol, exact_output_grid(solution_extent(*st.sol))).corner_uv;
   auto local = [&](int v) {
     return static_cast<int>(std::lower_bound(comp.vertex_id.begin(), comp.vertex_id.end(), v) -
                             comp.vertex_id.begin());
@@ -269,11 +205,12 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
                              double h, ParamStats& stats, StageClock& clock) {
   AlignOutcome out;
   const TriMesh& mesh = st.comp->mesh;
+  const FieldSolution& s = *st.sol;
   ConeAlignOptions ao;
   ao.max_angle_deg = options.align_cones_deg;
   ao.max_along = options.align_distance;
   std::vector<ConeAlignment> pairs =
-      find_cone_alignments(mesh, st.conn, st.combed, st.wedges, st.best.uv, st.is_cone, ao);
+      find_cone_alignments(mesh, st.conn, s.combed, s.wedges, s.best.uv, s.cones.is_cone, ao);
   stats.align_found += static_cast<int>(pairs.size());
   clock.lap("align");
   // Whether a pair's row depends on a vertex marked in `near`: its cones and
@@ -296,14 +233,14 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
   while (n > 0) {
     std::vector<AlignmentRow> rows;
     for (size_t i = 0; i < n; ++i) rows.push_back(pairs[i].row);
-    auto solver = std::make_unique<SeamlessSolver>(mesh, st.conn, st.frames, st.combed, st.cut,
-                                                   st.wedges, st.is_cone, st.iso, rows);
+    auto solver = std::make_unique<SeamlessSolver>(mesh, st.conn, st.frames, s.combed, s.cut,
+                                                   s.wedges, s.cones.is_cone, s.iso, rows);
     StiffeningOptions so;
     so.max_rounds = options.stiffening_rounds;
-    StiffeningResult best = solve_with_stiffening(*solver, mesh, st.conn, st.frames, st.wedges, h, so);
+    StiffeningResult best = solve_with_stiffening(*solver, mesh, st.conn, st.frames, s.wedges, h, so);
     ++stats.align_solves;
     clock.lap("align");
-    if (best.flipped.size() > st.best.flipped.size()) {
+    if (best.flipped.size() > s.best.flipped.size()) {
       if (retries < kAlignRetries && n == pairs.size()) {
         ++retries;
         std::vector<char> near(mesh.num_vertices(), 0);
@@ -322,7 +259,7 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
     out.kept = static_cast<int>(n);
     out.dependent = solver->stats().num_alignment_dependent;
     for (size_t i = 0; i < n; ++i) {
-      const Vec2 d = carried_offset(st.conn, st.combed, st.wedges, best.uv, pairs[i].row);
+      const Vec2 d = carried_offset(st.conn, s.combed, s.wedges, best.uv, pairs[i].row);
       out.residual = std::max(out.residual, std::fabs(d[pairs[i].row.axis]));
       out.pairs.push_back("component " + std::to_string(component) + " cones " +
                           std::to_string(st.comp->vertex_id[pairs[i].cone_a]) + " " +
@@ -334,15 +271,18 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
     a->comp = st.comp;
     a->conn = st.conn;
     a->frames = st.frames;
-    a->cut = st.cut;
-    a->wedges = st.wedges;
-    a->combed = st.combed;
-    a->iso = st.iso;
-    a->is_cone = st.is_cone;
+    a->sol = std::make_unique<FieldSolution>();
+    FieldSolution& as = *a->sol;
+    as.cones = s.cones;
+    as.relaxed = s.relaxed;
+    as.cut = s.cut;
+    as.wedges = s.wedges;
+    as.combed = s.combed;
+    as.iso = s.iso;
     // The solver refers to st's members: rebuilt on the copy's.
-    a->solver = std::make_unique<SeamlessSolver>(mesh, a->conn, a->frames, a->combed, a->cut,
-                                                 a->wedges, a->is_cone, a->iso, rows);
-    a->best = std::move(best);
+    as.solver = std::make_unique<SeamlessSolver>(mesh, a->conn, a->frames, as.combed, as.cut,
+                                                 as.wedges, as.cones.is_cone, as.iso, rows);
+    as.best = std::move(best);
     out.st = std::move(a);
     return out;
   }
@@ -436,8 +376,8 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
           solve_component(comp, cf, angle, options, h, part, clock, features);
       // The solution with all the field's cones is needed only to compare
       // flips with (a trial without flips folds no more than any).
-      if (!trial->best.flipped.empty() && !st) solve_all_cones();
-      if (st && trial->best.flipped.size() > st->best.flipped.size()) return false;
+      if (!trial->sol->best.flipped.empty() && !st) solve_all_cones();
+      if (st && trial->sol->best.flipped.size() > st->sol->best.flipped.size()) return false;
       const double e = cross_field_energy(mesh, cf.conn, cf.frames, angle);
       // --alpha with each trial laid out: kept only when its layout is the best so far.
       if (each_trial && !evaluate(trial, part, features, e, stage_radius, trial_pairs)) return false;
@@ -524,46 +464,17 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
   return st;
 }
 
-// Per component: per corner uvs, flipped faces (sub ids).
-struct ComponentResult {
-  std::vector<Vec2> corner_uv;
-  std::vector<int> flipped;
-};
-
-// Phase 2: the solution on the exact grid (when Q is dyadic), checks, stats.
-ComponentResult finish_component(ComponentState& st, double grid, ParamStats& stats) {
+// Phase 2: the solution on the output's grid (when Q is dyadic; output_on_grid),
+// per corner of the component; stats: exact components, seam residual,
+// boundary misalignment, the cones and boundary corners of the result.
+FieldOutput finish_component(const ComponentState& st, double grid, ParamStats& stats) {
   const TriMesh& mesh = st.comp->mesh;
   const Connectivity& conn = st.conn;
-  const Wedges& wedges = st.wedges;
-  const CombedField& combed = st.combed;
-  const IsoLines& iso = st.iso;
-  std::vector<int> flipped;
-  bool exact = false;
-  const std::vector<Vec2> uv = output_uv(st, grid, flipped, exact);
-  if (exact) ++stats.exact_components;
-  ComponentResult out;
-  out.corner_uv.resize(3 * mesh.num_faces());
-  for (int c = 0; c < 3 * mesh.num_faces(); ++c) out.corner_uv[c] = uv[wedges.corner_wedge[c]];
-  out.flipped = std::move(flipped);
+  FieldOutput out = output_on_grid(mesh, conn, *st.sol, grid);
+  if (out.exact) ++stats.exact_components;
   // Checks on the result: seam residual, boundary / feature alignment.
-  for (int hh = 0; hh < 3 * mesh.num_faces(); ++hh) {
-    const int t = conn.twin[hh];
-    if (t < hh) continue;  // boundary (-1) or seen from the other side
-    const int r = combed.rotation[hh];
-    // the oriented edge a -> b: in face(hh) from corner hh to next(hh); in
-    // face(t) from corner next(t) to t
-    const Vec2 ef = out.corner_uv[next_halfedge(hh)] - out.corner_uv[hh];
-    const Vec2 eg = out.corner_uv[t] - out.corner_uv[next_halfedge(t)];
-    stats.seam_residual = std::max(stats.seam_residual, norm(rotate(ef, r) - eg));
-  }
-  for (int e = 0; e < conn.num_edges(); ++e) {
-    const int hh = iso.halfedge[e];
-    if (hh < 0) continue;
-    const int axis = iso.axis[e];
-    stats.boundary_misalignment =
-        std::max(stats.boundary_misalignment,
-                 std::fabs(out.corner_uv[hh][axis] - out.corner_uv[next_halfedge(hh)][axis]));
-  }
+  stats.seam_residual = std::max(stats.seam_residual, out.seam_residual);
+  stats.boundary_misalignment = std::max(stats.boundary_misalignment, out.iso_residual);
   // Cones and boundary corners of the result: UV angle sums in quarter turns.
   std::vector<double> angle_sum(mesh.num_vertices(), 0.0);
   for (int c = 0; c < 3 * mesh.num_faces(); ++c) {
@@ -702,14 +613,14 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   for (int c = 0; c < ncomp; ++c)
     states.push_back(solve_with_cancellation(comps[c], c, options, stats.h, stats, clock,
                                              result.mesh.feature_edges));
-  // One dyadic grid for the whole output (dyadic_grid).
+  // One dyadic grid for the whole output (exact_output_grid).
   double extent = 0;
-  for (const auto& st : states) extent = std::max(extent, uv_extent(*st));
-  const double grid = dyadic_grid(extent);
+  for (const auto& st : states) extent = std::max(extent, solution_extent(*st->sol));
+  const double grid = exact_output_grid(extent);
   stats.grid = grid;
   for (size_t c = 0; c < comps.size(); ++c) {
     const Component& comp = comps[c];
-    ComponentResult cr = finish_component(*states[c], grid, stats);
+    const FieldOutput cr = finish_component(*states[c], grid, stats);
     states[c].reset();
     for (size_t i = 0; i < comp.face_id.size(); ++i)
       for (int k = 0; k < 3; ++k)
