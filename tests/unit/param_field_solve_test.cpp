@@ -1,7 +1,8 @@
-// The one seamless-solve path (field_solve.h) that tmq-param (per component)
-// and tmq-repair (solve_on_field) share: exact_output_grid, solve_field's
-// steps and their names, output_on_grid's rounding and residuals,
-// solve_on_field = solve_field + output_on_grid.
+// The one seamless-solve path (field_solve.h) that tmq-param (per component,
+// tools/param/param_component.h) and tmq-repair (solve_on_field) share, and
+// the driver's per-component pieces: exact_output_grid, solve_field's steps
+// and their names, output_on_grid's rounding and residuals, solve_on_field =
+// solve_field + output_on_grid, split_components, StageClock.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "tools/param/features.h"
 #include "tools/param/field_solve.h"
 #include "tools/param/frames.h"
+#include "tools/param/param_component.h"
 
 namespace tmq {
 namespace {
@@ -113,6 +115,54 @@ TEST(FieldSolve, SolveOnFieldIsSolveFieldThenOutputOnItsOwnGrid) {
   EXPECT_FALSE(r2.exact);
   EXPECT_EQ(r2.grid, 0.0);
   EXPECT_EQ(r2.corner_uv, output_on_grid(f.mesh, f.conn, *s, 0).corner_uv);
+}
+
+TEST(ParamComponent, SplitComponentsKeepsInputOrderAndMapsFeatureEdges) {
+  TriMesh m = test::subdivided_cube(2);
+  const int cube_faces = m.num_faces(), cube_vertices = m.num_vertices();
+  test::append(m, test::square_disk(3));
+  const Connectivity conn = build_connectivity(m);
+  std::vector<int> face_comp;
+  const int ncomp = face_components(m, conn, &face_comp);
+  ASSERT_EQ(ncomp, 2);
+  // one feature edge in the second component: the disk's first edge
+  std::vector<char> feature(conn.num_edges(), 0);
+  const int h = 3 * cube_faces;  // corner 0 of the disk's first face
+  feature[conn.edge_of[h]] = 1;
+  const std::vector<param::Component> comps = param::split_components(m, conn, face_comp, ncomp, feature);
+  ASSERT_EQ(comps.size(), 2u);
+  EXPECT_EQ(comps[0].mesh.num_faces(), cube_faces);
+  EXPECT_EQ(comps[0].mesh.num_vertices(), cube_vertices);
+  EXPECT_TRUE(comps[0].mesh.feature_edges.empty());
+  const param::Component& d = comps[1];
+  EXPECT_EQ(d.mesh.num_faces() + cube_faces, m.num_faces());
+  for (size_t i = 0; i < d.face_id.size(); ++i) {
+    EXPECT_EQ(d.face_id[i], cube_faces + static_cast<int>(i));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(d.vertex_id[d.mesh.faces[i][k]], m.faces[d.face_id[i]][k]);
+  }
+  for (size_t i = 1; i < d.vertex_id.size(); ++i) EXPECT_LT(d.vertex_id[i - 1], d.vertex_id[i]);
+  for (size_t i = 0; i < d.vertex_id.size(); ++i)
+    EXPECT_EQ(d.mesh.positions[i], m.positions[d.vertex_id[i]]);
+  ASSERT_EQ(d.mesh.feature_edges.size(), 1u);
+  const std::array<int, 2> e = d.mesh.feature_edges[0];
+  EXPECT_EQ(d.vertex_id[e[0]], m.faces[cube_faces][0]);
+  EXPECT_EQ(d.vertex_id[e[1]], m.faces[cube_faces][1]);
+}
+
+TEST(ParamComponent, StageClockAddsAStageNamedAgainToItsFirstEntry) {
+  ParamStats stats;
+  param::StageClock clock(stats);
+  clock.lap("a");
+  clock.lap("b");
+  clock.lap("a");
+  ASSERT_EQ(stats.seconds.size(), 2u);
+  EXPECT_EQ(stats.seconds[0].stage, "a");
+  EXPECT_EQ(stats.seconds[1].stage, "b");
+  for (const auto& s : stats.seconds) {
+    EXPECT_GE(s.wall, 0);
+    EXPECT_GE(s.cpu, 0);
+  }
 }
 
 }  // namespace

@@ -3,6 +3,13 @@
 //   frames -> features -> power cross field -> cones (nearby pairs cancelled
 //   radius by radius, stepwise_cancel.h, cone_cancel.h) -> cut graph -> comb ->
 //   Poisson energy with exact seamless + iso-line constraints -> stiffening.
+// Where each step is: parametrize (param.cpp) checks the options, cleans the
+// feature graph, splits the mesh into components (param_component.h) and per
+// component computes the field (param_component.h), chooses its cones among
+// solves of fields (param_cancel.h: the stepwise cancellation, --alpha; each
+// solve field_solve.h's, shared with tmq-repair), aligns them (param_align.h,
+// --align-cones), then writes every component on one dyadic grid. The
+// statistics and their texts: param_stats.h.
 #pragma once
 #include <vector>
 

@@ -1,0 +1,144 @@
+#include "tools/param/param_cancel.h"
+
+#include <complex>
+#include <memory>
+
+#include "tools/param/cone_cancel.h"
+#include "tools/param/cone_select.h"
+#include "tools/param/cones.h"
+#include "tools/param/curvature.h"
+#include "tools/param/stepwise_cancel.h"
+
+namespace tmq::param {
+
+KeptSolution solve_with_cancellation(const Component& comp, int component, const ComponentField& cf,
+                                     const ParamOptions& options, double h, ParamStats& stats,
+                                     StageClock& clock) {
+  const TriMesh& mesh = comp.mesh;
+  ParamStats kept;
+  FeatureEdgeList kept_features;
+  std::shared_ptr<ComponentState> st;  // the solution kept so far (none yet)
+  auto solve_all_cones = [&] {
+    st = solve_component(comp, cf, cf.field.angle, options, h, kept, clock, kept_features);
+  };
+  double energy = cf.field.energy;
+  int chosen_candidate = -1;  // --alpha: the kept candidate's index in stats.cone_candidates
+  if (options.cancel_cones > 0 && cf.cancellable) {
+    const ConeSet cones = compute_cones(mesh, cf.conn, cf.frames, cf.field.angle);
+    StepwiseCancelOptions sco;
+    sco.max_radius = options.cancel_cones / h;
+    sco.step = options.cancel_step / h;
+    std::vector<std::complex<double>> q;  // principal directions, for --realign
+    if (options.realign > 0 && cf.cfo.curvature_weight > 0)
+      q = principal_direction_field(mesh, cf.conn, cf.frames, cf.cfo.curvature);
+    double stage_radius = 0;  // of the stage being tried (--alpha)
+    int trial_pairs = 0;      // pairs cancelled in the field of the last field_for call
+    auto field_for = [&](const std::vector<int>& target) {
+      trial_pairs = 0;
+      for (size_t v = 0; v < target.size(); ++v) trial_pairs += cones.valence[v] != 4 && target[v] == 4;
+      trial_pairs /= 2;
+      std::vector<double> angle =
+          field_with_cones(mesh, cf.conn, cf.frames, cf.field.angle, target, options.cancel_smoothing)
+              .angle;
+      if (!q.empty())
+        angle = align_with_cones(mesh, cf.conn, cf.frames, angle, q,
+                                 options.realign * cf.cfo.curvature_weight);
+      clock.lap("cones");
+      return angle;
+    };
+    // --alpha: candidates laid out (cone_select.h), the best one so far kept.
+    const bool select = options.select_alpha > 0;
+    bool each_trial = false;  // the second pass of --alpha-each-trial
+    const size_t first = stats.cone_candidates.size();
+    size_t pass_first = first;
+    KeptSolution chosen;  // the component's best candidate so far
+    int chosen_index = -1;  // among this component's candidates
+    // Lays out `s`: `chosen` when it is the component's best candidate so far;
+    // true when it is the best of the current pass.
+    auto evaluate = [&](const std::shared_ptr<ComponentState>& s, const ParamStats& s_stats,
+                        const FeatureEdgeList& s_features, double s_energy,
+                        double radius, int pairs) {
+      ConeCandidate c;
+      c.component = component;
+      c.radius = radius * h;
+      c.pairs = pairs;
+      c.each_trial = each_trial;
+      c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha);
+      stats.cone_candidates.push_back(c);
+      auto best_from = [&](size_t from) {
+        const std::vector<ConeCandidate> v(stats.cone_candidates.begin() + from,
+                                           stats.cone_candidates.end());
+        return pick_cone_candidate(v) == static_cast<int>(v.size()) - 1;
+      };
+      clock.lap("select");
+      if (best_from(first)) {
+        chosen = {s, s_stats, s_features, s_energy};
+        chosen_index = static_cast<int>(stats.cone_candidates.size() - 1 - first);
+      }
+      return best_from(pass_first);
+    };
+    auto accept = [&](const std::vector<double>& angle) {
+      ParamStats part;
+      FeatureEdgeList features;
+      std::shared_ptr<ComponentState> trial =
+          solve_component(comp, cf, angle, options, h, part, clock, features);
+      // The solution with all the field's cones is needed only to compare
+      // flips with (a trial without flips folds no more than any).
+      if (!trial->sol->best.flipped.empty() && !st) solve_all_cones();
+      if (st && trial->sol->best.flipped.size() > st->sol->best.flipped.size()) return false;
+      const double e = cross_field_energy(mesh, cf.conn, cf.frames, angle);
+      // --alpha with each trial laid out: kept only when its layout is the best so far.
+      if (each_trial && !evaluate(trial, part, features, e, stage_radius, trial_pairs)) return false;
+      st = std::move(trial);
+      kept = std::move(part);
+      kept_features = std::move(features);
+      energy = e;
+      return true;
+    };
+    if (select) {
+      solve_all_cones();
+      evaluate(st, kept, kept_features, energy, 0, 0);
+    }
+    const KeptSolution all_cones = {st, kept, kept_features, energy};
+    StepwiseCancelCallbacks cb;
+    if (select) {
+      cb.stage_begins = [&](double radius) { stage_radius = radius; };
+      cb.after_stage = [&](double radius, int pairs) {
+        evaluate(st, kept, kept_features, energy, radius, pairs);
+      };
+    }
+    StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+    if (select && options.select_each_trial) {
+      // The second pass, from all the cones again: every trial laid out, kept
+      // only when it is the best of this pass (the candidates of both count).
+      each_trial = true;
+      pass_first = stats.cone_candidates.size();
+      st = all_cones.st;
+      kept = all_cones.stats;
+      kept_features = all_cones.features;
+      energy = all_cones.energy;
+      cb.after_stage = nullptr;
+      const StepwiseCancelResult r2 = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+      r.trials += r2.trials;
+      r.refused += r2.refused;
+      if (chosen_index < 0) r.pairs = r2.pairs;
+    }
+    if (chosen_index >= 0) {
+      chosen_candidate = static_cast<int>(first) + chosen_index;
+      stats.cone_candidates[first + chosen_index].chosen = true;
+      st = chosen.st;
+      kept = std::move(chosen.stats);
+      kept_features = std::move(chosen.features);
+      energy = chosen.energy;
+      stats.cancelled_cone_pairs += stats.cone_candidates[first + chosen_index].pairs;
+    } else {
+      stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
+    }
+    stats.cancel_trials += r.trials;
+    stats.cancel_refused += r.refused;
+  }
+  if (!st) solve_all_cones();
+  return {std::move(st), std::move(kept), std::move(kept_features), energy, chosen_candidate};
+}
+
+}  // namespace tmq::param
