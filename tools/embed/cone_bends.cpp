@@ -17,10 +17,10 @@ constexpr double kBendCornersFrom = 170;
 
 // Where a patch corner at cone v is too wide on the surface: the separatrices round it redrawn
 // through a map of a disk round the cone onto itself (corner_bend.h; d is unchanged). At most once
-// per cone (so that taking routes back and bending again ends).
-void Embedding::bend_cone(int v) {
-  if (bent_cones.count(v) || has_zero_uv_edge(M, v)) return;
-  if (M.vertex_kind[v] != VertexKind::cone || M.conn.vertex_on_boundary[v]) return;
+// per cone (so that taking routes back and bending again ends). True when it redrew lines.
+bool Embedding::bend_cone(int v) {
+  if (bent_cones.count(v) || has_zero_uv_edge(M, v)) return false;
+  if (M.vertex_kind[v] != VertexKind::cone || M.conn.vertex_on_boundary[v]) return false;
   std::vector<ConeEnd> ends;
   for (int s = 0; s < S; ++s) {
     const SeparatrixKind kind = bc.separatrices[s].kind;
@@ -29,7 +29,7 @@ void Embedding::bend_cone(int v) {
     if (kind == SeparatrixKind::interior && lines[s].points.back().vertex == v) ends.push_back({s, false, iso_turn[s][1]});
   }
   const CornerBend bend = bend_cone_corners(M, v, lines, ends, kBendCornersFrom);
-  if (bend.moved == 0) return;
+  if (bend.moved == 0) return false;
   bent_cones[v] = 1;
   for (int s = 0; s < S; ++s)
     if (!bend.lines[s].segments.empty() && split_moves[s] == 0) unsplit[s] = {lines[s], routes[s].way, iso_turn[s]};
@@ -46,6 +46,24 @@ void Embedding::bend_cone(int v) {
     std::vector<int>& g = bend_groups[s];
     g.insert(g.end(), group.begin(), group.end());
   }
+  return true;
+}
+
+// After the crossings were matched (which can take split routes back, restore ends moved on
+// strips of width 0 or move such ends apart, each of which turns separatrix ends at other cones
+// too: a corner there can be wide again though it was not when the cones were bent), every cone
+// not bent yet is bent where a corner is still wide. True when one was.
+bool Embedding::bend_wide_cones() {
+  std::map<int, char> cones;
+  for (int s = 0; s < S; ++s) {
+    const SeparatrixKind kind = bc.separatrices[s].kind;
+    if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
+    cones[lines[s].points.front().vertex] = 1;
+    if (kind == SeparatrixKind::interior) cones[lines[s].points.back().vertex] = 1;
+  }
+  bool any = false;
+  for (const auto& [v, unused] : cones) any = bend_cone(v) || any;
+  return any;
 }
 
 std::vector<int> Embedding::with_bend_groups(const std::vector<int>& separatrices) const {

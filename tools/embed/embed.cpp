@@ -34,6 +34,8 @@ EmbedResult embed_layout(const TMesh& t, const QuantizedLayout& layout, const Se
   // with the corner split: after the crossings (match_crossings), which can give a split route back
   if (!opt.split_corners) E.check_corners();
   E.match_crossings();
+  // corners made wide again by the crossings' repairs (cone_bends.cpp), bent and matched again
+  if (opt.split_corners && E.bend_wide_cones()) E.match_crossings();
   if (opt.split_corners) E.check_corners();
   E.name_crossing_nodes();
   EmbedResult res = E.assemble_layout();

@@ -9,6 +9,7 @@
 //                            patch corner is convex on the surface;
 //   cone_bends.cpp           where a corner is still too wide, the separatrices round the
 //                            cone redrawn through a map of a disk onto itself (corner_bend.h);
+//                            again after the crossings are matched, at cones not bent yet;
 //   strip_ends_stage.cpp     ends sharing a cone's edge of UV length 0 moved apart
 //                            (strip_separation.h);
 //   separatrix_crossings.cpp where the traced separatrices meet, against the layout's
@@ -154,6 +155,8 @@ class Embedding {
   // (cone_bends.cpp)
   void bend_cones_of(const std::vector<int>& separatrices);
   std::vector<int> with_bend_groups(const std::vector<int>& separatrices) const;
+  // every cone not bent yet bent where a corner is wide (after match_crossings); true when one was
+  bool bend_wide_cones();
 
   [[noreturn]] static void fail(const std::string& message);
 
@@ -161,7 +164,7 @@ class Embedding {
   void split_strip_cone(int v);
   // cone_bends.cpp: the separatrices round a cone redrawn where a corner there is too wide
   // (corner_bend.h), at most once per cone (bent_cones: the cones bent)
-  void bend_cone(int v);
+  bool bend_cone(int v);
   std::map<int, char> bent_cones;
   std::map<int, std::vector<int>> bend_groups;  // per separatrix redrawn by a bend: all of that bend
 };
