@@ -5,7 +5,12 @@
 #  * the shared duck, repaired by tmq-repair (skipped without the data), whose
 #    cone at input vertex 3462 has a corner of 221 degrees on the surface (91
 #    in the chart): tmq-embed bends the separatrices round it (corner_bend.h)
-#    and the README pipe passes every check at alpha 5 and 15.
+#    and the README pipe passes every check at alpha 5 and 15;
+#  * the shared spherer's integer-grid map (its own quads at alpha 15, tmq-gen
+#    --from-quads; skipped without the data) at alpha 45: a corner of 260
+#    degrees on the surface at a cone whose separatrices run along mesh edges
+#    (d 45), the nearest other cone 5.7 grid units away; tmq-embed bends it and
+#    tmq-quantize solve --mesh adds no row for the embedding (it added 2).
 
 load helpers
 
@@ -50,4 +55,19 @@ readme_pipe() {
     run_tool 0 tmq-metrics layout "$tmpdir/duck-$a.layout" "$tmpdir/duck-$a-quads.obj"
     assert_output --partial "all checks pass"
   done
+}
+
+@test "corner: the shared spherer's integer-grid map at alpha 45: cone corners bent along grid lines, no separation row for the embedding, every check passes" {
+  require_shared_data seamless/spherer-param.obj
+  local src="$SHARED_DATA/seamless/spherer-param.obj"
+  run_tool 0 bash -c "tmq-trace --alpha 15 '$src' | tmq-quantize solve - --mesh '$src' | tmq-embed - '$src' --prefix '$tmpdir/q'"
+  run_tool 0 tmq-gen --from-quads "$tmpdir/q-quads.obj" -o "$tmpdir/igm.obj"
+  run_tool 0 bash -c "tmq-trace --alpha 45 '$tmpdir/igm.obj' | tmq-quantize solve - --mesh '$tmpdir/igm.obj' --stats -o '$tmpdir/igm.q.tmesh'"
+  grep -qx "tmq-quantize: stats: separation_rows_embedding 0" <<<"$stderr" || fail "rows for the embedding: $stderr"
+  run_tool 0 tmq-embed "$tmpdir/igm.q.tmesh" "$tmpdir/igm.obj" --prefix "$tmpdir/igm" --stats
+  local ends
+  ends=$(sed -n 's/^tmq-embed: stats: split_corner_ends //p' <<<"$stderr")
+  ((ends >= 1)) || fail "no end moved or bent: $stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/igm.layout" "$tmpdir/igm-quads.obj"
+  assert_output --partial "all checks pass"
 }

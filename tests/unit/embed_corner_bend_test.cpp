@@ -59,7 +59,7 @@ TracedLine line_into(const CubeCorner& c, int j, int m, int n) {
     const Vec2 b = rotate(a, 1);
     const double h = c.h;
     const Vec2 D = h * (static_cast<double>(m) * a + static_cast<double>(n) * b);
-    if (!(cross(G.e1, D) > 0 && cross(D, G.e2) > 0)) continue;
+    if (!(cross(G.e1, D) >= 0 && dot(G.e1, D) > 0 && cross(D, G.e2) > 0)) continue;  // (n = 0: along e1)
     // the grid vertex there: nearest to where the flat cube face puts it
     const double den = cross(G.e1, G.e2), al = cross(D, G.e2) / den, be = cross(G.e1, D) / den;
     const Vec3 X = c.M.mesh.positions[c.v] + al * G.E1 + be * G.E2;
@@ -107,6 +107,40 @@ TEST(EmbedCornerBend, AWideCornerOfEndsDrawnOffTheirIsoLinesIsSplitByTheIsoLines
   const CornerBend none = bend_cone_corners(c.M, c.v, lines, plain, 150);
   EXPECT_EQ(none.moved, 0);
   EXPECT_NEAR(none.widest_after, none.widest_before, 1e-9);
+}
+
+
+// A line along mesh edges all the way (a grid line of an integer-grid map, as the separatrices of
+// the shared spherer at alpha 45 run): the bend redraws it inside the disk and keeps the rest of
+// it, along its edges, as it was (it used to refuse the whole bend: a run along edges grew to the
+// line's end).
+TEST(EmbedCornerBend, ALineAlongMeshEdgesIsBentNearTheConeAndKeptBeyond) {
+  const CubeCorner c = cube_corner();
+  ASSERT_GE(c.v, 0);
+  std::vector<TracedLine> lines = {line_into(c, 0, 15, 2), line_into(c, 1, 3, 14), line_into(c, 2, 15, 0)};
+  const TracedLine& grid = lines[2];
+  ASSERT_FALSE(grid.segments.empty());
+  for (const CurveSegment& g : grid.segments) ASSERT_TRUE(g.along_edge);
+  const double off[3] = {std::atan2(2.0, 15.0), std::atan2(14.0, 3.0), 0};
+  std::vector<ConeEnd> ends;
+  for (int i = 0; i < 3; ++i) ends.push_back({i, true, -off[i]});
+  // drawn: wedges of 90 + 77.9 - 7.6 = 160.3, 90 - 77.9 = 12.1 and 90 + 7.6 degrees
+  const CornerBend bend = bend_cone_corners(c.M, c.v, lines, ends, 150);
+  EXPECT_NEAR(bend.widest_before, 90 + (off[1] - off[0]) / kDeg, 1e-6);
+  ASSERT_GT(bend.moved, 0);
+  EXPECT_NEAR(bend.widest_after, 90, 1e-6);
+  const TracedLine& g2 = bend.lines[2];
+  ASSERT_FALSE(g2.segments.empty());
+  EXPECT_EQ(g2.points.front().vertex, c.v);
+  EXPECT_EQ(g2.points.back().vertex, grid.points.back().vertex);
+  // beyond the disk: the same edges to the end
+  size_t kept = 0;
+  while (kept < g2.segments.size() && kept < grid.segments.size() &&
+         g2.segments[g2.segments.size() - 1 - kept].along_edge &&
+         g2.segments[g2.segments.size() - 1 - kept].face == grid.segments[grid.segments.size() - 1 - kept].face)
+    ++kept;
+  EXPECT_GE(kept, 4u);
+  EXPECT_LT(kept, grid.segments.size());
 }
 
 }  // namespace

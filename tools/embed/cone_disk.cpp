@@ -106,22 +106,53 @@ double ConeDisk::chord_distance(int f, Vec2 a, Vec2 b) const {
 }
 // the developed vertices closer than r to the cone (not the cone): all regular and interior, and
 // no feature edge at any of them
-bool ConeDisk::clean(double r) const {
+bool ConeDisk::clean(double r) const { return !(clean_radius() < r); }
+
+double ConeDisk::clean_radius() const {
+  double nearest = 1e300;
   for (const auto& [f, dv] : dev_) {
     const Transition& T = dv.to_fan;
     const int i = dv.fan;
     for (int c = 0; c < 3; ++c) {
       const int w = M.mesh.faces[f][c];
-      if (w == v_ || !(norm(T.apply(M.uv(3 * f + c)) - cone_uv(i)) < r)) continue;
-      if (M.vertex_kind[w] != VertexKind::regular || M.conn.vertex_on_boundary[w]) return false;
-      if (M.edge_is_feature[M.conn.edge_of[3 * f + c]] || M.edge_is_feature[M.conn.edge_of[3 * f + (c + 2) % 3]]) return false;
+      if (w == v_) continue;
+      const double r = norm(T.apply(M.uv(3 * f + c)) - cone_uv(i));
+      if (!(r < nearest)) continue;
+      if (M.vertex_kind[w] != VertexKind::regular || M.conn.vertex_on_boundary[w] ||
+          M.edge_is_feature[M.conn.edge_of[3 * f + c]] || M.edge_is_feature[M.conn.edge_of[3 * f + (c + 2) % 3]])
+        nearest = r;
     }
   }
-  return true;
+  return nearest;
+}
+
+// The walk at corner c of face f (a mesh vertex w), going to q (in f's chart): on into the face
+// round w whose corner at w holds the direction (counter-clockwise round w, through the
+// transitions), with p = w and q in that face's chart and `only` its edge opposite w; false at a
+// singular or boundary vertex, or when no face holds it.
+bool ConeDisk::pass_vertex(int& f, int c, Vec2& q, Vec2& p, int& only) const {
+  const int w = M.mesh.faces[f][c];
+  if (M.vertex_kind[w] != VertexKind::regular || M.conn.vertex_on_boundary[w]) return false;
+  int g = f, k = c;
+  Vec2 Q = q;
+  for (int steps = 0; steps < 64; ++steps) {
+    const Vec2 P = M.uv(3 * g + k), d = Q - P;
+    const Vec2 e1 = M.uv(3 * g + (k + 1) % 3) - P, e2 = M.uv(3 * g + (k + 2) % 3) - P;
+    if (steps > 0 && cross(e1, d) >= 0 && cross(d, e2) > 0 && cross(e1, e2) > 0) {
+      f = g, p = P, q = Q, only = 3 * g + (k + 1) % 3;
+      return true;
+    }
+    const int h = 3 * g + (k + 2) % 3, tw = M.conn.twin[h];  // from corner k + 2 to w
+    if (tw < 0) return false;
+    Q = M.transition[h].apply(Q);
+    g = tw / 3, k = tw % 3;
+    if (g == f && steps > 0) return false;
+  }
+  return false;
 }
 
 // The point at chart distance r from the cone along chart angle phi; false when the straight walk
-// there leaves through the boundary or comes within rounding of a mesh vertex.
+// there leaves through the boundary or passes a singular vertex.
 bool ConeDisk::walk(double phi, double r, ConeSample& out) const {
   const int i = fan_at_chart(phi);
   const FanFace& F = fan_[i];
@@ -157,7 +188,14 @@ bool ConeDisk::walk(double phi, double r, ConeSample& out) const {
       exit = h, lam = l;
       break;
     }
-    if (exit < 0 || lam < kVertexGap || lam > 1 - kVertexGap) return false;
+    if (exit < 0) return false;
+    if (lam < kVertexGap || lam > 1 - kVertexGap) {
+      // through a mesh vertex (the normal case along the grid lines of an integer-grid map): on
+      // into the face round it whose corner holds the direction
+      if (!pass_vertex(f, lam < kVertexGap ? exit % 3 : (exit % 3 + 1) % 3, q, p, only)) return false;
+      entry = -1;
+      continue;
+    }
     const int tw = M.conn.twin[exit];
     if (tw < 0) return false;
     const Vec2 X = lerp2(M.uv(exit), M.uv(3 * f + (exit % 3 + 1) % 3), lam);

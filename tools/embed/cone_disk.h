@@ -52,8 +52,12 @@ class ConeDisk {
   // the developed vertices closer than r to the cone (not the cone): all regular and interior, and
   // no feature edge at any of them
   bool clean(double r) const;
+  // the chart distance from the cone to the nearest developed vertex that is not (1e300: none)
+  double clean_radius() const;
   // The point at chart distance r from the cone along chart angle phi; false when the straight walk
-  // there leaves through the boundary or comes within rounding of a mesh vertex.
+  // there leaves through the boundary or passes a singular vertex (a regular vertex it passes
+  // through, as along the grid lines of an integer-grid map, it walks on from, into the face whose
+  // corner holds its direction).
   bool walk(double phi, double r, ConeSample& out) const;
 
  private:
@@ -67,6 +71,7 @@ class ConeDisk {
   Vec2 cone_uv(int i) const { return M.uv(3 * fan_[i].face + fan_[i].corner); }
   // the polar angle of q (from the cone, in fan face i's chart), up to whole turns of the plane
   double raw_angle(int i, Vec2 q) const { return fan_[i].chart0 + std::atan2(cross(fan_[i].e1, q), dot(fan_[i].e1, q)); }
+  bool pass_vertex(int& f, int c, Vec2& q, Vec2& p, int& only) const;
   static double unwrap(double a, double near) { return a + 2 * M_PI * std::round((near - a) / (2 * M_PI)); }
   int v_;
   std::vector<FanFace> fan_;

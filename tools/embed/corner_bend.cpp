@@ -11,10 +11,15 @@ namespace tmq::embed {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-// R starts at this many mean chart edge lengths at the cone and is halved while the disk holds a
-// singular vertex or a feature edge, as long as it is more than twice the first ring.
+// R starts at this many mean chart edge lengths at the cone and shrinks while the redraw fails, as
+// long as it is more than twice the first ring.
 constexpr double kRings = 8;
-constexpr int kTries = 4;
+// R starts no farther than this share of the distance to the nearest vertex that is not clean (a
+// cone of the mesh as near as 3 rings, as on integer-grid maps with close cones), and shrinks by
+// kShrink per try
+constexpr double kCleanMargin = 0.9;
+constexpr double kShrink = 0.75;
+constexpr int kTries = 6;
 constexpr int kSamples = 64;        // samples of a redrawn curve per R of its length, refined where needed
 constexpr int kMaxBisect = 30;
 // a mesh vertex the map moves less than this (edge lengths of its face) on the surface stays put
@@ -66,7 +71,18 @@ namespace {
 // Appends to `out` the points after j0 up to j1 and the chords; false when a chord would run
 // along a mesh edge or the faces do not chain.
 bool redraw(const SeamlessMesh& M, const TracedLine& L, size_t j0, size_t j1, const Sample* first,
-            const std::function<bool(int, Vec2, Sample&)>& map, double samples_per_unit, TracedLine& out) {
+            const std::function<bool(int, Vec2, Sample&)>& map, const std::function<bool(size_t)>& outside,
+            double samples_per_unit, TracedLine& out) {
+  // a part wholly outside the disk (between vertices the map leaves in place): as it is
+  bool all_outside = !first;
+  for (size_t k = j0; all_outside && k < j1; ++k) all_outside = outside(k);
+  if (all_outside) {
+    for (size_t k = j0; k < j1; ++k) {
+      out.segments.push_back(L.segments[k]);
+      out.points.push_back(L.points[k + 1]);
+    }
+    return true;
+  }
   // A mesh vertex on the line (a waypoint of a bent or chord route) that the map leaves where it
   // is: the redrawn curve goes through it too, and is redrawn on either side of it (a curve
   // through a vertex has no chain of faces across edges there).
@@ -81,8 +97,8 @@ bool redraw(const SeamlessMesh& M, const TracedLine& L, size_t j0, size_t j1, co
     const auto& F = M.mesh.faces[f];
     const double scale = norm(M.mesh.positions[F[1]] - M.mesh.positions[F[0]]);
     if (norm(y - x) < kFixedVertex * scale)
-      return redraw(M, L, j0, k, first, map, samples_per_unit, out) &&
-             redraw(M, L, k, j1, nullptr, map, samples_per_unit, out);
+      return redraw(M, L, j0, k, first, map, outside, samples_per_unit, out) &&
+             redraw(M, L, k, j1, nullptr, map, outside, samples_per_unit, out);
   }
   // the original curve by its chart length
   std::vector<double> at{0};
@@ -175,6 +191,28 @@ bool redraw(const SeamlessMesh& M, const TracedLine& L, size_t j0, size_t j1, co
   };
   int f = first ? first->face : L.segments[j0].face;
   Vec2 from = first ? first->uv : a.front();
+  // A redrawn curve that leaves a vertex end along a mesh edge (where the map is the identity, as
+  // along the grid lines of an integer-grid map) crosses an edge at that vertex first: it leaves the
+  // vertex into the face across instead (its first chord cut short, inside that face); the same at
+  // the other end.
+  if (p0.kind == CurvePoint::Kind::vertex)
+    while (!crossings.empty() && on_edge(p0, crossings.front().halfedge)) {
+      const int g = M.conn.twin[crossings.front().halfedge] / 3;
+      const Vec2 uv = curve_point_uv(M, p0, g);
+      if (std::isnan(uv.u)) break;
+      f = g, from = uv;
+      crossings.erase(crossings.begin());
+    }
+  int end_face = last.face;
+  Vec2 end_uv = b.back();
+  if (p1.kind == CurvePoint::Kind::vertex)
+    while (!crossings.empty() && on_edge(p1, M.conn.twin[crossings.back().halfedge])) {
+      const int g = crossings.back().halfedge / 3;
+      const Vec2 uv = curve_point_uv(M, p1, g);
+      if (std::isnan(uv.u)) break;
+      end_face = g, end_uv = uv;
+      crossings.pop_back();
+    }
   for (size_t ci = 0; ci < crossings.size(); ++ci) {
     const Crossing& c = crossings[ci];
     if (c.halfedge / 3 != f || on_edge(ci == 0 ? p0 : out.points.back(), c.halfedge)) return false;
@@ -188,10 +226,10 @@ bool redraw(const SeamlessMesh& M, const TracedLine& L, size_t j0, size_t j1, co
     from = M.transition[c.halfedge].apply(c.uv);
     f = M.conn.twin[c.halfedge] / 3;
   }
-  if (f != last.face) return false;
+  if (f != end_face) return false;
   if (!crossings.empty() && on_edge(p1, M.conn.twin[crossings.back().halfedge])) return false;
   if (crossings.empty() && p0.kind == CurvePoint::Kind::vertex && p1.kind == CurvePoint::Kind::vertex) return false;
-  out.segments.push_back({f, false, -1, -1, from, b.back()});
+  out.segments.push_back({f, false, -1, -1, from, end_uv});
   out.points.push_back(p1);
   return true;
 }
@@ -309,7 +347,9 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
   r1 *= 1.05;
   double R = kRings * mean_edge;
   D.develop(1.5 * R);
-  for (int attempt = 0; attempt < kTries && R > 2 * r1; ++attempt, R *= 0.5) {
+  // no nearer than the nearest singular, boundary or feature vertex allows
+  R = std::min(R, kCleanMargin * D.clean_radius());
+  for (int attempt = 0; attempt < kTries && R > 2 * r1; ++attempt, R *= kShrink) {
     if (!D.clean(1.05 * R)) continue;
     auto s_of = [&](double r) { return smoothstep(std::clamp((r - r1) / (R - r1), 0.0, 1.0)); };
     const std::function<bool(int, Vec2, Sample&)> map = [&](int f, Vec2 uv, Sample& s) {
@@ -330,9 +370,7 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
         const double scale = norm(D.fan().front().E1);
         return norm(face_point(M, back.face, back.uv).x - face_point(M, f, uv).x) < 1e-6 * scale;
       };
-      if (!D.walk(phi, r, back) || !same()) {
-        return false;
-      }
+      if (!D.walk(phi, r, back) || !same()) return false;
       return D.walk(phi + (1 - s_of(r)) * delta(phi), r, s);
     };
     std::vector<TracedLine> redrawn(NL);
@@ -351,6 +389,7 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
         any = any || touched[j];
       }
       if (!any) continue;
+      const std::vector<char> near = touched;  // the segments that come into the disk
       // one more segment at each end of a run, and more while that runs along a mesh edge: the run's
       // ends well outside the disk, where H is the identity, inside faces
       {
@@ -390,9 +429,9 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
           const Vec2 uv = curve_point_uv(M, L.points[p], f);
           return !std::isnan(uv.u) && (!D.polar(f, uv, r, phi) || !(r < R));
         };
-        // (a run at the other end of a line, or at the start of one not at v, would turn it at its node)
-        if (j1 == ns || (j == 0 && !from_cone) || (!from_cone && !outside(j, L.segments[j].face)) ||
-            !outside(j1, L.segments[j1 - 1].face)) {
+        // (a run may reach a line's node other than the cone: a singular vertex, outside the disk,
+        // where the map is the identity; only its first chord there is redrawn)
+        if ((!from_cone && !outside(j, L.segments[j].face)) || !outside(j1, L.segments[j1 - 1].face)) {
           ok = false;
           break;
         }
@@ -406,7 +445,8 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
           const FanFace& F0 = D.fan()[D.fan_at_chart(target[e])];
           cone = {0, F0.face, M.uv(3 * F0.face + F0.corner)};
         }
-        ok = redraw(M, L, j, j1, from_cone ? &cone : nullptr, map, kSamples / R, N);
+        ok = redraw(M, L, j, j1, from_cone ? &cone : nullptr, map,
+                    [&](size_t k) { return !near[k]; }, kSamples / R, N);
         j = j1;
       }
       if (!ok) break;

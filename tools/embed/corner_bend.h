@@ -51,9 +51,13 @@ struct CornerBend {
 // its widest patch corner spans at least `bend_from` degrees on the surface
 // and the split narrows it. Nothing is redrawn (moved == 0) when the corner
 // is narrower, a line has both ends at v, no
-// radius R (from 8 mean edge lengths at the cone down to twice the first
-// ring) gives a disk of regular interior vertices without feature edges, or a
-// redrawn chord would run along a mesh edge or through a mesh vertex.
+// radius R (from 8 mean edge lengths at the cone, or 0.9 of the distance to
+// the nearest singular, boundary or feature vertex when that is less, down to
+// twice the first ring) gives a disk of regular interior vertices without
+// feature edges, or a redrawn chord would run along a mesh edge or through a
+// mesh vertex. A line's part outside the disk is kept as it is (also where it
+// runs along mesh edges, as on integer-grid maps); a redrawn part may reach the
+// line's other node (outside the disk).
 CornerBend bend_cone_corners(const SeamlessMesh& mesh, int v, const std::vector<TracedLine>& lines,
                              const std::vector<ConeEnd>& ends, double bend_from);
 
