@@ -134,6 +134,26 @@ TEST(EmbedCornerSplit, AnEndMovesOntoTheMeshEdgeThatSplitsTheWidestCornerOnTheSu
   EXPECT_NEAR(w, after, 1e-6);
 }
 
+TEST(EmbedCornerSplit, NoEndMovesOntoAnEdgeWhoseOtherVertexAnotherSeparatrixPasses) {
+  // as above, but another separatrix passes vertex 7 at (0, -1) (a chord route's grid point where
+  // two others cross: the moved end would meet both there): the end takes another edge or none
+  const SeamlessMesh M = off_centre_grid();
+  const std::vector<Vec2> dirs{{1, 0}, {0, 1}, {-1, -1}};
+  std::vector<embed::SeparatrixEnd> ends;
+  const Vec2 cone_dev{5, 7};
+  for (size_t i = 0; i < dirs.size(); ++i)
+    ends.push_back({static_cast<int>(i), true, face_holding(M, dirs[i]), dirs[i], rotate(dirs[i], 1), cone_dev,
+                    cone_dev + rotate(Vec2{4 * dirs[i].u, 4 * dirs[i].v}, 1), true});
+  double before = 0, after = 0;
+  const auto free_moves = embed::split_cone_corners(M, 12, ends, 140, &before, &after);
+  ASSERT_EQ(free_moves.size(), 1u);
+  EXPECT_EQ(free_moves[0].waypoint.vertex, 7);
+  const auto moves = embed::split_cone_corners(M, 12, ends, 140, &before, &after, [](int v) { return v == 7; });
+  for (const auto& m : moves) EXPECT_NE(m.waypoint.vertex, 7);
+  EXPECT_NEAR(before, 152.24, 0.01);
+  EXPECT_GE(after, 132.0 - 0.1);  // no better than with vertex 7
+}
+
 TEST(EmbedCornerSplit, NoMoveAtABoundaryVertexOrWithFewerThanTwoEnds) {
   const SeamlessMesh M = off_centre_grid();
   std::vector<embed::SeparatrixEnd> one{{0, true, face_holding(M, {1, 0}), {1, 0}, {1, 0}, {0, 0}, {4, 0}, true}};

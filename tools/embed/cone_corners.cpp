@@ -104,6 +104,11 @@ void Embedding::split_corners_at_cones() {
     if (is_cone(lines[s].points.front().vertex)) cones[lines[s].points.front().vertex] = 1;
     if (kind == SeparatrixKind::interior && is_cone(lines[s].points.back().vertex)) cones[lines[s].points.back().vertex] = 1;
   }
+  // the mesh vertices the lines pass through (not at their ends): no moved end's waypoint
+  std::map<int, char> passed;
+  for (int s = 0; s < S; ++s)
+    for (size_t j = 1; j + 1 < lines[s].points.size(); ++j)
+      if (lines[s].points[j].kind == CurvePoint::Kind::vertex) passed[lines[s].points[j].vertex] = 1;
   for (const auto& [v, unused] : cones) {
     // a cone on a strip of width 0 shares its iso-directions with the vertices at its UV point,
     // whose separatrices leave it along UV edges of length 0: no waypoints, but the ends may take
@@ -127,7 +132,8 @@ void Embedding::split_corners_at_cones() {
         ends.push_back({s, false, lines[s].segments.back().face, end_direction(s, false), next - R.pb, R.pb, next, true});
       }
     }
-    const std::vector<EndMove> moves = split_cone_corners(M, v, ends, kSplitCornersFrom);
+    const std::vector<EndMove> moves = split_cone_corners(M, v, ends, kSplitCornersFrom, nullptr, nullptr,
+                                                          [&](int w) { return passed.count(w) > 0; });
     if (moves.empty()) continue;
     // every moved separatrix traced again; when one fails, none of this cone's moves is kept
     std::map<int, std::vector<Waypoint>> way;

@@ -125,7 +125,8 @@ CornerSplit split_corners(const std::vector<double>& ends, double total, const s
 }
 
 std::vector<EndMove> split_cone_corners(const SeamlessMesh& M, int v, const std::vector<SeparatrixEnd>& ends,
-                                        double split_from, double* widest_before, double* widest_after) {
+                                        double split_from, double* widest_before, double* widest_after,
+                                        const std::function<bool(int)>& passed) {
   std::vector<EndMove> moves;
   if (widest_before) *widest_before = 0;
   if (widest_after) *widest_after = 0;
@@ -145,7 +146,7 @@ std::vector<EndMove> split_cone_corners(const SeamlessMesh& M, int v, const std:
   for (size_t e = 0; e < edges.size(); ++e) {
     const int w = edges[e].vertex;
     if (M.vertex_kind[w] == VertexKind::cone || M.vertex_kind[w] == VertexKind::boundary_corner ||
-        M.conn.vertex_on_boundary[w])
+        M.conn.vertex_on_boundary[w] || (passed && passed(w)))
       continue;
     bool taken = false;  // an end runs along it already
     for (double p : pos) taken = taken || std::fabs(wrapped(edges[e].at.surface - p, total3)) < 1e-9;

@@ -57,11 +57,24 @@ void Embedding::match_crossings() {
     along.assign(S, {});
     for (int m = 0; m < static_cast<int>(meetings.size()); ++m)
       for (int k = 0; k < 2; ++k) along[meetings[m].s[k]].push_back({meetings[m].pos[k], {m, k}});
-    for (int s = 0; s < S; ++s) {
+    for (int s = 0; s < S && !again; ++s) {
       auto& v = along[s];
       std::sort(v.begin(), v.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-      for (size_t i = 1; i < v.size(); ++i)
+      for (size_t i = 1; i < v.size() && !again; ++i)
         if (!(v[i - 1].first < v[i].first)) {
+          // an end moved at a cone onto a mesh edge whose other vertex another separatrix passes
+          // (a chord route's grid point, where two others cross: the shared block through
+          // tmq-param --feature-angle 40 at alpha 25 to 45): that route back, as below
+          std::vector<int> undo;
+          for (int u : {s, other(v[i - 1]), other(v[i])})
+            if (split_moves[u] > 0 && std::find(undo.begin(), undo.end(), u) == undo.end()) undo.push_back(u);
+          if (!undo.empty()) {
+            undo = with_bend_groups(undo);
+            for (int u : undo) restore_route(u);
+            bend_cones_of(undo);
+            again = true;
+            break;
+          }
           // e.g. two layout nodes one point on the surface: a T-mesh patch of width 0 in the
           // input (coinciding traces) quantized to a width above 0, its two sides one curve
           const Meeting& m = meetings[v[i].second.first];
