@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "formats/errors.h"
@@ -43,6 +44,14 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
       throw UsageError("the quad mesh asked for (--quads / --edge-length) would have about " + format_double(std::round(quads)) +
                        " quads, more than the " + std::to_string(static_cast<long>(kMaxQuads)) + " tmq-embed writes; ask for fewer");
   }
+  // where a quad is: the mean of its corners, as x, y, z with 4 significant digits
+  auto centre_of = [](const QuadMesh& q, size_t i) {
+    Vec3 c;
+    for (int v : q.quads[i]) c = c + q.positions[v];
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.4g, %.4g, %.4g", c.x / 4, c.y / 4, c.z / 4);
+    return std::string(buf);
+  };
   // the first inverted quad at resolution k, described ("" when there is none)
   auto first_inverted = [&](const QuadMesh& q, int k) -> std::string {
     for (size_t i = 0; i < q.quads.size(); ++i) {
@@ -86,7 +95,7 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
              std::to_string(q.quad_cell[i][0]) + ", " + std::to_string(q.quad_cell[i][1]) + ") of its " +
              std::to_string(P.width * k) + " x " + std::to_string(P.height * k) +
              " grid) is inverted (minimum scaled Jacobian " + format_double(s) + " at its corner " +
-             std::to_string(q.worst_corner[i]) + ")" + why;
+             std::to_string(q.worst_corner[i]) + ", near (" + centre_of(q, i) + "))" + why;
     }
     return {};
   };
