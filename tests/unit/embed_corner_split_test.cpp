@@ -135,8 +135,8 @@ TEST(EmbedCornerSplit, AnEndMovesOntoTheMeshEdgeThatSplitsTheWidestCornerOnTheSu
 }
 
 TEST(EmbedCornerSplit, NoEndMovesOntoAnEdgeWhoseOtherVertexAnotherSeparatrixPasses) {
-  // as above, but another separatrix passes vertex 7 at (0, -1) (a chord route's grid point where
-  // two others cross: the moved end would meet both there): the end takes another edge or none
+  // as above, but vertex 7 at (0, -1) is refused (two other separatrices cross there, at a chord
+  // route's grid point: the moved end would meet both there): the end takes another edge or none
   const SeamlessMesh M = off_centre_grid();
   const std::vector<Vec2> dirs{{1, 0}, {0, 1}, {-1, -1}};
   std::vector<embed::SeparatrixEnd> ends;

@@ -104,11 +104,18 @@ void Embedding::split_corners_at_cones() {
     if (is_cone(lines[s].points.front().vertex)) cones[lines[s].points.front().vertex] = 1;
     if (kind == SeparatrixKind::interior && is_cone(lines[s].points.back().vertex)) cones[lines[s].points.back().vertex] = 1;
   }
-  // the mesh vertices the lines pass through (not at their ends): no moved end's waypoint
-  std::map<int, char> passed;
+  // the mesh vertices two or more lines pass through (not at their ends), where they cross: no
+  // moved end's waypoint (a line through one other's vertex may cross it there, as the layout has it)
+  std::map<int, int> passing;  // vertex -> the first line through it, or -1 once a second one is
   for (int s = 0; s < S; ++s)
     for (size_t j = 1; j + 1 < lines[s].points.size(); ++j)
-      if (lines[s].points[j].kind == CurvePoint::Kind::vertex) passed[lines[s].points[j].vertex] = 1;
+      if (lines[s].points[j].kind == CurvePoint::Kind::vertex) {
+        const auto [it, first] = passing.emplace(lines[s].points[j].vertex, s);
+        if (!first && it->second != s) it->second = -1;
+      }
+  std::map<int, char> passed;
+  for (const auto& [v, s] : passing)
+    if (s < 0) passed[v] = 1;
   for (const auto& [v, unused] : cones) {
     // a cone on a strip of width 0 shares its iso-directions with the vertices at its UV point,
     // whose separatrices leave it along UV edges of length 0: no waypoints, but the ends may take

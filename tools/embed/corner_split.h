@@ -63,9 +63,9 @@ struct EndMove {
 // monotone, no zigzag, and keeps most of its direction); none
 // when no choice narrows the widest corner. `widest_before`
 // / `widest_after` (degrees, optional) report the widest corner.
-// `passed` (optional): the mesh vertices other separatrices pass through, never an edge's other
-// vertex taken (a chord route's grid point where two others cross: the moved end would meet both
-// there, three separatrices in one point).
+// `passed` (optional): mesh vertices never taken as an edge's other vertex (the caller's: those
+// two other separatrices pass through, a chord route's grid point where they cross: the moved end
+// would meet both there, three separatrices in one point).
 std::vector<EndMove> split_cone_corners(const SeamlessMesh& mesh, int v, const std::vector<SeparatrixEnd>& ends,
                                         double split_from, double* widest_before = nullptr,
                                         double* widest_after = nullptr,
