@@ -81,6 +81,44 @@ TEST(EmbedPointInsertion, APointInsideAFaceAndOneOnAnEdgeBecomeVertices) {
   EXPECT_THROW(embed::insert_points(M, md.t, {{0, Vec2{1e6, 1e6}}}), AlgorithmError);
 }
 
+// A point nearer a vertex than the finer mesh can tell apart is put on it, but never on a cone:
+// a separatrix through the point would pass through the cone (the shared MIQ duck after
+// tmq-repair at alpha 25 had its chord route fail on such a point 0.9e-6 from a cone, with "the
+// developed displacement does not match its target vertex").
+TEST(EmbedPointInsertion, APointAHairFromAConeIsRefusedAndOneAHairFromAnotherVertexPutOnIt) {
+  const test::TracedModel md = test::traced_icosa();
+  const SeamlessMesh& M = md.mesh;
+  const double hair = 1e-7 * M.report.uv_extent;  // below kSnap (1e-5) of the extent
+  int cone_face = -1, cone_k = -1;
+  for (int f = 0; f < M.num_faces() && cone_face < 0; ++f)
+    for (int k = 0; k < 3 && cone_face < 0; ++k)
+      if (M.vertex_kind[M.mesh.faces[f][k]] == VertexKind::cone) cone_face = f, cone_k = k;
+  ASSERT_GE(cone_face, 0);
+  // a hair from the cone towards the face's centroid
+  const Vec2 c = M.uv(3 * cone_face + cone_k);
+  const double g = M.report.grid;
+  const Vec2 mean = (1.0 / 3) * (M.uv(3 * cone_face) + M.uv(3 * cone_face + 1) + M.uv(3 * cone_face + 2));
+  const Vec2 centroid{std::round(mean.u / g) * g, std::round(mean.v / g) * g};
+  const Vec2 near_cone = c + (hair / norm(centroid - c)) * (centroid - c);
+  try {
+    embed::insert_points(M, md.t, {{cone_face, near_cone}});
+    ADD_FAILURE() << "a point a hair from a cone was put on it";
+  } catch (const AlgorithmError& e) {
+    EXPECT_NE(std::string(e.what()).find("from cone vertex " + std::to_string(M.mesh.faces[cone_face][cone_k])),
+              std::string::npos) << e.what();
+  }
+  // the cone itself is a vertex already: nothing added
+  const embed::PointInsertion at = embed::insert_points(M, md.t, {{cone_face, c}});
+  EXPECT_EQ(at.finer.mesh.num_vertices(), M.num_vertices());
+  // a hair from a point inserted before (a regular vertex of the finer mesh): put on it
+  const Vec2 mid = centroid + (hair / norm(c - centroid)) * (c - centroid);
+  std::vector<Vec2> placed;
+  const embed::PointInsertion s = embed::insert_points(M, md.t, {{cone_face, centroid}, {cone_face, mid}}, &placed);
+  EXPECT_EQ(s.finer.mesh.num_vertices(), M.num_vertices() + 1);
+  ASSERT_EQ(placed.size(), 2u);
+  EXPECT_EQ(placed[1], placed[0]);
+}
+
 TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) {
   const test::TracedModel md = test::traced_icosa();
   const embed::EmbedResult straight = embed::embed_layout(md.t, md.mesh, {});

@@ -60,9 +60,24 @@ class Inserter {
     const double r = kSnap * M_.report.uv_extent;
     double best = r;
     const Vec2* near = nullptr;
+    int near_vertex = -1;
     for (int id : children_[p.face])
-      for (const Vec2& c : tris_[id].uv)
-        if (norm(c - p.uv) <= best) best = norm(c - p.uv), near = &c;
+      for (int k = 0; k < 3; ++k) {
+        const Vec2& c = tris_[id].uv[k];
+        if (norm(c - p.uv) <= best) best = norm(c - p.uv), near = &c, near_vertex = tris_[id].v[k];
+      }
+    // never onto a cone or boundary corner it is not: a separatrix through the point would pass
+    // through the singularity (another homotopy class, and the line leaving it would take the
+    // cone's chart, so its pieces no longer meet their targets)
+    if (near && !(*near == p.uv) && near_vertex < M_.num_vertices() &&
+        (M_.vertex_kind[near_vertex] == VertexKind::cone || M_.vertex_kind[near_vertex] == VertexKind::boundary_corner))
+      throw AlgorithmError("the chord point (" + format_double(p.uv.u) + ", " + format_double(p.uv.v) + ") of face " +
+                           std::to_string(p.face) + " lies " + format_double(best) + " from " +
+                           (M_.vertex_kind[near_vertex] == VertexKind::cone ? "cone" : "boundary corner") + " vertex " +
+                           std::to_string(near_vertex) + " in the parametrization, nearer than the " + format_double(r) +
+                           " (" + format_double(kSnap) + " x the UV extent) the finer mesh can tell apart: the patches "
+                           "between them have (nearly) no width in the input but a quantized width of at least 1, so "
+                           "the chord route has no room for a separatrix between the point and the cone");
     if (near) return *near;  // already a vertex, or too near one
     for (int id : children_[p.face]) {
       const Tri& t = tris_[id];
