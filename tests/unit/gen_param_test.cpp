@@ -244,6 +244,51 @@ TEST(GenGenerate, ZeroStrips) {
   EXPECT_EQ(describe_options(o), "cube n=1 sub=1 widths=unit zero-strips=2 seed=1");
 }
 
+// --hair-strips: strips of width 2^-21 (cones a hair off each other's iso-lines, as float-rounded
+// integer-grid maps have them): every UV triangle of positive area, exactly seamless, the family's
+// cones, the hair strips where the zero strips would be; not together with --zero-strips.
+TEST(GenGenerate, HairStrips) {
+  for (Family f : {Family::cube, Family::icosa, Family::cones}) {
+    GenerateOptions o;
+    o.family = f;
+    o.params = size_params(f, Size::small);
+    o.seed = 3;
+    o.hair_strips = 2;
+    SCOPED_TRACE(describe_options(o));
+    const GenerateResult r = generate(o);
+    EXPECT_GE(r.stats.num_hair_strips, 1);
+    EXPECT_LE(r.stats.num_hair_strips, 2);
+    EXPECT_EQ(r.stats.num_zero_strips, 0);
+    EXPECT_EQ(r.stats.min_width, kHairWidth);
+    EXPECT_EQ(r.stats.max_width, 1);
+    for (int k = 0; k < r.mesh.num_faces(); ++k)
+      EXPECT_GT(signed_area(r.mesh.uvs[3 * k], r.mesh.uvs[3 * k + 1], r.mesh.uvs[3 * k + 2]), 0) << "face " << k;
+    TriMesh m = r.mesh;
+    m.source = "gen";
+    const SeamlessMesh S = make_seamless_mesh(std::move(m));
+    EXPECT_EQ(S.report.num_degenerate_faces, 0);
+    EXPECT_EQ(S.report.max_uv_displacement, 0);
+    std::map<int, int> cones;
+    for (int v = 0; v < S.num_vertices(); ++v)
+      if (S.vertex_kind[v] == VertexKind::cone) ++cones[S.vertex_valence[v]];
+    EXPECT_EQ(cones, r.stats.cones.interior_cones);
+    // the strips the zero strips take, with their hair width instead of 0
+    GenerateOptions z = o;
+    z.hair_strips = 0;
+    z.zero_strips = 2;
+    const GenerateResult rz = generate(z);
+    EXPECT_EQ(rz.stats.num_zero_strips, r.stats.num_hair_strips);
+    ASSERT_EQ(rz.mesh.uvs.size(), r.mesh.uvs.size());
+    // both: a usage error
+    GenerateOptions both = o;
+    both.zero_strips = 1;
+    EXPECT_THROW(generate(both), UsageError);
+  }
+  GenerateOptions o;
+  o.hair_strips = 1;
+  EXPECT_EQ(describe_options(o), "cube n=1 sub=1 widths=unit hair-strips=1 seed=1");
+}
+
 // fold: valence-1 and valence-2 cones (triangles, not quads), exact.
 TEST(GenGenerate, FoldHasValenceOneAndTwoCones) {
   for (int n : {1, 2, 5}) {

@@ -29,10 +29,11 @@ std::string describe_options(const GenerateOptions& o) {
   s
     << " widths=" << (o.widths == WidthMode::unit ? "unit" : "random");
   if (o.zero_strips > 0) s << " zero-strips=" << o.zero_strips;
+  if (o.hair_strips > 0) s << " hair-strips=" << o.hair_strips;
   if (o.fold_cones > 0) s << " fold-cones=" << o.fold_cones;
   if (o.sliver_caps > 0) s << " sliver-caps=" << o.sliver_caps;
   if (o.twist_cones > 0) s << " twist-cones=" << o.twist_cones;
-  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.fold_cones > 0 || o.sliver_caps > 0 ||
+  if (o.widths == WidthMode::random || o.zero_strips > 0 || o.hair_strips > 0 || o.fold_cones > 0 || o.sliver_caps > 0 ||
       o.twist_cones > 0)
     s << " seed=" << o.seed;
   return s.str();
@@ -44,6 +45,7 @@ std::string describe_stats(const GenerateStats& st) {
     << " triangles, " << st.num_edges << " quad edges, " << st.num_strips << " strips (widths "
     << format_double(st.min_width) << ".." << format_double(st.max_width);
   if (st.num_zero_strips > 0) s << ", " << st.num_zero_strips << " of width 0";
+  if (st.num_hair_strips > 0) s << ", " << st.num_hair_strips << " of width 2^-21";
   s << ")\n"
     << "euler characteristic " << st.euler_characteristic << ", " << st.num_boundary_loops
     << " boundary loops (" << st.num_boundary_edges << " edges), " << st.num_feature_edges
@@ -75,8 +77,8 @@ namespace {
 // The fold family (triangles, not quads): counts from the mesh, cones measured
 // by make_seamless_mesh (an independent check of the construction).
 GenerateResult generate_fold(const GenerateOptions& o) {
-  if (o.params.sub != 1 || o.widths != WidthMode::unit || o.zero_strips > 0)
-    throw UsageError("fold takes only --n or --size (no --sub, --widths random or --zero-strips)");
+  if (o.params.sub != 1 || o.widths != WidthMode::unit || o.zero_strips > 0 || o.hair_strips > 0)
+    throw UsageError("fold takes only --n or --size (no --sub, --widths random, --zero-strips or --hair-strips)");
   GenerateResult r;
   r.mesh = build_fold(o.params.n);
   const SeamlessMesh S = make_seamless_mesh(r.mesh);
@@ -108,9 +110,14 @@ static GenerateResult generate_exact(const GenerateOptions& o) {
   const QuadTopology topo = build_quad_topology(quads);
   const QuadStrips strips = find_quad_strips(quads, topo);
   std::vector<double> width = strip_widths(strips.num_strips, o.widths, o.seed);
+  if (o.zero_strips > 0 && o.hair_strips > 0) throw UsageError("give --zero-strips or --hair-strips, not both");
   const std::vector<int> zeroed =
       o.zero_strips > 0 ? zero_some_strips(quads, topo, strips, o.zero_strips, o.seed, width)
                         : std::vector<int>{};
+  // hair strips: chosen as the zero strips (the same rules), then given their width
+  const std::vector<int> haired =
+      o.hair_strips > 0 ? zero_some_strips(quads, topo, strips, o.hair_strips, o.seed, width) : std::vector<int>{};
+  for (int s : haired) width[s] = kHairWidth;
   std::vector<double> edge_length(topo.num_edges());
   for (int e = 0; e < topo.num_edges(); ++e) edge_length[e] = width[strips.strip_of_edge[e]];
 
@@ -132,6 +139,7 @@ static GenerateResult generate_exact(const GenerateOptions& o) {
   }
   st.cones = valence_histogram(topo);
   st.num_zero_strips = static_cast<int>(zeroed.size());
+  st.num_hair_strips = static_cast<int>(haired.size());
 
   // Self-checks: a failure is a bug in the generator, not a user error.
   const std::string what = describe_options(o) + ": ";

@@ -17,12 +17,19 @@
 
 namespace tmq {
 
+// The width of a hair strip (--hair-strips): 2^-21, half a float's step at 16, the offset the
+// float-rounded UVs of the shared MIQ duck leave between cones on one integer iso-line.
+constexpr double kHairWidth = 1.0 / (1 << 21);
+
 struct GenerateOptions {
   Family family = Family::cube;
   FamilyParams params;
   WidthMode widths = WidthMode::unit;
   std::uint64_t seed = 1;
   int zero_strips = 0;  // strips of width 0 (zero-area UV triangles), see zero_some_strips
+  // strips of width kHairWidth instead (chosen as the zero strips are; not with zero_strips): cones
+  // a hair off each other's iso-lines, as float-rounded UVs of integer-grid maps have them
+  int hair_strips = 0;
   std::string quads_file;  // non-empty: this quad mesh (read_quad_obj) instead of `family`
   int fold_cones = 0;      // folds injected next to this many cones (fold_inject.h), after the checks
   int sliver_caps = 0;     // sliver caps on this many sharp feature edges (sliver_caps.h), after the checks
@@ -41,6 +48,7 @@ struct GenerateStats {
   int euler_characteristic = 0; // of the surface (same for quads and triangles)
   double min_width = 0, max_width = 0;
   int num_zero_strips = 0;      // strips given width 0 (<= the requested number)
+  int num_hair_strips = 0;      // strips given width kHairWidth (<= the requested number)
   ValenceHistogram cones;       // valence histograms and index sum (of the exact map)
   std::vector<ConeFold> cone_folds;  // --fold-cones: the cones and the vertices pushed over them
   int num_folded = 0;           // folded UV triangles of the output (0 without --fold-cones)

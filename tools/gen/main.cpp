@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     app.footer(kFooter);
     app.set_version_flag("--version", tmq::version_string());
     std::string family, size, widths = "unit", output = "-";
-    int n = 0, sub = 0, zero_strips = 0, fold_cones = 0, sliver_caps = 0, twist_cones = 0;
+    int n = 0, sub = 0, zero_strips = 0, hair_strips = 0, fold_cones = 0, sliver_caps = 0, twist_cones = 0;
     std::uint64_t seed = 1;
     bool verbose = false;
     std::string from_quads;
@@ -97,6 +97,10 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "seed of the random widths and zero strips (default 1)");
     app.add_option("--zero-strips", zero_strips,
                    "give up to K strips width 0 (zero-area UV triangles; default 0)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--hair-strips", hair_strips,
+                   "give up to K strips (chosen as for --zero-strips; not with it) width 2^-21: cones a hair off "
+                   "each other's iso-lines, as float-rounded UVs of integer-grid maps have them (default 0)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--fold-cones", fold_cones,
                    "fold the map next to K cones: a regular neighbour of each pushed over it (chosen "
@@ -133,6 +137,7 @@ int main(int argc, char** argv) {
     opt.widths = widths == "random" ? tmq::WidthMode::random : tmq::WidthMode::unit;
     opt.seed = seed;
     opt.zero_strips = zero_strips;
+    opt.hair_strips = hair_strips;
     opt.fold_cones = fold_cones;
     opt.sliver_caps = sliver_caps;
     opt.twist_cones = twist_cones;
