@@ -93,6 +93,26 @@ void Embedding::split_strip_cone(int v) {
   }
 }
 
+// The route of separatrix s through `way` with a bent-route waypoint (bent_route.h) next to every
+// cone that a piece of it passes on the other side than the layout has it: moving an end at a cone
+// onto a mesh edge there turns the whole piece to it, which can sweep over cones the straight
+// segment passed a hair away. The same way when there is none, or some cone has no waypoint.
+std::vector<Waypoint> Embedding::with_wrong_cones_bent(int s, const std::vector<Waypoint>& way) const {
+  const SeparatrixRoute& R = routes[s];
+  std::vector<Waypoint> out;
+  Vec2 at = R.pa;
+  for (size_t i = 0; i <= way.size(); ++i) {
+    const Vec2 to = i < way.size() ? way[i].dev : R.pb;
+    const std::vector<WrongCone> wrong = wrong_cones_of(s, at, to, nullptr);
+    std::vector<Waypoint> extra;
+    if (!wrong.empty() && !bent_route_waypoints(t, frames, M, at, to, wrong, extra)) return way;
+    out.insert(out.end(), extra.begin(), extra.end());
+    if (i < way.size()) out.push_back(way[i]);
+    at = to;
+  }
+  return out;
+}
+
 // The surface angle split at the cones: where a patch corner at a cone is too wide on the surface,
 // separatrix ends moved onto other mesh edges there (corner_split.h; d is unchanged).
 void Embedding::split_corners_at_cones() {
@@ -141,7 +161,17 @@ void Embedding::split_corners_at_cones() {
     std::map<int, TracedLine> traced;
     const auto turns = iso_turn;
     try {
-      for (const auto& [s, w] : way) traced[s] = trace_separatrix(s, w, sep_name(s) + " (its ends split the corners at a cone)");
+      for (auto& [s, w] : way) {
+        const std::string name = sep_name(s) + " (its ends split the corners at a cone)";
+        try {
+          traced[s] = trace_separatrix(s, w, name);
+        } catch (const AlgorithmError&) {
+          std::vector<Waypoint> bent_way = with_wrong_cones_bent(s, w);
+          if (bent_way.size() == w.size()) throw;
+          traced[s] = trace_separatrix(s, bent_way, name);
+          w = std::move(bent_way);
+        }
+      }
     } catch (const AlgorithmError&) {
       iso_turn = turns;
       continue;

@@ -140,6 +140,7 @@ class Embedding {
   // the cones separatrix s's straight segment pa -> pb passes on the other side than the layout
   // has them (separatrix_routes.cpp); `wrong`, when given, gets the first five named
   std::vector<WrongCone> wrong_cones_of(int s, Vec2 pa, Vec2 pb, std::string* wrong) const;
+  std::vector<Waypoint> with_wrong_cones_bent(int s, const std::vector<Waypoint>& way) const;
   // the direction of separatrix s leaving its start (at_start) or its end, in the chart of its face there
   Vec2 end_direction(int s, bool at_start) const;
   // separatrix u back on its route from before its ends were moved
