@@ -38,7 +38,7 @@ all: $(BINS)
 help:
 	@echo "make            build every tool into $(BINDIR)/"
 	@echo "make deps       install missing Debian packages (apt-get; idempotent)"
-	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats)"
+	@echo "make test       unit tests (GoogleTest) + end-to-end tests (Bats, JOBS=$(JOBS) at a time)"
 	@echo "make demo       run the whole pipeline on the default model into out/demo/"
 	@echo "make bench      the paper's Tables 1 and 2 (with the QGP baseline), solvers, scaling into out/bench/ (< 30 min)"
 	@echo "make bench-quick  the same on a small set of models (< 3 min)"
@@ -86,8 +86,24 @@ $(UNIT_BIN): $(UNIT_OBJ) $(TOOL_LIBS) $(FORMATS_LIB)
 unit: $(UNIT_BIN)
 	$(UNIT_BIN) --gtest_brief=1
 
+# The Bats files run JOBS at a time, and the tests within a file too (bats --jobs, which
+# needs GNU parallel: without it, one test at a time, said on stderr); 99-machine.bats
+# checks what the whole suite left behind, so it runs alone, after the others.
+E2E_FILES := $(filter-out tests/e2e/99-machine.bats,$(sort $(wildcard tests/e2e/*.bats)))
+E2E_LAST  := tests/e2e/99-machine.bats
 e2e: $(BINS)
-	bats --print-output-on-failure tests/e2e
+	@rc=0; \
+	if [ "$(JOBS)" -gt 1 ] && command -v parallel >/dev/null 2>&1; then \
+	  echo "bats --jobs $(JOBS) --print-output-on-failure tests/e2e/*.bats (but $(E2E_LAST))"; \
+	  bats --jobs $(JOBS) --print-output-on-failure $(E2E_FILES) || rc=1; \
+	else \
+	  [ "$(JOBS)" -gt 1 ] && echo "e2e: GNU parallel not found (Debian: parallel; make deps installs it): one test at a time" >&2; \
+	  echo "bats --print-output-on-failure tests/e2e/*.bats (but $(E2E_LAST))"; \
+	  bats --print-output-on-failure $(E2E_FILES) || rc=1; \
+	fi; \
+	echo "bats --print-output-on-failure $(E2E_LAST)"; \
+	bats --print-output-on-failure $(E2E_LAST) || rc=1; \
+	exit $$rc
 
 test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all $(UNIT_BIN)

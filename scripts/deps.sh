@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(g++ make libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev liblpsolve55-dev lp-solve
       libcli11-dev libgtest-dev bats bats-support bats-assert libpng-dev python3
-      gnuplot-nox coinor-cbc coinor-libcbc-dev hyperfine time libcgal-demo)
+      gnuplot-nox coinor-cbc coinor-libcbc-dev hyperfine time libcgal-demo parallel)
 # `deps.sh fuzz`: also what make fuzz needs (clang with libFuzzer)
 [[ "${1:-}" == fuzz ]] && pkgs+=(clang)
 # `deps.sh bench`: also what make bench needs (GLPK's glpsol, to solve the MPS export side by side)
