@@ -34,6 +34,18 @@ cgal_mesh() {
   echo "$p"
 }
 
+# param_once OUT [OPTIONS] MESH: tmq-param --stats OPTIONS MESH -o $tmpdir/OUT, exit 0, its
+# stderr in $stderr; run once per file for the same OPTIONS MESH (helpers.bash: once), the
+# tests that parametrize a mesh alike share that run (the output's bytes do not depend on
+# --stats). A test that checks determinism runs tmq-param itself a second time.
+param_once() {
+  local out=$1 key
+  shift
+  key=param-$(printf '%s\0' "$@" | md5sum | cut -c1-16)
+  once "$key" run_tool 0 tmq-param --stats "$@" -o "$BATS_FILE_TMPDIR/once/$key/param-once.obj"
+  [[ "$out" == param-once.obj ]] || mv "$tmpdir/param-once.obj" "$tmpdir/$out"
+}
+
 # check_param OUT.obj: the independent checker says seamless (residual <= 1e-9
 # of the UV extent), no flipped or degenerate triangle, Gauss-Bonnet holds,
 # boundary aligned; tmq-metrics input accepts it.
@@ -85,7 +97,7 @@ check_param() {
 @test "param: shared rocker-arm2500 (genus 1), bunny (genus 0), block (genus 3, CAD)" {
   require_shared_data plain/rocker-arm2500.obj
   for m in rocker-arm2500.obj bunny.off block.off; do
-    run_tool 0 tmq-param --stats "$SHARED_DATA/plain/$m" -o "$tmpdir/$m.obj"
+    param_once "$m.obj" "$SHARED_DATA/plain/$m"
     [[ "$stderr" == *"flipped faces 0"* ]] || fail "$m: $stderr"
     [[ "$stderr" == *"seam residual 0 "* ]] || fail "$m: $stderr"
     check_param "$tmpdir/$m.obj"
@@ -101,7 +113,7 @@ check_param() {
   for m in elk.off eight.off; do
     local p
     p=$(cgal_mesh "$m")
-    run_tool 0 tmq-param "$p" -o "$tmpdir/$m.obj"
+    param_once "$m.obj" "$p"
     check_param "$tmpdir/$m.obj"
   done
   python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/eight.off.obj" >"$tmpdir/e.json"
@@ -112,7 +124,7 @@ check_param() {
 @test "param: fandisk with --feature-angle 40: feature edges written as l lines, on iso-lines" {
   local p
   p=$(cgal_mesh fandisk.off)
-  run_tool 0 tmq-param --feature-angle 40 --stats "$p" -o "$tmpdir/fandisk.obj"
+  param_once fandisk.obj --feature-angle 40 "$p"
   local nl
   nl=$(grep -c '^l ' "$tmpdir/fandisk.obj")
   ((nl > 500)) || fail "only $nl feature lines"
@@ -178,7 +190,7 @@ PY
 @test "param: libcgal-demo lion (boundary loops): boundary exactly on iso-lines, corners reported" {
   local p
   p=$(cgal_mesh lion.off)
-  run_tool 0 tmq-param --stats "$p" -o "$tmpdir/lion.obj"
+  param_once lion.obj "$p"
   [[ "$stderr" == *"boundary corners"* ]]
   check_param "$tmpdir/lion.obj"
   python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/lion.obj" >"$tmpdir/l.json"
@@ -235,7 +247,7 @@ PY
   require_tool tmq-embed
   local p
   p=$(cgal_mesh lion.off)
-  run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
+  param_once lion.obj "$p"
   run_tool 0 tmq-trace --alpha 15 "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/lion.q.tmesh" "$tmpdir/lion.obj" --prefix "$tmpdir/lion" --stats
@@ -251,7 +263,7 @@ lion_quantize() {
   require_tool tmq-metrics
   local p
   p=$(cgal_mesh lion.off)
-  run_tool 0 tmq-param "$p" -o "$tmpdir/lion.obj"
+  param_once lion.obj "$p"
   run_tool 0 tmq-trace --alpha "$1" "$tmpdir/lion.obj" -o "$tmpdir/lion.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/lion.tmesh" --mesh "$tmpdir/lion.obj" -o "$tmpdir/lion.q.tmesh" --stats
 }
@@ -340,7 +352,7 @@ lion_embed_moved() {
     set -- $spec
     p=$(cgal_mesh "$1")
     shift
-    run_tool 0 tmq-param "$@" "$p" -o "$tmpdir/p.obj"
+    param_once p.obj "$@" "$p"
     run_tool 0 tmq-trace --alpha 15 "$tmpdir/p.obj" -o "$tmpdir/p.tmesh"
     run_tool 0 tmq-quantize solve "$tmpdir/p.tmesh" -o "$tmpdir/p.q.tmesh"
     run_tool 0 tmq-embed "$tmpdir/p.q.tmesh" "$tmpdir/p.obj" -o "$tmpdir/p.layout" --stats
@@ -359,14 +371,9 @@ lion_embed_moved() {
   done
   [[ -f "$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off" ]] && inputs+=("$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off")
   ((${#inputs[@]})) || skip "no input mesh (shared data and libcgal-demo absent)"
+  # (coarse_run: the pipe and tmq-metrics layout's checks, shared with the tests below)
   for m in "${inputs[@]}"; do
-    n=$(basename "$m")
-    run_tool 0 tmq-param "$m" -o "$tmpdir/$n.obj"
-    run_tool 0 tmq-trace --alpha 15 "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
-    run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
-    run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
-    run_tool 0 tmq-metrics layout "$tmpdir/$n.layout"
-    [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$n: $output"
+    coarse_run "$m" 15 1000000
   done
 }
 
@@ -376,21 +383,31 @@ lion_embed_moved() {
 # cone pairs within 2 cancelled: rocker arm 153, block 76, fertility 142, bunny 149,
 # elk 852; before them, --curvature-scale 0 --cancel-cones 0: 274, 98, 137, 234, 1335;
 # the smoothest field, --curvature-weight 0, gave 887, 214, 440, 467, 2486).
+# The pipe runs once per file for the same MESH, ALPHA and options (helpers.bash: once;
+# several tests and the loop over every shared mesh take the same runs).
 coarse_run() {
   local m=$1 a=$2 max=$3 n p
   shift 3
   n=$(basename "$m")
-  run_tool 0 tmq-param "$@" "$m" -o "$tmpdir/$n.obj"
-  run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
-  run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
-  run_tool 0 tmq-metrics layout --json "$tmpdir/$n.layout" -o "$tmpdir/$n.json"
+  once "coarse-$(printf '%s\0' "$m" "$a" "$@" | md5sum | cut -c1-16)" coarse_pipe "$m" "$a" "$@"
   [[ $(json_value "$tmpdir/$n.json" 'd["all_pass"]') == true ]] || fail "$n: $(cat "$tmpdir/$n.json")"
   python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['d_max'] <= $a else 1)" "$tmpdir/$n.json" ||
     fail "$n: d_max above $a"
   p=$(json_value "$tmpdir/$n.json" 'd["patches"]')
   ((p <= max)) || fail "$n at alpha $a: $p patches, more than $max"
   COARSE_P=$p
+}
+
+# coarse_pipe MESH ALPHA [PARAM OPTIONS]: coarse_run's pipe into $tmpdir/NAME.{obj,tmesh,q.tmesh,layout,json}.
+coarse_pipe() {
+  local m=$1 a=$2 n
+  shift 2
+  n=$(basename "$m")
+  param_once "$n.obj" "$@" "$m"
+  run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/$n.layout" -o "$tmpdir/$n.json"
 }
 
 @test "param: as coarse as measured: the shared rocker arm at alpha 15, #P <= 170 (paper 159)" {
@@ -428,7 +445,7 @@ coarse_run() {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed
   local m="$SHARED_DATA/plain/fertility.obj"
-  run_tool 0 tmq-param --align-cones 30 --stats "$m" -o "$tmpdir/al.obj"
+  param_once al.obj --align-cones 30 "$m"
   [[ "$stderr" =~ stats:\ align_kept\ ([0-9]+) ]] || fail "$stderr"
   ((BASH_REMATCH[1] >= 5)) || fail "only ${BASH_REMATCH[1]} pairs aligned"
   [[ "$stderr" =~ stats:\ align_residual\ ([0-9.e+-]+) ]] || fail "$stderr"
@@ -442,7 +459,7 @@ coarse_run() {
   require_shared_data plain/bunny.off
   require_tool tmq-embed
   local m="$SHARED_DATA/plain/bunny.off" now before
-  run_tool 0 tmq-param --stats "$m" -o "$tmpdir/now.obj"
+  param_once now.obj "$m"
   [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] || fail "$stderr"
   ((BASH_REMATCH[1] > 0)) || fail "no cone pair cancelled"
   coarse_run "$m" 35 165
@@ -458,7 +475,7 @@ coarse_run() {
   [[ "$stderr" == *"stats: cancelled_cone_pairs 0"* ]] || fail "$stderr"
   [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]]
   local all=${BASH_REMATCH[1]}
-  run_tool 0 tmq-param --stats "$SHARED_DATA/plain/bunny.off" -o "$tmpdir/b.obj"
+  param_once b.obj "$SHARED_DATA/plain/bunny.off"
   [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]]
   ((BASH_REMATCH[1] < all)) || fail "cones ${BASH_REMATCH[1]} with cancellation, $all without"
   run_tool 2 tmq-param --cancel-cones -1 x.obj
@@ -485,7 +502,7 @@ coarse_run() {
   [[ "$stderr" == *"stats: flips 0"* ]] || fail "$stderr"
   check_param "$tmpdir/f.obj"
   # the default refuses nothing on the shared models
-  run_tool 0 tmq-param --stats "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/d.obj"
+  param_once d.obj "$SHARED_DATA/plain/rocker-arm.obj"
   [[ "$stderr" == *"stats: cancel_refused 0"* ]] || fail "$stderr"
   run_tool 2 tmq-param --cancel-step -1 x.obj
 }
@@ -496,7 +513,7 @@ coarse_run() {
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
   # measured: 32 cones, #P 513 at alpha 15 (870 / 611 at 5 / 10); the one-shot
   # cancellation fell back to all 98 cones: 1128 at 15.
-  run_tool 0 tmq-param --stats --cancel-cones 8 "$elk" -o "$tmpdir/e.obj"
+  param_once e.obj --cancel-cones 8 "$elk"
   [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]] && ((BASH_REMATCH[1] <= 40)) || fail "$stderr"
   coarse_run "$elk" 15 560 --cancel-cones 8
 }
@@ -523,7 +540,7 @@ candidates_checked() {
   # measured: the default (K = 2) keeps 32 cones and gives 60 patches at alpha 15;
   # the candidates give 540 / 60 / 51 / 39 patches at K 0 / 2 / 6 / 8 (152 / 32 / 16 / 8 cones).
   run_tool 0 tmq-gen sphere --size medium -o "$tmpdir/sphere.obj"
-  run_tool 0 tmq-param --alpha 15 --stats "$tmpdir/sphere.obj" -o "$tmpdir/a.obj"
+  param_once a.obj --alpha 15 "$tmpdir/sphere.obj"
   candidates_checked "$stderr"
   [[ "$stderr" == *"stats: select_alpha 15"* ]] || fail "$stderr"
   [[ "$stderr" =~ stats:\ cones\ ([0-9]+) ]] && ((BASH_REMATCH[1] <= 8)) || fail "$stderr"
@@ -552,7 +569,7 @@ candidates_checked() {
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
   # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 942 / 943 /
   # 511 / 500 / 611 patches at alpha 10; K 7 (30 pairs, 38 cones) is kept.
-  run_tool 0 tmq-param --alpha 10 --stats "$elk" -o "$tmpdir/e.obj"
+  param_once e.obj --alpha 10 "$elk"
   candidates_checked "$stderr"
   coarse_run "$elk" 10 500 --alpha 10
 }
@@ -575,7 +592,7 @@ candidates_checked() {
   require_shared_data plain/block.off
   require_tool tmq-embed
   local m="$SHARED_DATA/plain/block.off" kind p0 p1
-  run_tool 0 tmq-param "$m" -o "$tmpdir/b.obj"
+  param_once b.obj "$m"
   run_tool 0 tmq-trace --alpha 35 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
   for kind in paper ablation; do
     local extra=()
@@ -599,7 +616,7 @@ candidates_checked() {
   require_shared_data plain/bunny.off
   require_tool tmq-embed
   local m="$SHARED_DATA/plain/bunny.off" el p1
-  run_tool 0 tmq-param --stats "$m" -o "$tmpdir/s.obj"
+  param_once s.obj "$m"
   [[ "$stderr" =~ stats:\ edge_length\ ([0-9.e-]+) ]] || fail "$stderr"
   el=$(python3 -c "print(repr(2 * ${BASH_REMATCH[1]}))")
   coarse_run "$m" 35 165
@@ -613,7 +630,7 @@ candidates_checked() {
   require_tool tmq-quantize
   local p
   p=$(cgal_mesh fandisk.off)
-  run_tool 0 tmq-param --feature-angle 40 "$p" -o "$tmpdir/fandisk.obj"
+  param_once fandisk.obj --feature-angle 40 "$p"
   run_tool 0 tmq-trace --alpha 15 --stats "$tmpdir/fandisk.obj" -o "$tmpdir/fandisk.tmesh"
   [[ "$stderr" =~ [1-9][0-9]*\ feature ]] || fail "no feature traces: $stderr"
   run_tool 0 tmq-quantize solve "$tmpdir/fandisk.tmesh" -o "$tmpdir/fandisk.q.tmesh"
@@ -702,7 +719,7 @@ PY
 
 @test "param: the shared block with --feature-angle 40: its creases through slivers cleaned as curves, flip-free" {
   require_shared_data plain/block.off
-  run_tool 0 tmq-param --feature-angle 40 --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/block.obj"
+  param_once block.obj --feature-angle 40 "$SHARED_DATA/plain/block.off"
   [[ "$stderr" == *"flipped faces 0"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_edges 668"* ]] || fail "$stderr"
   [[ "$stderr" == *"feature graph: 144 feature edges dropped (26 sliver caps, 47 doubled creases, 0 spur edges, 54 beside a parallel chain in 18 sliver strips, 3 caps straightened), 10 added (joins and bridges)"* ]] || fail "$stderr"
@@ -726,7 +743,7 @@ PY
   require_tool tmq-quantize
   require_tool tmq-embed
   require_tool tmq-metrics
-  run_tool 0 tmq-param --feature-angle 40 --stats "$SHARED_DATA/plain/block.off" -o "$tmpdir/b.obj"
+  param_once b.obj --feature-angle 40 "$SHARED_DATA/plain/block.off"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_dropped 144"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_strips 18"* ]] || fail "$stderr"
   [[ "$stderr" == *"tmq-param: stats: feature_graph_bridged 10"* ]] || fail "$stderr"
@@ -801,7 +818,7 @@ PY
   require_tool tmq-quantize
   require_tool tmq-embed
   require_tool tmq-metrics
-  run_tool 0 tmq-param --feature-angle 40 "$SHARED_DATA/plain/block.off" -o "$tmpdir/b.obj"
+  param_once b.obj --feature-angle 40 "$SHARED_DATA/plain/block.off"
   # the three pieces are no feature lines any more (vertex ids 1-based in the OBJ)
   for l in "l 1345 1348" "l 1348 1345" "l 315 358" "l 358 315" "l 657 851" "l 851 657"; do
     grep -qx "$l" "$tmpdir/b.obj" && fail "feature line '$l' left"
