@@ -15,6 +15,8 @@ setup() {
 # non_white_border_pixels", then per X,Y its "r g b"; decoded here with python's
 # zlib (independent of libpng): 8-bit RGB/RGBA, filters 0-4.
 png_info() {
+  # (whole rows at once where the filter allows: bytewise sums of rows as big integers,
+  # the Sub filter's running sums by doubling; Average and Paeth byte by byte)
   python3 - "$@" <<'EOF'
 import struct, sys, zlib
 data = open(sys.argv[1], 'rb').read()
@@ -32,31 +34,51 @@ assert depth == 8 and ctype in (2, 6), (depth, ctype)
 bpp = 3 if ctype == 2 else 4
 raw = zlib.decompress(idat)
 stride = w * bpp
-prev = bytearray(stride)
+# bytewise sums mod 256 of whole rows at once (big integers, no carry between bytes)
+LO = int.from_bytes(b'\x7f' * stride, 'big')
+HI = int.from_bytes(b'\x80' * stride, 'big')
+MASK = (1 << (8 * stride)) - 1
+def add(x, y):
+    return ((x & LO) + (y & LO)) ^ ((x ^ y) & HI)
+def unfilter(f, cur, prev):
+    if f == 0:
+        return cur
+    if f == 2:
+        return add(int.from_bytes(cur, 'big'), int.from_bytes(prev, 'big')).to_bytes(stride, 'big')
+    if f == 1:  # prefix sums per channel: doubling steps of bpp, 2 bpp, 4 bpp ... bytes
+        x, k = int.from_bytes(cur, 'big'), bpp
+        while k < stride:
+            x = add(x, (x >> (8 * k)) & MASK)
+            k *= 2
+        return x.to_bytes(stride, 'big')
+    line = bytearray(cur)
+    for i in range(stride):
+        a = line[i - bpp] if i >= bpp else 0
+        b = prev[i]
+        if f == 3:
+            line[i] = (line[i] + (a + b) // 2) & 255
+        else:
+            c = prev[i - bpp] if i >= bpp else 0
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    return bytes(line)
+prev = bytes(stride)
 white = 0
 border = 0
 colours = set()
 rows = []
+WHITE = (255, 255, 255)
 for y in range(h):
     f = raw[y * (stride + 1)]
-    line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0
-        b = prev[i]
-        c = prev[i - bpp] if i >= bpp else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c
-            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    for x in range(w):
-        px = bytes(line[x * bpp:x * bpp + 3])
-        colours.add(px)
-        white += px == b'\xff\xff\xff'
-        if (x in (0, w - 1) or y in (0, h - 1)) and px != b'\xff\xff\xff': border += 1
-    rows.append(bytes(line))
+    assert f <= 4, f
+    line = unfilter(f, raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)], prev)
+    px = list(zip(line[0::bpp], line[1::bpp], line[2::bpp]))
+    colours.update(px)
+    white += px.count(WHITE)
+    edge = px if y in (0, h - 1) else [px[0], px[-1]] if w > 1 else [px[0]]
+    border += len(edge) - edge.count(WHITE)
+    rows.append(line)
     prev = line
 print(w, h, '%.4f' % (1 - white / (w * h)), len(colours), border)
 for xy in sys.argv[2:]:
@@ -174,6 +196,20 @@ close_to() {  # close_to A B TOL
   cmp m.layout m2.layout
 }
 
+# sphere_run ALPHA: the shared sphere through tmq-trace, tmq-quantize solve and tmq-embed at
+# ALPHA into $tmpdir/sALPHA.layout, tmq-metrics layout --json into sALPHA.json; once per file
+# (helpers.bash: once), the two tests below share the runs at 5 and 35.
+sphere_run() {
+  once "sphere-$1" sphere_pipe "$1"
+}
+sphere_pipe() {
+  local s="$SHARED_DATA/seamless/spherer-param.obj"
+  tmq-trace --alpha "$1" "$s" -o "$tmpdir/s.tmesh"
+  tmq-quantize solve "$tmpdir/s.tmesh" -o "$tmpdir/q.tmesh"
+  tmq-embed "$tmpdir/q.tmesh" "$s" -o "$tmpdir/s$1.layout"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/s$1.layout" -o "$tmpdir/s$1.json"
+}
+
 @test "layout: the shared sphere at alpha 5, 15, 35: all checks pass, fewer patches for larger alpha" {
   require_shared_data seamless/spherer-param.obj
   require_tool tmq-trace
@@ -182,10 +218,7 @@ close_to() {  # close_to A B TOL
   cd "$tmpdir"
   local prev=1000000 a p
   for a in 5 15 35; do
-    tmq-trace --alpha $a "$SHARED_DATA/seamless/spherer-param.obj" -o s.tmesh
-    tmq-quantize solve s.tmesh -o q.tmesh
-    tmq-embed q.tmesh "$SHARED_DATA/seamless/spherer-param.obj" -o s$a.layout
-    run_tool 0 tmq-metrics layout --json s$a.layout -o s$a.json
+    sphere_run $a
     [[ $(json_value s$a.json 'd["all_pass"]') == true ]]
     [[ $(json_value s$a.json 'd["d_recomputed"]') == true ]]
     [[ $(json_value s$a.json 'd["cones"]') == 8 ]]
@@ -205,10 +238,7 @@ close_to() {  # close_to A B TOL
   cd "$tmpdir"
   local a
   for a in 5 35; do
-    tmq-trace --alpha $a "$SHARED_DATA/seamless/spherer-param.obj" -o s.tmesh
-    tmq-quantize solve s.tmesh -o q.tmesh
-    tmq-embed q.tmesh "$SHARED_DATA/seamless/spherer-param.obj" -o s$a.layout
-    run_tool 0 tmq-metrics layout --json s$a.layout -o s$a.json
+    sphere_run $a
   done
   # alpha 35: 13 patches, every separatrix crosses any other at most once, none is long.
   [[ $(json_value s35.json 'd["patches"]') == 13 ]]
