@@ -48,22 +48,25 @@ param_once() {
 
 # check_param OUT.obj: the independent checker says seamless (residual <= 1e-9
 # of the UV extent), no flipped or degenerate triangle, Gauss-Bonnet holds,
-# boundary aligned; tmq-metrics input accepts it.
+# boundary aligned; tmq-metrics input accepts it. The checker's report (--weld
+# --json) is left in OUT.obj.json.
 check_param() {
-  local out=$1
+  local out=$1 bad
   require_check_seamless
   python3 "$CHECK_SEAMLESS" --weld --json "$out" >"$out.json"
-  [[ "$(json_value "$out.json" 'd[0]["seamless"]')" == true ]] || fail "not seamless: $out"
-  [[ "$(json_value "$out.json" 'd[0]["seam_max_residual_rel_extent"] <= 1e-9')" == true ]] ||
-    fail "seam residual: $(json_value "$out.json" 'd[0]["seam_max_residual_rel_extent"]')"
-  [[ "$(json_value "$out.json" 'd[0]["n_flipped_or_degenerate_uv"]')" == 0 ]] ||
-    fail "flipped/degenerate: $(json_value "$out.json" 'd[0]["n_flipped_or_degenerate_uv"]')"
-  [[ "$(json_value "$out.json" 'd[0]["gauss_bonnet_sum_quarter_turns"] == d[0]["gauss_bonnet_expected"]')" == true ]] ||
-    fail "Gauss-Bonnet does not hold"
-  [[ "$(json_value "$out.json" 'd[0]["n_interior_v_holonomy_vs_anglesum_mismatch_mod4"]')" == 0 ]] ||
-    fail "holonomy and angle sums disagree"
-  [[ "$(json_value "$out.json" '(d[0]["boundary_max_misalignment"] or 0) <= 1e-9')" == true ]] ||
-    fail "boundary not aligned: $(json_value "$out.json" 'd[0]["boundary_max_misalignment"]')"
+  # the checks read in one python run
+  bad=$(python3 - "$out.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))[0]
+if d["seamless"] is not True: print("not seamless")
+elif not d["seam_max_residual_rel_extent"] <= 1e-9: print("seam residual: %r" % d["seam_max_residual_rel_extent"])
+elif d["n_flipped_or_degenerate_uv"] != 0: print("flipped/degenerate: %r" % d["n_flipped_or_degenerate_uv"])
+elif d["gauss_bonnet_sum_quarter_turns"] != d["gauss_bonnet_expected"]: print("Gauss-Bonnet does not hold")
+elif d["n_interior_v_holonomy_vs_anglesum_mismatch_mod4"] != 0: print("holonomy and angle sums disagree")
+elif not (d["boundary_max_misalignment"] or 0) <= 1e-9: print("boundary not aligned: %r" % d["boundary_max_misalignment"])
+PY
+  ) || fail "$out: the checker's report unreadable"
+  [[ -z "$bad" ]] || fail "$out: $bad"
   if [[ -x "$TMQ_BIN/tmq-metrics" ]]; then
     run_tool 0 tmq-metrics input "$out"
     assert_line --regexp '^verdict +ok'
@@ -102,11 +105,9 @@ check_param() {
     [[ "$stderr" == *"seam residual 0 "* ]] || fail "$m: $stderr"
     check_param "$tmpdir/$m.obj"
   done
-  # genus from the checker
-  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/rocker-arm2500.obj.obj" >"$tmpdir/r.json"
-  [[ "$(json_value "$tmpdir/r.json" 'd[0]["genus"]')" == 1.0 ]]
-  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/block.off.obj" >"$tmpdir/b.json"
-  [[ "$(json_value "$tmpdir/b.json" 'd[0]["genus"]')" == 3.0 ]]
+  # genus from the checker (its report by check_param)
+  [[ "$(json_value "$tmpdir/rocker-arm2500.obj.obj.json" 'd[0]["genus"]')" == 1.0 ]]
+  [[ "$(json_value "$tmpdir/block.off.obj.json" 'd[0]["genus"]')" == 3.0 ]]
 }
 
 @test "param: libcgal-demo elk and eight (genus 2) are flip-free and seamless" {
@@ -116,9 +117,9 @@ check_param() {
     param_once "$m.obj" "$p"
     check_param "$tmpdir/$m.obj"
   done
-  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/eight.off.obj" >"$tmpdir/e.json"
-  [[ "$(json_value "$tmpdir/e.json" 'd[0]["genus"]')" == 2.0 ]]
-  [[ "$(json_value "$tmpdir/e.json" 'd[0]["gauss_bonnet_expected"]')" == -8 ]]
+  # (the checker's report by check_param)
+  [[ "$(json_value "$tmpdir/eight.off.obj.json" 'd[0]["genus"]')" == 2.0 ]]
+  [[ "$(json_value "$tmpdir/eight.off.obj.json" 'd[0]["gauss_bonnet_expected"]')" == -8 ]]
 }
 
 @test "param: fandisk with --feature-angle 40: feature edges written as l lines, on iso-lines" {
@@ -193,8 +194,8 @@ PY
   param_once lion.obj "$p"
   [[ "$stderr" == *"boundary corners"* ]]
   check_param "$tmpdir/lion.obj"
-  python3 "$CHECK_SEAMLESS" --weld --json "$tmpdir/lion.obj" >"$tmpdir/l.json"
-  [[ "$(json_value "$tmpdir/l.json" 'd[0]["boundary_max_misalignment"]')" == 0.0 ]]
+  # (the checker's report by check_param)
+  [[ "$(json_value "$tmpdir/lion.obj.json" 'd[0]["boundary_max_misalignment"]')" == 0.0 ]]
   # no boundary vertex is a quarter turn or more off its surface angle (the
   # 8-degree spike at vertex 4165 is the largest gap, 82 degrees: a triangle
   # corner is a right angle; before, vertex 6787 spanned 198.1 degrees at 90)

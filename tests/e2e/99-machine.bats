@@ -1,6 +1,7 @@
 #!/usr/bin/env bats
 # Runs last: the whole suite (which writes to /dev/null through -o, as root in
-# CI) has left the machine as it found it.
+# CI) has left the machine as it found it. `make e2e` runs it alone after the
+# other files (bats --jobs over tests/e2e would run it beside them).
 
 @test "machine: /dev/null is still a character device after the suite" {
   [[ -c /dev/null ]] || { echo "/dev/null is now: $(stat -c %F /dev/null)"; false; }
