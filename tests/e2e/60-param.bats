@@ -377,10 +377,18 @@ lion_embed_moved() {
 # elk 852; before them, --curvature-scale 0 --cancel-cones 0: 274, 98, 137, 234, 1335;
 # the smoothest field, --curvature-weight 0, gave 887, 214, 440, 467, 2486).
 coarse_run() {
-  local m=$1 a=$2 max=$3 n p
+  local m=$1 a=$2 max=$3 n
   shift 3
   n=$(basename "$m")
   run_tool 0 tmq-param "$@" "$m" -o "$tmpdir/$n.obj"
+  coarse_pipe "$tmpdir/$n.obj" "$a" "$max"
+}
+
+# coarse_pipe PARAM_OBJ ALPHA MAX_P: coarse_run's pipe on a tmq-param output.
+coarse_pipe() {
+  local o=$1 a=$2 max=$3 n p
+  n=$(basename "$o" .obj)
+  [[ "$o" == "$tmpdir/$n.obj" ]] || cp "$o" "$tmpdir/$n.obj"
   run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
@@ -546,15 +554,26 @@ candidates_checked() {
   cmp "$tmpdir/c.obj" "$tmpdir/d.obj" || fail "--alpha changed the output of --cancel-cones 0"
 }
 
-@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 500 (default 1064, paper 206)" {
+@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 500; with --align-cones 20 --align-each-stage <= 403 (default 1064, paper 206)" {
   require_tool tmq-embed
-  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off" plain=-1 line p
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
-  # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 942 / 943 /
-  # 511 / 500 / 611 patches at alpha 10; K 7 (30 pairs, 38 cones) is kept.
-  run_tool 0 tmq-param --alpha 10 --stats "$elk" -o "$tmpdir/e.obj"
+  # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 915 / 943 /
+  # 511 / 500 / 611 patches at alpha 10 (--alpha alone keeps K 7: 30 pairs, 38 cones); each
+  # aligned (--align-each-stage, DEG 20): 1807 / 1890 / 1462 / 916 / 403 / 544 / 435 / none;
+  # K 5 aligned (49 pairs, 48 cones) is kept. One run checks both: the unaligned candidates
+  # are --alpha's own.
+  run_tool 0 tmq-param --alpha 10 --align-cones 20 --align-each-stage --stats "$elk" -o "$tmpdir/elk.obj"
   candidates_checked "$stderr"
-  coarse_run "$elk" 10 500 --alpha 10
+  while read -r line; do
+    [[ "$line" == *" aligned "* ]] && continue
+    [[ "$line" =~ patches\ ([0-9]+) ]] || continue
+    ((plain < 0 || BASH_REMATCH[1] < plain)) && plain=${BASH_REMATCH[1]}
+  done < <(grep -o 'stats: candidate_.*' <<<"$stderr")
+  ((plain > 0 && plain <= 500)) || fail "--alpha's own candidates: fewest $plain patches"
+  grep -q 'stats: candidate_.* aligned [0-9]* chosen' <<<"$stderr" || fail "no aligned candidate kept: $stderr"
+  coarse_pipe "$tmpdir/elk.obj" 10 403
+  ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
 }
 
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {

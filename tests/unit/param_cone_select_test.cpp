@@ -140,6 +140,58 @@ TEST(ParamConeSelect, EachTrialAddsAPassThatKeepsOnlyTrialsThatAreTheBestSoFar) 
   EXPECT_THROW(parametrize(test::torus(24, 8), o), UsageError);
 }
 
+TEST(ParamConeSelect, AlignEachStageAddsAnAlignedCandidatePerStageAndRound) {
+  ParamOptions o;
+  o.curvature_weight = 0;
+  o.cancel_cones = 8;
+  o.select_alpha = 15;
+  const TriMesh mesh = test::torus(24, 8);
+  const std::vector<ConeCandidate> plain = parametrize(mesh, o).stats.cone_candidates;
+  o.align_cones_deg = 30;
+  o.align_each_stage = true;
+  o.align_rounds = 2;
+  const ParamResult r = parametrize(mesh, o);
+  const std::vector<ConeCandidate>& c = r.stats.cone_candidates;
+  // The unaligned candidates are --alpha's own, in order; after each, its
+  // aligned rounds 1, 2, ... of the same stage.
+  std::vector<ConeCandidate> unaligned;
+  int aligned = 0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (c[i].aligned == 0) {
+      EXPECT_EQ(c[i].align_round, 0) << i;
+      unaligned.push_back(c[i]);
+      continue;
+    }
+    ++aligned;
+    ASSERT_GT(i, 0u);
+    EXPECT_EQ(c[i].radius, c[i - 1].radius) << i;
+    EXPECT_EQ(c[i].align_round, c[i - 1].align_round + 1) << i;
+    EXPECT_LE(c[i].align_round, 2) << i;
+  }
+  EXPECT_GE(aligned, 1);
+  ASSERT_EQ(unaligned.size(), plain.size());
+  for (size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(unaligned[i].radius, plain[i].radius) << i;
+    EXPECT_EQ(unaligned[i].count.patches, plain[i].count.patches) << i;
+  }
+  const int chosen = pick_cone_candidate(c);
+  ASSERT_GE(chosen, 0);
+  EXPECT_TRUE(c[chosen].chosen);
+  EXPECT_LE(c[chosen].count.patches, plain[pick_cone_candidate(plain)].count.patches);
+  EXPECT_EQ(r.stats.align_kept, c[chosen].aligned);
+  EXPECT_EQ(static_cast<int>(r.stats.align_pairs.size()), c[chosen].aligned);
+  const LayoutCount again = count_layout_patches(r.mesh, 15);
+  ASSERT_TRUE(again.ok) << again.problem;
+  EXPECT_EQ(again.patches, c[chosen].count.patches);
+  // --align-rounds needs --align-each-stage, which needs --alpha and --align-cones
+  o.align_each_stage = false;
+  EXPECT_THROW(parametrize(mesh, o), UsageError);
+  o.align_rounds = 1;
+  o.align_each_stage = true;
+  o.select_alpha = 0;
+  EXPECT_THROW(parametrize(mesh, o), UsageError);
+}
+
 TEST(ParamConeSelect, AlphaOutOfRangeIsAUsageError) {
   ParamOptions o;
   o.select_alpha = 60;

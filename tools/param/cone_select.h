@@ -40,6 +40,7 @@ struct ConeCandidate {
   int pairs = 0;         // cone pairs cancelled
   bool each_trial = false;  // from the second pass of --alpha-each-trial (a trial, not a stage)
   int aligned = 0;       // cone pairs aligned (--align-cones, cone_align.h) on the kept stage; 0 = none
+  int align_round = 0;   // --align-each-stage: 1 = the stage aligned, k = aligned k times (--align-rounds)
   LayoutCount count;
   bool chosen = false;
 };

@@ -131,6 +131,17 @@ int main(int argc, char** argv) {
                        tmq::format_double(tmq::kDefaultAlignDistance) + ")")
         ->check(CLI::PositiveNumber)
         ->needs(align_opt);
+    auto* each_stage_opt = app.add_flag("--align-each-stage", opt.align_each_stage,
+                 "with --alpha and --align-cones: align the solution of every candidate cone set "
+                 "(the field with all its cones and each stage), each aligned solution one more "
+                 "candidate, instead of only the chosen one (slower)")
+        ->needs(align_opt)
+        ->needs(alpha_opt);
+    app.add_option("--align-rounds", opt.align_rounds,
+                   "with --align-each-stage: align each aligned candidate again, on the pairs "
+                   "found on it, up to N rounds, each one more candidate (default 1)")
+        ->check(CLI::Range(1, 10))
+        ->needs(each_stage_opt);
     app.add_option("--realign", opt.realign,
                    "after a cancellation, re-align the field to the principal directions "
                    "with its cones kept, at this multiple of the curvature weight (default 0 = off)")

@@ -405,18 +405,21 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       ParamStats kept;
       std::vector<std::array<int, 2>> features;
       double energy = 0;
+      AlignOutcome align;  // --align-each-stage: the alignment of an aligned candidate (st null)
     } chosen;
     int chosen_index = -1;  // among this component's candidates
     // Lays out `s`: `chosen` when it is the component's best candidate so far;
     // true when it is the best of the current pass.
     auto evaluate = [&](const std::shared_ptr<ComponentState>& s, const ParamStats& s_stats,
                         const std::vector<std::array<int, 2>>& s_features, double s_energy,
-                        double radius, int pairs) {
+                        double radius, int pairs, AlignOutcome* al = nullptr, int round = 0) {
       ConeCandidate c;
       c.component = component;
       c.radius = radius * h;
       c.pairs = pairs;
       c.each_trial = each_trial;
+      c.aligned = al ? al->kept : 0;
+      c.align_round = round;
       c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha);
       stats.cone_candidates.push_back(c);
       auto best_from = [&](size_t from) {
@@ -426,7 +429,7 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       };
       clock.lap("select");
       if (best_from(first)) {
-        chosen = {s, s_stats, s_features, s_energy};
+        chosen = {s, s_stats, s_features, s_energy, al ? std::move(*al) : AlignOutcome{}};
         chosen_index = static_cast<int>(stats.cone_candidates.size() - 1 - first);
       }
       return best_from(pass_first);
@@ -449,16 +452,31 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       energy = e;
       return true;
     };
+    // --align-each-stage: the candidate just laid out, aligned, is one more
+    // candidate; with --align-rounds N, its aligned solution aligned again (the
+    // pairs found on it), up to N candidates.
+    const bool align_each = select && options.align_cones_deg > 0 && options.align_each_stage;
+    auto evaluate_aligned = [&](double radius, int pairs) {
+      std::shared_ptr<ComponentState> from = st;
+      for (int round = 1; round <= options.align_rounds; ++round) {
+        AlignOutcome al = align_component(*from, component, options, h, stats, clock);
+        if (!al.st) return;
+        from = std::move(al.st);
+        evaluate(from, kept, kept_features, energy, radius, pairs, &al, round);
+      }
+    };
     if (select) {
       solve_all_cones();
       evaluate(st, kept, kept_features, energy, 0, 0);
+      if (align_each) evaluate_aligned(0, 0);
     }
-    const Snapshot all_cones = {st, kept, kept_features, energy};
+    const Snapshot all_cones = {st, kept, kept_features, energy, AlignOutcome{}};
     StepwiseCancelCallbacks cb;
     if (select) {
       cb.stage_begins = [&](double radius) { stage_radius = radius; };
       cb.after_stage = [&](double radius, int pairs) {
         evaluate(st, kept, kept_features, energy, radius, pairs);
+        if (align_each) evaluate_aligned(radius, pairs);
       };
     }
     StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
@@ -485,6 +503,12 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
       kept_features = std::move(chosen.features);
       energy = chosen.energy;
       stats.cancelled_cone_pairs += stats.cone_candidates[first + chosen_index].pairs;
+      if (chosen.align.kept > 0) {
+        stats.align_kept += chosen.align.kept;
+        stats.align_dependent += chosen.align.dependent;
+        stats.align_residual = std::max(stats.align_residual, chosen.align.residual);
+        for (std::string& p : chosen.align.pairs) stats.align_pairs.push_back(std::move(p));
+      }
     } else {
       stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
     }
@@ -492,8 +516,9 @@ std::shared_ptr<ComponentState> solve_with_cancellation(
     stats.cancel_refused += r.refused;
   }
   if (!st) solve_all_cones();
-  if (options.align_cones_deg > 0) {
-    // --align-cones on the solution kept; with --alpha a candidate too: kept
+  if (options.align_cones_deg > 0 && !(options.align_each_stage && options.select_alpha > 0 &&
+                                        options.cancel_cones > 0 && cf.cancellable)) {
+    // --align-cones on the solution kept (with --align-each-stage every candidate was aligned); with --alpha a candidate too: kept
     // only when its layout has fewer patches than the stage it aligns.
     AlignOutcome al = align_component(*st, component, options, h, stats, clock);
     bool keep = static_cast<bool>(al.st);
@@ -606,6 +631,10 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   if (!(options.align_cones_deg >= 0 && options.align_cones_deg < 45) ||
       !(options.align_distance > 0) || !std::isfinite(options.align_distance))
     throw UsageError("--align-cones must be in [0, 45) degrees and --align-distance a positive number");
+  if (options.align_each_stage && !(options.select_alpha > 0 && options.align_cones_deg > 0))
+    throw UsageError("--align-each-stage needs --alpha and --align-cones");
+  if (options.align_rounds < 1 || (options.align_rounds > 1 && !options.align_each_stage))
+    throw UsageError("--align-rounds must be >= 1 and needs --align-each-stage");
   if (!(options.realign >= 0) || !std::isfinite(options.realign))
     throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
@@ -757,6 +786,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
                (c.count.ok ? format_double(c.count.d_max) : std::string("none")) + " seconds " + secs +
                (c.each_trial ? " trial" : "") +
                (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : "") +
+               (c.align_round > 1 ? " round " + std::to_string(c.align_round) : "") +
                (c.chosen ? " chosen" : ""));
     }
   }
@@ -840,7 +870,8 @@ std::string format_param_stats(const ParamStats& s) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.2f", c.count.seconds);
       o << "    component " << c.component << (c.each_trial ? " trial" : "")
-        << (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : std::string()) << " K "
+        << (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : std::string())
+        << (c.align_round > 1 ? " round " + std::to_string(c.align_round) : std::string()) << " K "
         << format_double(c.radius) << ": " << c.pairs
         << " pairs cancelled, " << c.count.cones << " cones, ";
       if (c.count.ok)

@@ -76,6 +76,10 @@ struct ParamOptions {
   double align_cones_deg = 0;   // > 0: cone alignment (cone_align.h) with this largest angle
                                 // atan(|across| / |along|), degrees; 0 = off
   double align_distance = kDefaultAlignDistance;  // its largest |along|, target edge lengths
+  bool align_each_stage = false;   // with select_alpha: every stage's candidate is aligned too
+                                   // (each aligned solution one more candidate)
+  int align_rounds = 1;            // with align_each_stage: an aligned candidate is aligned again
+                                   // (pairs found on it) up to this many times, each a candidate
   bool select_each_trial = false;  // with select_alpha: every trial of the cancellation is laid
                                 // out and kept only when its layout is the best so far (a
                                 // stage refused as a whole is retried pair by pair)
