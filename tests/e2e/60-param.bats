@@ -387,10 +387,17 @@ lion_embed_moved() {
 # The pipe runs once per file for the same MESH, ALPHA and options (helpers.bash: once;
 # several tests and the loop over every shared mesh take the same runs).
 coarse_run() {
-  local m=$1 a=$2 max=$3 n p
+  local m=$1 a=$2 max=$3 n
   shift 3
   n=$(basename "$m")
   once "coarse-$(printf '%s\0' "$m" "$a" "$@" | md5sum | cut -c1-16)" coarse_pipe "$m" "$a" "$@"
+  coarse_check "$n" "$a" "$max"
+}
+
+# coarse_check NAME ALPHA MAX_P: the pipe's $tmpdir/NAME.json passes every check, d_max <= ALPHA,
+# #P <= MAX_P (in COARSE_P).
+coarse_check() {
+  local n=$1 a=$2 max=$3 p
   [[ $(json_value "$tmpdir/$n.json" 'd["all_pass"]') == true ]] || fail "$n: $(cat "$tmpdir/$n.json")"
   python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['d_max'] <= $a else 1)" "$tmpdir/$n.json" ||
     fail "$n: d_max above $a"
@@ -405,6 +412,12 @@ coarse_pipe() {
   shift 2
   n=$(basename "$m")
   param_once "$n.obj" "$@" "$m"
+  layout_pipe "$n" "$a"
+}
+
+# layout_pipe NAME ALPHA: the README pipe on $tmpdir/NAME.obj into $tmpdir/NAME.{tmesh,q.tmesh,layout,json}.
+layout_pipe() {
+  local n=$1 a=$2
   run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
   run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" -o "$tmpdir/$n.layout"
@@ -564,15 +577,27 @@ candidates_checked() {
   cmp "$tmpdir/c.obj" "$tmpdir/d.obj" || fail "--alpha changed the output of --cancel-cones 0"
 }
 
-@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 500 (default 1064, paper 206)" {
+@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 500; with --align-cones 20 --align-each-stage <= 403 (default 1064, paper 206)" {
   require_tool tmq-embed
-  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off" plain=-1 line p
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
-  # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 942 / 943 /
-  # 511 / 500 / 611 patches at alpha 10; K 7 (30 pairs, 38 cones) is kept.
-  param_once e.obj --alpha 10 "$elk"
+  # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 915 / 943 /
+  # 511 / 500 / 611 patches at alpha 10 (--alpha alone keeps K 7: 30 pairs, 38 cones); each
+  # aligned (--align-each-stage, DEG 20): 1807 / 1890 / 1462 / 916 / 403 / 544 / 435 / none;
+  # K 5 aligned (49 pairs, 48 cones) is kept. One run checks both: the unaligned candidates
+  # are --alpha's own.
+  param_once elk.obj --alpha 10 --align-cones 20 --align-each-stage "$elk"
   candidates_checked "$stderr"
-  coarse_run "$elk" 10 500 --alpha 10
+  while read -r line; do
+    [[ "$line" == *" aligned "* ]] && continue
+    [[ "$line" =~ patches\ ([0-9]+) ]] || continue
+    ((plain < 0 || BASH_REMATCH[1] < plain)) && plain=${BASH_REMATCH[1]}
+  done < <(grep -o 'stats: candidate_.*' <<<"$stderr")
+  ((plain > 0 && plain <= 500)) || fail "--alpha's own candidates: fewest $plain patches"
+  grep -q 'stats: candidate_.* aligned [0-9]* chosen' <<<"$stderr" || fail "no aligned candidate kept: $stderr"
+  layout_pipe elk 10
+  coarse_check elk 10 403
+  ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
 }
 
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {

@@ -40,6 +40,10 @@ void check_options(const ParamOptions& options) {
   if (!(options.align_cones_deg >= 0 && options.align_cones_deg < 45) ||
       !(options.align_distance > 0) || !std::isfinite(options.align_distance))
     throw UsageError("--align-cones must be in [0, 45) degrees and --align-distance a positive number");
+  if (options.align_each_stage && !(options.select_alpha > 0 && options.align_cones_deg > 0))
+    throw UsageError("--align-each-stage needs --alpha and --align-cones");
+  if (options.align_rounds < 1 || (options.align_rounds > 1 && !options.align_each_stage))
+    throw UsageError("--align-rounds must be >= 1 and needs --align-each-stage");
   if (!(options.realign >= 0) || !std::isfinite(options.realign))
     throw UsageError("--realign must be a finite number >= 0");
   if (!(options.curvature_scale >= 0) || !std::isfinite(options.curvature_scale) ||
@@ -123,7 +127,11 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   for (int c = 0; c < ncomp; ++c) {
     const ComponentField cf = component_field(comps[c], options, stats.h, stats, clock);
     KeptSolution k = solve_with_cancellation(comps[c], c, cf, options, stats.h, stats, clock);
-    if (options.align_cones_deg > 0) align_kept_solution(k, c, options, stats.h, stats, clock);
+    // (with --align-each-stage every candidate was aligned already)
+    const bool aligned_each = options.align_each_stage && options.select_alpha > 0 &&
+                              options.cancel_cones > 0 && cf.cancellable;
+    if (options.align_cones_deg > 0 && !aligned_each)
+      align_kept_solution(k, c, options, stats.h, stats, clock);
     add_solve_stats(stats, k.stats);
     stats.field_energy += k.energy;
     result.mesh.feature_edges.insert(result.mesh.feature_edges.end(), k.features.begin(),

@@ -19,14 +19,8 @@ namespace {
 // rest solved again, before halving.
 constexpr int kAlignRetries = 4;
 
-struct AlignOutcome {
-  std::shared_ptr<ComponentState> st;  // the aligned solution (null: no pair kept)
-  int kept = 0, dependent = 0;
-  double residual = 0;
-  std::vector<std::string> pairs;      // as ParamStats::align_pairs
-};
+}  // namespace
 
-// The pairs found on st's solution as rows of a new solve (see align_kept_solution).
 AlignOutcome align_component(const ComponentState& st, int component, const ParamOptions& options,
                              double h, ParamStats& stats, StageClock& clock) {
   AlignOutcome out;
@@ -115,7 +109,6 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
   return out;
 }
 
-}  // namespace
 
 void align_kept_solution(KeptSolution& k, int component, const ParamOptions& options, double h,
                          ParamStats& stats, StageClock& clock) {

@@ -3,10 +3,28 @@
 // share it exactly by a solve with alignment rows; with --alpha the aligned
 // solution is a candidate too (cone_select.h).
 #pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "tools/param/param.h"
 #include "tools/param/param_component.h"
 
 namespace tmq::param {
+
+// One alignment solve's outcome (align_component).
+struct AlignOutcome {
+  std::shared_ptr<ComponentState> st;  // the aligned solution (null: no pair kept)
+  int kept = 0, dependent = 0;
+  double residual = 0;
+  std::vector<std::string> pairs;      // as ParamStats::align_pairs
+};
+
+// The pairs found on st's solution (cone_align.h) as exact rows of a new
+// solve, with the fold fall-backs of align_kept_solution; out.st is null when
+// no pair is kept. stats: align_found, align_solves.
+AlignOutcome align_component(const ComponentState& st, int component, const ParamOptions& options,
+                             double h, ParamStats& stats, StageClock& clock);
 
 // --align-cones on k's solution (with options.align_cones_deg > 0): the pairs
 // found on it become exact rows of a new solve, kept when it folds no more

@@ -1,11 +1,13 @@
 #include "tools/param/param_cancel.h"
 
+#include <algorithm>
 #include <complex>
 #include <memory>
 
 #include "tools/param/cone_cancel.h"
 #include "tools/param/cone_select.h"
 #include "tools/param/cones.h"
+#include "tools/param/param_align.h"
 #include "tools/param/curvature.h"
 #include "tools/param/stepwise_cancel.h"
 
@@ -52,17 +54,20 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
     const size_t first = stats.cone_candidates.size();
     size_t pass_first = first;
     KeptSolution chosen;  // the component's best candidate so far
+    AlignOutcome chosen_align;  // --align-each-stage: the alignment of an aligned chosen candidate
     int chosen_index = -1;  // among this component's candidates
     // Lays out `s`: `chosen` when it is the component's best candidate so far;
     // true when it is the best of the current pass.
     auto evaluate = [&](const std::shared_ptr<ComponentState>& s, const ParamStats& s_stats,
                         const FeatureEdgeList& s_features, double s_energy,
-                        double radius, int pairs) {
+                        double radius, int pairs, AlignOutcome* al = nullptr, int round = 0) {
       ConeCandidate c;
       c.component = component;
       c.radius = radius * h;
       c.pairs = pairs;
       c.each_trial = each_trial;
+      c.aligned = al ? al->kept : 0;
+      c.align_round = round;
       c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha);
       stats.cone_candidates.push_back(c);
       auto best_from = [&](size_t from) {
@@ -73,6 +78,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       clock.lap("select");
       if (best_from(first)) {
         chosen = {s, s_stats, s_features, s_energy};
+        chosen_align = al ? std::move(*al) : AlignOutcome{};
         chosen_index = static_cast<int>(stats.cone_candidates.size() - 1 - first);
       }
       return best_from(pass_first);
@@ -95,9 +101,23 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       energy = e;
       return true;
     };
+    // --align-each-stage: the candidate just laid out, aligned, is one more
+    // candidate; with --align-rounds N, its aligned solution aligned again (the
+    // pairs found on it), up to N candidates.
+    const bool align_each = select && options.align_cones_deg > 0 && options.align_each_stage;
+    auto evaluate_aligned = [&](double radius, int pairs) {
+      std::shared_ptr<ComponentState> from = st;
+      for (int round = 1; round <= options.align_rounds; ++round) {
+        AlignOutcome al = align_component(*from, component, options, h, stats, clock);
+        if (!al.st) return;
+        from = al.st;
+        evaluate(from, kept, kept_features, energy, radius, pairs, &al, round);
+      }
+    };
     if (select) {
       solve_all_cones();
       evaluate(st, kept, kept_features, energy, 0, 0);
+      if (align_each) evaluate_aligned(0, 0);
     }
     const KeptSolution all_cones = {st, kept, kept_features, energy};
     StepwiseCancelCallbacks cb;
@@ -105,6 +125,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       cb.stage_begins = [&](double radius) { stage_radius = radius; };
       cb.after_stage = [&](double radius, int pairs) {
         evaluate(st, kept, kept_features, energy, radius, pairs);
+        if (align_each) evaluate_aligned(radius, pairs);
       };
     }
     StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
@@ -131,6 +152,12 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       kept_features = std::move(chosen.features);
       energy = chosen.energy;
       stats.cancelled_cone_pairs += stats.cone_candidates[first + chosen_index].pairs;
+      if (chosen_align.kept > 0) {
+        stats.align_kept += chosen_align.kept;
+        stats.align_dependent += chosen_align.dependent;
+        stats.align_residual = std::max(stats.align_residual, chosen_align.residual);
+        for (std::string& p : chosen_align.pairs) stats.align_pairs.push_back(std::move(p));
+      }
     } else {
       stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
     }

@@ -39,6 +39,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
                (c.count.ok ? format_double(c.count.d_max) : std::string("none")) + " seconds " + secs +
                (c.each_trial ? " trial" : "") +
                (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : "") +
+               (c.align_round > 1 ? " round " + std::to_string(c.align_round) : "") +
                (c.chosen ? " chosen" : ""));
     }
   }
@@ -122,7 +123,8 @@ std::string format_param_stats(const ParamStats& s) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.2f", c.count.seconds);
       o << "    component " << c.component << (c.each_trial ? " trial" : "")
-        << (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : std::string()) << " K "
+        << (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : std::string())
+        << (c.align_round > 1 ? " round " + std::to_string(c.align_round) : std::string()) << " K "
         << format_double(c.radius) << ": " << c.pairs
         << " pairs cancelled, " << c.count.cones << " cones, ";
       if (c.count.ok)
