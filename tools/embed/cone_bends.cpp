@@ -66,6 +66,12 @@ bool Embedding::bend_wide_cones() {
   return any;
 }
 
+void Embedding::take_back_splits(const std::vector<int>& separatrices) {
+  const std::vector<int> undo = with_bend_groups(separatrices);
+  for (int u : undo) restore_route(u);
+  bend_cones_of(undo);
+}
+
 std::vector<int> Embedding::with_bend_groups(const std::vector<int>& separatrices) const {
   std::vector<int> out = separatrices;
   for (size_t i = 0; i < out.size(); ++i) {  // (grows: groups of groups)

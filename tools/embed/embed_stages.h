@@ -156,6 +156,9 @@ class Embedding {
   // (cone_bends.cpp)
   void bend_cones_of(const std::vector<int>& separatrices);
   std::vector<int> with_bend_groups(const std::vector<int>& separatrices) const;
+  // the separatrices (with their bend groups) back on their routes from before their ends were
+  // moved at a cone, and their cones bent where a corner is wide again (cone_bends.cpp)
+  void take_back_splits(const std::vector<int>& separatrices);
   // every cone not bent yet bent where a corner is wide (after match_crossings); true when one was
   bool bend_wide_cones();
 

@@ -46,9 +46,7 @@ void Embedding::match_crossings() {
         for (int u : e.lines)
           if (split_moves[u] > 0) undo.push_back(u);
         if (undo.empty()) throw;
-        undo = with_bend_groups(undo);
-        for (int u : undo) restore_route(u);
-        bend_cones_of(undo);
+        take_back_splits(undo);
       }
       separated = separated || std::find(strip_moved.begin(), strip_moved.end(), 1) != strip_moved.end();
       again = true;
@@ -69,9 +67,7 @@ void Embedding::match_crossings() {
           for (int u : {s, other(v[i - 1]), other(v[i])})
             if (split_moves[u] > 0 && std::find(undo.begin(), undo.end(), u) == undo.end()) undo.push_back(u);
           if (!undo.empty()) {
-            undo = with_bend_groups(undo);
-            for (int u : undo) restore_route(u);
-            bend_cones_of(undo);
+            take_back_splits(undo);
             again = true;
             break;
           }
@@ -105,9 +101,7 @@ void Embedding::match_crossings() {
       for (size_t i = 0; undo.empty() && i < exp.size(); ++i)
         if (split_moves[exp[i].second] > 0) undo.push_back(exp[i].second);
       if (!undo.empty()) {
-        undo = with_bend_groups(undo);
-        for (int u : undo) restore_route(u);
-        bend_cones_of(undo);  // a corner wide again at their cones: bent there (cone_bends.cpp)
+        take_back_splits(undo);  // a corner wide again at their cones: bent there (cone_bends.cpp)
         again = true;
         continue;
       }
