@@ -11,6 +11,7 @@
 #include "formats/predicates.h"
 #include "formats/text_io.h"
 #include "tools/embed/node_points.h"
+#include "tools/embed/node_turns.h"
 
 namespace tmq::embed {
 namespace {
@@ -214,6 +215,8 @@ class Planner {
 
 // tan of the largest angle between a separatrix's direction at a cone and its first (last) piece
 constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees
+// the largest turn at a passage the third choice (ChordChoice::turns) keeps to where it can
+constexpr double kSharpTurn = 45;
 
 // Per coarse halfedge on a unit of a T-mesh feature arc: the arc, the unit (0 .. q-1 from its
 // `from`) and whether the halfedge runs along the arc; arc -1 elsewhere.
@@ -503,6 +506,7 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     if (how.ends_along && sp.kind == SeparatrixKind::interior) paths[s].end_dir = out.end_direction[s];
   }
   shorten_node_points(paths, choice, how.ends_along);
+  if (how.turns) straighten_node_points(paths, choice, kSharpTurn);
   for (int s = 0; s < S; ++s) {
     const BaseSeparatrix& sp = bc.separatrices[s];
     if (sp.kind == SeparatrixKind::boundary) continue;

@@ -83,6 +83,11 @@ struct ChordChoice {
   // pairs of consecutive nodes moved together (shorten_node_points' pairs: tmq-gen cones --n 18
   // at alpha 35)
   bool ends_along = false;
+  // then (run_embed's third try, with ends_along, where the second fails): the nodes along each
+  // separatrix chosen at once so that it turns by no more than 45 degrees at its passages where
+  // it can (node_turns.h: a strip of q = 0 crossed between two nodes close along it turns the
+  // piece steeply, and a crossing node there gets a corner of 180 degrees or more)
+  bool turns = false;
 };
 
 // Throws AlgorithmError naming the arc or separatrix for the limits above.

@@ -102,6 +102,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     r.chord_points = chords.points;
     r.chord_because = because;
     r.chord_ends_along = how.ends_along;
+    r.chord_turns = how.turns;
     return r;
   };
   // the layout nodes' points chosen by length, else with the separatrices' first and last pieces
@@ -115,10 +116,19 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     }
     ChordChoice along;
     along.ends_along = true;
+    std::string second;
     try {
       return chord_choice(because, along);
     } catch (const AlgorithmError& e) {
-      throw AlgorithmError(first + "; with the separatrices' first and last pieces along their directions: " + e.what());
+      second = e.what();
+    }
+    ChordChoice turns = along;
+    turns.turns = true;
+    try {
+      return chord_choice(because, turns);
+    } catch (const AlgorithmError& e) {
+      throw AlgorithmError(first + "; with the separatrices' first and last pieces along their directions: " + second +
+                           "; with no sharp turns at the nodes either: " + e.what());
     }
   };
   if (options.chord_route_only) return chord_attempt("");

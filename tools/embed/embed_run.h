@@ -45,6 +45,7 @@ struct EmbedRun {
   long chord_points = 0;           // its grid points inserted into the input
   std::string chord_because;       // the errors of the straight route, when it was used
   bool chord_ends_along = false;   // its second choice of the nodes' points (ChordChoice::ends_along)
+  bool chord_turns = false;        // its third (ChordChoice::turns, node_turns.h)
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the

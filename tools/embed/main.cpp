@@ -132,6 +132,9 @@ int main(int argc, char** argv) {
                              (run.chord_ends_along ? std::string("; the layout nodes' points chosen for first and last pieces along "
                                                                  "the separatrices' directions at their cones, as by length the chord route failed")
                                                    : std::string()) +
+                             (run.chord_turns ? std::string(", and so that no separatrix turns by more than 45 degrees at a "
+                                                            "node where it can avoid it, as without that it failed too")
+                                              : std::string()) +
                              "): the straight route failed: " + run.chord_because);
     if (want_quads) {
       if (qs.flipped_triangles > 0)
@@ -163,6 +166,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: chord_route " << (run.chord_route ? 1 : 0) << "\n"
                 << "tmq-embed: stats: chord_points " << run.chord_points << "\n"
                 << "tmq-embed: stats: chord_ends_along " << (run.chord_ends_along ? 1 : 0) << "\n"
+                << "tmq-embed: stats: chord_turns " << (run.chord_turns ? 1 : 0) << "\n"
                 << "tmq-embed: stats: arcs " << st.arcs << "\n"
                 << "tmq-embed: stats: d_max " << D(st.d_max) << "\n"
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"

@@ -1,0 +1,49 @@
+#!/usr/bin/env bats
+# The chord route's third choice of the layout nodes' points (issue 12,
+# node_turns.h): the shared block through tmq-param --feature-angle 40 at
+# alpha 35 (skipped without the data). A separatrix leaves a cone along a strip
+# of quantized width 0 (1.03 wide in the parametrization) and must cross it to
+# end past its far side; the second choice (first and last pieces along the
+# cones' directions) crossed it next to the cone, between two nodes 0.26 apart:
+# a turn of 76 degrees at a crossing node whose corner then spanned 180.9
+# degrees in the chart, an inverted quad, and tmq-quantize solve --mesh added an
+# embedding row (561 patches). Chosen along each separatrix at once with no turn
+# past 45 degrees where one can be avoided, it crosses where its nodes are 2.8
+# apart: tmq-embed takes the first (optimal) quantization, 554 patches.
+
+load helpers
+
+setup() {
+  require_tool tmq-param
+  require_tool tmq-trace
+  require_tool tmq-quantize
+  require_tool tmq-embed
+  require_tool tmq-metrics
+  require_shared_data plain/block.off
+}
+
+stat_of() {
+  sed -n "s/^tmq-$1: stats: $2 //p" <<<"$stderr"
+}
+
+@test "chord turns: shared block with --feature-angle 40 at alpha 35: no embedding row, the chord route with no sharp turns at its nodes, every layout check passes, same bytes again" {
+  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
+  run_tool 0 tmq-trace --alpha 35 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" --stats -o "$tmpdir/b.q.tmesh"
+  [[ "$(stat_of quantize separation_rows_embedding)" == 0 ]] || fail "$stderr"
+  [[ "$(stat_of quantize embedding_check)" == tmq-embed ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/b" --stats
+  [[ "$(stat_of embed chord_route)" == 1 ]] || fail "$stderr"
+  [[ "$(stat_of embed chord_turns)" == 1 ]] || fail "$stderr"
+  [[ "$stderr" == *"warning: embedded by the chord route"*"no separatrix turns by more than 45 degrees"* ]] || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj" --tmesh "$tmpdir/b.q.tmesh" --input "$tmpdir/b.obj"
+  [[ "$output" =~ \#P\ +554 ]] || fail "$output"
+  [[ "$output" == *"check no inverted quad"*"pass"* ]] || fail "$output"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  [[ "$output" != *" fail"* ]] || fail "$output"
+  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/again"
+  local x
+  for x in .layout -quads.obj -curves.obj; do
+    cmp -s "$tmpdir/b$x" "$tmpdir/again$x" || fail "b$x differs on a second run"
+  done
+}
