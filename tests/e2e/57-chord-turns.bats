@@ -10,6 +10,12 @@
 # embedding row (561 patches). Chosen along each separatrix at once with no turn
 # past 45 degrees where one can be avoided, it crosses where its nodes are 2.8
 # apart: tmq-embed takes the first (optimal) quantization, 554 patches.
+# At alpha 45 a strip 3.19 wide lies between a separatrix and its end cone, its
+# nodes at most 0.87 apart along it: every crossing between two grid points
+# turns by 74 degrees or more (a corner of 182.3 degrees at a crossing node, two
+# embedding rows, 513 patches). The third choice also takes points between a
+# node's two grid points across the strip (strip_points.h), and the separatrix
+# crosses it node by node: no row, 475 patches.
 
 load helpers
 
@@ -46,4 +52,18 @@ stat_of() {
   for x in .layout -quads.obj -curves.obj; do
     cmp -s "$tmpdir/b$x" "$tmpdir/again$x" || fail "b$x differs on a second run"
   done
+}
+
+@test "chord turns: shared block with --feature-angle 40 at alpha 45: no embedding row, the chord route's nodes between their grid points across a wide strip of q = 0, every layout check passes" {
+  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
+  run_tool 0 tmq-trace --alpha 45 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" --stats -o "$tmpdir/b.q.tmesh"
+  [[ "$(stat_of quantize separation_rows_embedding)" == 0 ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/b" --stats
+  [[ "$(stat_of embed chord_turns)" == 1 ]] || fail "$stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj" --tmesh "$tmpdir/b.q.tmesh" --input "$tmpdir/b.obj"
+  [[ "$output" =~ \#P\ +475 ]] || fail "$output"
+  [[ "$output" == *"check d_max <= alpha"*"pass"* ]] || fail "$output"
+  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  [[ "$output" != *" fail"* ]] || fail "$output"
 }

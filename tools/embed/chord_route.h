@@ -86,7 +86,8 @@ struct ChordChoice {
   // then (run_embed's third try, with ends_along, where the second fails): the nodes along each
   // separatrix chosen at once so that it turns by no more than 45 degrees at its passages where
   // it can (node_turns.h: a strip of q = 0 crossed between two nodes close along it turns the
-  // piece steeply, and a crossing node there gets a corner of 180 degrees or more)
+  // piece steeply, and a crossing node there gets a corner of 180 degrees or more), a node that
+  // merges two grid points also taking the points between them (strip_points.h)
   bool turns = false;
 };
 

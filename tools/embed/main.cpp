@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
                                                                  "the separatrices' directions at their cones, as by length the chord route failed")
                                                    : std::string()) +
                              (run.chord_turns ? std::string(", and so that no separatrix turns by more than 45 degrees at a "
-                                                            "node where it can avoid it, as without that it failed too")
+                                                            "node where it can avoid it (a node also between its grid points across a strip of quantized "
+                                                            "width 0), as without that it failed too")
                                               : std::string()) +
                              "): the straight route failed: " + run.chord_because);
     if (want_quads) {
