@@ -20,7 +20,7 @@
 //    allow_unaligned_boundary or keep_going).
 // validate.h: check_seamless_contract() verifies all of this.
 // The algorithm, step by step, is documented in formats/FORMATS.md
-// ("Seamless OBJ") and formats/seamless.cpp.
+// ("Seamless OBJ"), its steps in formats/seamless_steps.h (formats/seamless*.cpp).
 #pragma once
 #include <string>
 #include <vector>
