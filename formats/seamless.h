@@ -1,5 +1,6 @@
 // The seamless parametrization model: what tmq-trace and every later stage
-// work on. Built from a TriMesh with UVs by make_seamless_mesh(), which
+// work on. Built from a TriMesh with UVs by make_seamless_mesh(), which (in
+// outline; FORMATS.md "Seamless OBJ" numbers the steps 1-7 as the code runs them)
 //   1. builds the connectivity (refusing non-manifold / non-orientable input),
 //   2. finds per interior halfedge the quarter-turn rotation of its transition,
 //   3. sanitizes (see below) so that the map is *exactly* seamless,
