@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <utility>
 
 #include "tools/embed/cone_disk.h"
 
@@ -246,19 +247,23 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
   if (n < 2 || M.conn.vertex_on_boundary[v] || M.vertex_kind[v] != VertexKind::cone) return out;
   ConeDisk D(M, v);
   const double T3 = D.total3(), T2 = D.total2();
-  // every line leaving the cone (those that end there: reversed)
-  std::vector<TracedLine> work(NL);
+  // every line leaving the cone (those that end there: reversed; only those are copied, the
+  // others are read in place: a copy of every line per cone made this stage quadratic, 3872
+  // cones times every separatrix of the chord route on tmq-gen cones --n 44)
   std::vector<char> flipped(NL, 0), incident(NL, 0);
   for (const ConeEnd& e : ends) {
     if (incident[e.line]) return out;  // both ends at v
     incident[e.line] = 1;
     flipped[e.line] = !e.at_start;
   }
-  for (int l = 0; l < NL; ++l) work[l] = flipped[l] ? reversed(M, lines[l]) : lines[l];
+  std::map<int, TracedLine> reversed_lines;
+  for (const ConeEnd& e : ends)
+    if (flipped[e.line]) reversed_lines[e.line] = reversed(M, lines[e.line]);
+  auto work = [&](int l) -> const TracedLine& { return flipped[l] ? reversed_lines.at(l) : lines[l]; };
   // positions of the ends round the cone
   std::vector<double> chart(n), surface(n);
   for (int i = 0; i < n; ++i) {
-    const TracedLine& L = work[ends[i].line];
+    const TracedLine& L = work(ends[i].line);
     if (L.segments.empty() || L.points.front().kind != CurvePoint::Kind::vertex || L.points.front().vertex != v)
       return out;
     const CurveSegment& g = L.segments.front();
@@ -373,11 +378,11 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
       if (!D.walk(phi, r, back) || !same()) return false;
       return D.walk(phi + (1 - s_of(r)) * delta(phi), r, s);
     };
-    std::vector<TracedLine> redrawn(NL);
+    std::vector<std::pair<int, TracedLine>> redrawn;  // (line, its redrawn line)
     bool ok = true;
     int moved = 0;
     for (int l = 0; ok && l < NL; ++l) {
-      const TracedLine& L = work[l];
+      const TracedLine& L = work(l);
       if (L.segments.empty()) continue;
       const size_t ns = L.segments.size();
       std::vector<char> touched(ns, 0);
@@ -450,11 +455,11 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
         j = j1;
       }
       if (!ok) break;
-      redrawn[l] = flipped[l] ? reversed(M, N) : std::move(N);
+      redrawn.emplace_back(l, flipped[l] ? reversed(M, N) : std::move(N));
       ++moved;
     }
     if (!ok) continue;
-    for (int l = 0; l < NL; ++l) out.lines[l] = std::move(redrawn[l]);
+    for (auto& [l, line] : redrawn) out.lines[l] = std::move(line);
     for (int i = 0; i < n; ++i) out.turn[i] = target[i] - chart[i];
     out.widest_after = after;
     out.radius = R;
