@@ -143,5 +143,40 @@ TEST(EmbedCornerBend, ALineAlongMeshEdgesIsBentNearTheConeAndKeptBeyond) {
   EXPECT_LT(kept, grid.segments.size());
 }
 
+// A line that ends at the cone (its end given, at_start false) is bent as the same line leaving
+// the cone would be, and comes back the other way round (bend_cone_corners copies only the lines
+// that end at the cone, reversed, and reads the others in place); when nothing is redrawn, no
+// line comes back at all.
+TEST(EmbedCornerBend, ALineEndingAtTheConeIsBentAsTheSameLineLeavingIt) {
+  const CubeCorner c = cube_corner();
+  ASSERT_GE(c.v, 0);
+  const std::vector<TracedLine> leaving = {line_into(c, 0, 15, 2), line_into(c, 1, 3, 14), line_into(c, 2, 15, 2)};
+  const double off[3] = {std::atan2(2.0, 15.0), std::atan2(14.0, 3.0), std::atan2(2.0, 15.0)};
+  std::vector<ConeEnd> ends, mixed;
+  for (int i = 0; i < 3; ++i) ends.push_back({i, true, -off[i]});
+  const CornerBend a = bend_cone_corners(c.M, c.v, leaving, ends, 150);
+  ASSERT_GT(a.moved, 0);
+  std::vector<TracedLine> lines = leaving;
+  lines[1] = reversed(c.M, leaving[1]);
+  for (int i = 0; i < 3; ++i) mixed.push_back({i, i != 1, -off[i]});
+  const CornerBend b = bend_cone_corners(c.M, c.v, lines, mixed, 150);
+  EXPECT_EQ(b.moved, a.moved);
+  ASSERT_EQ(b.lines.size(), lines.size());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(b.turn[i], a.turn[i], 1e-12) << i;
+    const TracedLine back = i == 1 ? reversed(c.M, b.lines[i]) : b.lines[i];
+    ASSERT_EQ(back.points.size(), a.lines[i].points.size()) << i;
+    for (size_t k = 0; k < back.points.size(); ++k) {
+      EXPECT_EQ(back.points[k].kind, a.lines[i].points[k].kind) << i << " " << k;
+      EXPECT_NEAR(norm(back.points[k].at.x - a.lines[i].points[k].at.x), 0, 1e-12) << i << " " << k;
+    }
+  }
+  EXPECT_EQ(b.lines[1].points.back().vertex, c.v);
+  // nothing redrawn: no lines at all
+  std::vector<ConeEnd> plain;
+  for (int i = 0; i < 3; ++i) plain.push_back({i, true, 0});
+  EXPECT_TRUE(bend_cone_corners(c.M, c.v, leaving, plain, 150).lines.empty());
+}
+
 }  // namespace
 }  // namespace tmq::embed

@@ -18,11 +18,13 @@ constexpr double kBendCornersFrom = 170;
 // Where a patch corner at cone v is too wide on the surface: the separatrices round it redrawn
 // through a map of a disk round the cone onto itself (corner_bend.h; d is unchanged). At most once
 // per cone (so that taking routes back and bending again ends). True when it redrew lines.
-bool Embedding::bend_cone(int v) {
+bool Embedding::bend_cone(int v, const std::vector<int>* candidates) {
   if (bent_cones.count(v) || has_zero_uv_edge(M, v)) return false;
   if (M.vertex_kind[v] != VertexKind::cone || M.conn.vertex_on_boundary[v]) return false;
   std::vector<ConeEnd> ends;
-  for (int s = 0; s < S; ++s) {
+  const size_t n = candidates ? candidates->size() : static_cast<size_t>(S);
+  for (size_t i = 0; i < n; ++i) {
+    const int s = candidates ? (*candidates)[i] : static_cast<int>(i);
     const SeparatrixKind kind = bc.separatrices[s].kind;
     if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
     if (lines[s].points.front().vertex == v) ends.push_back({s, true, iso_turn[s][0]});
@@ -54,16 +56,25 @@ bool Embedding::bend_cone(int v) {
 // too: a corner there can be wide again though it was not when the cones were bent), every cone
 // not bent yet is bent where a corner is still wide. True when one was.
 bool Embedding::bend_wide_cones() {
-  std::map<int, char> cones;
+  bool any = false;
+  for (const auto& [v, at] : separatrices_by_end()) any = bend_cone(v, &at) || any;
+  return any;
+}
+
+// Per mesh vertex at an end of a separatrix (not a boundary one, traced), those separatrices in
+// increasing order, once each. A bend keeps every line's ends, so this stays true over a sweep of
+// bend_cone calls; without it each call looked at every separatrix (3872 cones times every
+// separatrix on tmq-gen cones --n 44).
+std::map<int, std::vector<int>> Embedding::separatrices_by_end() const {
+  std::map<int, std::vector<int>> at;
   for (int s = 0; s < S; ++s) {
     const SeparatrixKind kind = bc.separatrices[s].kind;
     if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
-    cones[lines[s].points.front().vertex] = 1;
-    if (kind == SeparatrixKind::interior) cones[lines[s].points.back().vertex] = 1;
+    at[lines[s].points.front().vertex].push_back(s);
+    const int w = lines[s].points.back().vertex;
+    if (kind == SeparatrixKind::interior && w != lines[s].points.front().vertex) at[w].push_back(s);
   }
-  bool any = false;
-  for (const auto& [v, unused] : cones) any = bend_cone(v) || any;
-  return any;
+  return at;
 }
 
 void Embedding::take_back_splits(const std::vector<int>& separatrices) {

@@ -197,7 +197,11 @@ void Embedding::split_corners_at_cones() {
     for (const EndMove& m : moves) ++split_moves[ends[m.end].separatrix];
     split_ends += static_cast<int>(moves.size());
   }
-  for (const auto& [v, unused] : cones) bend_cone(v);
+  const std::map<int, std::vector<int>> by_end = separatrices_by_end();
+  for (const auto& [v, unused] : cones) {
+    const auto it = by_end.find(v);
+    if (it != by_end.end()) bend_cone(v, &it->second);
+  }
 }
 
 // Convex patch corners at the cones and boundary corners: a wedge between two consecutive

@@ -242,7 +242,6 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
   CornerBend out;
   const int n = static_cast<int>(ends.size());
   const int NL = static_cast<int>(lines.size());
-  out.lines.assign(NL, {});
   out.turn.assign(n, 0);
   if (n < 2 || M.conn.vertex_on_boundary[v] || M.vertex_kind[v] != VertexKind::cone) return out;
   ConeDisk D(M, v);
@@ -459,6 +458,7 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
       ++moved;
     }
     if (!ok) continue;
+    out.lines.assign(NL, {});
     for (auto& [l, line] : redrawn) out.lines[l] = std::move(line);
     for (int i = 0; i < n; ++i) out.turn[i] = target[i] - chart[i];
     out.widest_after = after;

@@ -39,6 +39,7 @@ struct ConeEnd {
 
 struct CornerBend {
   std::vector<TracedLine> lines;  // per given line: its redrawn line; empty when it does not change
+                                  // (no line at all when nothing was redrawn, moved == 0)
   std::vector<double> turn;       // per end: how far its leaving direction turned (chart, radians, ccw)
   double widest_before = 0;       // degrees, the widest patch corner on the surface
   double widest_after = 0;        // degrees (= before when nothing was redrawn)

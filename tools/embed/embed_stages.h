@@ -168,7 +168,10 @@ class Embedding {
   void split_strip_cone(int v);
   // cone_bends.cpp: the separatrices round a cone redrawn where a corner there is too wide
   // (corner_bend.h), at most once per cone (bent_cones: the cones bent)
-  bool bend_cone(int v);
+  // candidates: the separatrices that may end at v (separatrices_by_end), in increasing order;
+  // null: every one
+  bool bend_cone(int v, const std::vector<int>* candidates = nullptr);
+  std::map<int, std::vector<int>> separatrices_by_end() const;
   std::map<int, char> bent_cones;
   std::map<int, std::vector<int>> bend_groups;  // per separatrix redrawn by a bend: all of that bend
 };
