@@ -10,6 +10,7 @@
 #include "formats/errors.h"
 #include "formats/predicates.h"
 #include "tools/embed/strip_corners.h"
+#include "tools/embed/strip_rejoin.h"
 #include "tools/embed/vertex_wedges.h"
 #include "tools/embed/zero_uv_edges.h"
 
@@ -314,40 +315,47 @@ std::vector<Option> side_options(const SeamlessMesh& M, int v, int zero_edge, co
     bool inside = true;
     for (size_t i = 0; i + 1 < side.faces.size() && inside; ++i) inside = inside_edge(side.edges[i], to_face[i].apply(m));
     if (!inside) continue;
-    LineStart st;
-    st.vertex = -1;
-    st.edge = h;
-    st.at = m;
-    st.direction = boundary ? dir : T - m;
-    st.target = e.far_vertex;
-    st.target_edge = e.far_edge;
+    // back onto the old line where it leaves its first face at w (strip_rejoin.h), else straight
+    // from m to the old line's far end (its vertex, its waypoint or its moved tail)
     TracedLine piece;
-    try {
-      piece = trace_line(M, st, name);
-    } catch (const AlgorithmError&) {
-      continue;
+    Vec2 piece_dir;
+    const bool rejoined = rejoin_old_line(M, w, h, m, !toward_a, S.fan, e.from_v, &piece, &piece_dir);
+    if (!rejoined) {
+      LineStart st;
+      st.vertex = -1;
+      st.edge = h;
+      st.at = m;
+      st.direction = boundary ? dir : T - m;
+      st.target = e.far_vertex;
+      st.target_edge = e.far_edge;
+      try {
+        piece = trace_line(M, st, name);
+      } catch (const AlgorithmError&) {
+        continue;
+      }
+      if (boundary != piece.hit_boundary || piece.segments.empty()) continue;
+      // no cone in the sliver between the old line and the new one: every face either touches
+      bool sliver = false;
+      for (const CurveSegment& x : piece.segments) {
+        if (x.p0 == x.p1) continue;
+        const int r = rotation_between(st.direction, x.p1 - x.p0);
+        if (r < 0) continue;
+        const Vec2 P = x.p0 + rotate(wuv - m, r);
+        sliver = sliver || singular_in_sliver(M, x.face, P, x.p0, x.p1, boundary, v, e.far_vertex);
+      }
+      const Vec2 m_e = to_fs.inverse().apply(m), d_e = e.p1 - e.p0;
+      const size_t old_end = e.tail >= 0 ? static_cast<size_t>(e.tail) : e.from_v.segments.size();
+      for (size_t i = 1; i < old_end && !sliver; ++i) {
+        const CurveSegment& x = e.from_v.segments[i];
+        if (x.p0 == x.p1) continue;
+        const int r = rotation_between(d_e, x.p1 - x.p0);
+        if (r < 0) continue;
+        const Vec2 mm = x.p0 + rotate(m_e - e.p0, r);
+        sliver = singular_in_sliver(M, x.face, x.p0, mm, boundary ? mm + (x.p1 - x.p0) : x.p1, boundary, v, e.far_vertex);
+      }
+      if (sliver) continue;
+      piece_dir = st.direction;
     }
-    if (boundary != piece.hit_boundary || piece.segments.empty()) continue;
-    // no cone in the sliver between the old line and the new one: every face either touches
-    bool sliver = false;
-    for (const CurveSegment& x : piece.segments) {
-      if (x.p0 == x.p1) continue;
-      const int r = rotation_between(st.direction, x.p1 - x.p0);
-      if (r < 0) continue;
-      const Vec2 P = x.p0 + rotate(wuv - m, r);
-      sliver = sliver || singular_in_sliver(M, x.face, P, x.p0, x.p1, boundary, v, e.far_vertex);
-    }
-    const Vec2 m_e = to_fs.inverse().apply(m), d_e = e.p1 - e.p0;
-    const size_t old_end = e.tail >= 0 ? static_cast<size_t>(e.tail) : e.from_v.segments.size();
-    for (size_t i = 1; i < old_end && !sliver; ++i) {
-      const CurveSegment& x = e.from_v.segments[i];
-      if (x.p0 == x.p1) continue;
-      const int r = rotation_between(d_e, x.p1 - x.p0);
-      if (r < 0) continue;
-      const Vec2 mm = x.p0 + rotate(m_e - e.p0, r);
-      sliver = singular_in_sliver(M, x.face, x.p0, mm, boundary ? mm + (x.p1 - x.p0) : x.p1, boundary, v, e.far_vertex);
-    }
-    if (sliver) continue;
     // the part from the strip's far side on: chords across the strip at m through the faces round
     // w but the first (on the piece's line), then the piece (and the old chord at the other end)
     TracedLine rest;
@@ -355,11 +363,11 @@ std::vector<Option> side_options(const SeamlessMesh& M, int v, int zero_edge, co
       const int f = side.faces[i];
       const Vec2 mm = to_face[i].apply(m);
       rest.points.push_back(edge_point(M, side.edges[i - 1], lambda_on(M, side.edges[i - 1], to_face[i - 1].apply(m))));
-      rest.segments.push_back(CurveSegment{f, false, -1, -1, mm, to_face[i].apply(m + st.direction)});
+      rest.segments.push_back(CurveSegment{f, false, -1, -1, mm, to_face[i].apply(m + piece_dir)});
     }
     rest.points.insert(rest.points.end(), piece.points.begin(), piece.points.end());
     rest.segments.insert(rest.segments.end(), piece.segments.begin(), piece.segments.end());
-    if (e.tail >= 0) {  // the piece ends at the point the rest of the old line starts at
+    if (!rejoined && e.tail >= 0) {  // the piece ends at the point the rest of the old line starts at
       rest.segments.insert(rest.segments.end(), e.from_v.segments.begin() + e.tail, e.from_v.segments.end());
       rest.points.insert(rest.points.end(), e.from_v.points.begin() + e.tail + 1, e.from_v.points.end());
     }
@@ -403,7 +411,7 @@ std::vector<Option> side_options(const SeamlessMesh& M, int v, int zero_edge, co
       for (int i = static_cast<int>(j); i >= 0 && ok; --i) {  // through vfaces[i], out by its edge toward the edge (v, w)
         const int f = side.vfaces[i];
         const Vec2 mm = to_vface[i].apply(m);
-        L.segments.push_back(CurveSegment{f, false, -1, -1, mm, to_vface[i].apply(m + st.direction)});
+        L.segments.push_back(CurveSegment{f, false, -1, -1, mm, to_vface[i].apply(m + piece_dir)});
         if (i == 0) break;
         const int out = halfedge_in(M, M.conn.edge_of[side.vedges[i - 1]], f);
         ok = out >= 0 && inside_edge(out, mm);
