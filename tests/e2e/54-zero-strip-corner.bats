@@ -8,7 +8,8 @@
 # back (the strip's triangles have no area in the charts), so tmq-quantize solve --mesh added 6
 # (alpha 35) and 4 (alpha 45) embedding rows and gave 60 patches. Now the moved ends go back onto
 # their old lines right after the strip (strip_rejoin.h), cone 49's corners stay as they were, and
-# the ILP's first solution (50 patches) embeds.
+# the ILP's first solution (50 patches) embeds. Also: an end along the second edge of a zero-area
+# face's corner (genus2 --zero-strips 3 --seed 5), measured at the corner's end (vertex_wedges.h).
 
 load helpers
 
@@ -33,4 +34,22 @@ setup() {
     assert_line --regexp '^check quad mesh base complex = #P +pass'
     assert_line --regexp '^#P +50$'
   done
+}
+
+# tmq-gen genus2 --zero-strips 3 --seed 5: a valence-3 cone on a strip of width 0 whose three
+# separatrix ends reach it along edges of a face of zero area in the charts; the end along that
+# face's second edge was measured at the face's start, so two ends seemed to leave at one place and
+# a patch corner measured 180 degrees on the surface (90 in the chart) instead of 90 (2 embedding
+# rows at alpha 35 and 45; seed 7 the same, 1 row).
+@test "zero-strip corner: genus2 --zero-strips 3 --seed 5 at alpha 35 embeds the ILP's first solution (an end along a zero-area face's edge measured where it is)" {
+  run_tool 0 tmq-gen genus2 --zero-strips 3 --seed 5 -o "$tmpdir/g.obj"
+  run_tool 0 bash -c "tmq-trace --alpha 35 '$tmpdir/g.obj' | tmq-quantize solve - --mesh '$tmpdir/g.obj' --stats -o '$tmpdir/q.tmesh'"
+  local rows
+  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
+  [[ "$rows" == 0 ]] || fail "separation_rows_embedding '$rows'"
+  run_tool 0 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/g.obj" --prefix "$tmpdir/g"
+  run_tool 0 tmq-metrics layout "$tmpdir/g.layout" "$tmpdir/g-quads.obj" --tmesh "$tmpdir/q.tmesh"
+  assert_line --regexp '^verdict +all checks pass$'
+  assert_line --regexp '^check quad mesh base complex = #P +pass'
+  assert_line --regexp '^#P +42$'
 }

@@ -64,6 +64,13 @@ std::vector<FanFace> vertex_fan(const SeamlessMesh& M, int v, double& total3, do
 
 double surface_angle(const FanFace& F, Vec2 d) {
   const double det = cross(F.e1, F.e2);
+  if (det == 0) {
+    // a corner of angle 0 in the charts (a face of zero area, next to a strip of width 0): a
+    // direction along its second edge (and not along its first, e.g. of UV length 0) is at the
+    // corner's end on the surface, any other at its start
+    auto along = [&](Vec2 e) { return !(e == Vec2{0, 0}) && cross(d, e) == 0 && dot(d, e) > 0; };
+    return along(F.e2) && !along(F.e1) ? F.surface : 0;
+  }
   const double a = std::max(0.0, cross(d, F.e2) / det), b = std::max(0.0, cross(F.e1, d) / det);
   if (b == 0) return 0;
   return angle_between(F.E1, a * F.E1 + b * F.E2);

@@ -66,7 +66,9 @@ struct FanFace {
 };
 // The fan and its total angles (radians) on the surface and in the charts.
 std::vector<FanFace> vertex_fan(const SeamlessMesh& mesh, int v, double& total_surface, double& total_chart);
-// Chart direction d (inside F's corner) -> its angle from E1 on the surface.
+// Chart direction d (inside F's corner) -> its angle from E1 on the surface. In a corner of angle 0
+// in the charts (a face of zero area): the corner's whole surface angle for d along its second edge
+// (and not along its first, as when the first has UV length 0), else 0.
 double surface_angle(const FanFace& F, Vec2 d);
 
 // An edge leaving v: its other vertex, a face at v that has it as its first
