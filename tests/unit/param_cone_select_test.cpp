@@ -53,6 +53,26 @@ TEST(ParamConeSelect, TheCubesLayoutHasSixPatches) {
   }
 }
 
+TEST(ParamConeSelect, EarlyRejectionStopsAtTheFirstSolutionWithMorePatchesThanAllowed) {
+  // The cube's layout has 6 patches: allowed 6 it is laid out to the end (the
+  // same count as without a bound); allowed 5 it is rejected at the first solve,
+  // before any check, with its 6 patches.
+  const ParamResult p = parametrize(test::subdivided_cube(6));
+  ASSERT_TRUE(p.flipped.empty());
+  const LayoutCount free = count_layout_patches(p.mesh, 15);
+  ASSERT_TRUE(free.ok) << free.problem;
+  const LayoutCount at = count_layout_patches(p.mesh, 15, 6);
+  ASSERT_TRUE(at.ok) << at.problem;
+  EXPECT_FALSE(at.rejected);
+  EXPECT_EQ(at.patches, free.patches);
+  EXPECT_EQ(at.d_max, free.d_max);
+  const LayoutCount below = count_layout_patches(p.mesh, 15, 5);
+  EXPECT_FALSE(below.ok);
+  EXPECT_TRUE(below.rejected);
+  EXPECT_EQ(below.rejected_patches, 6);
+  EXPECT_NE(below.problem.find("stopped"), std::string::npos) << below.problem;
+}
+
 TEST(ParamConeSelect, AParametrizationThePipeRefusesIsNoLayoutWithItsReason) {
   // A torus with the grid's own uvs: seamless, integer translations, no cone;
   // tmq-trace refuses a closed surface without cones.

@@ -13,7 +13,7 @@
 
 namespace tmq {
 
-LayoutCount count_layout_patches(const TriMesh& mesh, double alpha) {
+LayoutCount count_layout_patches(const TriMesh& mesh, double alpha, long reject_above) {
   LayoutCount out;
   const auto t0 = std::chrono::steady_clock::now();
   auto done = [&] {
@@ -39,7 +39,23 @@ LayoutCount count_layout_patches(const TriMesh& mesh, double alpha) {
     QuantizeOptions qo;  // tmq-quantize solve's defaults
     qo.lp_text = false;
     qo.mesh = &sm;
+    if (reject_above >= 0) {
+      // The first solution only: the rounds after it never gave fewer patches than it
+      // did (cone_select.h), but after a rise they gave fewer than at the top.
+      bool first = true;
+      qo.continue_rounds = [reject_above, first](const SeparationRound& r) mutable {
+        const bool go = !first || r.patches <= reject_above;
+        first = false;
+        return go;
+      };
+    }
     const QuantizeRun run = run_quantize(t, mesh.source, qo);
+    if (run.stopped) {
+      out.rejected = true;
+      out.rejected_patches = run.stopped_patches;
+      out.problem = run.layout_problem;
+      return done();
+    }
     if (!run.applied || run.result.status != SolveStatus::optimal) {
       out.problem = "the ILP is not solved to optimality (" + std::string(to_string(run.result.status)) + ")";
       return done();

@@ -24,6 +24,10 @@ struct LayoutCount {
   double d_max = -1;     // the layout's largest separatrix deviation, degrees (-1: not known)
   std::string problem;   // why not ok
   double seconds = 0;    // wall clock of the round trip, trace and quantization
+  // Early rejection (reject_above below): the first solution's layout had more
+  // patches than allowed, the separation rounds were not run (ok = false).
+  bool rejected = false;
+  long rejected_patches = 0;  // that solution's patches
 };
 
 // `mesh`: a triangle mesh with per-corner uvs (one component of tmq-param's
@@ -31,7 +35,17 @@ struct LayoutCount {
 // write and make_seamless_mesh, as tmq-trace reads it; then build_tmesh and
 // run_quantize with the mesh (tmq-quantize solve --mesh). Never throws for a
 // parametrization the pipe refuses: ok = false with the message.
-LayoutCount count_layout_patches(const TriMesh& mesh, double alpha);
+//
+// `reject_above` >= 0: early rejection. When the first solution of the ILP has
+// a layout with more patches than that, the candidate is rejected there, before
+// that solution's deviation and embedding checks and the separation rounds: it
+// cannot beat a candidate with reject_above patches as long as the rounds do not
+// end coarser than the first solution. Measured on the elk's aligned candidates
+// (tmq-param --align-each-stage, 71 candidates, 19 with separation rounds,
+// 137 solves): the last solution never had fewer patches than the first;
+// after a rise the patches did fall (2177 -> 1938), so later solutions are not
+// compared. -1: off.
+LayoutCount count_layout_patches(const TriMesh& mesh, double alpha, long reject_above = -1);
 
 // One candidate cone set of a component.
 struct ConeCandidate {

@@ -142,6 +142,13 @@ int main(int argc, char** argv) {
                    "found on it, up to N rounds, each one more candidate (default 1)")
         ->check(CLI::Range(1, 10))
         ->needs(each_stage_opt);
+    app.add_flag("--no-early-rejection{false}", opt.reject_aligned_early,
+                 "with --alpha and --align-cones: lay out every aligned candidate to the end of its "
+                 "separation rounds, instead of stopping at the first solution with more patches "
+                 "than the best candidate so far (slower; the same choice where the rounds never "
+                 "lower the patches)")
+        ->needs(align_opt)
+        ->needs(alpha_opt);
     app.add_option("--realign", opt.realign,
                    "after a cancellation, re-align the field to the principal directions "
                    "with its cones kept, at this multiple of the curvature weight (default 0 = off)")

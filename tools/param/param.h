@@ -85,6 +85,9 @@ struct ParamOptions {
                                    // (each aligned solution one more candidate)
   int align_rounds = 1;            // with align_each_stage: an aligned candidate is aligned again
                                    // (pairs found on it) up to this many times, each a candidate
+  bool reject_aligned_early = true;  // with select_alpha and align_cones_deg: an aligned candidate's
+                                     // separation rounds stop once its layout has more patches than
+                                     // it would need to be kept (cone_select.h, reject_above)
   bool select_each_trial = false;  // with select_alpha: every trial of the cancellation is laid
                                 // out and kept only when its layout is the best so far (a
                                 // stage refused as a whole is retried pair by pair)

@@ -121,9 +121,11 @@ void align_kept_solution(KeptSolution& k, int component, const ParamOptions& opt
     c.each_trial = false;
     c.aligned = al.kept;
     c.chosen = false;
-    c.count = count_layout_patches(component_output(*al.st, k.features), options.select_alpha);
-    clock.lap("select");
     const ConeCandidate& was = stats.cone_candidates[k.candidate];
+    // Kept only with fewer patches than `was`: its rounds stop at as many.
+    const long reject_above = options.reject_aligned_early && was.count.ok ? was.count.patches - 1 : -1;
+    c.count = count_layout_patches(component_output(*al.st, k.features), options.select_alpha, reject_above);
+    clock.lap("select");
     keep = c.count.ok && (!was.count.ok || c.count.patches < was.count.patches);
     if (keep) {
       stats.cone_candidates[k.candidate].chosen = false;

@@ -68,7 +68,16 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       c.each_trial = each_trial;
       c.aligned = al ? al->kept : 0;
       c.align_round = round;
-      c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha);
+      // An aligned candidate is wanted only when it is the best of the pass (the
+      // aligned ones are all in the first): its rounds stop once it has more patches.
+      long reject_above = -1;
+      if (al && options.reject_aligned_early) {
+        const std::vector<ConeCandidate> v(stats.cone_candidates.begin() + pass_first,
+                                           stats.cone_candidates.end());
+        const int b = pick_cone_candidate(v);
+        if (b >= 0) reject_above = v[b].count.patches;
+      }
+      c.count = count_layout_patches(component_output(*s, s_features), options.select_alpha, reject_above);
       stats.cone_candidates.push_back(c);
       auto best_from = [&](size_t from) {
         const std::vector<ConeCandidate> v(stats.cone_candidates.begin() + from,

@@ -40,6 +40,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
                (c.each_trial ? " trial" : "") +
                (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : "") +
                (c.align_round > 1 ? " round " + std::to_string(c.align_round) : "") +
+               (c.count.rejected ? " rejected_at " + std::to_string(c.count.rejected_patches) : "") +
                (c.chosen ? " chosen" : ""));
     }
   }

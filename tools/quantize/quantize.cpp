@@ -140,6 +140,20 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       run.layout_problem = e.what();
       break;
     }
+    if (options.continue_rounds) {
+      SeparationRound now;
+      now.objective = run.result.objective;
+      now.solve_ms = run.result.solve_ms;
+      now.patches = static_cast<long>(layout.bc.patches.size());
+      if (!options.continue_rounds(now)) {
+        run.separation_ms += ms_since(t2);
+        run.stopped = true;
+        run.stopped_patches = now.patches;
+        run.layout_problem = "stopped by the caller after " + std::to_string(run.rounds) +
+                             " separation rounds, at a solution with " + std::to_string(now.patches) + " patches";
+        break;
+      }
+    }
     // qgp bounds no deviation: only separatrices deviating more than 45
     // degrees from their quantized direction (which no layout can embed) and
     // what tmq-embed cannot embed are separated; d_max is measured all the same
@@ -210,6 +224,7 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       log.solve_ms = run.result.solve_ms;
       log.check_ms = ms_since(t2);
       log.d_max = c.d_max;
+      log.patches = static_cast<long>(layout.bc.patches.size());
       log.rows = static_cast<long>(c.rows.size());
       log.embedding = !c.rows.empty() && !c.rows[0].embedding.empty();
       if (!c.rows.empty()) log.first_row = c.rows[0].name;

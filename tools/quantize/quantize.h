@@ -4,6 +4,7 @@
 // independent checks of formats/quantization_check.h. Solver outcomes map to
 // the exit codes of formats/errors.h (see exit_code()).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,17 @@ enum class Solver : char {
 // "cbc", "lp_solve", "cbc-program".
 const char* to_string(Solver s);
 
+// One solve of `tmq-quantize solve` and the layout check after it.
+struct SeparationRound {
+  double objective = 0;            // of the solve
+  double solve_ms = 0, check_ms = 0;  // the solve; building and checking its layout (and embedding it, with a mesh)
+  double d_max = 0;                // the layout's largest separatrix deviation, degrees
+  long patches = 0;                // the layout's patches (base complex of this solution)
+  long rows = 0;                   // separation rows this check added (0: the last round)
+  bool embedding = false;          // they are for the embedding (tmq-embed refused), not for deviation
+  std::string first_row;           // the first of them
+};
+
 struct QuantizeOptions {
   IlpOptions ilp;
   SolveOptions solve;
@@ -45,16 +57,12 @@ struct QuantizeOptions {
   // makes a patch corner reflex, gets a separation row as well
   // (tools/quantize/separation.h).
   const SeamlessMesh* mesh = nullptr;
-};
-
-// One solve of `tmq-quantize solve` and the layout check after it.
-struct SeparationRound {
-  double objective = 0;            // of the solve
-  double solve_ms = 0, check_ms = 0;  // the solve; building and checking its layout (and embedding it, with a mesh)
-  double d_max = 0;                // the layout's largest separatrix deviation, degrees
-  long rows = 0;                   // separation rows this check added (0: the last round)
-  bool embedding = false;          // they are for the embedding (tmq-embed refused), not for deviation
-  std::string first_row;           // the first of them
+  // Called after each solve of the separation rounds, once the solution's layout
+  // is built and before it is checked (objective, solve_ms and patches set);
+  // returning false stops the rounds there, before that check: QuantizeRun::stopped
+  // (layout_problem says so; the T-mesh keeps that solution). tmq-param's early
+  // rejection of aligned candidates (tools/param/cone_select.h). Unset: every round runs.
+  std::function<bool(const SeparationRound&)> continue_rounds;
 };
 
 struct QuantizeRun {
@@ -90,6 +98,8 @@ struct QuantizeRun {
   // it for the same reason).
   std::string layout_problem;
   bool layout_built = false;
+  bool stopped = false;      // QuantizeOptions::continue_rounds stopped the rounds
+  long stopped_patches = 0;  // the patches of the solution it stopped at
 };
 
 // Quantizes t in place (t.arcs[].q) when the solver returns values (optimal or
