@@ -595,6 +595,17 @@ candidates_checked() {
   done < <(grep -o 'stats: candidate_.*' <<<"$stderr")
   ((plain > 0 && plain <= 500)) || fail "--alpha's own candidates: fewest $plain patches"
   grep -q 'stats: candidate_.* aligned [0-9]* chosen' <<<"$stderr" || fail "no aligned candidate kept: $stderr"
+  # early rejection: aligned candidates whose first ILP solution has more patches than the
+  # best so far are not laid out further (measured: 7 of the 8, at 1781 / 1890 / 1462 / 916 /
+  # 544 / 435 / 426, among them K 8's, which never embeds: 50 separation rounds); each has more
+  # patches than the one kept
+  local rejected=0
+  while read -r line; do
+    [[ "$line" == *" aligned "* ]] || fail "an unaligned candidate rejected: $line"
+    [[ "$line" =~ rejected_at\ ([0-9]+) ]] && ((BASH_REMATCH[1] > CANDIDATE_MIN)) || fail "$line"
+    rejected=$((rejected + 1))
+  done < <(grep -o 'stats: candidate_.* rejected_at .*' <<<"$stderr")
+  ((rejected >= 1)) || fail "no aligned candidate rejected early: $stderr"
   layout_pipe elk 10
   coarse_check elk 10 403
   ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
