@@ -436,6 +436,17 @@ layout_pipe() {
   coarse_run "$SHARED_DATA/plain/block.off" 35 84
 }
 
+@test "param: the shared fertility at alpha 5 as coarse as the paper: #P <= 421 (paper 337; --alpha 5 alone 607)" {
+  require_shared_data plain/fertility.obj
+  require_tool tmq-embed
+  # measured: 403 (d_max 4.81, MSJ_avg 0.972): the field of curvature weight 0.0003 (48 cones,
+  # 513 patches unaligned; 607 with the default 0.001) aligned three times (499 / none, rejected
+  # at 662 / 403). --cancel-cones 1 leaves only the field with all its cones to align: the same
+  # bytes as the default 8 stages, in 13 s of tmq-param CPU instead of 55 s (cpu_total_ms).
+  coarse_run "$SHARED_DATA/plain/fertility.obj" 5 421 --alpha 5 --curvature-weight 0.0003 --cancel-cones 1 \
+    --align-cones 15 --align-each-stage --align-rounds 3
+}
+
 @test "param: as coarse as measured: the shared fertility at alpha 30, #P <= 156 (paper 105)" {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed
