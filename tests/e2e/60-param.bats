@@ -436,6 +436,17 @@ layout_pipe() {
   coarse_run "$SHARED_DATA/plain/block.off" 35 84
 }
 
+@test "param: the shared fertility at alpha 5 as coarse as the paper: #P <= 421 (paper 337; --alpha 5 alone 607)" {
+  require_shared_data plain/fertility.obj
+  require_tool tmq-embed
+  # measured: 403 (d_max 4.81, MSJ_avg 0.972): the field of curvature weight 0.0003 (48 cones,
+  # 513 patches unaligned; 607 with the default 0.001) aligned three times (499 / none, rejected
+  # at 662 / 403). --cancel-cones 1 leaves only the field with all its cones to align: the same
+  # bytes as the default 8 stages, in 13 s of tmq-param CPU instead of 55 s (cpu_total_ms).
+  coarse_run "$SHARED_DATA/plain/fertility.obj" 5 421 --alpha 5 --curvature-weight 0.0003 --cancel-cones 1 \
+    --align-cones 15 --align-each-stage --align-rounds 3
+}
+
 @test "param: as coarse as measured: the shared fertility at alpha 30, #P <= 156 (paper 105)" {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed
@@ -595,6 +606,17 @@ candidates_checked() {
   done < <(grep -o 'stats: candidate_.*' <<<"$stderr")
   ((plain > 0 && plain <= 500)) || fail "--alpha's own candidates: fewest $plain patches"
   grep -q 'stats: candidate_.* aligned [0-9]* chosen' <<<"$stderr" || fail "no aligned candidate kept: $stderr"
+  # early rejection: aligned candidates whose first ILP solution has more patches than the
+  # best so far are not laid out further (measured: 7 of the 8, at 1781 / 1890 / 1462 / 916 /
+  # 544 / 435 / 426, among them K 8's, which never embeds: 50 separation rounds); each has more
+  # patches than the one kept
+  local rejected=0
+  while read -r line; do
+    [[ "$line" == *" aligned "* ]] || fail "an unaligned candidate rejected: $line"
+    [[ "$line" =~ rejected_at\ ([0-9]+) ]] && ((BASH_REMATCH[1] > CANDIDATE_MIN)) || fail "$line"
+    rejected=$((rejected + 1))
+  done < <(grep -o 'stats: candidate_.* rejected_at .*' <<<"$stderr")
+  ((rejected >= 1)) || fail "no aligned candidate rejected early: $stderr"
   layout_pipe elk 10
   coarse_check elk 10 403
   ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
