@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
   double edge_length = 0;
-  bool stats = false, no_weld = false, chord_route = false, chart_param = false;
-  int relax_passes = 0;
+  bool stats = false, no_weld = false, chord_route = false, chart_param = false, param_dirichlet = false;
+  int relax_passes = 0, param_reweights = tmq::embed::LayoutParamEnergy{}.reweights;
   double alpha = 0;
   app.add_option("tmesh", tmesh_path, "quantized T-mesh (tmq-quantize solve), '-' for stdin")->required();
   app.add_option("mesh", mesh_path, "the seamless mesh it was traced from (OBJ)")->required();
@@ -74,6 +74,15 @@ int main(int argc, char** argv) {
   app.add_flag("--chart-param", chart_param,
                "map every patch onto its rectangle on its own (mean-value weights of the chart, each arc spread by its "
                "UV arc length), not by the parametrization of the whole layout optimized for the quads");
+  auto* rw = app.add_option("--param-reweights", param_reweights,
+                             "of the layout's optimized parametrization: its energy (su |grad u|^2 + sv |grad v|^2 per "
+                             "triangle, weights from the patch's aspect on the surface, so that a grid's spacing costs "
+                             "nothing and only its angles do) reweighted N times towards each triangle's own aspect, one "
+                             "more solve each (default " + std::to_string(param_reweights) + ")")
+                 ->check(CLI::Range(0, tmq::embed::kMaxReweights));
+  app.add_flag("--param-dirichlet", param_dirichlet,
+               "of the layout's optimized parametrization: the plain Dirichlet energy (weights 1, no reweighting)")
+      ->excludes(rw);
   app.add_option("--relax-passes", relax_passes,
                  "relax the separatrices on the surface in up to N passes (default 0: off): each arc redrawn as a level "
                  "line of the cotangent-harmonic map of its two patches where that samples better quads there, a pass "
@@ -114,6 +123,8 @@ int main(int argc, char** argv) {
     qopt.edge_length = edge_length;
     qopt.optimize_param = !chart_param;
     qopt.relax_passes = relax_passes;
+    qopt.param_energy.patch_aspect = !param_dirichlet;
+    qopt.param_energy.reweights = param_dirichlet ? 0 : param_reweights;
     tmq::embed::EmbedRun run = tmq::embed::run_embed(t, mesh, opt, want_quads ? &qopt : nullptr);
     tmq::embed::EmbedResult& r = run.embedded;
     const tmq::embed::EmbedStats& st = run.stats;
@@ -184,6 +195,9 @@ int main(int argc, char** argv) {
                   << "tmq-embed: stats: param_unknowns " << qs.param_unknowns << "\n"
                   << "tmq-embed: stats: param_arcs_blended " << qs.param_arcs_blended << "\n"
                   << "tmq-embed: stats: param_patches_blended " << qs.param_patches_blended << "\n"
+                  << "tmq-embed: stats: param_reweights " << qs.param_reweights << "\n"
+                  << "tmq-embed: stats: param_orthogonality " << D(qs.param_orthogonality) << "\n"
+                  << "tmq-embed: stats: param_weighted_kept " << qs.param_weighted_kept << "\n"
                   << "tmq-embed: stats: param_ms " << D(qs.param_ms) << "\n"
                   << "tmq-embed: stats: sample_ms " << D(qs.sample_ms) << "\n"
                   << "tmq-embed: stats: relax_passes_kept " << run.relax.passes_kept << "\n"

@@ -3,6 +3,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -20,6 +21,36 @@ struct Affine {
   Vec2 a[2];
 };
 
+// The squared 3D gradients of u and of v (and their dot product) over a triangle whose corners have 3D positions p and
+// rectangle positions uv; false for a triangle of no area.
+bool squared_gradients(const std::array<Vec3, 3>& p, const std::array<Vec2, 3>& uv, double* gu, double* gv,
+                       double* guv = nullptr) {
+  const Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
+  const double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2), det = g11 * g22 - g12 * g12;
+  if (!(det > 1e-12 * (g11 + g22) * (g11 + g22))) return false;
+  const Vec2 f1 = uv[1] - uv[0], f2 = uv[2] - uv[0];
+  // |grad f|^2 = (df)^T G^-1 (df) with df the differences along e1, e2 and G their Gram matrix
+  auto sq = [&](double a1, double a2) { return (g22 * a1 * a1 - 2 * g12 * a1 * a2 + g11 * a2 * a2) / det; };
+  *gu = sq(f1.u, f2.u), *gv = sq(f1.v, f2.v);
+  if (guv) *guv = (g22 * f1.u * f1.v - g12 * (f1.u * f2.v + f2.u * f1.v) + g11 * f2.u * f2.v) / det;
+  return true;
+}
+
+// The patch's 3D length per unit along u over that along v: its sides 0 and 2 (along u) and 1 and
+// 3 (along v) measured on the split mesh (1 when a side has no length).
+double patch_aspect(const SplitMesh& S, const Layout& L, int p) {
+  const LayoutPatch& P = L.patches[p];
+  double len[4] = {0, 0, 0, 0};
+  for (int side = 0; side < 4; ++side)
+    for (const LayoutHalfArc& h : P.sides[side]) {
+      const auto& vs = S.arc_vertices[h.arc];
+      for (size_t j = 1; j < vs.size(); ++j) len[side] += norm(S.mesh.positions[vs[j]] - S.mesh.positions[vs[j - 1]]);
+    }
+  const double lu = 0.5 * (len[0] + len[2]) / static_cast<double>(std::max(1L, P.width));
+  const double lv = 0.5 * (len[1] + len[3]) / static_cast<double>(std::max(1L, P.height));
+  return lu > 0 && lv > 0 ? lu / lv : 1;
+}
+
 bool positive(const PatchParam& pp, const std::vector<Vec2>& uv) {
   for (const auto& t : pp.tris)
     if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) return false;
@@ -29,7 +60,7 @@ bool positive(const PatchParam& pp, const std::vector<Vec2>& uv) {
 }  // namespace
 
 void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, std::vector<PatchParam>& params,
-                           LayoutParamStats* stats) {
+                           LayoutParamStats* stats, const LayoutParamEnergy& energy) {
   LayoutParamStats st;
   const size_t NA = S.arc_vertices.size();
   // ---- unknowns: one parameter per run of equal vertices inside an arc (its first and last runs
@@ -79,53 +110,97 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
   }
   const int N = static_cast<int>(x0.size());
   st.unknowns = N;
-  // ---- the Dirichlet energy of every patch map over its 3D triangles: sum over triangles and
-  // their edges ij (opposite corner k) of cot(k)/2 |u_i - u_j|^2, a positive semidefinite
+  // ---- the energy: per triangle, with weights (su, sv), su |grad u|^2 + sv |grad v|^2 over its
+  // 3D triangle (the Dirichlet energy of (sqrt(su) u, sqrt(sv) v)): per triangle and edge ij
+  // (opposite corner k) cot(k)/2 (su (u_i - u_j)^2 + sv (v_i - v_j)^2), a positive semidefinite
   // quadratic form whatever the signs of the cotangents; triangles of no area are left out
   if (N > 0) {
-    std::vector<Eigen::Triplet<double>> trip;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
-    double trace = 0;
+    // weights (s, 1/s): the patch's aspect (the first solve), then each triangle's own (reweighting)
+    std::vector<std::vector<Vec2>> weight(params.size());
+    std::vector<double> aspect(params.size(), 1);
     for (size_t p = 0; p < params.size(); ++p) {
-      const PatchParam& pp = params[p];
-      for (const auto& t : pp.tris) {
-        const Vec3 e01 = pp.pos[t[1]] - pp.pos[t[0]], e02 = pp.pos[t[2]] - pp.pos[t[0]];
-        const double area2 = norm(cross(e01, e02));
-        const double scale = dot(e01, e01) + dot(e02, e02);
-        if (!(area2 > 1e-12 * scale)) continue;
-        for (int k = 0; k < 3; ++k) {
-          const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-          const Vec3 a = pp.pos[i] - pp.pos[t[k]], b = pp.pos[j] - pp.pos[t[k]];
-          const double w = 0.5 * dot(a, b) / area2;
-          const Affine &ei = expr[p][i], &ej = expr[p][j];
-          // u_i - u_j = d + sum_r g_r x[c_r]
-          const Vec2 d = ei.c - ej.c;
-          int cols[4];
-          Vec2 g[4];
-          int nr = 0;
-          for (int r = 0; r < ei.n; ++r) cols[nr] = ei.col[r], g[nr++] = ei.a[r];
-          for (int r = 0; r < ej.n; ++r) cols[nr] = ej.col[r], g[nr++] = -1.0 * ej.a[r];
-          for (int r = 0; r < nr; ++r) {
-            rhs[cols[r]] -= w * (g[r].u * d.u + g[r].v * d.v);
-            for (int s = 0; s < nr; ++s) {
-              const double h = w * (g[r].u * g[s].u + g[r].v * g[s].v);
-              trip.emplace_back(cols[r], cols[s], h);
-              if (r == s) trace += h;
+      if (energy.patch_aspect) aspect[p] = patch_aspect(S, L, static_cast<int>(p));
+      weight[p].assign(params[p].tris.size(), Vec2{aspect[p], 1 / aspect[p]});
+    }
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    bool analyzed = false;
+    auto solve = [&]() {
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
+      double trace = 0;
+      for (size_t p = 0; p < params.size(); ++p) {
+        const PatchParam& pp = params[p];
+        for (size_t ti = 0; ti < pp.tris.size(); ++ti) {
+          const auto& t = pp.tris[ti];
+          const double su = weight[p][ti].u, sv = weight[p][ti].v;
+          const Vec3 e01 = pp.pos[t[1]] - pp.pos[t[0]], e02 = pp.pos[t[2]] - pp.pos[t[0]];
+          const double area2 = norm(cross(e01, e02));
+          const double scale = dot(e01, e01) + dot(e02, e02);
+          if (!(area2 > 1e-12 * scale)) continue;
+          for (int k = 0; k < 3; ++k) {
+            const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+            const Vec3 a = pp.pos[i] - pp.pos[t[k]], b = pp.pos[j] - pp.pos[t[k]];
+            const double w = 0.5 * dot(a, b) / area2;
+            const Affine &ei = expr[p][i], &ej = expr[p][j];
+            // u_i - u_j = d + sum_r g_r x[c_r]
+            const Vec2 d = ei.c - ej.c;
+            int cols[4];
+            Vec2 g[4];
+            int nr = 0;
+            for (int r = 0; r < ei.n; ++r) cols[nr] = ei.col[r], g[nr++] = ei.a[r];
+            for (int r = 0; r < ej.n; ++r) cols[nr] = ej.col[r], g[nr++] = -1.0 * ej.a[r];
+            for (int r = 0; r < nr; ++r) {
+              rhs[cols[r]] -= w * (su * g[r].u * d.u + sv * g[r].v * d.v);
+              for (int c = 0; c < nr; ++c) {
+                const double h = w * (su * g[r].u * g[c].u + sv * g[r].v * g[c].v);
+                trip.emplace_back(cols[r], cols[c], h);
+                if (r == c) trace += h;
+              }
             }
           }
         }
       }
+      // a faint pull towards the input maps keeps unknowns that no triangle with area holds
+      const double lambda = 1e-9 * (trace > 0 ? trace / N : 1);
+      for (int c = 0; c < N; ++c) trip.emplace_back(c, c, lambda), rhs[c] += lambda * x0[c];
+      Eigen::SparseMatrix<double> H(N, N);
+      H.setFromTriplets(trip.begin(), trip.end());
+      if (!analyzed) ldlt.analyzePattern(H), analyzed = true;  // the same pattern every time
+      ldlt.factorize(H);
+      if (ldlt.info() != Eigen::Success) throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be factored");
+      Eigen::VectorXd x = ldlt.solve(rhs);
+      if (ldlt.info() != Eigen::Success || !x.allFinite())
+        throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be solved");
+      return x;
+    };
+    Eigen::VectorXd x = solve();
+    // the rectangle position of a local vertex of patch p under x
+    auto at = [&](size_t p, int v) {
+      const Affine& e = expr[p][v];
+      Vec2 r = e.c;
+      for (int q = 0; q < e.n; ++q) r = r + x[e.col[q]] * e.a[q];
+      return r;
+    };
+    for (int round = 0; round < energy.reweights; ++round) {
+      // each triangle's weight moves halfway (geometrically) to its map's own |grad v| / |grad u|,
+      // at which its axis stretch costs nothing more than a conformal map's, and stays within
+      // a factor kMaxReweight of its patch's aspect
+      for (size_t p = 0; p < params.size(); ++p) {
+        const PatchParam& pp = params[p];
+        for (size_t ti = 0; ti < pp.tris.size(); ++ti) {
+          const auto& t = pp.tris[ti];
+          double gu, gv;
+          if (!squared_gradients({pp.pos[t[0]], pp.pos[t[1]], pp.pos[t[2]]}, {at(p, t[0]), at(p, t[1]), at(p, t[2])}, &gu, &gv) ||
+              !(gu > 0 && gv > 0))
+            continue;
+          const double own = std::sqrt(std::sqrt(gv / gu));  // sqrt of |grad v| / |grad u|
+          const double s = std::clamp(own * std::sqrt(weight[p][ti].u), aspect[p] / kMaxReweight, aspect[p] * kMaxReweight);
+          weight[p][ti] = {s, 1 / s};
+        }
+      }
+      x = solve();
+      ++st.reweights;
     }
-    // a faint pull towards the input maps keeps unknowns that no triangle with area holds
-    const double lambda = 1e-9 * (trace > 0 ? trace / N : 1);
-    for (int c = 0; c < N; ++c) trip.emplace_back(c, c, lambda), rhs[c] += lambda * x0[c];
-    Eigen::SparseMatrix<double> H(N, N);
-    H.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H);
-    if (ldlt.info() != Eigen::Success) throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be factored");
-    const Eigen::VectorXd x = ldlt.solve(rhs);
-    if (ldlt.info() != Eigen::Success || !x.allFinite())
-      throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be solved");
     // ---- every arc: the solved parameters where they keep the order along it, else a blend
     for (size_t a = 0; a < NA; ++a) {
       const auto& vs = S.arc_vertices[a];
@@ -189,6 +264,17 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
       pp = std::move(mv);
     }
   }
+  // ---- the maps' grid orthogonality: what MSJ_avg of ever finer quads tends to
+  double area = 0, sum = 0;
+  for (const PatchParam& pp : params)
+    for (const auto& t : pp.tris) {
+      const std::array<Vec3, 3> p{pp.pos[t[0]], pp.pos[t[1]], pp.pos[t[2]]};
+      double gu, gv, guv;
+      if (!squared_gradients(p, {pp.uv[t[0]], pp.uv[t[1]], pp.uv[t[2]]}, &gu, &gv, &guv) || !(gu > 0 && gv > 0)) continue;
+      const double a = 0.5 * norm(cross(p[1] - p[0], p[2] - p[0]));
+      area += a, sum += a * std::sqrt(std::max(0.0, 1 - guv * guv / (gu * gv)));
+    }
+  st.orthogonality = area > 0 ? sum / area : 0;
   if (stats) *stats = st;
 }
 

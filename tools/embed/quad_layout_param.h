@@ -22,6 +22,21 @@
 //     triangle positive (none: the mean-value map itself).
 // So the result is injective whenever the input maps are; the arcs themselves
 // (the separatrices on the surface) do not move.
+//
+// The energy of 1. is weighted per triangle, s |grad u|^2 + |grad v|^2 / s (the
+// Dirichlet energy of (sqrt(s) u, v / sqrt(s))), which is least for a map that is
+// conformal up to a stretch along the rectangle's axes, so that only the angle
+// between the u- and v-lines costs, not the ratio of their spacings (a quad's
+// scaled Jacobian is the sine of its corner's angle; its aspect ratio does not
+// count). The unweighted energy (s = 1) also pulls every patch towards squares
+// of the surface: a patch whose sides are twice as long along u as along v on the
+// surface is pulled towards the wrong aspect, and between patches that disagree
+// it pays for it with sheared grids. s starts at the patch's aspect (its 3D
+// length per unit along u over that along v, from its sides); each reweighting
+// moves every triangle's s halfway (geometrically) to its solved map's own
+// |grad v| / |grad u| (within a factor kMaxReweight of the patch's aspect) and
+// solves again. Measured (BENCH.md, issue #14): MSJ_avg rocker arm at 15 degrees
+// 0.947 -> 0.955 with the patch aspect, 0.960 with one reweighting.
 #pragma once
 #include <vector>
 
@@ -31,17 +46,31 @@
 
 namespace tmq::embed {
 
+// The weights of the energy (above).
+struct LayoutParamEnergy {
+  bool patch_aspect = true;      // false: s = 1 to start with (the plain Dirichlet energy)
+  int reweights = 1;             // reweightings after the first solve (each one more solve)
+};
+constexpr int kMaxReweights = 5;
+constexpr double kMaxReweight = 2;
+
 struct LayoutParamStats {
   long unknowns = 0;             // of the global solve
+  int reweights = 0;             // reweightings done
   int arcs_blended = 0;          // arcs whose solved parameters were blended back to keep their order
   int patches_blended = 0;       // patches mapped again (the solve's map had a triangle <= 0)
   int patches_kept = 0;          // of those, patches that kept the mean-value map
+  // the final maps' grid orthogonality: the area-weighted mean over their triangles of the sine
+  // of the angle between the u- and the v-lines on the surface (what MSJ_avg tends to as the quads
+  // get finer; 1 for a map conformal up to an axis stretch)
+  double orthogonality = 0;
 };
 
 // charts.arc_length becomes the optimized parameter of every arc (0 .. 1 along
 // it, the convention of SplitCharts) and params the patch maps it gives.
 // Throws AlgorithmError as parametrize_patch does, or when the solve fails.
 void optimize_layout_param(const SplitMesh& split, SplitCharts& charts, const Layout& layout,
-                           std::vector<PatchParam>& params, LayoutParamStats* stats = nullptr);
+                           std::vector<PatchParam>& params, LayoutParamStats* stats = nullptr,
+                           const LayoutParamEnergy& energy = {});
 
 }  // namespace tmq::embed

@@ -21,16 +21,7 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   out.split = split_mesh(M, L, E.arc_curves);
   const double split_ms = ms_since(t0);
   t0 = Clock::now();
-  SplitCharts charts = split_charts(M, out.split);
-  std::vector<PatchParam> params;
-  for (size_t p = 0; p < L.patches.size(); ++p)
-    params.push_back(parametrize_patch(out.split, charts, L, static_cast<int>(p), !opt.optimize_param));
-  LayoutParamStats lps;
-  if (opt.optimize_param) optimize_layout_param(out.split, charts, L, params, &lps);
-  int flipped = 0;
-  for (const PatchParam& pp : params) flipped += pp.flipped;
-  const double param_ms = ms_since(t0);
-  t0 = Clock::now();
+  // the resolution asked for (before the maps: a density over the bound is refused at once)
   int k0;
   if (opt.edge_length > 0) k0 = resolution_for_edge_length(L, opt.edge_length);
   else k0 = resolution_for_quads(L, opt.target_quads > 0 ? opt.target_quads : std::max<long>(1, M.num_faces() / 2));
@@ -44,6 +35,53 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
       throw UsageError("the quad mesh asked for (--quads / --edge-length) would have about " + format_double(std::round(quads)) +
                        " quads, more than the " + std::to_string(static_cast<long>(kMaxQuads)) + " tmq-embed writes; ask for fewer");
   }
+  // the quad mesh at resolution k from the maps, mended, with its fold blocks
+  auto quads_at = [&](const SplitCharts& ch, const std::vector<PatchParam>& pm, int k, MendStats* ms, int* blocks) {
+    QuadMesh q = sample_quads(M, L, out.split, ch, pm, k);
+    mark_fold_cells(q, L, folds);
+    const MendStats m = mend_quads(q, M, L, out.split, ch, pm);
+    if (ms) *ms = m;
+    const int b = write_fold_blocks(q, M, L, pm, folds);
+    if (blocks) *blocks = b;
+    return q;
+  };
+  SplitCharts charts = split_charts(M, out.split);
+  std::vector<PatchParam> params;
+  for (size_t p = 0; p < L.patches.size(); ++p)
+    params.push_back(parametrize_patch(out.split, charts, L, static_cast<int>(p), !opt.optimize_param));
+  LayoutParamStats lps;
+  int weighted_kept = -1;
+  if (opt.optimize_param) {
+    const LayoutParamEnergy plain{false, 0};
+    const bool weighted = opt.param_energy.patch_aspect || opt.param_energy.reweights > 0;
+    SplitCharts plain_charts = charts;
+    std::vector<PatchParam> plain_params = params;
+    optimize_layout_param(out.split, charts, L, params, &lps, weighted ? opt.param_energy : plain);
+    if (weighted) {
+      // the weighted energy's map is kept only where its quads at k0 are better than the plain
+      // Dirichlet energy's: a higher MSJ_avg, no inverted quad the plain map does not have, and a
+      // minimum at least kWeightedMinShare of its (the weights can bunch an arc's samples)
+      LayoutParamStats plain_stats;
+      optimize_layout_param(out.split, plain_charts, L, plain_params, &plain_stats, plain);
+      auto figures = [](const QuadMesh& q) {
+        double sum = 0, mn = 1;
+        for (double x : q.min_scaled_jacobian) sum += x, mn = std::min(mn, x);
+        return std::pair<double, double>{q.quads.empty() ? 0 : sum / static_cast<double>(q.quads.size()), mn};
+      };
+      const auto [wa, wm] = figures(quads_at(charts, params, k0, nullptr, nullptr));
+      const auto [pa, pm] = figures(quads_at(plain_charts, plain_params, k0, nullptr, nullptr));
+      weighted_kept = wa > pa && (wm > 0 || !(pm > 0)) && wm >= kWeightedMinShare * pm;
+      if (!weighted_kept) {
+        charts = std::move(plain_charts), params = std::move(plain_params);
+        plain_stats.reweights = lps.reweights;  // done, not kept
+        lps = plain_stats;
+      }
+    }
+  }
+  int flipped = 0;
+  for (const PatchParam& pp : params) flipped += pp.flipped;
+  const double param_ms = ms_since(t0);
+  t0 = Clock::now();
   // where a quad is: the mean of its corners, as x, y, z with 4 significant digits
   auto centre_of = [](const QuadMesh& q, size_t i) {
     Vec3 c;
@@ -106,11 +144,9 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   int mended = 0, inverted_sampled = 0, fold_blocks = 0;
   std::string first_problem;
   for (;; ++k) {
-    out.quads = sample_quads(M, L, out.split, charts, params, k);
-    mark_fold_cells(out.quads, L, folds);
-    const MendStats ms = mend_quads(out.quads, M, L, out.split, charts, params);
+    MendStats ms;
+    out.quads = quads_at(charts, params, k, &ms, &fold_blocks);
     mended = ms.moved_vertices, inverted_sampled = ms.inverted_before;
-    fold_blocks = write_fold_blocks(out.quads, M, L, params, folds);
     const std::string problem = first_inverted(out.quads, k);
     if (problem.empty()) break;
     if (first_problem.empty()) first_problem = problem;
@@ -138,6 +174,9 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
     stats->param_unknowns = lps.unknowns;
     stats->param_arcs_blended = lps.arcs_blended;
     stats->param_patches_blended = lps.patches_blended;
+    stats->param_reweights = lps.reweights;
+    stats->param_weighted_kept = weighted_kept;
+    stats->param_orthogonality = lps.orthogonality;
     stats->mended_vertices = mended;
     stats->inverted_sampled = inverted_sampled;
     stats->fold_blocks = fold_blocks;

@@ -9,6 +9,7 @@
 
 #include "tools/embed/embed.h"
 #include "tools/embed/mesh_split.h"
+#include "tools/embed/quad_layout_param.h"
 #include "tools/embed/quad_sampling.h"
 
 namespace tmq::embed {
@@ -24,6 +25,9 @@ struct QuadOptions {
   // the patch maps: optimized over the whole layout (quad_layout_param.h), else
   // each patch's own mean-value map with the arcs spread by their UV arc length
   bool optimize_param = true;
+  // its energy's weights (quad_layout_param.h: the patch's aspect, reweightings; tmq-embed
+  // --param-reweights)
+  LayoutParamEnergy param_energy;
   // run_embed only: passes of the separatrix relaxation (separatrix_relax.h) after the quad
   // mesh; 0: the separatrices stay as embedded (tmq-embed --relax-passes)
   int relax_passes = 0;
@@ -38,6 +42,9 @@ struct QuadStats {
   int flipped_triangles = 0;   // triangles of the patch maps with area <= 0 (expected 0)
   long param_unknowns = 0;     // of the layout's optimized parametrization (0: not optimized)
   int param_arcs_blended = 0, param_patches_blended = 0;  // see LayoutParamStats
+  int param_reweights = 0;     // reweightings of its energy done (LayoutParamStats)
+  int param_weighted_kept = -1;  // 1: the weighted energy's map kept, 0: the plain Dirichlet one's (see below), -1: not asked
+  double param_orthogonality = 0;  // its grid orthogonality (LayoutParamStats; 0: not optimized)
   int inverted_sampled = 0;    // at k: quads inverted as sampled, before mend_quads (quad_mend.h)
   int mended_vertices = 0;     // at k: vertices mend_quads moved to mend them
   int fold_blocks = 0;         // blocks of 3 quads at interior nodes of valence 1 (fold_block.h)
@@ -59,6 +66,11 @@ struct QuadOutputs {
 // Throws AlgorithmError naming the quad, its patch and cell, and the patch's
 // corner angles when a quad is inverted at all of them.
 constexpr int kMaxExtraResolution = 4;
+// The layout's optimized map with the weighted energy (quad_layout_param.h) is compared with the
+// plain Dirichlet energy's by their quads at the asked resolution: it is kept when its MSJ_avg is
+// higher, it inverts no quad the other does not, and its msj_min is at least this share of the
+// other's (the weights can bunch an arc's samples next to a wide cone corner); else the plain one.
+constexpr double kWeightedMinShare = 0.5;
 QuadOutputs make_quad_mesh(const SeamlessMesh& mesh, const EmbedResult& embedded, const QuadOptions& options,
                            QuadStats* stats = nullptr);
 

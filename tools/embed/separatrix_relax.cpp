@@ -109,7 +109,7 @@ Maps maps_of(const SeamlessMesh& M, const EmbedResult& E, const QuadOptions& opt
   SplitCharts charts = split_charts(M, m.split);
   for (size_t p = 0; p < E.layout.patches.size(); ++p)
     m.params.push_back(parametrize_patch(m.split, charts, E.layout, static_cast<int>(p), !opt.optimize_param));
-  if (opt.optimize_param) optimize_layout_param(m.split, charts, E.layout, m.params);
+  if (opt.optimize_param) optimize_layout_param(m.split, charts, E.layout, m.params, nullptr, opt.param_energy);
   return m;
 }
 
