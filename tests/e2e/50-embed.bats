@@ -283,6 +283,32 @@ chord_same_as_straight() {
   CHORD_P=${BASH_REMATCH[1]}
 }
 
+@test "embed: the weighted energy of the optimized map: kept on tmq-gen icosa (MSJ_avg above the plain Dirichlet map's), refused on twisted cones (the plain map's quads, byte for byte)" {
+  tmq-gen icosa -o "$tmpdir/i.obj"
+  tmq-trace --alpha 15 "$tmpdir/i.obj" | tmq-quantize solve - --mesh "$tmpdir/i.obj" >"$tmpdir/i.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/i.tmesh" "$tmpdir/i.obj" --prefix "$tmpdir/iw" --stats
+  local w p
+  w=$(stat_of msj_avg)
+  [[ "$(stat_of param_weighted_kept)" == 1 ]] || fail "icosa: the weighted map not kept"
+  [[ "$(stat_of param_reweights)" == 1 ]]
+  run_tool 0 tmq-embed "$tmpdir/i.tmesh" "$tmpdir/i.obj" --prefix "$tmpdir/ip" --param-dirichlet --stats
+  p=$(stat_of msj_avg)
+  [[ "$(stat_of param_weighted_kept)" == -1 ]]
+  # measured: 0.9455 (plain) -> 0.9481
+  awk -v w="$w" -v p="$p" 'BEGIN { exit !(w > p + 0.002) }' || fail "icosa: msj_avg $w (weighted) against $p (plain)"
+  cmp "$tmpdir/iw.layout" "$tmpdir/ip.layout"
+  # two twisted cones: the weights bunch an arc's samples next to a corner of about 240 degrees
+  # (msj_min 0.237 -> 0.008 measured), so the plain map is kept
+  tmq-gen cube --twist-cones 2 -o "$tmpdir/tc.obj"
+  tmq-trace --alpha 15 "$tmpdir/tc.obj" | tmq-quantize solve - --mesh "$tmpdir/tc.obj" >"$tmpdir/tc.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/tw" --stats
+  [[ "$(stat_of param_weighted_kept)" == 0 ]] || fail "twisted cones: the weighted map kept"
+  run_tool 0 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --prefix "$tmpdir/tp" --param-dirichlet
+  cmp "$tmpdir/tw-quads.obj" "$tmpdir/tp-quads.obj"
+  run_tool 2 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --param-dirichlet --param-reweights 2
+  run_tool 2 tmq-embed "$tmpdir/tc.tmesh" "$tmpdir/tc.obj" --param-reweights 6
+}
+
 @test "embed: the chord route forced (--chord-route) on tmq-gen icosa and genus2: the straight route's #P and d, on the input, every layout check passes" {
   require_tool tmq-quantize
   require_tool tmq-metrics

@@ -1,0 +1,73 @@
+// The weighted energy of the layout's optimized map (quad_layout_param.h): per triangle
+// s |grad u|^2 + |grad v|^2 / s, from the patch's aspect and reweighted, kept by make_quad_mesh
+// only where its quads at the asked resolution beat the plain Dirichlet map's (quad_pipeline.h).
+#include <gtest/gtest.h>
+
+#include "tests/unit/gen_models.h"
+#include "tools/embed/embed.h"
+#include "tools/embed/embed_run.h"
+#include "tools/embed/quad_pipeline.h"
+#include "tools/trace/motorcycle_graph.h"
+
+namespace tmq {
+namespace {
+
+struct Both {
+  embed::QuadStats plain, weighted;
+  embed::QuadOutputs plain_q, weighted_q;
+};
+
+// tmq-embed's run (its corner moves included) with the default energy and with the plain one
+Both both_maps(const SeamlessMesh& m, const TMesh& t) {
+  embed::EmbedOptions opt;
+  opt.split_corners = true;
+  embed::QuadOptions qo;
+  Both b;
+  embed::EmbedRun w = embed::run_embed(t, m, opt, &qo);
+  b.weighted = w.quad_stats, b.weighted_q = std::move(w.quads);
+  qo.param_energy = {false, 0};
+  embed::EmbedRun p = embed::run_embed(t, m, opt, &qo);
+  b.plain = p.quad_stats, b.plain_q = std::move(p.quads);
+  return b;
+}
+
+TEST(EmbedLayoutParamEnergy, TheWeightedMapStraightensTheTracedIcosasGrid) {
+  const test::TracedModel icosa = test::traced_icosa();
+  const Both b = both_maps(icosa.mesh, icosa.t);
+  EXPECT_EQ(b.plain.param_weighted_kept, -1);  // not asked
+  EXPECT_EQ(b.plain.param_reweights, 0);
+  ASSERT_EQ(b.weighted.param_weighted_kept, 1);
+  EXPECT_EQ(b.weighted.param_reweights, 1);
+  EXPECT_EQ(b.weighted.k, b.plain.k);
+  EXPECT_EQ(b.weighted.quads, b.plain.quads);
+  // measured: MSJ_avg 0.9708 -> 0.9724 at k = 1 (540 quads), the same minimum
+  EXPECT_GT(b.weighted.msj_avg, b.plain.msj_avg + 0.001);
+  EXPECT_GE(b.weighted.msj_min, embed::kWeightedMinShare * b.plain.msj_min);
+  EXPECT_EQ(b.weighted.flipped_triangles, 0);
+}
+
+TEST(EmbedLayoutParamEnergy, WhereItsQuadsAreWorseThePlainMapIsKept) {
+  // two cones twisted (a patch corner at each spans about 240 degrees on the surface): the
+  // weights bunch the samples of an arc next to such a corner (measured: msj_min 0.237 -> 0.008)
+  GenerateOptions o;
+  o.family = Family::cube;
+  o.params = size_params(Family::cube, Size::small);  // tmq-gen cube --twist-cones 2
+  o.twist_cones = 2;
+  const SeamlessMesh m = test::generated_mesh(o);
+  trace::TraceOptions to;
+  to.alpha = 15;
+  TMesh t = trace::build_tmesh(m, to);
+  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  const Both b = both_maps(m, t);
+  EXPECT_EQ(b.weighted.param_weighted_kept, 0);
+  EXPECT_EQ(b.weighted.param_reweights, 1);  // done, not kept
+  EXPECT_EQ(b.weighted.msj_avg, b.plain.msj_avg);
+  EXPECT_EQ(b.weighted.msj_min, b.plain.msj_min);
+  EXPECT_EQ(b.weighted.param_orthogonality, b.plain.param_orthogonality);
+  EXPECT_EQ(b.weighted_q.quads.positions.size(), b.plain_q.quads.positions.size());
+  for (size_t i = 0; i < b.plain_q.quads.positions.size() && i < b.weighted_q.quads.positions.size(); ++i)
+    ASSERT_EQ(norm(b.weighted_q.quads.positions[i] - b.plain_q.quads.positions[i]), 0) << "vertex " << i;
+}
+
+}  // namespace
+}  // namespace tmq
