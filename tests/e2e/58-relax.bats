@@ -65,16 +65,17 @@ stat_of() {
   cmp "$tmpdir/c.layout" "$tmpdir/d.layout"
 }
 
-@test "relax: shared rocker arm at alpha 15: one pass raises MSJ_avg to >= 0.9489 with the same patches, d_max and no lower msj_min" {
+@test "relax: shared rocker arm at alpha 15, the plain Dirichlet map (--param-dirichlet): one pass raises MSJ_avg to >= 0.9489 with the same patches, d_max and no lower msj_min" {
   require_tool tmq-param
   require_tool tmq-quantize
   require_shared_data plain/rocker-arm.obj
   run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
   run_tool 0 tmq-trace --alpha 15 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" -o "$tmpdir/r.q.tmesh"
-  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/a" --stats
+  # (with the default weighted map the rocker arm's MSJ_avg is 0.960 already and a pass is not kept)
+  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/a" --stats --param-dirichlet
   local before=$(stat_of msj_avg) patches=$(stat_of patches) dmax=$(stat_of d_max) min=$(stat_of msj_min)
-  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/b" --stats --relax-passes 1
+  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/b" --stats --relax-passes 1 --param-dirichlet
   awk -v s="$(stat_of msj_avg)" -v b="$before" 'BEGIN { exit !(s >= 0.9489 && s > b) }' ||
     fail "relaxed: msj_avg $(stat_of msj_avg), before $before"
   awk -v s="$(stat_of msj_min)" -v b="$min" 'BEGIN { exit !(s >= b) }' || fail "relaxed: msj_min $(stat_of msj_min), before $min"
