@@ -35,7 +35,7 @@
 // length per unit along u over that along v, from its sides); each reweighting
 // moves every triangle's s halfway (geometrically) to its solved map's own
 // |grad v| / |grad u| (within a factor kMaxReweight of the patch's aspect) and
-// solves again. Measured (BENCH.md, issue #14): MSJ_avg rocker arm at 15 degrees
+// solves again. Measured (issue #14, FORMATS.md): MSJ_avg rocker arm at 15 degrees
 // 0.947 -> 0.955 with the patch aspect, 0.960 with one reweighting.
 #pragma once
 #include <vector>
