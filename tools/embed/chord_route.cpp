@@ -571,8 +571,11 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
     for (const Stop& x : st)
       if (seen.emplace(std::make_tuple(x.at.face, x.at.uv.u, x.at.uv.v), 1).second) points.push_back(x.at);
   }
+  const size_t grid_points = points.size();
+  if (how.extra_points) points.insert(points.end(), how.extra_points->begin(), how.extra_points->end());
   std::vector<Vec2> placed;
   out.finer = insert_points(M, t, points, &placed);
+  points.resize(grid_points), placed.resize(grid_points);
   std::map<std::tuple<int, double, double>, Vec2> moved;  // the points put on a vertex near them
   for (size_t i = 0; i < points.size(); ++i)
     if (!(placed[i] == points[i].uv)) moved[std::make_tuple(points[i].face, points[i].uv.u, points[i].uv.v)] = placed[i];

@@ -83,6 +83,9 @@ struct ChordChoice {
   // pairs of consecutive nodes moved together (shorten_node_points' pairs: tmq-gen cones --n 18
   // at alpha 35)
   bool ends_along = false;
+  // points of the input made vertices of the finer mesh too, after the grid points (run_embed's
+  // last try: the edges at close cones split, cone_rings.h); not owned
+  const std::vector<FacePoint>* extra_points = nullptr;
 };
 
 // Throws AlgorithmError naming the arc or separatrix for the limits above.

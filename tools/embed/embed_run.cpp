@@ -10,6 +10,7 @@
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "tools/embed/chord_route.h"
+#include "tools/embed/cone_rings.h"
 #include "tools/embed/separatrix_relax.h"
 #include "tools/embed/subdivide.h"
 
@@ -85,7 +86,9 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     return r;
   };
   // the chord route, on the input with its grid points made vertices
-  auto chord_choice = [&](const std::string& because, const ChordChoice& how) {
+  const std::vector<FacePoint>* ring_points = nullptr;  // made vertices too (cone_rings.h), when set
+  auto chord_choice = [&](const std::string& because, ChordChoice how) {
+    how.extra_points = ring_points;
     const ChordRoutes chords = chord_routes(t, build_quantized_layout(t), mesh, how);
     EmbedOptions co = options;
     co.chords = &chords;
@@ -157,7 +160,31 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   } catch (const AlgorithmError& e) {
     chord = e.what();
   }
-  throw AlgorithmError(straight + "; by the chord route: " + chord);
+  // cones with another singular vertex close by: the edges at them split near them, so that their
+  // corner bends have room (cone_rings.h); the straight route, then the chord route, on that mesh
+  const std::vector<FacePoint> ring = close_cone_ring_points(mesh);
+  if (ring.empty()) throw AlgorithmError(straight + "; by the chord route: " + chord);
+  std::string ringed;
+  try {
+    const PointInsertion rings = insert_points(mesh, t, ring);
+    EmbedRun r = attempt(rings.finer.tmesh, rings.finer.mesh);
+    layout_to_input(rings.finer, r.embedded.layout);
+    r.ring_points = static_cast<long>(ring.size());
+    r.subdivided_because = straight + "; by the chord route: " + chord;
+    return r;
+  } catch (const AlgorithmError& e) {
+    ringed = e.what();
+  }
+  try {
+    ring_points = &ring;
+    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord);
+    r.ring_points = static_cast<long>(ring.size());
+    return r;
+  } catch (const AlgorithmError& e) {
+    throw AlgorithmError(straight + "; by the chord route: " + chord + "; with the edges at " +
+                         "close cones split (" + std::to_string(ring.size()) + " points): " + ringed +
+                         "; by the chord route there: " + e.what());
+  }
 }
 
 }  // namespace tmq::embed

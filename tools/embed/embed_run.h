@@ -7,7 +7,10 @@
 // fails too, the layout is embedded by the chord route (chord_route.h: every
 // separatrix a chain of straight chords of the T-mesh patches, on the input
 // with their ends made vertices), which needs no straight segment in any
-// separatrix's homotopy class. Every route's polylines are checked to be in the layout's
+// separatrix's homotopy class. Where that fails too and some cone has another singular vertex too
+// close for its corner bend's disk (cone_rings.h), the edges at such cones are split near them
+// and the straight route, then the chord route (with those points made vertices as well), is
+// tried on that mesh. Every route's polylines are checked to be in the layout's
 // homotopy classes (their developed d equal to the layout's). The layout is always given on the input mesh.
 #pragma once
 #include <string>
@@ -45,6 +48,7 @@ struct EmbedRun {
   long chord_points = 0;           // its grid points inserted into the input
   std::string chord_because;       // the errors of the straight route, when it was used
   bool chord_ends_along = false;   // its second choice of the nodes' points (ChordChoice::ends_along)
+  long ring_points = 0;            // points put on the edges at close cones (cone_rings.h)
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the
