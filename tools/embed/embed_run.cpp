@@ -177,7 +177,8 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   }
   try {
     ring_points = &ring;
-    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord);
+    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord + "; with the edges at close cones split (" +
+                               std::to_string(ring.size()) + " points): " + ringed);
     r.ring_points = static_cast<long>(ring.size());
     return r;
   } catch (const AlgorithmError& e) {
