@@ -160,31 +160,21 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   } catch (const AlgorithmError& e) {
     chord = e.what();
   }
-  // cones with another singular vertex close by: the edges at them split near them, so that their
-  // corner bends have room (cone_rings.h); the straight route, then the chord route, on that mesh
+  // cones with another singular vertex close by: the edges at them split near them too, so that
+  // their corner bends have room (cone_rings.h), and the chord route again. (The straight route on
+  // that mesh was tried first at one time: it embedded none of the runs this is for, the shared
+  // horse IGM at alpha 45 and tmq-gen cones --n 18 / 22 at 45, and cost time in every
+  // tmq-quantize solve --mesh round that still fails.)
   const std::vector<FacePoint> ring = close_cone_ring_points(mesh);
   if (ring.empty()) throw AlgorithmError(straight + "; by the chord route: " + chord);
-  std::string ringed;
-  try {
-    const PointInsertion rings = insert_points(mesh, t, ring);
-    EmbedRun r = attempt(rings.finer.tmesh, rings.finer.mesh);
-    layout_to_input(rings.finer, r.embedded.layout);
-    r.ring_points = static_cast<long>(ring.size());
-    r.subdivided_because = straight + "; by the chord route: " + chord;
-    return r;
-  } catch (const AlgorithmError& e) {
-    ringed = e.what();
-  }
   try {
     ring_points = &ring;
-    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord + "; with the edges at close cones split (" +
-                               std::to_string(ring.size()) + " points): " + ringed);
+    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord);
     r.ring_points = static_cast<long>(ring.size());
     return r;
   } catch (const AlgorithmError& e) {
-    throw AlgorithmError(straight + "; by the chord route: " + chord + "; with the edges at " +
-                         "close cones split (" + std::to_string(ring.size()) + " points): " + ringed +
-                         "; by the chord route there: " + e.what());
+    throw AlgorithmError(straight + "; by the chord route: " + chord + "; by the chord route with the edges at " +
+                         "close cones split (" + std::to_string(ring.size()) + " points): " + e.what());
   }
 }
 

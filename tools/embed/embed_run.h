@@ -9,8 +9,7 @@
 // with their ends made vertices), which needs no straight segment in any
 // separatrix's homotopy class. Where that fails too and some cone has another singular vertex too
 // close for its corner bend's disk (cone_rings.h), the edges at such cones are split near them
-// and the straight route, then the chord route (with those points made vertices as well), is
-// tried on that mesh. Every route's polylines are checked to be in the layout's
+// and the chord route is tried again with those points made vertices as well. Every route's polylines are checked to be in the layout's
 // homotopy classes (their developed d equal to the layout's). The layout is always given on the input mesh.
 #pragma once
 #include <string>

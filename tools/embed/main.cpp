@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       "meets the T-mesh arcs, made vertices of a finer mesh, straight inside each T-mesh patch, so no straight\n"
       "segment in its homotopy class is needed); where that fails too, every edge at a cone with another\n"
       "singular vertex too close for the disk is split near the cone (the same parametrization) and the\n"
-      "straight route, then the chord route, is tried on that mesh. Checks: every patch four-sided, its corners at cones convex\n"
+      "chord route is tried again with those points made vertices too. Checks: every patch four-sided, its corners at cones convex\n"
       "on the surface, no T-junction, arcs meet only at nodes, cones = irregular nodes, d_max <= alpha, and\n"
       "with a quad output no inverted quad (exit 7; at a cone of valence 1 the patch corner's 2 x 2 grid cells\n"
       "are written as 3 quads round a new vertex, since no quad vertex of valence 1 is valid: a fold block).\n"
@@ -127,10 +127,6 @@ int main(int argc, char** argv) {
       tmq::warn("tmq-embed", "embedded on the input subdivided " + std::to_string(run.subdivisions) +
                                  " time(s) (1 to 4 at the edge midpoints, the same parametrization): on the input, " +
                                  run.subdivided_because);
-    if (run.ring_points > 0 && !run.chord_route)
-      tmq::warn("tmq-embed", "embedded with the edges at cones with another singular vertex close by split (" +
-                                 std::to_string(run.ring_points) + " points made vertices, the same parametrization), "
-                                 "so that their corner bends have room: " + run.subdivided_because);
     if (run.chord_route && !chord_route)
       tmq::warn("tmq-embed", "embedded by the chord route (every separatrix a chain of straight chords of the T-mesh "
                              "patches, on the input with their " + std::to_string(run.chord_points) +
