@@ -89,6 +89,9 @@ struct ChordChoice {
   // piece steeply, and a crossing node there gets a corner of 180 degrees or more), a node that
   // merges two grid points also taking the points between them (strip_points.h)
   bool turns = false;
+  // points of the input made vertices of the finer mesh too, after the grid points (run_embed's
+  // last try: the edges at close cones split, cone_rings.h); not owned
+  const std::vector<FacePoint>* extra_points = nullptr;
 };
 
 // Throws AlgorithmError naming the arc or separatrix for the limits above.

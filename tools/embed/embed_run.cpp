@@ -10,6 +10,7 @@
 #include "formats/errors.h"
 #include "formats/text_io.h"
 #include "tools/embed/chord_route.h"
+#include "tools/embed/cone_rings.h"
 #include "tools/embed/separatrix_relax.h"
 #include "tools/embed/subdivide.h"
 
@@ -85,7 +86,9 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     return r;
   };
   // the chord route, on the input with its grid points made vertices
-  auto chord_choice = [&](const std::string& because, const ChordChoice& how) {
+  const std::vector<FacePoint>* ring_points = nullptr;  // made vertices too (cone_rings.h), when set
+  auto chord_choice = [&](const std::string& because, ChordChoice how) {
+    how.extra_points = ring_points;
     const ChordRoutes chords = chord_routes(t, build_quantized_layout(t), mesh, how);
     EmbedOptions co = options;
     co.chords = &chords;
@@ -167,7 +170,22 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   } catch (const AlgorithmError& e) {
     chord = e.what();
   }
-  throw AlgorithmError(straight + "; by the chord route: " + chord);
+  // cones with another singular vertex close by: the edges at them split near them too, so that
+  // their corner bends have room (cone_rings.h), and the chord route again. (The straight route on
+  // that mesh was tried first at one time: it embedded none of the runs this is for, the shared
+  // horse IGM at alpha 45 and tmq-gen cones --n 18 / 22 at 45, and cost time in every
+  // tmq-quantize solve --mesh round that still fails.)
+  const std::vector<FacePoint> ring = close_cone_ring_points(mesh);
+  if (ring.empty()) throw AlgorithmError(straight + "; by the chord route: " + chord);
+  try {
+    ring_points = &ring;
+    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord);
+    r.ring_points = static_cast<long>(ring.size());
+    return r;
+  } catch (const AlgorithmError& e) {
+    throw AlgorithmError(straight + "; by the chord route: " + chord + "; by the chord route with the edges at " +
+                         "close cones split (" + std::to_string(ring.size()) + " points): " + e.what());
+  }
 }
 
 }  // namespace tmq::embed
