@@ -1,6 +1,8 @@
 #include "tools/embed/node_turns.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -100,30 +102,52 @@ bool TurnRank::better_than(const TurnRank& o) const {
   return length < o.length - kGain;
 }
 
+namespace {
+
+// One separatrix's share of turn_rank (the rank is the sum of the shares; ok is all of them).
+TurnRank path_rank(const NodePath& P, const std::map<int, GridKey>& choice, double sharp) {
+  TurnRank r;
+  const int n = static_cast<int>(P.passages.size());
+  std::vector<Vec2> x{P.start};
+  for (int i = 0; i < n; ++i) {
+    const long k = chosen_candidate(P.passages[i], choice);
+    if (k < 0) {
+      r.ok = false;
+      return r;
+    }
+    x.push_back(P.passages[i].dev[k]);
+    if (!P.passages[i].off.empty()) r.off += P.passages[i].off[k];
+  }
+  if (P.end) x.push_back(*P.end);
+  if (n > 0 && steep_from(P.start_dir, x[1] - P.start)) ++r.steep;
+  if (n > 0 && P.end && steep_from(P.end_dir, *P.end - x[n])) ++r.steep;
+  for (size_t i = 1; i < x.size(); ++i) {
+    r.degenerate += x[i] == x[i - 1];
+    r.length += norm(x[i] - x[i - 1]);
+    // the turn at passage i - 1 (x[i] is its point; the start and the end do not turn)
+    if (i >= 1 && i <= static_cast<size_t>(n) && i + 1 < x.size())
+      r.excess += turn_excess(x[i - 1], x[i], x[i + 1], sharp);
+  }
+  return r;
+}
+
+// r += sign * x (counts and sums; ok only where both are)
+void add_rank(TurnRank& r, const TurnRank& x, int sign) {
+  r.ok = r.ok && x.ok;
+  r.degenerate += sign * x.degenerate;
+  r.off += sign * x.off;
+  r.steep += sign * x.steep;
+  r.excess += sign * x.excess;
+  r.length += sign * x.length;
+}
+
+}  // namespace
+
 TurnRank turn_rank(const std::vector<NodePath>& paths, const std::map<int, GridKey>& choice, double sharp) {
   TurnRank r;
   for (const NodePath& P : paths) {
-    const int n = static_cast<int>(P.passages.size());
-    std::vector<Vec2> x{P.start};
-    for (int i = 0; i < n; ++i) {
-      const long k = chosen_candidate(P.passages[i], choice);
-      if (k < 0) {
-        r.ok = false;
-        return r;
-      }
-      x.push_back(P.passages[i].dev[k]);
-      if (!P.passages[i].off.empty()) r.off += P.passages[i].off[k];
-    }
-    if (P.end) x.push_back(*P.end);
-    if (n > 0 && steep_from(P.start_dir, x[1] - P.start)) ++r.steep;
-    if (n > 0 && P.end && steep_from(P.end_dir, *P.end - x[n])) ++r.steep;
-    for (size_t i = 1; i < x.size(); ++i) {
-      r.degenerate += x[i] == x[i - 1];
-      r.length += norm(x[i] - x[i - 1]);
-      // the turn at passage i - 1 (x[i] is its point; the start and the end do not turn)
-      if (i >= 1 && i <= static_cast<size_t>(n) && i + 1 < x.size())
-        r.excess += turn_excess(x[i - 1], x[i], x[i + 1], sharp);
-    }
+    add_rank(r, path_rank(P, choice, sharp), 1);
+    if (!r.ok) return r;
   }
   return r;
 }
@@ -136,6 +160,15 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
       const NodePassage& p = paths[s].passages[i];
       if (p.node >= 0 && p.keys.size() > 1 && choice.count(p.node)) at[p.node].push_back({s, i});
     }
+  // per layout node: the separatrices passing it (a change of its point changes only their shares
+  // of the rank, so a trial is ranked on them alone: linear, not quadratic, in the separatrices)
+  std::map<int, std::vector<int>> paths_at;
+  for (int s = 0; s < static_cast<int>(paths.size()); ++s)
+    for (const NodePassage& p : paths[s].passages)
+      if (p.node >= 0) {
+        std::vector<int>& v = paths_at[p.node];
+        if (v.empty() || v.back() != s) v.push_back(s);
+      }
   const Cost kNone{std::numeric_limits<long>::max() / 4, 0, 0, 0, 0};
   long moved = 0;
   TurnRank now = turn_rank(paths, choice, sharp);
@@ -222,16 +255,31 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
       pick[m - 1] = bb;
       if (m >= 2) pick[m - 2] = ba;
       for (int j = m - 1; j >= 2; --j) pick[j - 2] = static_cast<size_t>(from[j][pick[j - 1]][pick[j]]);
-      // kept when the rank of all paths is better
-      std::map<int, GridKey> trial = choice;
+      // kept when the rank of all paths is better: the new points, and the separatrices they touch
+      std::map<int, GridKey> change;
       for (int i = 0; i < n; ++i) {
         const NodePassage& p = P.passages[i];
-        if (p.node >= 0 && choice.count(p.node)) trial[p.node] = p.keys[cand[i + 1][pick[i + 1]]];
+        if (p.node >= 0 && choice.count(p.node)) change[p.node] = p.keys[cand[i + 1][pick[i + 1]]];
       }
-      if (trial == choice) continue;
-      const TurnRank r = turn_rank(paths, trial, sharp);
-      if (!r.better_than(now)) continue;
-      choice = std::move(trial);
+      for (auto it = change.begin(); it != change.end();)
+        it = it->second == choice.at(it->first) ? change.erase(it) : std::next(it);
+      if (change.empty()) continue;
+      std::vector<int> touched;
+      for (const auto& [node, key] : change) {
+        const std::vector<int>& v = paths_at.at(node);
+        touched.insert(touched.end(), v.begin(), v.end());
+      }
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      TurnRank r = now;
+      for (int t : touched) add_rank(r, path_rank(paths[t], choice, sharp), -1);
+      std::map<int, GridKey> undo;
+      for (const auto& [node, key] : change) undo[node] = choice.at(node), choice[node] = key;
+      for (int t : touched) add_rank(r, path_rank(paths[t], choice, sharp), 1);
+      if (!r.better_than(now)) {
+        for (const auto& [node, key] : undo) choice[node] = key;
+        continue;
+      }
       now = r;
       any = true;
       ++moved;
