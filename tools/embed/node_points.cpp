@@ -7,17 +7,6 @@
 
 namespace tmq::embed {
 
-namespace {
-
-// d is more than 15 degrees off direction dir (zero: no direction, never)
-bool is_steep(Vec2 dir, Vec2 d) {
-  constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees, as the chord route's
-  if (dir.u == 0 && dir.v == 0) return false;
-  return !(dot(dir, d) > 0 && std::abs(cross(dir, d)) <= kSteep * dot(dir, d));
-}
-
-}  // namespace
-
 std::vector<char> beyond_free_side(double W, double H, const std::vector<Vec2>& x) {
   const double e = 1e-9 * (1 + W + H);  // the roundings of the transitions into the chart
   std::array<bool, 4> held{};            // per side (0: v = 0, 1: u = W, 2: v = H, 3: u = 0)
@@ -34,6 +23,12 @@ std::vector<char> beyond_free_side(double W, double H, const std::vector<Vec2>& 
     for (int k = 0; k < 4; ++k)
       if (beyond[c][k] && !held[k]) out[c] = 1;
   return out;
+}
+
+bool is_steep(Vec2 dir, Vec2 d) {
+  constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees, as the chord route's
+  if (dir.u == 0 && dir.v == 0) return false;
+  return !(dot(dir, d) > 0 && std::abs(cross(dir, d)) <= kSteep * dot(dir, d));
 }
 
 long chosen_candidate(const NodePassage& p, const std::map<int, GridKey>& choice) {

@@ -84,4 +84,8 @@ std::vector<char> beyond_free_side(double W, double H, const std::vector<Vec2>& 
 // The candidate of a passage the choice takes (0 for a fixed one); -1 when it has none.
 long chosen_candidate(const NodePassage& p, const std::map<int, GridKey>& choice);
 
+// d is more than 15 degrees off direction dir (zero: no direction, never): a steep first or last
+// piece (NodePath::start_dir / end_dir)
+bool is_steep(Vec2 dir, Vec2 d);
+
 }  // namespace tmq::embed

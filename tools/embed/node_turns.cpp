@@ -13,13 +13,6 @@ namespace {
 constexpr double kGain = 1e-9;  // a rank better by less than this is no better
 constexpr int kSweeps = 100;
 
-// d is more than 15 degrees off direction dir (zero: no direction, never), as node_points.cpp
-bool steep_from(Vec2 dir, Vec2 d) {
-  constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees
-  if (dir.u == 0 && dir.v == 0) return false;
-  return !(dot(dir, d) > 0 && std::abs(cross(dir, d)) <= kSteep * dot(dir, d));
-}
-
 // The turn at b from a -> b to b -> c beyond `sharp` degrees (0 where a piece has length 0).
 double turn_excess(Vec2 a, Vec2 b, Vec2 c, double sharp) {
   const Vec2 x = b - a, y = c - b;
@@ -78,8 +71,8 @@ Cost window(const NodePath& P, int k, const std::map<int, GridKey>& choice, doub
   }
   const long j = chosen_candidate(P.passages[k], choice);
   if (!P.passages[k].off.empty()) c.off += P.passages[k].off[j];
-  if (k == 0 && steep_from(P.start_dir, *x[2] - P.start)) ++c.steep;
-  if (k + 1 == n && P.end && steep_from(P.end_dir, *P.end - *x[2])) ++c.steep;
+  if (k == 0 && is_steep(P.start_dir, *x[2] - P.start)) ++c.steep;
+  if (k + 1 == n && P.end && is_steep(P.end_dir, *P.end - *x[2])) ++c.steep;
   c += piece(*x[1], *x[2]);
   if (x[3]) c += piece(*x[2], *x[3]);
   for (int m = 1; m <= 3; ++m) {  // the turns at passages k - 1, k, k + 1
@@ -119,8 +112,8 @@ TurnRank path_rank(const NodePath& P, const std::map<int, GridKey>& choice, doub
     if (!P.passages[i].off.empty()) r.off += P.passages[i].off[k];
   }
   if (P.end) x.push_back(*P.end);
-  if (n > 0 && steep_from(P.start_dir, x[1] - P.start)) ++r.steep;
-  if (n > 0 && P.end && steep_from(P.end_dir, *P.end - x[n])) ++r.steep;
+  if (n > 0 && is_steep(P.start_dir, x[1] - P.start)) ++r.steep;
+  if (n > 0 && P.end && is_steep(P.end_dir, *P.end - x[n])) ++r.steep;
   for (size_t i = 1; i < x.size(); ++i) {
     r.degenerate += x[i] == x[i - 1];
     r.length += norm(x[i] - x[i - 1]);
@@ -199,8 +192,8 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
           if (!free && c != cur) continue;
           Cost u;
           if (!p.off.empty()) u.off += p.off[c];
-          if (i == 0 && steep_from(P.start_dir, p.dev[c] - P.start)) ++u.steep;
-          if (i + 1 == n && P.end && steep_from(P.end_dir, *P.end - p.dev[c])) ++u.steep;
+          if (i == 0 && is_steep(P.start_dir, p.dev[c] - P.start)) ++u.steep;
+          if (i + 1 == n && P.end && is_steep(P.end_dir, *P.end - p.dev[c])) ++u.steep;
           if (free) {  // the other separatrices through the node, with their other points as they are
             const GridKey keep = choice.at(p.node);
             choice[p.node] = p.keys[c];
