@@ -4,14 +4,14 @@
 #include <cmath>
 
 #include "tools/embed/cone_disk.h"
+#include "tools/embed/corner_bend.h"
 #include "tools/embed/zero_uv_edges.h"
 
 namespace tmq::embed {
 namespace {
 
-// as corner_bend.cpp: R at most this share of the distance to the nearest vertex that is not
-// clean, and more than twice the first ring (with its 5% margin)
-constexpr double kCleanMargin = 0.9;
+// a bend (corner_bend.h) needs R, at most kBendCleanMargin of the distance to the nearest vertex
+// that is not clean, to be more than twice the first ring (with its 5% margin, and more)
 constexpr double kRoomFactor = 2.2;
 constexpr int kMaxHalvings = 20;
 
@@ -25,9 +25,9 @@ std::vector<FacePoint> close_cone_ring_points(const SeamlessMesh& M) {
     if (D.fan().empty()) continue;
     double longest = 0;
     for (const FanFace& F : D.fan()) longest = std::max({longest, norm(F.e1), norm(F.e2)});
-    D.develop(2 * kRoomFactor * longest / kCleanMargin);
+    D.develop(2 * kRoomFactor * longest / kBendCleanMargin);
     const double clean = D.clean_radius();
-    if (!(clean < 1e300) || kCleanMargin * clean > kRoomFactor * longest) continue;
+    if (!(clean < 1e300) || kBendCleanMargin * clean > kRoomFactor * longest) continue;
     for (const FanFace& F : D.fan()) {
       const Vec2 a = M.uv(3 * F.face + F.corner), b = M.uv(3 * F.face + (F.corner + 1) % 3);
       const double len = norm(b - a);

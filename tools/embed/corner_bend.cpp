@@ -15,10 +15,8 @@ constexpr double kDeg = M_PI / 180;
 // R starts at this many mean chart edge lengths at the cone and shrinks while the redraw fails, as
 // long as it is more than twice the first ring.
 constexpr double kRings = 8;
-// R starts no farther than this share of the distance to the nearest vertex that is not clean (a
-// cone of the mesh as near as 3 rings, as on integer-grid maps with close cones), and shrinks by
-// kShrink per try
-constexpr double kCleanMargin = 0.9;
+// R starts no farther than kBendCleanMargin (corner_bend.h) of the distance to the nearest vertex
+// that is not clean, and shrinks by kShrink per try
 constexpr double kShrink = 0.75;
 constexpr int kTries = 6;
 constexpr int kSamples = 64;        // samples of a redrawn curve per R of its length, refined where needed
@@ -352,7 +350,7 @@ CornerBend bend_cone_corners(const SeamlessMesh& M, int v, const std::vector<Tra
   double R = kRings * mean_edge;
   D.develop(1.5 * R);
   // no nearer than the nearest singular, boundary or feature vertex allows
-  R = std::min(R, kCleanMargin * D.clean_radius());
+  R = std::min(R, kBendCleanMargin * D.clean_radius());
   for (int attempt = 0; attempt < kTries && R > 2 * r1; ++attempt, R *= kShrink) {
     if (!D.clean(1.05 * R)) continue;
     auto s_of = [&](double r) { return smoothstep(std::clamp((r - r1) / (R - r1), 0.0, 1.0)); };

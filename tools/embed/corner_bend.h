@@ -30,6 +30,11 @@
 
 namespace tmq::embed {
 
+// A bend's disk radius R is at most this share of the distance to the nearest vertex that is not
+// clean (cone_disk.h: a cone of the mesh as near as 3 rings, as on integer-grid maps with close
+// cones); cone_rings.h makes room where that leaves none.
+constexpr double kBendCleanMargin = 0.9;
+
 // A separatrix end at the cone: the index of its line and whether the line starts there.
 struct ConeEnd {
   int line = -1;
