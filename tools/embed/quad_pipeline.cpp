@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "formats/errors.h"
 #include "formats/text_io.h"
@@ -14,6 +16,24 @@
 #include "tools/embed/quad_mend.h"
 
 namespace tmq::embed {
+namespace {
+
+// A quad mesh as sampled at one resolution, mended, with its fold blocks.
+struct Sampled {
+  QuadMesh quads;
+  MendStats mend;
+  int fold_blocks = 0;
+};
+
+// MSJ_avg and msj_min of the quads (0 and 1 for none).
+std::pair<double, double> msj_figures(const QuadMesh& q) {
+  double sum = 0, mn = 1;
+  for (double x : q.min_scaled_jacobian) sum += x, mn = std::min(mn, x);
+  return {q.quads.empty() ? 0 : sum / static_cast<double>(q.quads.size()), mn};
+}
+
+}  // namespace
+
 QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const QuadOptions& opt, QuadStats* stats) {
   QuadOutputs out;
   const Layout& L = E.layout;
@@ -36,15 +56,15 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
                        " quads, more than the " + std::to_string(static_cast<long>(kMaxQuads)) + " tmq-embed writes; ask for fewer");
   }
   // the quad mesh at resolution k from the maps, mended, with its fold blocks
-  auto quads_at = [&](const SplitCharts& ch, const std::vector<PatchParam>& pm, int k, MendStats* ms, int* blocks) {
-    QuadMesh q = sample_quads(M, L, out.split, ch, pm, k);
-    mark_fold_cells(q, L, folds);
-    const MendStats m = mend_quads(q, M, L, out.split, ch, pm);
-    if (ms) *ms = m;
-    const int b = write_fold_blocks(q, M, L, pm, folds);
-    if (blocks) *blocks = b;
-    return q;
+  auto quads_at = [&](const SplitCharts& ch, const std::vector<PatchParam>& pm, int k) {
+    Sampled s;
+    s.quads = sample_quads(M, L, out.split, ch, pm, k);
+    mark_fold_cells(s.quads, L, folds);
+    s.mend = mend_quads(s.quads, M, L, out.split, ch, pm);
+    s.fold_blocks = write_fold_blocks(s.quads, M, L, pm, folds);
+    return s;
   };
+  std::optional<Sampled> at_k0;  // the kept maps' quads at k0, when the comparison below made them
   SplitCharts charts = split_charts(M, out.split);
   std::vector<PatchParam> params;
   for (size_t p = 0; p < L.patches.size(); ++p)
@@ -63,19 +83,16 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
       // minimum at least kWeightedMinShare of its (the weights can bunch an arc's samples)
       LayoutParamStats plain_stats;
       optimize_layout_param(out.split, plain_charts, L, plain_params, &plain_stats, plain);
-      auto figures = [](const QuadMesh& q) {
-        double sum = 0, mn = 1;
-        for (double x : q.min_scaled_jacobian) sum += x, mn = std::min(mn, x);
-        return std::pair<double, double>{q.quads.empty() ? 0 : sum / static_cast<double>(q.quads.size()), mn};
-      };
-      const auto [wa, wm] = figures(quads_at(charts, params, k0, nullptr, nullptr));
-      const auto [pa, pm] = figures(quads_at(plain_charts, plain_params, k0, nullptr, nullptr));
+      Sampled w = quads_at(charts, params, k0), pl = quads_at(plain_charts, plain_params, k0);
+      const auto [wa, wm] = msj_figures(w.quads);
+      const auto [pa, pm] = msj_figures(pl.quads);
       weighted_kept = wa > pa && (wm > 0 || !(pm > 0)) && wm >= kWeightedMinShare * pm;
       if (!weighted_kept) {
         charts = std::move(plain_charts), params = std::move(plain_params);
         plain_stats.reweights = lps.reweights;  // done, not kept
         lps = plain_stats;
       }
+      at_k0 = std::move(weighted_kept ? w : pl);
     }
   }
   int flipped = 0;
@@ -144,9 +161,9 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
   int mended = 0, inverted_sampled = 0, fold_blocks = 0;
   std::string first_problem;
   for (;; ++k) {
-    MendStats ms;
-    out.quads = quads_at(charts, params, k, &ms, &fold_blocks);
-    mended = ms.moved_vertices, inverted_sampled = ms.inverted_before;
+    Sampled s = k == k0 && at_k0 ? std::move(*at_k0) : quads_at(charts, params, k);
+    out.quads = std::move(s.quads);
+    mended = s.mend.moved_vertices, inverted_sampled = s.mend.inverted_before, fold_blocks = s.fold_blocks;
     const std::string problem = first_inverted(out.quads, k);
     if (problem.empty()) break;
     if (first_problem.empty()) first_problem = problem;
@@ -156,11 +173,7 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
                                              : std::string()));
   }
   const QuadMesh& q = out.quads;
-  double sum = 0, mn = 1;
-  for (size_t i = 0; i < q.quads.size(); ++i) {
-    sum += q.min_scaled_jacobian[i];
-    mn = std::min(mn, q.min_scaled_jacobian[i]);
-  }
+  const auto [msj_avg, msj_min] = msj_figures(q);
   if (stats) {
     stats->k = k;
     stats->k_asked = k0;
@@ -168,8 +181,8 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
     stats->quads = static_cast<long>(q.quads.size());
     stats->vertices = static_cast<long>(q.positions.size());
     stats->split_faces = static_cast<long>(out.split.mesh.faces.size());
-    stats->msj_avg = q.quads.empty() ? 0 : sum / static_cast<double>(q.quads.size());
-    stats->msj_min = mn;
+    stats->msj_avg = msj_avg;
+    stats->msj_min = msj_min;
     stats->flipped_triangles = flipped;
     stats->param_unknowns = lps.unknowns;
     stats->param_arcs_blended = lps.arcs_blended;
