@@ -127,10 +127,7 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
   for (int c = 0; c < ncomp; ++c) {
     const ComponentField cf = component_field(comps[c], options, stats.h, stats, clock);
     KeptSolution k = solve_with_cancellation(comps[c], c, cf, options, stats.h, stats, clock);
-    // (with --align-each-stage every candidate was aligned already)
-    const bool aligned_each = options.align_each_stage && options.select_alpha > 0 &&
-                              options.cancel_cones > 0 && cf.cancellable;
-    if (options.align_cones_deg > 0 && !aligned_each)
+    if (options.align_cones_deg > 0 && !k.aligned_each)
       align_kept_solution(k, c, options, stats.h, stats, clock);
     add_solve_stats(stats, k.stats);
     stats.field_energy += k.energy;

@@ -135,11 +135,15 @@ void align_kept_solution(KeptSolution& k, int component, const ParamOptions& opt
   }
   if (keep) {
     k.st = std::move(al.st);
-    stats.align_kept += al.kept;
-    stats.align_dependent += al.dependent;
-    stats.align_residual = std::max(stats.align_residual, al.residual);
-    for (std::string& p : al.pairs) stats.align_pairs.push_back(std::move(p));
+    add_align_stats(stats, al);
   }
+}
+
+void add_align_stats(ParamStats& stats, AlignOutcome& al) {
+  stats.align_kept += al.kept;
+  stats.align_dependent += al.dependent;
+  stats.align_residual = std::max(stats.align_residual, al.residual);
+  for (std::string& p : al.pairs) stats.align_pairs.push_back(std::move(p));
 }
 
 }  // namespace tmq::param

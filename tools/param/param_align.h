@@ -26,6 +26,10 @@ struct AlignOutcome {
 AlignOutcome align_component(const ComponentState& st, int component, const ParamOptions& options,
                              double h, ParamStats& stats, StageClock& clock);
 
+// A kept alignment's figures added to stats (align_kept, align_dependent, align_residual;
+// its pairs moved into align_pairs).
+void add_align_stats(ParamStats& stats, AlignOutcome& al);
+
 // --align-cones on k's solution (with options.align_cones_deg > 0): the pairs
 // found on it become exact rows of a new solve, kept when it folds no more
 // than k's solution. When it folds more, the pairs whose cones or face path

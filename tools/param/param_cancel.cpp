@@ -25,6 +25,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
   };
   double energy = cf.field.energy;
   int chosen_candidate = -1;  // --alpha: the kept candidate's index in stats.cone_candidates
+  bool aligned_each = false;  // --align-each-stage: every candidate aligned too
   if (options.cancel_cones > 0 && cf.cancellable) {
     const ConeSet cones = compute_cones(mesh, cf.conn, cf.frames, cf.field.angle);
     StepwiseCancelOptions sco;
@@ -114,6 +115,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
     // candidate; with --align-rounds N, its aligned solution aligned again (the
     // pairs found on it), up to N candidates.
     const bool align_each = select && options.align_cones_deg > 0 && options.align_each_stage;
+    aligned_each = align_each;
     auto evaluate_aligned = [&](double radius, int pairs) {
       std::shared_ptr<ComponentState> from = st;
       for (int round = 1; round <= options.align_rounds; ++round) {
@@ -161,12 +163,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       kept_features = std::move(chosen.features);
       energy = chosen.energy;
       stats.cancelled_cone_pairs += stats.cone_candidates[first + chosen_index].pairs;
-      if (chosen_align.kept > 0) {
-        stats.align_kept += chosen_align.kept;
-        stats.align_dependent += chosen_align.dependent;
-        stats.align_residual = std::max(stats.align_residual, chosen_align.residual);
-        for (std::string& p : chosen_align.pairs) stats.align_pairs.push_back(std::move(p));
-      }
+      if (chosen_align.kept > 0) add_align_stats(stats, chosen_align);
     } else {
       stats.cancelled_cone_pairs += static_cast<int>(r.pairs.size());
     }
@@ -174,7 +171,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
     stats.cancel_refused += r.refused;
   }
   if (!st) solve_all_cones();
-  return {std::move(st), std::move(kept), std::move(kept_features), energy, chosen_candidate};
+  return {std::move(st), std::move(kept), std::move(kept_features), energy, chosen_candidate, aligned_each};
 }
 
 }  // namespace tmq::param

@@ -116,6 +116,7 @@ struct KeptSolution {
   FeatureEdgeList features;
   double energy = 0;
   int candidate = -1;
+  bool aligned_each = false;  // every candidate was aligned already (--align-each-stage)
 };
 
 // The component alone as tmq-param would write it with the solution `st`
