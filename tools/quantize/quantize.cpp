@@ -140,17 +140,18 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       run.layout_problem = e.what();
       break;
     }
+    // this round's log: the solution's figures now, its checks' below
+    SeparationRound log;
+    log.objective = run.result.objective;
+    log.solve_ms = run.result.solve_ms;
+    log.patches = static_cast<long>(layout.bc.patches.size());
     if (options.continue_rounds) {
-      SeparationRound now;
-      now.objective = run.result.objective;
-      now.solve_ms = run.result.solve_ms;
-      now.patches = static_cast<long>(layout.bc.patches.size());
-      if (!options.continue_rounds(now)) {
+      if (!options.continue_rounds(log)) {
         run.separation_ms += ms_since(t2);
         run.stopped = true;
-        run.stopped_patches = now.patches;
+        run.stopped_patches = log.patches;
         run.layout_problem = "stopped by the caller after " + std::to_string(run.rounds) +
-                             " separation rounds, at a solution with " + std::to_string(now.patches) + " patches";
+                             " separation rounds, at a solution with " + std::to_string(log.patches) + " patches";
         break;
       }
     }
@@ -218,18 +219,12 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       }
     }
     run.separation_ms += ms_since(t2);
-    {
-      SeparationRound log;
-      log.objective = run.result.objective;
-      log.solve_ms = run.result.solve_ms;
-      log.check_ms = ms_since(t2);
-      log.d_max = c.d_max;
-      log.patches = static_cast<long>(layout.bc.patches.size());
-      log.rows = static_cast<long>(c.rows.size());
-      log.embedding = !c.rows.empty() && !c.rows[0].embedding.empty();
-      if (!c.rows.empty()) log.first_row = c.rows[0].name;
-      run.round_log.push_back(log);
-    }
+    log.check_ms = ms_since(t2);
+    log.d_max = c.d_max;
+    log.rows = static_cast<long>(c.rows.size());
+    log.embedding = !c.rows.empty() && !c.rows[0].embedding.empty();
+    if (!c.rows.empty()) log.first_row = c.rows[0].name;
+    run.round_log.push_back(log);
     if (c.rows.empty()) break;
     if (run.rounds >= options.max_rounds)
       throw AlgorithmError(
