@@ -29,7 +29,8 @@ CubeCorner cube_corner() {
   o.family = Family::cube;
   o.params.n = 4;
   o.params.sub = 4;
-  CubeCorner c{test::generated_mesh(o)};
+  CubeCorner c;
+  c.M = test::generated_mesh(o);
   for (int w = 0; w < c.M.num_vertices() && c.v < 0; ++w)
     if (c.M.vertex_kind[w] == VertexKind::cone) c.v = w;
   double t3 = 0, t2 = 0;
