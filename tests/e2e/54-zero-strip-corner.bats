@@ -21,19 +21,24 @@ setup() {
   require_tool tmq-metrics
 }
 
+# The README pipe's first two stages on mesh $1 at alpha $2 into $tmpdir/$3.tmesh: no embedding
+# row; then tmq-embed and tmq-metrics layout on it: every check passes, #P is $4.
+first_solution_embeds() {
+  run_tool 0 bash -c "tmq-trace --alpha $2 '$1' | tmq-quantize solve - --mesh '$1' --stats -o '$tmpdir/$3.tmesh'"
+  local rows
+  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
+  [[ "$rows" == 0 ]] || fail "$3 (alpha $2): separation_rows_embedding '$rows'"
+  run_tool 0 tmq-embed "$tmpdir/$3.tmesh" "$1" --prefix "$tmpdir/$3"
+  run_tool 0 tmq-metrics layout "$tmpdir/$3.layout" "$tmpdir/$3-quads.obj" --tmesh "$tmpdir/$3.tmesh"
+  assert_line --regexp '^verdict +all checks pass$'
+  assert_line --regexp '^check quad mesh base complex = #P +pass'
+  assert_line --regexp "^#P +$4\$"
+}
+
 @test "zero-strip corner: icosa --widths random --zero-strips 2 --seed 5 at alpha 35 and 45 embeds the ILP's first solution (no embedding row), every check passes" {
   run_tool 0 tmq-gen icosa --widths random --zero-strips 2 --seed 5 -o "$tmpdir/iz.obj"
-  local a rows
-  for a in 35 45; do
-    run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/iz.obj' | tmq-quantize solve - --mesh '$tmpdir/iz.obj' --stats -o '$tmpdir/q$a.tmesh'"
-    rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-    [[ "$rows" == 0 ]] || fail "alpha $a: separation_rows_embedding '$rows'"
-    run_tool 0 tmq-embed "$tmpdir/q$a.tmesh" "$tmpdir/iz.obj" --prefix "$tmpdir/iz$a"
-    run_tool 0 tmq-metrics layout "$tmpdir/iz$a.layout" "$tmpdir/iz$a-quads.obj" --tmesh "$tmpdir/q$a.tmesh"
-    assert_line --regexp '^verdict +all checks pass$'
-    assert_line --regexp '^check quad mesh base complex = #P +pass'
-    assert_line --regexp '^#P +50$'
-  done
+  local a
+  for a in 35 45; do first_solution_embeds "$tmpdir/iz.obj" "$a" "iz$a" 50; done
 }
 
 # tmq-gen genus2 --zero-strips 3 --seed 5: a valence-3 cone on a strip of width 0 whose three
@@ -43,13 +48,5 @@ setup() {
 # rows at alpha 35 and 45; seed 7 the same, 1 row).
 @test "zero-strip corner: genus2 --zero-strips 3 --seed 5 at alpha 35 embeds the ILP's first solution (an end along a zero-area face's edge measured where it is)" {
   run_tool 0 tmq-gen genus2 --zero-strips 3 --seed 5 -o "$tmpdir/g.obj"
-  run_tool 0 bash -c "tmq-trace --alpha 35 '$tmpdir/g.obj' | tmq-quantize solve - --mesh '$tmpdir/g.obj' --stats -o '$tmpdir/q.tmesh'"
-  local rows
-  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-  [[ "$rows" == 0 ]] || fail "separation_rows_embedding '$rows'"
-  run_tool 0 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/g.obj" --prefix "$tmpdir/g"
-  run_tool 0 tmq-metrics layout "$tmpdir/g.layout" "$tmpdir/g-quads.obj" --tmesh "$tmpdir/q.tmesh"
-  assert_line --regexp '^verdict +all checks pass$'
-  assert_line --regexp '^check quad mesh base complex = #P +pass'
-  assert_line --regexp '^#P +42$'
+  first_solution_embeds "$tmpdir/g.obj" 35 g 42
 }
