@@ -54,6 +54,7 @@ InputReport make_input_report(const std::string& path, const InputReportOptions&
   r.holonomy_valence_mismatches = S.report.holonomy_valence_mismatches;
   r.folded_faces = S.folded_faces;
   r.degenerate_faces = S.degenerate_faces;
+  r.distortion = measure_map_distortion(m);
   r.contract_violation = check_seamless_contract(S);
   r.defects = S.defects;
   if (!r.contract_violation.empty() && r.defects.empty())
@@ -141,6 +142,12 @@ void write_input_report_text(std::ostream& o, const InputReport& r) {
                                   (r.folded_faces.empty() ? "" : " (faces " + ids_text(r.folded_faces, 20) + ")"));
   line("degenerate uv triangles", std::to_string(s.num_degenerate_faces) +
                                       (r.degenerate_faces.empty() ? "" : " (faces " + ids_text(r.degenerate_faces, 20) + ")"));
+  const MapDistortion& d = r.distortion;
+  line("map distortion", "orthogonality " + g3(d.orthogonality) + " (5% of the area below " +
+                             g3(d.orthogonality_p05) + "), conformal " + g3(d.conformal) +
+                             ", log area scale std " + g3(d.log_area_scale_std) + " (" +
+                             std::to_string(d.faces) + " faces, " + std::to_string(d.skipped) +
+                             " skipped)");
   line("boundary alignment", "max misalignment " + g3(s.max_boundary_misalignment) + " (relative " +
                                  g3(s.max_boundary_misalignment / s.uv_extent) + ", ratio " +
                                  g3(s.max_boundary_misalignment_ratio) + "), " +
@@ -197,6 +204,12 @@ void write_input_report_json(std::ostream& o, const InputReport& r) {
   kv("folded_faces", json_ids(r.folded_faces));
   kv("degenerate_uv_triangles", std::to_string(s.num_degenerate_faces));
   kv("degenerate_faces", json_ids(r.degenerate_faces));
+  kv("map_orthogonality", format_double(r.distortion.orthogonality));
+  kv("map_orthogonality_p05", format_double(r.distortion.orthogonality_p05));
+  kv("map_conformal_distortion", format_double(r.distortion.conformal));
+  kv("map_log_area_scale_std", format_double(r.distortion.log_area_scale_std));
+  kv("map_distortion_faces", std::to_string(r.distortion.faces));
+  kv("map_distortion_skipped", std::to_string(r.distortion.skipped));
   kv("boundary_max_misalignment", format_double(s.max_boundary_misalignment));
   kv("boundary_max_misalignment_relative", format_double(s.max_boundary_misalignment / s.uv_extent));
   kv("boundary_max_misalignment_ratio", format_double(s.max_boundary_misalignment_ratio));

@@ -1,6 +1,6 @@
 // `tmq-metrics input`: what a user needs to know about a seamless mesh before
 // running the pipeline (counts, genus, boundary, cones, seam residual before
-// and after sanitization, folds, boundary alignment) and whether the pipeline
+// and after sanitization, folds, boundary alignment, the map's distortion) and whether the pipeline
 // can use it.
 #pragma once
 #include <iosfwd>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "formats/seamless.h"
+#include "tools/metrics/map_distortion.h"
 
 namespace tmq {
 
@@ -37,6 +38,7 @@ struct InputReport {
   SanitizeReport sanitize;
   std::vector<int> folded_faces;       // signed UV area < 0 (first ones; all counted in sanitize)
   std::vector<int> degenerate_faces;   // == 0
+  MapDistortion distortion;            // of the sanitized map (map_distortion.h)
   std::string contract_violation;      // "" when the sanitized mesh satisfies seamless.h
   std::vector<SeamlessDefect> defects; // why the pipeline cannot use it (empty: usable)
   int exit_code = 0;                   // 0, or the first defect's code
