@@ -122,6 +122,22 @@ PY
   [[ "$(json_value "$tmpdir/eight.off.obj.json" 'd[0]["gauss_bonnet_expected"]')" == -8 ]]
 }
 
+@test "param: the elk's map is not sheared by the cancellation: iso-line orthogonality >= 0.97 (0.915 with --keep-handle-holonomy)" {
+  require_tool tmq-metrics
+  local p o
+  p=$(cgal_mesh elk.off)
+  # measured: 0.982 (76 cones); with the handle loops' holonomy kept, 0.915 (the cancellation
+  # at radius 2 forced 1.65 rad round one handle loop); --cone-metric 1: 0.991
+  param_once elk.off.obj "$p"
+  run_tool 0 tmq-metrics input --json "$tmpdir/elk.off.obj" -o "$tmpdir/elk.json"
+  o=$(json_value "$tmpdir/elk.json" 'd["map_orthogonality"]')
+  python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) >= 0.97 else 1)" "$o" || fail "orthogonality $o"
+  run_tool 0 tmq-param --keep-handle-holonomy "$p" -o "$tmpdir/keep.obj"
+  run_tool 0 tmq-metrics input --json "$tmpdir/keep.obj" -o "$tmpdir/keep.json"
+  o=$(json_value "$tmpdir/keep.json" 'd["map_orthogonality"]')
+  python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0.95 else 1)" "$o" || fail "kept: orthogonality $o"
+}
+
 @test "param: fandisk with --feature-angle 40: feature edges written as l lines, on iso-lines" {
   local p
   p=$(cgal_mesh fandisk.off)
@@ -424,10 +440,11 @@ layout_pipe() {
   run_tool 0 tmq-metrics layout --json "$tmpdir/$n.layout" -o "$tmpdir/$n.json"
 }
 
-@test "param: as coarse as measured: the shared rocker arm at alpha 15, #P <= 170 (paper 159)" {
+@test "param: as coarse as measured: the shared rocker arm at alpha 15, #P <= 130 (paper 159)" {
   require_shared_data plain/rocker-arm.obj
   require_tool tmq-embed
-  coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 170
+  # measured: 118 (153 with --keep-handle-holonomy: the handle's field twisted)
+  coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 130
 }
 
 @test "param: as coarse as measured: the shared block at alpha 35, #P <= 84 (paper 76)" {
@@ -518,14 +535,20 @@ layout_pipe() {
   [[ "$stderr" =~ stats:\ cancel_refused\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 0)) || fail "$stderr"
   [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 0)) || fail "$stderr"
   check_param "$tmpdir/r.obj"
-  # --cancel-cones 4 on fertility: in one shot the solution folded (174 flipped
-  # triangles) and all 48 cones came back; now the trials that fold more are
-  # refused, 7 pairs stay cancelled, no flip.
-  run_tool 0 tmq-param --stats --cancel-cones 4 "$SHARED_DATA/plain/fertility.obj" -o "$tmpdir/f.obj"
+  # --cancel-cones 4 on fertility with the handle holonomy kept (the cancellation before
+  # the ninth session): in one shot the solution folded (174 flipped triangles) and all 48
+  # cones came back; now the trials that fold more are refused, 7 pairs stay cancelled, no
+  # flip. With the default (the nearest quarter turn round each handle) no trial folds more:
+  # 8 pairs, none refused.
+  run_tool 0 tmq-param --stats --cancel-cones 4 --keep-handle-holonomy "$SHARED_DATA/plain/fertility.obj" -o "$tmpdir/f.obj"
   [[ "$stderr" =~ stats:\ cancel_refused\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 0)) || fail "$stderr"
   [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 2)) || fail "$stderr"
   [[ "$stderr" == *"stats: flips 0"* ]] || fail "$stderr"
   check_param "$tmpdir/f.obj"
+  run_tool 0 tmq-param --stats --cancel-cones 4 "$SHARED_DATA/plain/fertility.obj" -o "$tmpdir/f2.obj"
+  [[ "$stderr" == *"stats: cancel_refused 0"* ]] || fail "$stderr"
+  [[ "$stderr" =~ stats:\ cancelled_cone_pairs\ ([0-9]+) ]] && ((BASH_REMATCH[1] > 7)) || fail "$stderr"
+  [[ "$stderr" == *"stats: flips 0"* ]] || fail "$stderr"
   # the default refuses nothing on the shared models
   param_once d.obj "$SHARED_DATA/plain/rocker-arm.obj"
   [[ "$stderr" == *"stats: cancel_refused 0"* ]] || fail "$stderr"
@@ -588,15 +611,17 @@ candidates_checked() {
   cmp "$tmpdir/c.obj" "$tmpdir/d.obj" || fail "--alpha changed the output of --cancel-cones 0"
 }
 
-@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 500; with --align-cones 20 --align-each-stage <= 403 (default 1064, paper 206)" {
+@test "param: --alpha 10 on the elk (libcgal-demo): #P <= 660; with --align-cones 20 --align-each-stage <= 257, 1.25 x the paper's 206 (default 1300)" {
   require_tool tmq-embed
   local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off" plain=-1 line p
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
-  # measured: candidates K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1064 / 915 / 943 /
-  # 511 / 500 / 611 patches at alpha 10 (--alpha alone keeps K 7: 30 pairs, 38 cones); each
-  # aligned (--align-each-stage, DEG 20): 1807 / 1890 / 1462 / 916 / 403 / 544 / 435 / none;
-  # K 5 aligned (49 pairs, 48 cones) is kept. One run checks both: the unaligned candidates
-  # are --alpha's own.
+  # measured (the handle loops' holonomy the nearest quarter turn, cone_cancel.h): candidates
+  # K 0 / 1 / 2 / 4 / 5 / 6 / 7 / 8 give 1612 / 1599 / 1300 / 915 / 943 / 643 / 745 / 778
+  # patches at alpha 10 (--alpha alone keeps K 6: 28 pairs, 42 cones); each aligned
+  # (--align-each-stage, DEG 20): rejected at 1781 / 1890 / 1375 / 916, 403, 244, rejected
+  # at 488 / 589; K 6 aligned (48 pairs) is kept. With the holonomy kept
+  # (--keep-handle-holonomy) the unaligned ones gave 500 and the aligned 403. One run
+  # checks both: the unaligned candidates are --alpha's own.
   param_once elk.obj --alpha 10 --align-cones 20 --align-each-stage "$elk"
   candidates_checked "$stderr"
   while read -r line; do
@@ -604,11 +629,11 @@ candidates_checked() {
     [[ "$line" =~ patches\ ([0-9]+) ]] || continue
     ((plain < 0 || BASH_REMATCH[1] < plain)) && plain=${BASH_REMATCH[1]}
   done < <(grep -o 'stats: candidate_.*' <<<"$stderr")
-  ((plain > 0 && plain <= 500)) || fail "--alpha's own candidates: fewest $plain patches"
+  ((plain > 0 && plain <= 660)) || fail "--alpha's own candidates: fewest $plain patches"
   grep -q 'stats: candidate_.* aligned [0-9]* chosen' <<<"$stderr" || fail "no aligned candidate kept: $stderr"
   # early rejection: aligned candidates whose first ILP solution has more patches than the
-  # best so far are not laid out further (measured: 7 of the 8, at 1781 / 1890 / 1462 / 916 /
-  # 544 / 435 / 426, among them K 8's, which never embeds: 50 separation rounds); each has more
+  # best so far are not laid out further (measured: 6 of the 8; with the holonomy kept 7 of
+  # the 8, among them K 8's, which never embeds: 50 separation rounds); each has more
   # patches than the one kept
   local rejected=0
   while read -r line; do
@@ -618,7 +643,7 @@ candidates_checked() {
   done < <(grep -o 'stats: candidate_.* rejected_at .*' <<<"$stderr")
   ((rejected >= 1)) || fail "no aligned candidate rejected early: $stderr"
   layout_pipe elk 10
-  coarse_check elk 10 403
+  coarse_check elk 10 257
   ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
 }
 

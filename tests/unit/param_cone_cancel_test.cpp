@@ -180,6 +180,40 @@ TEST(ParamConeCancel, RealignmentKeepsTheConesAndFollowsThePrincipalDirections) 
             cross_field_energy(t.mesh, t.conn, t.frames, turned));
 }
 
+TEST(ParamConeCancel, HandleLoopsKeepTheNearestQuarterTurnOfTheSmoothestField) {
+  // The curvature-aligned torus field twisted by 1.2 rad round the ring (its
+  // jump back at ring position 0 is reduced to 1.2 - pi/2, so no cone
+  // appears): its holonomy round the ring loop is a quarter turn more than
+  // the untwisted field's. Smoothed with no cone (smoothing 1), the default
+  // takes the untwisted field's holonomy, the nearest quarter turn to the
+  // smoothest field's, and is smoother; --keep-handle-holonomy keeps the twist.
+  const Torus t = make_torus(24, 8, 1.0);
+  std::vector<double> twisted = t.field.angle;
+  for (int f = 0; f < t.mesh.num_faces(); ++f) twisted[f] += 1.2 * (f / (2 * t.m)) / t.n;
+  ASSERT_EQ(compute_cones(t.mesh, t.conn, t.frames, twisted).num_cones, 0);
+  const double untwisted = holonomy(t, t.field.angle, ring_loop(t, 3));
+  ASSERT_NEAR(holonomy(t, twisted, ring_loop(t, 3)) - untwisted, M_PI / 2, 1e-9);
+  const std::vector<int> regular(t.mesh.num_vertices(), 4);
+  const FieldWithCones nearest = field_with_cones(t.mesh, t.conn, t.frames, twisted, regular, 1.0);
+  const FieldWithCones kept =
+      field_with_cones(t.mesh, t.conn, t.frames, twisted, regular, 1.0, HandleHolonomy::keep);
+  EXPECT_EQ(compute_cones(t.mesh, t.conn, t.frames, nearest.angle).num_cones, 0);
+  EXPECT_EQ(compute_cones(t.mesh, t.conn, t.frames, kept.angle).num_cones, 0);
+  EXPECT_EQ(nearest.handle_turns, 1);
+  EXPECT_EQ(kept.handle_turns, 0);
+  for (int j : {0, 3, 6}) {
+    const double before = holonomy(t, t.field.angle, ring_loop(t, j));
+    EXPECT_NEAR(holonomy(t, nearest.angle, ring_loop(t, j)), before, 1e-6) << j;
+    EXPECT_NEAR(holonomy(t, kept.angle, ring_loop(t, j)), before + M_PI / 2, 1e-6) << j;
+  }
+  for (int i : {0, 11}) {
+    EXPECT_NEAR(holonomy(t, nearest.angle, tube_loop(t, i)), holonomy(t, t.field.angle, tube_loop(t, i)),
+                1e-6);
+  }
+  EXPECT_LT(cross_field_energy(t.mesh, t.conn, t.frames, nearest.angle),
+            0.95 * cross_field_energy(t.mesh, t.conn, t.frames, kept.angle));
+}
+
 TEST(ParamConeCancel, RefusesOpenMeshesAndTargetsThatBreakPoincareHopf) {
   const Torus t = make_torus(12, 6, 1.0);
   std::vector<int> target(t.mesh.num_vertices(), 4);

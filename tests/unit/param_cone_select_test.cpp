@@ -135,6 +135,19 @@ TEST(ParamConeSelect, EachTrialAddsAPassThatKeepsOnlyTrialsThatAreTheBestSoFar) 
   o.cancel_cones = 8;
   o.select_alpha = 15;
   o.select_each_trial = true;
+  // With the handle loops' holonomy kept (--keep-handle-holonomy) the stages'
+  // pairs give 64 patches and only the trials reach 37; by default (the
+  // nearest quarter turn, cone_cancel.h) the stages reach 37 themselves.
+  o.keep_handle_holonomy = true;
+  {
+    ParamOptions n = o;
+    n.keep_handle_holonomy = false;
+    n.select_each_trial = false;
+    const ParamResult d = parametrize(test::torus(24, 8), n);
+    const int best = pick_cone_candidate(d.stats.cone_candidates);
+    ASSERT_GE(best, 0);
+    EXPECT_EQ(d.stats.cone_candidates[best].count.patches, 37);
+  }
   const ParamResult r = parametrize(test::torus(24, 8), o);
   const std::vector<ConeCandidate>& c = r.stats.cone_candidates;
   ASSERT_GE(c.size(), 2u);

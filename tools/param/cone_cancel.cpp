@@ -3,6 +3,7 @@
 #include "tools/param/eigen_config.h"  // before Eigen
 
 #include <Eigen/Sparse>
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <complex>
@@ -69,7 +70,8 @@ namespace {
 // the result's cones may still differ where |delta + x| > pi/4.
 FieldWithCones connection_step(const TriMesh& mesh, const Connectivity& conn,
                                const FaceFrames& frames, const std::vector<double>& angle,
-                               const std::vector<int>& target_valence, double smoothing) {
+                               const std::vector<int>& target_valence, double smoothing,
+                               HandleHolonomy holonomy) {
   const int nv = mesh.num_vertices(), nf = mesh.num_faces(), ne = conn.num_edges();
   for (int h = 0; h < 3 * nf; ++h)
     if (conn.twin[h] < 0)
@@ -147,6 +149,7 @@ FieldWithCones connection_step(const TriMesh& mesh, const Connectivity& conn,
     rhs.push_back((old.valence[v] - target_valence[v]) * (M_PI / 2));
     ++row;
   }
+  const int vertex_rows = row;
   for (int e = 0; e < ne; ++e) {
     if (in_tree[e] || in_cotree[e]) continue;
     // The loop: across edge_halfedge[e] from f into g, then back from g to f
@@ -187,12 +190,74 @@ FieldWithCones connection_step(const TriMesh& mesh, const Connectivity& conn,
   Eigen::VectorXd t(ne);
   for (int e = 0; e < ne; ++e)
     t[e] = -smoothing * field_delta(frames, conn, angle, conn.edge_halfedge[e]);
-  const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(rhs.data(), row);
+  Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(rhs.data(), row);
+  FieldWithCones out;
+  if (holonomy == HandleHolonomy::nearest && row > vertex_rows) {
+    // The generators' rows r = k pi/2 (see the header). The solution is affine
+    // in r: z(r) = z0 + sum_i r_i y_i (z = x - t, the least-squares part), its
+    // weighted norm a quadratic in r whose continuous minimum is the step
+    // without generator rows. The integer k nearest to it in that norm: every
+    // k within one of the rounded minimum (coordinate descent from there when
+    // the handles are many), and k = 0 (the old holonomy) among them.
+    const int ng = row - vertex_rows;
+    const Eigen::VectorXd z0 = winv.asDiagonal() * (Ct * solver.solve(b - C * t));
+    Eigen::MatrixXd Y(ne, ng);
+    for (int i = 0; i < ng; ++i) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(row);
+      e[vertex_rows + i] = 1;
+      Y.col(i) = winv.asDiagonal() * (Ct * solver.solve(e));
+    }
+    const Eigen::VectorXd w = winv.cwiseInverse();
+    const Eigen::MatrixXd A = Y.transpose() * w.asDiagonal() * Y;
+    const Eigen::VectorXd g = Y.transpose() * w.asDiagonal() * z0;
+    const Eigen::VectorXd free_r = A.ldlt().solve(-g);
+    if (!free_r.allFinite())
+      throw AlgorithmError("cone cancellation: the connection solve failed", mesh.source);
+    const double q = M_PI / 2;
+    auto cost = [&](const Eigen::VectorXi& k) {
+      const Eigen::VectorXd r = q * k.cast<double>();
+      return r.dot(A * r) + 2 * g.dot(r);
+    };
+    Eigen::VectorXi best = Eigen::VectorXi::Zero(ng);
+    double best_cost = cost(best);
+    Eigen::VectorXi base(ng);
+    for (int i = 0; i < ng; ++i) base[i] = static_cast<int>(std::lround(free_r[i] / q));
+    auto consider = [&](const Eigen::VectorXi& k) {
+      const double c = cost(k);
+      if (c < best_cost - 1e-12 * (1 + std::fabs(best_cost))) best_cost = c, best = k;
+    };
+    if (ng <= 10) {
+      long combos = 1;
+      for (int i = 0; i < ng; ++i) combos *= 3;
+      for (long m = 0; m < combos; ++m) {
+        Eigen::VectorXi k = base;
+        long code = m;
+        for (int i = 0; i < ng; ++i, code /= 3) k[i] += static_cast<int>(code % 3) - 1;
+        consider(k);
+      }
+    } else {
+      consider(base);
+      for (bool better = true; better;) {
+        better = false;
+        for (int i = 0; i < ng; ++i)
+          for (int d : {-1, 1}) {
+            Eigen::VectorXi k = best;
+            k[i] += d;
+            const double before = best_cost;
+            consider(k);
+            better = better || best_cost < before;
+          }
+      }
+    }
+    for (int i = 0; i < ng; ++i) {
+      b[vertex_rows + i] = q * best[i];
+      out.handle_turns += std::abs(best[i]);
+    }
+  }
   const Eigen::VectorXd lambda = solver.solve(b - C * t);
   const Eigen::VectorXd x = t + winv.asDiagonal() * (Ct * lambda);
   if (!x.allFinite() || (C * x - b).lpNorm<Eigen::Infinity>() > 1e-8)
     throw AlgorithmError("cone cancellation: the connection solve failed", mesh.source);
-  FieldWithCones out;
   out.max_change = x.lpNorm<Eigen::Infinity>();
   // Integrate along the dual tree: across h the new field turns by
   // transport + delta_h + x_h.
@@ -214,7 +279,8 @@ FieldWithCones connection_step(const TriMesh& mesh, const Connectivity& conn,
 
 FieldWithCones field_with_cones(const TriMesh& mesh, const Connectivity& conn,
                                 const FaceFrames& frames, const std::vector<double>& angle,
-                                const std::vector<int>& target_valence, double smoothing) {
+                                const std::vector<int>& target_valence, double smoothing,
+                                HandleHolonomy holonomy) {
   // Where a step turns the field by more than pi/4 against transport across
   // an edge, the cones there come out wrong; the next step starts from that
   // field (whose deltas are reduced again) and corrects them.
@@ -224,7 +290,8 @@ FieldWithCones field_with_cones(const TriMesh& mesh, const Connectivity& conn,
   int wrong = 0;
   for (int step = 0; step < kMaxSteps; ++step) {
     FieldWithCones next = connection_step(mesh, conn, frames, out.angle, target_valence,
-                                          step == 0 ? smoothing : 0.0);
+                                          step == 0 ? smoothing : 0.0, holonomy);
+    out.handle_turns += next.handle_turns;
     out.angle = std::move(next.angle);
     out.max_change = std::max(out.max_change, next.max_change);
     const ConeSet now = compute_cones(mesh, conn, frames, out.angle);

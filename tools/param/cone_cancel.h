@@ -11,8 +11,16 @@
 //   * around every vertex v: sum over its fan of x = (valence_old - valence_new) pi/2,
 //     so that exactly the prescribed cones remain;
 //   * along each of the 2g homology generators (dual loops of a tree-cotree
-//     decomposition): sum of x = 0, so that the holonomy of every handle loop,
-//     and with it the field's alignment round the handle, is unchanged.
+//     decomposition): sum of x = k_g pi/2, the holonomy of the handle loop
+//     changed by whole quarter turns only (a cross field's holonomy is fixed
+//     modulo pi/2 by its cones). HandleHolonomy::nearest (the default): k_g is
+//     the nearest integer to the sum that x would have with the vertex rows
+//     alone (divided by pi/2), so that the new field carries the least
+//     rotation round each handle that is not a conformal scale's (the harmonic
+//     part of x, which no seamless map can follow without shearing: on the elk
+//     at a cancellation radius of 2, k = 0 forced 1.65 rad round one handle
+//     loop and the map's iso-lines met at 66 degrees on average, issue 14);
+//     HandleHolonomy::keep: k_g = 0, the handle's holonomy as before.
 // The field is then integrated along a dual spanning tree. Only for closed
 // components without fixed faces (no boundary, no feature edge).
 #pragma once
@@ -43,7 +51,10 @@ std::vector<std::array<int, 2>> nearby_cone_pairs(const TriMesh& mesh, const Con
 struct FieldWithCones {
   std::vector<double> angle;  // per face, as CrossField::angle
   double max_change = 0;      // max |x_e| (radians)
+  int handle_turns = 0;       // sum of |k_g| (quarter turns of the handle loops' holonomy)
 };
+
+enum class HandleHolonomy { nearest, keep };
 
 // Input: one closed connected mesh (no boundary), the field angles, the
 // target valence per vertex (4 = regular; the sum of 4 - valence must be
@@ -53,7 +64,8 @@ struct FieldWithCones {
 // transport leaves (-pi/4, pi/4] across an edge).
 FieldWithCones field_with_cones(const TriMesh& mesh, const Connectivity& conn,
                                 const FaceFrames& frames, const std::vector<double>& angle,
-                                const std::vector<int>& target_valence, double smoothing = 0);
+                                const std::vector<int>& target_valence, double smoothing = 0,
+                                HandleHolonomy holonomy = HandleHolonomy::nearest);
 
 // After a cancellation with smoothing 1 the field no longer follows the
 // principal directions. This re-aligns it with its cones kept: per face a

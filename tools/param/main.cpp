@@ -107,6 +107,10 @@ int main(int argc, char** argv) {
                    "after a cancellation, 1 = the smoothest field with the remaining cones, "
                    "0 = the one closest to the field before (default 1)")
         ->check(CLI::Range(0.0, 1.0));
+    app.add_flag("--keep-handle-holonomy", opt.keep_handle_holonomy,
+                 "after a cancellation, keep the field's rotation round each handle loop as it "
+                 "was, instead of the nearest whole quarter turn to what the remaining cones "
+                 "need (which leaves the least twist round the handles: less shear)");
     auto* alpha_opt = app.add_option("--alpha", opt.select_alpha,
                    "choose the cone set by the layout it gives at this alpha (degrees, [1, 45]): "
                    "the field with all its cones and each stage of the cancellation that kept a "

@@ -65,6 +65,8 @@ struct ParamOptions {
                                 // target edge lengths per stage (stepwise_cancel.h; 0 = one stage)
   double cancel_smoothing = 1;  // after a cancellation: 1 = the smoothest field with the
                                 // remaining cones, 0 = the one closest to the field before
+  bool keep_handle_holonomy = false;  // after a cancellation: the handle loops' holonomy as
+                                // before, instead of the nearest quarter turn (cone_cancel.h)
   double realign = 0;           // after a cancellation: re-align the field to the principal
                                 // directions with its cones kept, at this multiple of the
                                 // curvature weight (0 = off; cone_cancel.h align_with_cones)

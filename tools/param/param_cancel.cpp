@@ -41,7 +41,9 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       for (size_t v = 0; v < target.size(); ++v) trial_pairs += cones.valence[v] != 4 && target[v] == 4;
       trial_pairs /= 2;
       std::vector<double> angle =
-          field_with_cones(mesh, cf.conn, cf.frames, cf.field.angle, target, options.cancel_smoothing)
+          field_with_cones(mesh, cf.conn, cf.frames, cf.field.angle, target, options.cancel_smoothing,
+                           options.keep_handle_holonomy ? HandleHolonomy::keep
+                                                        : HandleHolonomy::nearest)
               .angle;
       if (!q.empty())
         angle = align_with_cones(mesh, cf.conn, cf.frames, angle, q,
@@ -119,7 +121,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
     auto evaluate_aligned = [&](double radius, int pairs) {
       std::shared_ptr<ComponentState> from = st;
       for (int round = 1; round <= options.align_rounds; ++round) {
-        AlignOutcome al = align_component(*from, component, options, h, stats, clock);
+        AlignOutcome al = align_component(*from, component, options, stats, clock);
         if (!al.st) return;
         from = al.st;
         evaluate(from, kept, kept_features, energy, radius, pairs, &al, round);
