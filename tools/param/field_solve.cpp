@@ -66,9 +66,14 @@ std::unique_ptr<FieldSolution> solve_field(const TriMesh& mesh, const Connectivi
   s->solver = std::make_unique<SeamlessSolver>(mesh, conn, frames, s->combed, s->cut, s->wedges,
                                                s->cones.is_cone, s->iso);
   step_done("constraints");
+  if (options.cone_metric > 0)
+    s->face_h = cone_metric_face_scale(
+        mesh, frames, cone_metric_log_scale(mesh, conn, frames, s->cones), h, options.cone_metric);
+  else
+    s->face_h.assign(mesh.num_faces(), h);
   StiffeningOptions so;
   so.max_rounds = options.stiffening_rounds;
-  s->best = solve_with_stiffening(*s->solver, mesh, conn, frames, s->wedges, h, so);
+  s->best = solve_with_stiffening(*s->solver, mesh, conn, frames, s->wedges, s->face_h, so);
   step_done("poisson");
   return s;
 }

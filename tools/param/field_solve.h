@@ -18,6 +18,7 @@
 
 #include "formats/mesh.h"
 #include "tools/param/comb.h"
+#include "tools/param/cone_metric.h"
 #include "tools/param/cones.h"
 #include "tools/param/cut_graph.h"
 #include "tools/param/features.h"
@@ -43,6 +44,9 @@ double exact_output_grid(double extent);
 struct FieldSolveOptions {
   int stiffening_rounds = 10;  // re-solves of the flip-removal loop (flips.h)
   bool exact = true;           // solve_on_field: round onto exact_output_grid() when Q is dyadic
+  double cone_metric = 0;      // > 0: the Poisson energy's target scale per face from the
+                               // flat metric of the field's cones at this strength (cone_metric.h;
+                               // 1 = the linearized cone metric); 0 = one scale h
   double isolated_crease_length = 0;  // > 0: also release the isolated creases shorter than
                                // this (model units; release_isolated_creases, iso_lines.h)
   // Called after each step with its name: "cones", "iso-lines", "cut graph",
@@ -62,6 +66,7 @@ struct FieldSolution {
   CombedField combed;
   IsoLines iso;
   std::unique_ptr<SeamlessSolver> solver;
+  std::vector<double> face_h;  // the target scale per face (h, or the cone metric's)
   StiffeningResult best;  // the stiffening loop's best solve (uv per wedge)
 
   FieldSolution() = default;

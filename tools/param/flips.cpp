@@ -39,14 +39,22 @@ double face_distortion(const FaceFrames& frames, const Wedges& wedges,
 }
 
 StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
-                                       const Connectivity& /*conn*/, const FaceFrames& frames,
+                                       const Connectivity& conn, const FaceFrames& frames,
                                        const Wedges& wedges, double h,
+                                       const StiffeningOptions& options) {
+  return solve_with_stiffening(solver, mesh, conn, frames, wedges,
+                               std::vector<double>(mesh.num_faces(), h), options);
+}
+
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& /*conn*/, const FaceFrames& frames,
+                                       const Wedges& wedges, const std::vector<double>& face_h,
                                        const StiffeningOptions& options) {
   const int nf = mesh.num_faces();
   std::vector<double> weight(nf, 1.0);
   StiffeningResult best;
   for (int round = 0; round <= options.max_rounds; ++round) {
-    std::vector<Vec2> uv = solver.solve(weight, h);
+    std::vector<Vec2> uv = solver.solve(weight, face_h);
     std::vector<int> flipped = flipped_faces(mesh, wedges, uv);
     best.flips_per_round.push_back(static_cast<int>(flipped.size()));
     if (round == 0 || flipped.size() < best.flipped.size()) {
@@ -62,7 +70,7 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
     const std::vector<Vec2>& cur = best.best_round == round ? best.uv : uv;
     double lowest = 0;
     for (int f = 0; f < nf; ++f) {
-      double d = face_distortion(frames, wedges, cur, f, h);
+      double d = face_distortion(frames, wedges, cur, f, face_h[f]);
       if (!std::isfinite(d)) d = 10;
       weight[f] *= 1 + options.strength * std::min(d, 10.0);
       lowest = f == 0 ? weight[f] : std::min(lowest, weight[f]);

@@ -39,7 +39,13 @@ struct StiffeningResult {
   int best_round = 0;
 };
 
-// Input: a prepared solver of one connected mesh, scale h.
+// Input: a prepared solver of one connected mesh, the target scale per face
+// (SeamlessSolver::solve; a face's distortion is measured against its own h_f),
+// or one scale h.
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& conn, const FaceFrames& frames,
+                                       const Wedges& wedges, const std::vector<double>& face_h,
+                                       const StiffeningOptions& options = {});
 StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
                                        const Connectivity& conn, const FaceFrames& frames,
                                        const Wedges& wedges, double h,

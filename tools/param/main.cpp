@@ -174,6 +174,11 @@ int main(int argc, char** argv) {
     app.add_option("--stiffening-rounds", opt.stiffening_rounds,
                    "re-solves of the flip-removal loop (default 10, 0 = none)")
         ->check(CLI::Range(0, 1000));
+    app.add_option("--cone-metric", opt.cone_metric,
+                   "scale the Poisson energy's target per face by the flat metric of the "
+                   "field's cones (the linearized conformal scale, cone_metric.h) at this "
+                   "strength, 1 = full (default 0 = one scale everywhere)")
+        ->check(CLI::Range(0.0, 1.0));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
     app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;

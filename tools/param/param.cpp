@@ -128,7 +128,7 @@ ParamResult parametrize(const TriMesh& input, const ParamOptions& options) {
     const ComponentField cf = component_field(comps[c], options, stats.h, stats, clock);
     KeptSolution k = solve_with_cancellation(comps[c], c, cf, options, stats.h, stats, clock);
     if (options.align_cones_deg > 0 && !k.aligned_each)
-      align_kept_solution(k, c, options, stats.h, stats, clock);
+      align_kept_solution(k, c, options, stats, clock);
     add_solve_stats(stats, k.stats);
     stats.field_energy += k.energy;
     result.mesh.feature_edges.insert(result.mesh.feature_edges.end(), k.features.begin(),

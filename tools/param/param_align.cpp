@@ -22,7 +22,7 @@ constexpr int kAlignRetries = 4;
 }  // namespace
 
 AlignOutcome align_component(const ComponentState& st, int component, const ParamOptions& options,
-                             double h, ParamStats& stats, StageClock& clock) {
+                             ParamStats& stats, StageClock& clock) {
   AlignOutcome out;
   const TriMesh& mesh = st.comp->mesh;
   const FieldSolution& s = *st.sol;
@@ -57,7 +57,8 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
                                                    s.wedges, s.cones.is_cone, s.iso, rows);
     StiffeningOptions so;
     so.max_rounds = options.stiffening_rounds;
-    StiffeningResult best = solve_with_stiffening(*solver, mesh, st.conn, st.frames, s.wedges, h, so);
+    StiffeningResult best =
+        solve_with_stiffening(*solver, mesh, st.conn, st.frames, s.wedges, s.face_h, so);
     ++stats.align_solves;
     clock.lap("align");
     if (best.flipped.size() > s.best.flipped.size()) {
@@ -99,6 +100,7 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
     as.wedges = s.wedges;
     as.combed = s.combed;
     as.iso = s.iso;
+    as.face_h = s.face_h;
     // The solver refers to st's members: rebuilt on the copy's.
     as.solver = std::make_unique<SeamlessSolver>(mesh, a->conn, a->frames, as.combed, as.cut,
                                                  as.wedges, as.cones.is_cone, as.iso, rows);
@@ -110,11 +112,11 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
 }
 
 
-void align_kept_solution(KeptSolution& k, int component, const ParamOptions& options, double h,
+void align_kept_solution(KeptSolution& k, int component, const ParamOptions& options,
                          ParamStats& stats, StageClock& clock) {
   // With --alpha a candidate too: kept only when its layout has fewer patches
   // than the stage it aligns.
-  AlignOutcome al = align_component(*k.st, component, options, h, stats, clock);
+  AlignOutcome al = align_component(*k.st, component, options, stats, clock);
   bool keep = static_cast<bool>(al.st);
   if (keep && k.candidate >= 0) {
     ConeCandidate c = stats.cone_candidates[k.candidate];

@@ -22,9 +22,10 @@ struct AlignOutcome {
 
 // The pairs found on st's solution (cone_align.h) as exact rows of a new
 // solve, with the fold fall-backs of align_kept_solution; out.st is null when
-// no pair is kept. stats: align_found, align_solves.
+// no pair is kept. The solves use st's target scales (FieldSolution::face_h).
+// stats: align_found, align_solves.
 AlignOutcome align_component(const ComponentState& st, int component, const ParamOptions& options,
-                             double h, ParamStats& stats, StageClock& clock);
+                             ParamStats& stats, StageClock& clock);
 
 // A kept alignment's figures added to stats (align_kept, align_dependent, align_residual;
 // its pairs moved into align_pairs).
@@ -40,7 +41,7 @@ void add_align_stats(ParamStats& stats, AlignOutcome& al);
 // than the stage it aligns. The aligned solution replaces k.st when kept;
 // stats: align_found, align_solves, and of the kept pairs align_kept,
 // align_dependent, align_residual, align_pairs.
-void align_kept_solution(KeptSolution& k, int component, const ParamOptions& options, double h,
+void align_kept_solution(KeptSolution& k, int component, const ParamOptions& options,
                          ParamStats& stats, StageClock& clock);
 
 }  // namespace tmq::param

@@ -283,6 +283,11 @@ SeamlessSolver::SeamlessSolver(const TriMesh& mesh, const Connectivity& conn,
 }
 
 std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, double h) {
+  return solve(face_weight, std::vector<double>(mesh_.num_faces(), h));
+}
+
+std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
+                                        const std::vector<double>& face_h) {
   const int nf = mesh_.num_faces(), nw = wedges_.count();
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(18 * static_cast<size_t>(nf));
@@ -306,8 +311,8 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, 
         trip.emplace_back(2 * wi, 2 * wj, k);
         trip.emplace_back(2 * wi + 1, 2 * wj + 1, k);
       }
-      b[2 * wi] += s * h * dot(grad[i], X);
-      b[2 * wi + 1] += s * h * dot(grad[i], Y);
+      b[2 * wi] += s * face_h[f] * dot(grad[i], X);
+      b[2 * wi + 1] += s * face_h[f] * dot(grad[i], Y);
     }
   }
   Eigen::SparseMatrix<double> L(2 * nw, 2 * nw);

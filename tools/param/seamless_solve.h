@@ -2,8 +2,9 @@
 // seamless-param recipe), translations continuous (seamless, not integer).
 //
 // Unknowns: (u, v) per wedge (cut-mesh vertex). Energy
-//   sum_f A_f w_f (|grad u - h X_f|^2 + |grad v - h Y_f|^2),
-// X_f the combed field, Y_f = X_f turned by +pi/2, h = 1 / target edge length.
+//   sum_f A_f w_f (|grad u - h_f X_f|^2 + |grad v - h_f Y_f|^2),
+// X_f the combed field, Y_f = X_f turned by +pi/2, h_f = 1 / target edge length
+// (one h, or the cone metric's scale per face: cone_metric.h).
 // Constraints, all exact linear equalities:
 //  * seamless: per cut chain c a translation t_c; for every vertex x on the
 //    chain, uv(right wedge of x) = rotate(uv(left wedge of x), r_c) + t_c;
@@ -71,8 +72,12 @@ class SeamlessSolver {
                  const std::vector<AlignmentRow>& alignments = {});
   ~SeamlessSolver();
 
-  // Minimizes the energy with per-face weights w_f (> 0) and scale h.
+  // Minimizes the energy with per-face weights w_f (> 0) and per-face target
+  // scales h_f (> 0; the energy's h on face f: grad u ~ h_f X_f, cone_metric.h),
+  // or one scale h on every face.
   // Output: per wedge its (u, v). Throws AlgorithmError if the factorization fails.
+  std::vector<Vec2> solve(const std::vector<double>& face_weight,
+                          const std::vector<double>& face_h);
   std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
 
   // The free unknowns y of the last solve, and the wedge uvs Q y of any y.

@@ -1,0 +1,99 @@
+// tmq-param: the scale of the flat cone metric (tools/param/cone_metric.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "formats/connectivity.h"
+#include "tests/unit/param_meshes.h"
+#include "tools/metrics/map_distortion.h"
+#include "tools/param/cone_metric.h"
+#include "tools/param/cones.h"
+#include "tools/param/cross_field.h"
+#include "tools/param/features.h"
+#include "tools/param/field_solve.h"
+#include "tools/param/frames.h"
+
+namespace tmq {
+namespace {
+
+struct Fielded {
+  TriMesh mesh;
+  Connectivity conn;
+  FaceFrames frames;
+  std::vector<char> feature;
+  std::vector<double> angle;
+  ConeSet cones;
+  Fielded(TriMesh m, double curvature_weight) : mesh(std::move(m)) {
+    mesh.source = "test";
+    conn = build_connectivity(mesh);
+    frames = compute_face_frames(mesh);
+    feature.assign(conn.num_edges(), 0);
+    CrossFieldOptions o;
+    o.curvature_weight = curvature_weight;
+    angle = compute_cross_field(mesh, conn, frames, alignment_constraints(mesh, conn, frames, feature), o)
+                .angle;
+    cones = compute_cones(mesh, conn, frames, angle);
+  }
+};
+
+TEST(ParamConeMetric, ACubeWithItsEightConesIsAlreadyFlat) {
+  // The angle defect is pi/2 at the corners (the cones' valence 3) and 0 on the
+  // flat faces: nothing to rescale.
+  const Fielded c(test::subdivided_cube(4), 0.0);
+  ASSERT_EQ(c.cones.num_cones, 8);
+  const std::vector<double> phi = cone_metric_log_scale(c.mesh, c.conn, c.frames, c.cones);
+  for (double p : phi) EXPECT_NEAR(p, 0, 1e-9);
+  for (double h : cone_metric_face_scale(c.mesh, c.frames, phi, 2.5, 1.0)) EXPECT_NEAR(h, 2.5, 1e-9);
+}
+
+TEST(ParamConeMetric, TheFaceScaleKeepsTheTotalAreaAndStrengthZeroIsUniform) {
+  const Fielded t(test::torus(24, 8), 1.0);
+  ASSERT_EQ(t.cones.num_cones, 0);
+  const std::vector<double> phi = cone_metric_log_scale(t.mesh, t.conn, t.frames, t.cones);
+  double mean = 0, spread = 0;
+  for (double p : phi) mean += p / phi.size();
+  for (double p : phi) spread = std::max(spread, std::fabs(p - mean));
+  EXPECT_NEAR(mean, 0, 1e-12);
+  EXPECT_GT(spread, 0.1);  // a torus of revolution is flat only after a scale change
+  // larger scale (a denser grid) on the outer equator, where the defect is positive
+  // ... and the relation L phi = K_target - K holds at every vertex: checked through the
+  // map below. The normalization:
+  for (double strength : {0.0, 0.5, 1.0}) {
+    const std::vector<double> hf = cone_metric_face_scale(t.mesh, t.frames, phi, 3.0, strength);
+    double area = 0, scaled = 0;
+    for (int f = 0; f < t.mesh.num_faces(); ++f) {
+      area += t.frames.area[f];
+      scaled += t.frames.area[f] * (hf[f] / 3.0) * (hf[f] / 3.0);
+      if (strength == 0) {
+        EXPECT_EQ(hf[f], 3.0);
+      }
+    }
+    EXPECT_NEAR(scaled, area, 1e-9 * area) << strength;
+  }
+}
+
+TEST(ParamConeMetric, TheTorusMapIsConformalWithTheConeMetric) {
+  // The curvature-aligned torus field has no cone; with one scale the map must
+  // stretch the inner equator against the outer one (not conformal); with the
+  // cone metric's scale it is nearly a similarity everywhere.
+  const Fielded t(test::torus(48, 16), 1.0);
+  ASSERT_EQ(t.cones.num_cones, 0);
+  auto distortion = [&](double strength) {
+    FieldSolveOptions o;
+    o.cone_metric = strength;
+    const FieldSolveResult r = solve_on_field(t.mesh, t.conn, t.frames, t.angle, t.feature, 2.0, o);
+    EXPECT_TRUE(r.flipped.empty());
+    TriMesh m = t.mesh;
+    m.uvs = r.corner_uv;
+    return measure_map_distortion(m);
+  };
+  const MapDistortion plain = distortion(0), scaled = distortion(1);
+  EXPECT_GT(plain.conformal, 1.2) << plain.conformal;
+  EXPECT_LT(scaled.conformal - 1, 0.3 * (plain.conformal - 1)) << plain.conformal << " " << scaled.conformal;
+  EXPECT_GT(scaled.orthogonality, plain.orthogonality - 1e-9);
+  EXPECT_GT(scaled.log_area_scale_std, plain.log_area_scale_std);
+}
+
+}  // namespace
+}  // namespace tmq
