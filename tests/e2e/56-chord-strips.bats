@@ -8,7 +8,10 @@
 # (patch corners of 0.4 and 179.6 degrees in the parametrization, an inverted
 # quad, and tmq-quantize solve --mesh gave up after 50 separation rounds);
 # chosen to keep the separatrices short (node_points.h), the README pipe passes
-# with no separation round.
+# with no separation round. Since the ninth session tmq-param's default
+# (each handle loop's holonomy the nearest quarter turn after the cone
+# cancellation) no longer winds the arm's iso-lines, and its layout at alpha 5
+# embeds straight; --keep-handle-holonomy gives the winding input again.
 
 load helpers
 
@@ -22,7 +25,7 @@ setup() {
 }
 
 @test "chord strips: shared rocker arm at alpha 5: solve --mesh accepts the first solve, tmq-embed by the chord route, every layout check passes, same bytes again" {
-  run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
+  run_tool 0 tmq-param --keep-handle-holonomy "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
   run_tool 0 tmq-trace --alpha 5 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" --stats -o "$tmpdir/r.q.tmesh"
   [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$stderr"
