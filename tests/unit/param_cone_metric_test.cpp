@@ -95,5 +95,35 @@ TEST(ParamConeMetric, TheTorusMapIsConformalWithTheConeMetric) {
   EXPECT_GT(scaled.log_area_scale_std, plain.log_area_scale_std);
 }
 
+TEST(ParamConformalRefine, LocalGlobalStepsMakeTheTorusMapNearlyConformal) {
+  // The same torus: one scale, then conformal refinement (conformal_refine.h)
+  // instead of the cone metric. Each step keeps the constraints exact (the
+  // output is still seamless: solve_on_field measures the seam residual) and
+  // folds nothing.
+  const Fielded t(test::torus(48, 16), 1.0);
+  double area = 0;
+  for (int f = 0; f < t.mesh.num_faces(); ++f) area += t.frames.area[f];
+  auto solve = [&](int iterations) {
+    FieldSolveOptions o;
+    o.conformal_iterations = iterations;
+    const FieldSolveResult r = solve_on_field(t.mesh, t.conn, t.frames, t.angle, t.feature, 2.0, o);
+    EXPECT_TRUE(r.flipped.empty()) << iterations;
+    EXPECT_LT(r.seam_residual, 1e-9) << iterations;
+    // the scale is kept: about the uniform target's UV area (h^2 times the surface's)
+    double uv_area = 0;
+    for (int f = 0; f < t.mesh.num_faces(); ++f)
+      uv_area += cross(r.corner_uv[3 * f + 1] - r.corner_uv[3 * f], r.corner_uv[3 * f + 2] - r.corner_uv[3 * f]) / 2;
+    EXPECT_NEAR(uv_area / (4 * area), 1, 0.1) << iterations;
+    TriMesh m = t.mesh;
+    m.uvs = r.corner_uv;
+    return measure_map_distortion(m);
+  };
+  const MapDistortion plain = solve(0), one = solve(1), five = solve(5);
+  EXPECT_GT(plain.conformal, 1.2) << plain.conformal;
+  EXPECT_LT(one.conformal, plain.conformal) << one.conformal;
+  EXPECT_LT(five.conformal, one.conformal) << five.conformal;
+  EXPECT_LT(five.conformal - 1, 0.5 * (plain.conformal - 1)) << five.conformal;
+}
+
 }  // namespace
 }  // namespace tmq

@@ -74,6 +74,9 @@ std::unique_ptr<FieldSolution> solve_field(const TriMesh& mesh, const Connectivi
   StiffeningOptions so;
   so.max_rounds = options.stiffening_rounds;
   s->best = solve_with_stiffening(*s->solver, mesh, conn, frames, s->wedges, s->face_h, so);
+  if (options.conformal_iterations > 0)
+    refine_conformal(*s->solver, mesh, conn, frames, s->wedges, s->face_h,
+                     options.conformal_iterations, so, s->best);
   step_done("poisson");
   return s;
 }

@@ -18,6 +18,7 @@
 
 #include "formats/mesh.h"
 #include "tools/param/comb.h"
+#include "tools/param/conformal_refine.h"
 #include "tools/param/cone_metric.h"
 #include "tools/param/cones.h"
 #include "tools/param/cut_graph.h"
@@ -47,6 +48,8 @@ struct FieldSolveOptions {
   double cone_metric = 0;      // > 0: the Poisson energy's target scale per face from the
                                // flat metric of the field's cones at this strength (cone_metric.h;
                                // 1 = the linearized cone metric); 0 = one scale h
+  int conformal_iterations = 0;  // local-global steps towards a conformal map after the
+                               // stiffening (conformal_refine.h); 0 = none
   double isolated_crease_length = 0;  // > 0: also release the isolated creases shorter than
                                // this (model units; release_isolated_creases, iso_lines.h)
   // Called after each step with its name: "cones", "iso-lines", "cut graph",

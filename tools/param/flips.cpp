@@ -47,20 +47,31 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
 }
 
 StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
-                                       const Connectivity& /*conn*/, const FaceFrames& frames,
+                                       const Connectivity& conn, const FaceFrames& frames,
                                        const Wedges& wedges, const std::vector<double>& face_h,
                                        const StiffeningOptions& options) {
+  return solve_with_stiffening(solver, mesh, conn, frames, wedges, face_h, {}, options);
+}
+
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& /*conn*/, const FaceFrames& frames,
+                                       const Wedges& wedges, const std::vector<double>& face_h,
+                                       const std::vector<double>& face_angle,
+                                       const StiffeningOptions& options) {
   const int nf = mesh.num_faces();
-  std::vector<double> weight(nf, 1.0);
+  std::vector<double> weight = options.initial_weight;
+  if (static_cast<int>(weight.size()) != nf) weight.assign(nf, 1.0);
   StiffeningResult best;
   for (int round = 0; round <= options.max_rounds; ++round) {
-    std::vector<Vec2> uv = solver.solve(weight, face_h);
+    std::vector<Vec2> uv =
+        face_angle.empty() ? solver.solve(weight, face_h) : solver.solve(weight, face_h, face_angle);
     std::vector<int> flipped = flipped_faces(mesh, wedges, uv);
     best.flips_per_round.push_back(static_cast<int>(flipped.size()));
     if (round == 0 || flipped.size() < best.flipped.size()) {
       best.uv = std::move(uv);
       best.y = solver.last_solution();
       best.flipped = std::move(flipped);
+      best.weight = weight;
       best.best_round = round;
     }
     if (best.flipped.empty() || round == options.max_rounds) break;

@@ -29,12 +29,14 @@ double face_distortion(const FaceFrames& frames, const Wedges& wedges,
 struct StiffeningOptions {
   int max_rounds = 10;    // solves after the first one
   double strength = 10.0;  // w_f *= 1 + strength * min(distortion, 10) each round
+  std::vector<double> initial_weight;  // the first solve's w_f (empty: 1 on every face)
 };
 
 struct StiffeningResult {
   std::vector<Vec2> uv;              // per wedge: the best solution (fewest flips)
   Eigen::VectorXd y;                 // its free unknowns (SeamlessSolver::uv_of(y) == uv)
   std::vector<int> flipped;          // its flipped faces
+  std::vector<double> weight;        // its weights w_f
   std::vector<int> flips_per_round;  // flip count of every solve, first solve first
   int best_round = 0;
 };
@@ -50,5 +52,12 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
                                        const Connectivity& conn, const FaceFrames& frames,
                                        const Wedges& wedges, double h,
                                        const StiffeningOptions& options = {});
+// The same with the target's direction per face (SeamlessSolver::solve with
+// face_angle; empty = the combed field's).
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& conn, const FaceFrames& frames,
+                                       const Wedges& wedges, const std::vector<double>& face_h,
+                                       const std::vector<double>& face_angle,
+                                       const StiffeningOptions& options);
 
 }  // namespace tmq

@@ -179,6 +179,11 @@ int main(int argc, char** argv) {
                    "field's cones (the linearized conformal scale, cone_metric.h) at this "
                    "strength, 1 = full (default 0 = one scale everywhere)")
         ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--conformal-iterations", opt.conformal_iterations,
+                   "after each solve (and each alignment's), this many local-global steps "
+                   "towards the most nearly conformal map with the same constraints "
+                   "(conformal_refine.h; default 0 = none)")
+        ->check(CLI::Range(0, 100));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
     app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;

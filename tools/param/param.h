@@ -76,6 +76,8 @@ struct ParamOptions {
                                 // 0 = the feature edges as detected
   bool crease_strips = true;    // its rules 3-4 (crease_strips.h)
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
+  int conformal_iterations = 0;  // local-global steps towards a conformal map after each
+                                // solve (conformal_refine.h); 0 = none
   double cone_metric = 0;       // the Poisson target's scale per face from the flat metric of
                                 // the field's cones at this strength (cone_metric.h); 0 = one h
   double select_alpha = 0;      // > 0: on components where cones are cancelled, keep the

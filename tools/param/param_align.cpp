@@ -8,6 +8,7 @@
 #include "formats/text_io.h"
 #include "tools/param/cone_align.h"
 #include "tools/param/cone_select.h"
+#include "tools/param/conformal_refine.h"
 #include "tools/param/flips.h"
 #include "tools/param/seamless_solve.h"
 
@@ -59,6 +60,9 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
     so.max_rounds = options.stiffening_rounds;
     StiffeningResult best =
         solve_with_stiffening(*solver, mesh, st.conn, st.frames, s.wedges, s.face_h, so);
+    if (options.conformal_iterations > 0)
+      refine_conformal(*solver, mesh, st.conn, st.frames, s.wedges, s.face_h,
+                       options.conformal_iterations, so, best);
     ++stats.align_solves;
     clock.lap("align");
     if (best.flipped.size() > s.best.flipped.size()) {

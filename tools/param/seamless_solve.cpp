@@ -288,6 +288,12 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight, 
 
 std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
                                         const std::vector<double>& face_h) {
+  return solve(face_weight, face_h, field_.angle);
+}
+
+std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
+                                        const std::vector<double>& face_h,
+                                        const std::vector<double>& face_angle) {
   const int nf = mesh_.num_faces(), nw = wedges_.count();
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(18 * static_cast<size_t>(nf));
@@ -300,7 +306,7 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
       const Vec2 d = p[(i + 2) % 3] - p[(i + 1) % 3];
       grad[i] = (1.0 / (2 * area)) * Vec2{-d.v, d.u};
     }
-    const double th = field_.angle[f];
+    const double th = face_angle[f];
     const Vec2 X{std::cos(th), std::sin(th)}, Y{-std::sin(th), std::cos(th)};
     const double s = area * face_weight[f];
     for (int i = 0; i < 3; ++i) {

@@ -79,6 +79,11 @@ class SeamlessSolver {
   std::vector<Vec2> solve(const std::vector<double>& face_weight,
                           const std::vector<double>& face_h);
   std::vector<Vec2> solve(const std::vector<double>& face_weight, double h);
+  // The same with the target's direction per face (X_f at angle face_angle[f] in
+  // the face frame, in the combed field's chart) instead of the combed field's.
+  std::vector<Vec2> solve(const std::vector<double>& face_weight,
+                          const std::vector<double>& face_h,
+                          const std::vector<double>& face_angle);
 
   // The free unknowns y of the last solve, and the wedge uvs Q y of any y.
   const Eigen::VectorXd& last_solution() const { return last_y_; }
