@@ -173,6 +173,38 @@ TEST(ParamConeSelect, EachTrialAddsAPassThatKeepsOnlyTrialsThatAreTheBestSoFar) 
   EXPECT_THROW(parametrize(test::torus(24, 8), o), UsageError);
 }
 
+TEST(ParamConeSelect, BothHolonomiesLayOutTheStagesOfEachChoiceAndKeepTheFewestPatches) {
+  ParamOptions o;
+  o.curvature_weight = 0;
+  o.cancel_cones = 8;
+  o.select_alpha = 15;
+  auto best_of = [](const ParamResult& r) {
+    const int b = pick_cone_candidate(r.stats.cone_candidates);
+    EXPECT_GE(b, 0);
+    return b >= 0 ? r.stats.cone_candidates[b].count.patches : -1;
+  };
+  const ParamResult nearest = parametrize(test::torus(24, 8), o);
+  o.keep_handle_holonomy = true;
+  const ParamResult kept = parametrize(test::torus(24, 8), o);
+  o.keep_handle_holonomy = false;
+  o.select_both_holonomies = true;
+  const ParamResult both = parametrize(test::torus(24, 8), o);
+  const std::vector<ConeCandidate>& c = both.stats.cone_candidates;
+  int with_kept = 0, chosen = 0;
+  for (const ConeCandidate& x : c) with_kept += x.holonomy_kept, chosen += x.chosen;
+  // the first pass's candidates (K = 0 and its stages), then the other choice's stages
+  EXPECT_EQ(c.size(), nearest.stats.cone_candidates.size() + kept.stats.cone_candidates.size() - 1);
+  EXPECT_EQ(with_kept, static_cast<int>(kept.stats.cone_candidates.size()) - 1);
+  EXPECT_EQ(chosen, 1);
+  EXPECT_EQ(best_of(both), std::min(best_of(nearest), best_of(kept)));
+  EXPECT_TRUE(c[pick_cone_candidate(c)].chosen);
+  const LayoutCount again = count_layout_patches(both.mesh, 15);
+  ASSERT_TRUE(again.ok) << again.problem;
+  EXPECT_EQ(again.patches, best_of(both));
+  o.select_alpha = 0;
+  EXPECT_THROW(parametrize(test::torus(24, 8), o), UsageError);
+}
+
 TEST(ParamConeSelect, AlignEachStageAddsAnAlignedCandidatePerStageAndRound) {
   ParamOptions o;
   o.curvature_weight = 0;

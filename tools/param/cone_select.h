@@ -53,6 +53,8 @@ struct ConeCandidate {
   double radius = 0;     // K: the cancellation radius of its stage, in target edge lengths
   int pairs = 0;         // cone pairs cancelled
   bool each_trial = false;  // from the second pass of --alpha-each-trial (a trial, not a stage)
+  bool holonomy_kept = false;  // its field kept the handle loops' holonomy (--keep-handle-holonomy,
+                               // or the other pass of --alpha-both-holonomies)
   int aligned = 0;       // cone pairs aligned (--align-cones, cone_align.h) on the kept stage; 0 = none
   int align_round = 0;   // --align-each-stage: 1 = the stage aligned, k = aligned k times (--align-rounds)
   LayoutCount count;

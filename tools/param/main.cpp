@@ -123,6 +123,11 @@ int main(int argc, char** argv) {
                  "layout is the best so far (fewer patches, or as many with fewer cones; a stage "
                  "refused as a whole is retried pair by pair; slower)")
         ->needs(alpha_opt);
+    app.add_flag("--alpha-both-holonomies", opt.select_both_holonomies,
+                 "with --alpha: lay out the cancellation's stages a second time with the other "
+                 "choice of the handle loops' holonomy (--keep-handle-holonomy or not), each one "
+                 "more candidate; with --align-each-stage their alignments too (slower)")
+        ->needs(alpha_opt);
     auto* align_opt = app.add_option("--align-cones", opt.align_cones_deg,
                    "after the solve, make pairs of cones whose iso-line nearly passes the other "
                    "(atan(|across| / along) <= DEG, degrees in (0, 45)) share it exactly and solve "

@@ -35,6 +35,8 @@ void check_options(const ParamOptions& options) {
   if (options.select_alpha != 0 && !alpha_in_range(options.select_alpha))
     throw UsageError("--alpha must be in [" + format_double(kAlphaMin) + ", " + format_double(kAlphaMax) +
                      "] degrees");
+  if (options.select_both_holonomies && !(options.select_alpha > 0))
+    throw UsageError("--alpha-both-holonomies needs --alpha");
   if (options.select_each_trial && !(options.select_alpha > 0))
     throw UsageError("--alpha-each-trial needs --alpha");
   if (!(options.align_cones_deg >= 0 && options.align_cones_deg < 45) ||

@@ -94,6 +94,9 @@ struct ParamOptions {
   bool reject_aligned_early = true;  // with select_alpha and align_cones_deg: an aligned candidate's
                                      // separation rounds stop once its layout has more patches than
                                      // it would need to be kept (cone_select.h, reject_above)
+  bool select_both_holonomies = false;  // with select_alpha: the stages once more with the
+                                // other choice of the handle loops' holonomy (cone_cancel.h),
+                                // their layouts candidates too
   bool select_each_trial = false;  // with select_alpha: every trial of the cancellation is laid
                                 // out and kept only when its layout is the best so far (a
                                 // stage refused as a whole is retried pair by pair)

@@ -1,5 +1,7 @@
 #include "tools/param/param_cancel.h"
 
+#include <functional>
+
 #include <algorithm>
 #include <complex>
 #include <memory>
@@ -34,6 +36,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
     std::vector<std::complex<double>> q;  // principal directions, for --realign
     if (options.realign > 0 && cf.cfo.curvature_weight > 0)
       q = principal_direction_field(mesh, cf.conn, cf.frames, cf.cfo.curvature);
+    bool keep_holonomy = options.keep_handle_holonomy;  // of the pass (--alpha-both-holonomies)
     double stage_radius = 0;  // of the stage being tried (--alpha)
     int trial_pairs = 0;      // pairs cancelled in the field of the last field_for call
     auto field_for = [&](const std::vector<int>& target) {
@@ -42,8 +45,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       trial_pairs /= 2;
       std::vector<double> angle =
           field_with_cones(mesh, cf.conn, cf.frames, cf.field.angle, target, options.cancel_smoothing,
-                           options.keep_handle_holonomy ? HandleHolonomy::keep
-                                                        : HandleHolonomy::nearest)
+                           keep_holonomy ? HandleHolonomy::keep : HandleHolonomy::nearest)
               .angle;
       if (!q.empty())
         angle = align_with_cones(mesh, cf.conn, cf.frames, angle, q,
@@ -69,6 +71,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       c.radius = radius * h;
       c.pairs = pairs;
       c.each_trial = each_trial;
+      c.holonomy_kept = keep_holonomy;
       c.aligned = al ? al->kept : 0;
       c.align_round = round;
       // An aligned candidate is wanted only when it is the best of the pass (the
@@ -141,6 +144,7 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
         if (align_each) evaluate_aligned(radius, pairs);
       };
     }
+    const std::function<void(double, int)> stage_done = cb.after_stage;
     StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
     if (select && options.select_each_trial) {
       // The second pass, from all the cones again: every trial laid out, kept
@@ -156,6 +160,24 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
       r.trials += r2.trials;
       r.refused += r2.refused;
       if (chosen_index < 0) r.pairs = r2.pairs;
+    }
+    if (select && options.select_both_holonomies) {
+      // One more pass of the stages, from all the cones again, with the other
+      // choice of the handle loops' holonomy (cone_cancel.h); its stages (and
+      // their alignments) are candidates like the first pass's. The field with
+      // all its cones is the same in both and is not laid out again.
+      keep_holonomy = !keep_holonomy;
+      each_trial = false;
+      pass_first = stats.cone_candidates.size();
+      st = all_cones.st;
+      kept = all_cones.stats;
+      kept_features = all_cones.features;
+      energy = all_cones.energy;
+      cb.after_stage = stage_done;
+      const StepwiseCancelResult r3 = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+      r.trials += r3.trials;
+      r.refused += r3.refused;
+      if (chosen_index < 0) r.pairs = r3.pairs;
     }
     if (chosen_index >= 0) {
       chosen_candidate = static_cast<int>(first) + chosen_index;

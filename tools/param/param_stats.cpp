@@ -37,7 +37,7 @@ std::string format_param_stats_lines(const ParamStats& s) {
                std::to_string(c.pairs) + " cones " + std::to_string(c.count.cones) + " patches " +
                (c.count.ok ? std::to_string(c.count.patches) : std::string("none")) + " d_max " +
                (c.count.ok ? format_double(c.count.d_max) : std::string("none")) + " seconds " + secs +
-               (c.each_trial ? " trial" : "") +
+               (c.each_trial ? " trial" : "") + (c.holonomy_kept ? " holonomy_kept" : "") +
                (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : "") +
                (c.align_round > 1 ? " round " + std::to_string(c.align_round) : "") +
                (c.count.rejected ? " rejected_at " + std::to_string(c.count.rejected_patches) : "") +
@@ -124,6 +124,7 @@ std::string format_param_stats(const ParamStats& s) {
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.2f", c.count.seconds);
       o << "    component " << c.component << (c.each_trial ? " trial" : "")
+        << (c.holonomy_kept ? " holonomy kept" : "")
         << (c.aligned > 0 ? " aligned " + std::to_string(c.aligned) : std::string())
         << (c.align_round > 1 ? " round " + std::to_string(c.align_round) : std::string()) << " K "
         << format_double(c.radius) << ": " << c.pairs
