@@ -447,6 +447,24 @@ layout_pipe() {
   coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 130
 }
 
+@test "param: --conformal-iterations 3 on the shared rocker arm at alpha 15: #P <= 90 (paper 159), MSJ_avg >= 0.975 (0.973 and 118 without)" {
+  require_shared_data plain/rocker-arm.obj
+  require_tool tmq-embed
+  # measured: 74 patches, MSJ_avg 0.979, map orthogonality 0.991 (0.986 without)
+  param_once rc.obj --conformal-iterations 3 "$SHARED_DATA/plain/rocker-arm.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/rc.obj" -o "$tmpdir/rc.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/rc.tmesh" --mesh "$tmpdir/rc.obj" -o "$tmpdir/rc.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/rc.q.tmesh" "$tmpdir/rc.obj" --prefix "$tmpdir/rc"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/rc.layout" "$tmpdir/rc-quads.obj" -o "$tmpdir/rc.json"
+  [[ $(json_value "$tmpdir/rc.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/rc.json")"
+  local p m
+  p=$(json_value "$tmpdir/rc.json" 'd["patches"]')
+  m=$(json_value "$tmpdir/rc.json" 'd["msj_avg"]')
+  ((p <= 90)) || fail "$p patches"
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['d_max'] <= 15 and d['msj_avg'] >= 0.975 else 1)" "$tmpdir/rc.json" ||
+    fail "d_max or MSJ_avg $m"
+}
+
 @test "param: as coarse as measured: the shared block at alpha 35, #P <= 84 (paper 76)" {
   require_shared_data plain/block.off
   require_tool tmq-embed
