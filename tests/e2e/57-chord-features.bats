@@ -10,7 +10,7 @@
 # them, 128 on both sides). The grid points of a feature separatrix were taken
 # from the cells on its left, whose patch side there is the motorcycle: the
 # chords ran beside the crease, and 184 of its 562 feature edges were on no
-# layout arc. They are now the curve's own grid points (chord_route.cpp,
+# layout arc. They are now the curve's own grid points (chord_nodes.h,
 # feature_view), and every layout check passes. Since tmq-param releases the
 # isolated creases shorter than one target edge (iso_lines.h; 562 -> 559 iso-lines
 # here) this runs at alpha 10: at 5 that input's chord route now stops at three

@@ -47,12 +47,22 @@
 // at layout nodes only where no other candidate avoids it) would make cells of
 // no width on the surface: refused naming the two (layout nodes where they
 // are) and the T-mesh patches on either side there.
+//
+// Its steps, a file each: 1. where the grid points are on the input
+// (chord_grid.h); 2. the points a coarse vertex may take, a layout node's
+// candidates (chord_nodes.h); 3. per separatrix its passages through them,
+// and the choice of the layout nodes' points (node_points.h, node_turns.h,
+// strip_points.h); 4. which of its points are waypoints (chord_stops.h);
+// 5. the waypoints made vertices of the finer mesh (point_insertion.h).
+// chord_routes (chord_route.cpp) runs 3 and 5 and checks that no two
+// consecutive coarse vertices of a separatrix are one point.
 #pragma once
 #include <vector>
 
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/embed/bent_route.h"
+#include "tools/embed/chord_grid.h"
 #include "tools/embed/point_insertion.h"
 #include "tools/embed/quantized_layout.h"
 
@@ -65,14 +75,7 @@ struct ChordRoutes {
   long points = 0;                           // grid points inserted
 };
 
-// The grid point (I, J) on the boundary of patch P (in its quantized grid: 0 <= I <= wq[P],
-// 0 <= J <= hq[P], on a side) as the chord route places it: a point of the input and the chart
-// of its face -> the chart of P. Throws AlgorithmError as chord_routes does.
-struct GridPoint {
-  FacePoint at;
-  Transition face_to_patch;
-};
-GridPoint chord_grid_point(const TMesh& t, const QuantizedLayout& layout, const SeamlessMesh& mesh, int P, long I, long J);
+// chord_grid_point (chord_grid.h): one grid point as the chord route places it.
 
 // How the layout nodes' points are chosen (node_points.h).
 struct ChordChoice {
