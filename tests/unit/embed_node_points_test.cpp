@@ -285,5 +285,36 @@ TEST(EmbedNodePoints, PairsOfNodesMoveTogetherOffAZigZag) {
   EXPECT_EQ(embed::shorten_node_points(paths, choice, true), 0);
 }
 
+// The one rank of layout nodes' points (shorten_node_points, and node_turns.h's TurnRank):
+// lexicographic; excess and length compared exactly with a gain of 0 (the dynamic programming of
+// straighten_node_points), within the gain otherwise (its moves, and the pair moves here).
+TEST(EmbedNodeRank, CountsComeFirstThenExcessAndLengthBeyondTheGain) {
+  embed::NodeRank a, b;
+  a.off = 1, b.degenerate = 1;
+  EXPECT_TRUE(a.less(b, 0));  // a piece of length 0 before any number off their patch
+  EXPECT_FALSE(b.less(a, 0));
+  b = a, b.steep = 1, a.excess = 50;
+  EXPECT_TRUE(a.less(b, 1e-9));  // then the steep ends, before the turns
+  b = a, b.excess = 50 + 1e-12, b.length = -1;
+  EXPECT_TRUE(a.less(b, 0));       // exact: the smaller excess
+  EXPECT_FALSE(a.less(b, 1e-9));   // within the gain: the length decides
+  EXPECT_TRUE(b.less(a, 1e-9));
+  b = a, b.length = a.length + 5e-10;
+  EXPECT_TRUE(a.less(b, 0));
+  EXPECT_FALSE(a.less(b, 1e-9));
+  EXPECT_FALSE(a.less(a, 0));  // strict
+  // ok before all else
+  b.ok = false, b.degenerate = -5;
+  EXPECT_TRUE(a.better_than(b, 1e-9));
+  EXPECT_FALSE(b.better_than(a, 1e-9));
+  // sums both ways, ok where both are
+  embed::NodeRank r;
+  r += a, r += b, r -= b;
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.off, a.off);
+  EXPECT_EQ(r.excess, a.excess);
+  EXPECT_EQ(r.degenerate, a.degenerate);
+}
+
 }  // namespace
 }  // namespace tmq

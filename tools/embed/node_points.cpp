@@ -26,7 +26,7 @@ std::vector<char> beyond_free_side(double W, double H, const std::vector<Vec2>& 
 }
 
 bool is_steep(Vec2 dir, Vec2 d) {
-  constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees, as the chord route's
+  constexpr double kSteep = 0.2679491924311227;  // tan 15 degrees
   if (dir.u == 0 && dir.v == 0) return false;
   return !(dot(dir, d) > 0 && std::abs(cross(dir, d)) <= kSteep * dot(dir, d));
 }
@@ -40,25 +40,31 @@ long chosen_candidate(const NodePassage& p, const std::map<int, GridKey>& choice
   return -1;
 }
 
-namespace {
+NodeRank& NodeRank::operator+=(const NodeRank& o) {
+  ok = ok && o.ok;
+  degenerate += o.degenerate, off += o.off, steep += o.steep, excess += o.excess, length += o.length;
+  return *this;
+}
 
-// A rank of layout nodes' points: pieces of length 0, pieces off their patch, steep end pieces,
-// length (lexicographic, the fewer the better).
-struct Rank {
-  bool ok = true;
-  long degenerate = 0, off = 0, steep = 0;
-  double length = 0;
-  bool better_than(const Rank& o, double gain) const {
-    if (!ok) return false;
-    if (!o.ok) return true;
-    if (degenerate != o.degenerate) return degenerate < o.degenerate;
-    if (off != o.off) return off < o.off;
-    if (steep != o.steep) return steep < o.steep;
-    return length < o.length - gain;
-  }
-};
+NodeRank& NodeRank::operator-=(const NodeRank& o) {
+  ok = ok && o.ok;
+  degenerate -= o.degenerate, off -= o.off, steep -= o.steep, excess -= o.excess, length -= o.length;
+  return *this;
+}
 
-}  // namespace
+bool NodeRank::less(const NodeRank& o, double gain) const {
+  if (degenerate != o.degenerate) return degenerate < o.degenerate;
+  if (off != o.off) return off < o.off;
+  if (steep != o.steep) return steep < o.steep;
+  if (gain > 0 ? std::abs(excess - o.excess) > gain : excess != o.excess) return excess < o.excess;
+  return length < o.length - gain;
+}
+
+bool NodeRank::better_than(const NodeRank& o, double gain) const {
+  if (!ok) return false;
+  if (!o.ok) return true;
+  return less(o, gain);
+}
 
 long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridKey>& choice, bool pairs) {
   constexpr double kGain = 1e-9;  // a move shortens by more than this
@@ -88,7 +94,7 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
   // the rank of the current points of the given nodes (for the pair moves): every piece at one
   // of their passages counted once
   auto rank_of = [&](std::initializer_list<int> nodes) {
-    Rank r;
+    NodeRank r;
     std::set<std::pair<int, int>> pieces;  // (path, index of the passage the piece starts at; -1: the start)
     for (int node : nodes)
       for (const auto& [s, i] : at.at(node)) {
@@ -174,15 +180,15 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
         const int n1 = ps[i].node, n2 = ps[i + 1].node;
         if (n1 < 0 || n2 < 0 || n1 == n2 || !at.count(n1) || !at.count(n2)) continue;
         const GridKey k1 = choice.at(n1), k2 = choice.at(n2);
-        const Rank now = rank_of({n1, n2});
+        const NodeRank now = rank_of({n1, n2});
         if (!now.ok) continue;
-        Rank best = now;
+        NodeRank best = now;
         GridKey b1 = k1, b2 = k2;
         for (const GridKey& c1 : ps[i].keys)
           for (const GridKey& c2 : ps[i + 1].keys) {
             if (c1 == k1 && c2 == k2) continue;
             choice[n1] = c1, choice[n2] = c2;
-            const Rank r = rank_of({n1, n2});
+            const NodeRank r = rank_of({n1, n2});
             if (r.better_than(best, best.length == now.length ? kGain : 0)) best = r, b1 = c1, b2 = c2;
           }
         choice[n1] = b1, choice[n2] = b2;

@@ -81,6 +81,24 @@ long shorten_node_points(const std::vector<NodePath>& paths, std::map<int, GridK
 // absorbs the roundings of the transitions.
 std::vector<char> beyond_free_side(double W, double H, const std::vector<Vec2>& x);
 
+// A rank of layout nodes' points (lexicographic, the fewer the better): pieces of length 0,
+// pieces off their patch (NodePassage::off), steep first and last pieces (is_steep), the degrees
+// of turn beyond a sharp limit summed over the passages (node_turns.h; 0 here), length.
+struct NodeRank {
+  bool ok = true;  // every passage counted has its point
+  long degenerate = 0, off = 0, steep = 0;
+  double excess = 0;
+  double length = 0;
+  // each count and sum; ok where both are
+  NodeRank& operator+=(const NodeRank& o);
+  NodeRank& operator-=(const NodeRank& o);
+  // before o by the counts, then by excess, then by length, these two where they differ by more
+  // than gain (gain 0: where they differ at all); ok is not looked at
+  bool less(const NodeRank& o, double gain) const;
+  // an ok rank before one that is not, then less
+  bool better_than(const NodeRank& o, double gain) const;
+};
+
 // The candidate of a passage the choice takes (0 for a fixed one); -1 when it has none.
 long chosen_candidate(const NodePassage& p, const std::map<int, GridKey>& choice);
 

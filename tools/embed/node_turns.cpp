@@ -21,24 +21,8 @@ double turn_excess(Vec2 a, Vec2 b, Vec2 c, double sharp) {
   return deg > sharp ? deg - sharp : 0;
 }
 
-struct Cost {
-  long degenerate = 0, off = 0, steep = 0;
-  double excess = 0, length = 0;
-  Cost& operator+=(const Cost& o) {
-    degenerate += o.degenerate, off += o.off, steep += o.steep, excess += o.excess, length += o.length;
-    return *this;
-  }
-  bool operator<(const Cost& o) const {
-    if (degenerate != o.degenerate) return degenerate < o.degenerate;
-    if (off != o.off) return off < o.off;
-    if (steep != o.steep) return steep < o.steep;
-    if (excess != o.excess) return excess < o.excess;
-    return length < o.length;
-  }
-};
-
-Cost piece(Vec2 a, Vec2 b) {
-  Cost c;
+TurnRank piece(Vec2 a, Vec2 b) {
+  TurnRank c;
   c.degenerate = a == b;
   c.length = norm(b - a);
   return c;
@@ -57,8 +41,8 @@ bool where(const NodePath& P, int i, const std::map<int, GridKey>& choice, std::
 
 // The terms of path P that involve passage k (its two pieces, its off count, the steep first /
 // last piece, the turns at k - 1, k and k + 1) under `choice`; ok false when a point is missing.
-Cost window(const NodePath& P, int k, const std::map<int, GridKey>& choice, double sharp, bool* ok) {
-  Cost c;
+TurnRank window(const NodePath& P, int k, const std::map<int, GridKey>& choice, double sharp, bool* ok) {
+  TurnRank c;
   const int n = static_cast<int>(P.passages.size());
   std::optional<Vec2> x[5];  // passages k - 2 .. k + 2
   for (int d = -2; d <= 2; ++d) {
@@ -84,16 +68,6 @@ Cost window(const NodePath& P, int k, const std::map<int, GridKey>& choice, doub
 }
 
 }  // namespace
-
-bool TurnRank::better_than(const TurnRank& o) const {
-  if (!ok) return false;
-  if (!o.ok) return true;
-  if (degenerate != o.degenerate) return degenerate < o.degenerate;
-  if (off != o.off) return off < o.off;
-  if (steep != o.steep) return steep < o.steep;
-  if (std::abs(excess - o.excess) > kGain) return excess < o.excess;
-  return length < o.length - kGain;
-}
 
 namespace {
 
@@ -124,22 +98,12 @@ TurnRank path_rank(const NodePath& P, const std::map<int, GridKey>& choice, doub
   return r;
 }
 
-// r += sign * x (counts and sums; ok only where both are)
-void add_rank(TurnRank& r, const TurnRank& x, int sign) {
-  r.ok = r.ok && x.ok;
-  r.degenerate += sign * x.degenerate;
-  r.off += sign * x.off;
-  r.steep += sign * x.steep;
-  r.excess += sign * x.excess;
-  r.length += sign * x.length;
-}
-
 }  // namespace
 
 TurnRank turn_rank(const std::vector<NodePath>& paths, const std::map<int, GridKey>& choice, double sharp) {
   TurnRank r;
   for (const NodePath& P : paths) {
-    add_rank(r, path_rank(P, choice, sharp), 1);
+    r += path_rank(P, choice, sharp);
     if (!r.ok) return r;
   }
   return r;
@@ -162,7 +126,7 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
         std::vector<int>& v = paths_at[p.node];
         if (v.empty() || v.back() != s) v.push_back(s);
       }
-  const Cost kNone{std::numeric_limits<long>::max() / 4, 0, 0, 0, 0};
+  const TurnRank kNone{true, std::numeric_limits<long>::max() / 4, 0, 0, 0, 0};
   long moved = 0;
   TurnRank now = turn_rank(paths, choice, sharp);
   for (int sweep = 0; sweep < kSweeps && now.ok; ++sweep) {
@@ -178,9 +142,9 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
       const int m = n + 1 + (P.end ? 1 : 0);
       std::vector<std::vector<long>> cand(m);
       std::vector<std::vector<Vec2>> pos(m);
-      std::vector<std::vector<Cost>> unary(m);
-      cand[0] = {0}, pos[0] = {P.start}, unary[0] = {Cost{}};
-      if (P.end) cand[m - 1] = {0}, pos[m - 1] = {*P.end}, unary[m - 1] = {Cost{}};
+      std::vector<std::vector<TurnRank>> unary(m);
+      cand[0] = {0}, pos[0] = {P.start}, unary[0] = {TurnRank{}};
+      if (P.end) cand[m - 1] = {0}, pos[m - 1] = {*P.end}, unary[m - 1] = {TurnRank{}};
       bool free_any = false, ok = true;
       for (int i = 0; i < n && ok; ++i) {
         const NodePassage& p = P.passages[i];
@@ -190,7 +154,7 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
         free_any = free_any || free;
         for (long c = 0; ok && c < static_cast<long>(p.dev.size()); ++c) {
           if (!free && c != cur) continue;
-          Cost u;
+          TurnRank u;
           if (!p.off.empty()) u.off += p.off[c];
           if (i == 0 && is_steep(P.start_dir, p.dev[c] - P.start)) ++u.steep;
           if (i + 1 == n && P.end && is_steep(P.end_dir, *P.end - p.dev[c])) ++u.steep;
@@ -212,29 +176,29 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
       }
       if (!ok || !free_any) continue;
       // dynamic programming over (candidate at j - 1, candidate at j)
-      std::vector<std::vector<std::vector<Cost>>> best(m);
+      std::vector<std::vector<std::vector<TurnRank>>> best(m);
       std::vector<std::vector<std::vector<int>>> from(m);
-      best[1].assign(cand[0].size(), std::vector<Cost>(cand[1].size(), kNone));
+      best[1].assign(cand[0].size(), std::vector<TurnRank>(cand[1].size(), kNone));
       from[1].assign(cand[0].size(), std::vector<int>(cand[1].size(), -1));
       for (size_t b = 0; b < cand[1].size(); ++b) {
-        Cost c = unary[0][0];
+        TurnRank c = unary[0][0];
         c += unary[1][b];
         c += piece(pos[0][0], pos[1][b]);
         best[1][0][b] = c;
       }
       for (int j = 1; j + 1 < m; ++j) {
-        best[j + 1].assign(cand[j].size(), std::vector<Cost>(cand[j + 1].size(), kNone));
+        best[j + 1].assign(cand[j].size(), std::vector<TurnRank>(cand[j + 1].size(), kNone));
         from[j + 1].assign(cand[j].size(), std::vector<int>(cand[j + 1].size(), -1));
         for (size_t a = 0; a < cand[j - 1].size(); ++a)
           for (size_t b = 0; b < cand[j].size(); ++b) {
             if (best[j][a][b].degenerate >= kNone.degenerate) continue;
             for (size_t c = 0; c < cand[j + 1].size(); ++c) {
-              Cost x = best[j][a][b];
+              TurnRank x = best[j][a][b];
               x += unary[j + 1][c];
               x += piece(pos[j][b], pos[j + 1][c]);
               // a turn at a passage (j <= n; the start, j = 0, does not turn)
               x.excess += turn_excess(pos[j - 1][a], pos[j][b], pos[j + 1][c], sharp);
-              if (x < best[j + 1][b][c]) best[j + 1][b][c] = x, from[j + 1][b][c] = static_cast<int>(a);
+              if (x.less(best[j + 1][b][c], 0)) best[j + 1][b][c] = x, from[j + 1][b][c] = static_cast<int>(a);
             }
           }
       }
@@ -242,7 +206,7 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
       size_t ba = 0, bb = 0;
       for (size_t a = 0; a < best[m - 1].size(); ++a)
         for (size_t b = 0; b < best[m - 1][a].size(); ++b)
-          if (best[m - 1][a][b] < best[m - 1][ba][bb]) ba = a, bb = b;
+          if (best[m - 1][a][b].less(best[m - 1][ba][bb], 0)) ba = a, bb = b;
       if (best[m - 1][ba][bb].degenerate >= kNone.degenerate) continue;
       std::vector<size_t> pick(m, 0);
       pick[m - 1] = bb;
@@ -265,11 +229,11 @@ long straighten_node_points(const std::vector<NodePath>& paths, std::map<int, Gr
       std::sort(touched.begin(), touched.end());
       touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
       TurnRank r = now;
-      for (int t : touched) add_rank(r, path_rank(paths[t], choice, sharp), -1);
+      for (int t : touched) r -= path_rank(paths[t], choice, sharp);
       std::map<int, GridKey> undo;
       for (const auto& [node, key] : change) undo[node] = choice.at(node), choice[node] = key;
-      for (int t : touched) add_rank(r, path_rank(paths[t], choice, sharp), 1);
-      if (!r.better_than(now)) {
+      for (int t : touched) r += path_rank(paths[t], choice, sharp);
+      if (!r.better_than(now, kGain)) {
         for (const auto& [node, key] : undo) choice[node] = key;
         continue;
       }

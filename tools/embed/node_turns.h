@@ -32,14 +32,9 @@
 
 namespace tmq::embed {
 
-// The rank of the whole choice (all paths), as straighten_node_points compares it.
-struct TurnRank {
-  bool ok = true;  // every passage has its point
-  long degenerate = 0, off = 0, steep = 0;
-  double excess = 0;  // degrees of turn beyond the sharp limit, summed over the passages
-  double length = 0;
-  bool better_than(const TurnRank& o) const;
-};
+// The rank of the whole choice (all paths), as straighten_node_points compares it: better_than
+// with a gain of 1e-9 (its dynamic programming: less with a gain of 0).
+using TurnRank = NodeRank;
 TurnRank turn_rank(const std::vector<NodePath>& paths, const std::map<int, GridKey>& choice, double sharp_degrees);
 
 // Rechooses the points of the nodes with more than one candidate, as above, starting from
