@@ -64,7 +64,7 @@ TEST(EmbedStripPoints, PointsBetweenTwoCandidatesAtEighthsNamedAlikeEitherWay) {
   const SeamlessMesh M = test::generated_mesh(Family::icosa, 3);
   const double step = M.report.grid / 2;
   // two corners of face 0 as the two candidates of a node, in face 0's chart
-  embed::NodeCandidate a, b;
+  embed::GridView a, b;
   a.key = {-1 - 5, 0}, a.at = {0, M.uv(0)};
   b.key = {12, 3}, b.at = {0, M.uv(1)};
   const auto mid = embed::points_between(M, a, b, 42, step);
@@ -73,7 +73,7 @@ TEST(EmbedStripPoints, PointsBetweenTwoCandidatesAtEighthsNamedAlikeEitherWay) {
   for (size_t i = 0; i < mid.size(); ++i) {
     const double t = static_cast<double>(i + 1) / embed::kStripSteps;
     EXPECT_EQ(mid[i].key, embed::GridKey(embed::kStripKey - 42, static_cast<long>(i + 1)));
-    const Vec2 x = mid[i].face_to_chart.apply(mid[i].at.uv), want = M.uv(0) + t * (M.uv(1) - M.uv(0));
+    const Vec2 x = mid[i].face_to_patch.apply(mid[i].at.uv), want = M.uv(0) + t * (M.uv(1) - M.uv(0));
     EXPECT_LE(std::abs(x.u - want.u), step) << i;
     EXPECT_LE(std::abs(x.v - want.v), step) << i;
     EXPECT_EQ(std::round(mid[i].at.uv.u / step) * step, mid[i].at.uv.u);

@@ -7,14 +7,15 @@
 // of the input (a face and a position in its chart) with the chart of that face
 // -> the chart of the patch it is seen from.
 //
-// Guarantees: the same key names the same point from every patch at it (the
-// point of an arc is found from the arc alone); a point inside a boundary or
-// feature arc lies on one of the arc's mesh edges (an iso-line of its face's
-// chart), exact in that face's chart, or at a mesh vertex of it; one inside a
-// motorcycle arc lies in a face of positive area along the arc's path.
-// Throws AlgorithmError ("the chord route: ...") naming the arc where an arc of
-// parametric length 0 with q > 0 has no room for its grid points, and where a
-// point lies on no face or mesh edge of its arc.
+// Guarantees: a point inside an arc is found from the arc alone, so the
+// patches on both sides of the arc see it in the same face at the same
+// position (a node is located along one of the half-arcs at it). A point
+// inside a boundary or feature arc lies on one of the arc's mesh edges (an
+// iso-line of its face's chart), exact in that face's chart, or at a mesh
+// vertex of it; one inside a motorcycle arc lies in a face of positive area
+// along the arc's path. Throws AlgorithmError ("the chord route: ...") naming
+// the arc where an arc of parametric length 0 with q > 0 has no room for its
+// grid points, and where a point lies on no face or mesh edge of its arc.
 #pragma once
 #include <vector>
 

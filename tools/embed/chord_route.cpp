@@ -102,10 +102,8 @@ ChordRoutes chord_routes(const TMesh& t, const QuantizedLayout& layout, const Se
         std::vector<GridView> views = vertex_views(layout, grid, fu, h, hp, &pick);
         if (views.empty()) return;
         if (how.turns && views.size() == 2)  // the points between two across a strip (strip_points.h)
-          for (const NodeCandidate& c : points_between(M, {views[0].key, views[0].at, views[0].face_to_patch},
-                                                       {views[1].key, views[1].at, views[1].face_to_patch},
-                                                       cq.from(h), M.report.grid / 2))
-            views.push_back({c.key, c.at, c.face_to_chart});
+          for (const GridView& c : points_between(M, views[0], views[1], cq.from(h), M.report.grid / 2))
+            views.push_back(c);
         choice.emplace(cq.from(h), views[pick].key);
         slot(cq.from(h), std::move(views), T, h, hp, Tp);
         return;

@@ -40,15 +40,15 @@ bool walk_to(const SeamlessMesh& M, int f0, Vec2 from, Vec2 x, int* face, Transi
   return false;
 }
 
-std::vector<NodeCandidate> points_between(const SeamlessMesh& M, const NodeCandidate& a0, const NodeCandidate& b0,
-                                          int vertex, double step) {
+std::vector<GridView> points_between(const SeamlessMesh& M, const GridView& a0, const GridView& b0, int vertex,
+                                     double step) {
   const bool swap = b0.key < a0.key;
-  const NodeCandidate& a = swap ? b0 : a0;
-  const NodeCandidate& b = swap ? a0 : b0;
+  const GridView& a = swap ? b0 : a0;
+  const GridView& b = swap ? a0 : b0;
   // both in the chart of a's face
-  const Transition chart_to_a = a.face_to_chart.inverse();
-  const Vec2 pa = a.at.uv, pb = chart_to_a.apply(b.face_to_chart.apply(b.at.uv));
-  std::vector<NodeCandidate> out;
+  const Transition chart_to_a = a.face_to_patch.inverse();
+  const Vec2 pa = a.at.uv, pb = chart_to_a.apply(b.face_to_patch.apply(b.at.uv));
+  std::vector<GridView> out;
   if (pa == pb) return out;
   for (int k = 1; k < kStripSteps; ++k) {
     const double t = static_cast<double>(k) / kStripSteps;
@@ -60,10 +60,10 @@ std::vector<NodeCandidate> points_between(const SeamlessMesh& M, const NodeCandi
     y = {std::round(y.u / step) * step, std::round(y.v / step) * step};
     const Vec2 u0 = M.uv(3 * f), u1 = M.uv(3 * f + 1), u2 = M.uv(3 * f + 2);
     if (!(orient2d(u0, u1, y) >= 0 && orient2d(u1, u2, y) >= 0 && orient2d(u2, u0, y) >= 0)) continue;
-    NodeCandidate c;
+    GridView c;
     c.key = {kStripKey - vertex, k};
     c.at = {f, y};
-    c.face_to_chart = T.inverse().then(a.face_to_chart);
+    c.face_to_patch = T.inverse().then(a.face_to_patch);
     out.push_back(c);
   }
   return out;

@@ -15,30 +15,24 @@
 
 #include "formats/geometry.h"
 #include "formats/seamless.h"
+#include "tools/embed/chord_grid.h"
 #include "tools/embed/node_points.h"
 #include "tools/embed/point_insertion.h"
 
 namespace tmq::embed {
 
-// A point of a layout node: its key, where it is on the input, and the chart of its face -> a
-// common chart (the chord route's patch chart of the node's view).
-struct NodeCandidate {
-  GridKey key;
-  FacePoint at;
-  Transition face_to_chart;
-};
-
 // Fractions k / kStripSteps (k = 1 .. kStripSteps - 1) of the way from a to b.
 inline constexpr int kStripSteps = 8;
 
-// The points at those fractions of the segment from a to b (both in the common chart), each
+// The points at those fractions of the segment from a to b (grid points of the node, chord_grid.h,
+// both with face_to_patch into one chart: the chord route's patch chart of the node's view), each
 // located on the input by walking from a's face along the segment, put on the sanitization grid
 // (step) in its face's chart; the key of point k is (kStripKey - vertex, k) from the candidate of
 // smaller key, so that every passage of the node (coarse vertex `vertex`) names it alike. Points
 // the walk does not reach (the boundary, a face of no area) are left out.
 inline constexpr int kStripKey = -(1 << 29);
-std::vector<NodeCandidate> points_between(const SeamlessMesh& mesh, const NodeCandidate& a, const NodeCandidate& b,
-                                          int vertex, double step);
+std::vector<GridView> points_between(const SeamlessMesh& mesh, const GridView& a, const GridView& b, int vertex,
+                                     double step);
 
 // The face of `mesh` at x (in the chart of face f0), walking from `from` (a point of f0's chart
 // inside or on f0) along the straight segment to x through the transitions; *f0_to_face: f0's
