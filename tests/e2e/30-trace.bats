@@ -5,8 +5,7 @@
 load helpers
 
 setup() {
-  require_tool tmq-trace
-  require_tool tmq-gen
+  require_tool tmq-trace tmq-gen
 }
 
 # count of a section in a T-mesh file: section_count FILE KEYWORD

@@ -4,9 +4,7 @@
 load helpers
 
 setup() {
-  require_tool tmq-metrics
-  require_tool tmq-trace
-  require_tool tmq-gen
+  require_tool tmq-metrics tmq-trace tmq-gen
 }
 
 @test "metrics tmesh: statistics of a traced cube, text and JSON" {

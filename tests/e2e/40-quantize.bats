@@ -21,9 +21,7 @@ arc_q() {
 }
 
 # The value of a --stats line "tmq-quantize: stats: KEY VALUE" in $stderr.
-stat_of() {
-  sed -n "s/^tmq-quantize: stats: $1 //p" <<<"$stderr"
-}
+stat_of() { stat_value quantize "$1"; }
 
 
 # The exit code of a solve of fixture FILE: tjunction.tmesh and two-cones.tmesh

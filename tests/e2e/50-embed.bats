@@ -11,20 +11,12 @@
 load helpers
 
 setup() {
-  require_tool tmq-embed
-  require_tool tmq-trace
-  require_tool tmq-gen
+  require_tool tmq-embed tmq-trace tmq-gen
 }
 
-# q = arc length in the arcs section of a T-mesh (integer on integer-grid maps).
-quantize_by_length() {
-  awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = $5; n--} {print}'
-}
-
+# quantize_by_length (helpers.bash): q = arc length, integer on integer-grid maps.
 # The value of a --stats line "tmq-embed: stats: KEY VALUE" in $stderr.
-stat_of() {
-  sed -n "s/^tmq-embed: stats: $1 //p" <<<"$stderr"
-}
+stat_of() { stat_value embed "$1"; }
 
 @test "embed: --help and --version" {
   run_tool 0 tmq-embed --help

@@ -15,18 +15,7 @@
 load helpers
 
 setup() {
-  require_tool tmq-gen
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
-}
-
-# The README pipe on $1 at alpha $2, outputs with prefix $3; then tmq-metrics layout on them.
-readme_pipe() {
-  run_tool 0 bash -c "tmq-trace --alpha $2 '$1' | tmq-quantize solve - --mesh '$1' | tmq-embed - '$1' --prefix '$3' --stats"
-  run_tool 0 tmq-metrics layout "$3.layout" "$3-quads.obj"
-  assert_output --partial "all checks pass"
+  require_pipe_tools tmq-gen
 }
 
 @test "corner: tmq-gen --twist-cones widens a patch corner at a cone to 240 degrees, UVs unchanged; the README pipe passes" {
@@ -40,7 +29,8 @@ readme_pipe() {
   cmp <(grep -E '^(vt|f) ' "$tmpdir/cube.obj") <(grep -E '^(vt|f) ' "$tmpdir/twisted.obj")
   ! cmp -s <(grep '^v ' "$tmpdir/cube.obj") <(grep '^v ' "$tmpdir/twisted.obj")
   run_tool 2 tmq-gen cube --twist-cones 99
-  readme_pipe "$tmpdir/twisted.obj" 15 "$tmpdir/tw"
+  readme_pipe "$tmpdir/twisted.obj" 15 "$tmpdir/tw" --stats
+  layout_passes "$tmpdir/tw"
 }
 
 @test "corner: the repaired shared duck passes the README pipe with every check at alpha 5 and 15 (its 221-degree cone corner bent)" {
@@ -48,26 +38,23 @@ readme_pipe() {
   run_tool 0 tmq-repair "$SHARED_DATA/seamless/duck_miq_4_param.obj" -o "$tmpdir/duck.obj"
   local a
   for a in 5 15; do
-    run_tool 0 bash -c "tmq-trace --alpha $a '$tmpdir/duck.obj' | tmq-quantize solve - --mesh '$tmpdir/duck.obj' | tmq-embed - '$tmpdir/duck.obj' --prefix '$tmpdir/duck-$a' --stats"
+    readme_pipe "$tmpdir/duck.obj" "$a" "$tmpdir/duck-$a" --stats
     local ends
-    ends=$(sed -n 's/^tmq-embed: stats: split_corner_ends //p' <<<"$stderr")
+    ends=$(stat_value embed split_corner_ends)
     ((ends >= 1)) || fail "alpha $a: no end moved or bent: $stderr"
-    run_tool 0 tmq-metrics layout "$tmpdir/duck-$a.layout" "$tmpdir/duck-$a-quads.obj"
-    assert_output --partial "all checks pass"
+    layout_passes "$tmpdir/duck-$a"
   done
 }
 
 @test "corner: the shared spherer's integer-grid map at alpha 45: cone corners bent along grid lines, no separation row for the embedding, every check passes" {
   require_shared_data seamless/spherer-param.obj
   local src="$SHARED_DATA/seamless/spherer-param.obj"
-  run_tool 0 bash -c "tmq-trace --alpha 15 '$src' | tmq-quantize solve - --mesh '$src' | tmq-embed - '$src' --prefix '$tmpdir/q'"
+  readme_pipe "$src" 15 "$tmpdir/q"
   run_tool 0 tmq-gen --from-quads "$tmpdir/q-quads.obj" -o "$tmpdir/igm.obj"
-  run_tool 0 bash -c "tmq-trace --alpha 45 '$tmpdir/igm.obj' | tmq-quantize solve - --mesh '$tmpdir/igm.obj' --stats -o '$tmpdir/igm.q.tmesh'"
-  grep -qx "tmq-quantize: stats: separation_rows_embedding 0" <<<"$stderr" || fail "rows for the embedding: $stderr"
+  trace_solve_no_rows "$tmpdir/igm.obj" 45 "$tmpdir/igm"
   run_tool 0 tmq-embed "$tmpdir/igm.q.tmesh" "$tmpdir/igm.obj" --prefix "$tmpdir/igm" --stats
   local ends
-  ends=$(sed -n 's/^tmq-embed: stats: split_corner_ends //p' <<<"$stderr")
+  ends=$(stat_value embed split_corner_ends)
   ((ends >= 1)) || fail "no end moved or bent: $stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/igm.layout" "$tmpdir/igm-quads.obj"
-  assert_output --partial "all checks pass"
+  layout_passes "$tmpdir/igm"
 }

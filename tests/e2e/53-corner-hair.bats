@@ -12,11 +12,7 @@
 load helpers
 
 setup() {
-  require_tool tmq-gen
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools tmq-gen
 }
 
 @test "corner-hair: tmq-gen --hair-strips gives strips of width 2^-21 (not with --zero-strips); the README pipe passes" {
@@ -24,20 +20,15 @@ setup() {
   [[ "$stderr" == *"strips (widths 4.76837158203125e-07..1, 2 of width 2^-21)"* ]] || fail "widths not reported: $stderr"
   run_tool 2 tmq-gen cube --n 4 --hair-strips 1 --zero-strips 1
   [[ "$stderr" == *"not both"* ]] || fail "no usage message: $stderr"
-  run_tool 0 bash -c "tmq-trace --alpha 25 '$tmpdir/c.obj' | tmq-quantize solve - --mesh '$tmpdir/c.obj' | tmq-embed - '$tmpdir/c.obj' --prefix '$tmpdir/c'"
-  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj"
-  assert_output --partial "all checks pass"
+  readme_pipe "$tmpdir/c.obj" 25 "$tmpdir/c"
+  layout_passes "$tmpdir/c"
 }
 
 @test "corner-hair: the repaired shared duck at alpha 25 embeds the ILP's first solution (its 286-degree cone corner split past cones a hair away)" {
   require_shared_data seamless/duck_miq_4_param.obj
   run_tool 0 tmq-repair "$SHARED_DATA/seamless/duck_miq_4_param.obj" -o "$tmpdir/duck.obj"
-  run_tool 0 bash -c "tmq-trace --alpha 25 '$tmpdir/duck.obj' | tmq-quantize solve - --mesh '$tmpdir/duck.obj' --stats -o '$tmpdir/q.tmesh'"
-  local rows
-  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-  [[ "$rows" == 0 ]] || fail "separation_rows_embedding '$rows'"
-  run_tool 0 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/duck.obj" --prefix "$tmpdir/d" --quads 3000
-  run_tool 0 tmq-metrics layout "$tmpdir/d.layout" "$tmpdir/d-quads.obj"
-  assert_output --partial "all checks pass"
+  trace_solve_no_rows "$tmpdir/duck.obj" 25 "$tmpdir/q"
+  run_tool 0 tmq-embed "$tmpdir/q.q.tmesh" "$tmpdir/duck.obj" --prefix "$tmpdir/d" --quads 3000
+  layout_passes "$tmpdir/d"
   assert_output --partial "285 patches"
 }

@@ -13,24 +13,19 @@
 load helpers
 
 setup() {
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools
 }
 
 @test "close cones: the shared horse's first quantization at alpha 45 embeds, with the edges at its close cones split; every check passes" {
   require_shared_data seamless/horsers-param-full-seamless_2018.obj
   local src="$SHARED_DATA/seamless/horsers-param-full-seamless_2018.obj"
-  run_tool 0 tmq-trace --alpha 45 "$src" -o "$tmpdir/h.tmesh"
   # the first solution only: solve --mesh adds rows only where tmq-embed refuses it
-  run_tool 0 tmq-quantize solve "$tmpdir/h.tmesh" --mesh "$src" --max-rounds 0 -o "$tmpdir/h.q.tmesh"
+  trace_solve "$src" 45 "$tmpdir/h" --max-rounds 0
   run_tool 0 tmq-embed "$tmpdir/h.q.tmesh" "$src" --prefix "$tmpdir/h" --stats
   local ring
-  ring=$(sed -n 's/^tmq-embed: stats: ring_points //p' <<<"$stderr")
+  ring=$(stat_value embed ring_points)
   ((ring > 0)) || fail "no edges split at close cones (the input's routes took it): $stderr"
   grep -q "points on the edges at cones with another singular vertex close by" <<<"$stderr" || fail "no warning: $stderr"
   grep -qx "tmq-embed: stats: patches 345" <<<"$stderr" || fail "not the 345 patches of the first solution: $stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/h.layout" "$tmpdir/h-quads.obj"
-  assert_output --partial "all checks pass"
+  layout_passes "$tmpdir/h"
 }

@@ -14,23 +14,15 @@
 load helpers
 
 setup() {
-  require_tool tmq-gen
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools tmq-gen
 }
 
-# The README pipe's first two stages on mesh $1 at alpha $2 into $tmpdir/$3.tmesh: no embedding
+# The README pipe's first two stages on mesh $1 at alpha $2 into $tmpdir/$3.q.tmesh: no embedding
 # row; then tmq-embed and tmq-metrics layout on it: every check passes, #P is $4.
 first_solution_embeds() {
-  run_tool 0 bash -c "tmq-trace --alpha $2 '$1' | tmq-quantize solve - --mesh '$1' --stats -o '$tmpdir/$3.tmesh'"
-  local rows
-  rows=$(sed -n 's/^tmq-quantize: stats: separation_rows_embedding //p' <<<"$stderr")
-  [[ "$rows" == 0 ]] || fail "$3 (alpha $2): separation_rows_embedding '$rows'"
-  run_tool 0 tmq-embed "$tmpdir/$3.tmesh" "$1" --prefix "$tmpdir/$3"
-  run_tool 0 tmq-metrics layout "$tmpdir/$3.layout" "$tmpdir/$3-quads.obj" --tmesh "$tmpdir/$3.tmesh"
-  assert_line --regexp '^verdict +all checks pass$'
+  trace_solve_no_rows "$1" "$2" "$tmpdir/$3"
+  run_tool 0 tmq-embed "$tmpdir/$3.q.tmesh" "$1" --prefix "$tmpdir/$3"
+  layout_passes "$tmpdir/$3" --tmesh "$tmpdir/$3.q.tmesh"
   assert_line --regexp '^check quad mesh base complex = #P +pass'
   assert_line --regexp "^#P +$4\$"
 }

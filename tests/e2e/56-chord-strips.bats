@@ -16,30 +16,20 @@
 load helpers
 
 setup() {
-  require_tool tmq-param
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools tmq-param
   require_shared_data plain/rocker-arm.obj
 }
 
 @test "chord strips: shared rocker arm at alpha 5: solve --mesh accepts the first solve, tmq-embed by the chord route, every layout check passes, same bytes again" {
   run_tool 0 tmq-param --keep-handle-holonomy "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
-  run_tool 0 tmq-trace --alpha 5 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" --stats -o "$tmpdir/r.q.tmesh"
+  trace_solve "$tmpdir/r.obj" 5 "$tmpdir/r"
   [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$stderr"
   [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
   run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/r" --stats
   [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
   [[ "$stderr" == *"warning: embedded by the chord route"* ]] || fail "$stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/r.layout" "$tmpdir/r-quads.obj"
-  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  layout_passes "$tmpdir/r"
   [[ "$output" == *"check no inverted quad"*"pass"* ]] || fail "$output"
   [[ "$output" != *" fail"* ]] || fail "$output"
-  run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/again"
-  local x
-  for x in .layout -quads.obj -curves.obj; do
-    cmp -s "$tmpdir/r$x" "$tmpdir/again$x" || fail "r$x differs on a second run"
-  done
+  embeds_same_again "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" "$tmpdir/r"
 }

@@ -20,11 +20,7 @@
 load helpers
 
 setup() {
-  require_tool tmq-param
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools tmq-param
   require_shared_data plain/block.off
 }
 

@@ -20,50 +20,38 @@
 load helpers
 
 setup() {
-  require_tool tmq-param
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools tmq-param
   require_shared_data plain/block.off
 }
 
-stat_of() {
-  sed -n "s/^tmq-$1: stats: $2 //p" <<<"$stderr"
+# $tmpdir/b.obj: the shared block through tmq-param --feature-angle 40, once for both tests
+# (helpers.bash: once)
+block_param() {
+  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
 }
 
 @test "chord turns: shared block with --feature-angle 40 at alpha 35: no embedding row, the chord route with no sharp turns at its nodes, every layout check passes, same bytes again" {
-  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
-  run_tool 0 tmq-trace --alpha 35 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" --stats -o "$tmpdir/b.q.tmesh"
-  [[ "$(stat_of quantize separation_rows_embedding)" == 0 ]] || fail "$stderr"
-  [[ "$(stat_of quantize embedding_check)" == tmq-embed ]] || fail "$stderr"
+  once block-param block_param
+  trace_solve_no_rows "$tmpdir/b.obj" 35 "$tmpdir/b"
+  [[ "$(stat_value quantize embedding_check)" == tmq-embed ]] || fail "$stderr"
   run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/b" --stats
-  [[ "$(stat_of embed chord_route)" == 1 ]] || fail "$stderr"
-  [[ "$(stat_of embed chord_turns)" == 1 ]] || fail "$stderr"
+  [[ "$(stat_value embed chord_route)" == 1 ]] || fail "$stderr"
+  [[ "$(stat_value embed chord_turns)" == 1 ]] || fail "$stderr"
   [[ "$stderr" == *"warning: embedded by the chord route"*"no separatrix turns by more than 45 degrees"* ]] || fail "$stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj" --tmesh "$tmpdir/b.q.tmesh" --input "$tmpdir/b.obj"
+  layout_passes "$tmpdir/b" --tmesh "$tmpdir/b.q.tmesh" --input "$tmpdir/b.obj"
   [[ "$output" =~ \#P\ +554 ]] || fail "$output"
   [[ "$output" == *"check no inverted quad"*"pass"* ]] || fail "$output"
-  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
   [[ "$output" != *" fail"* ]] || fail "$output"
-  run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/again"
-  local x
-  for x in .layout -quads.obj -curves.obj; do
-    cmp -s "$tmpdir/b$x" "$tmpdir/again$x" || fail "b$x differs on a second run"
-  done
+  embeds_same_again "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" "$tmpdir/b"
 }
 
 @test "chord turns: shared block with --feature-angle 40 at alpha 45: no embedding row, the chord route's nodes between their grid points across a wide strip of q = 0, every layout check passes" {
-  run_tool 0 tmq-param "$SHARED_DATA/plain/block.off" --feature-angle 40 -o "$tmpdir/b.obj"
-  run_tool 0 tmq-trace --alpha 45 "$tmpdir/b.obj" -o "$tmpdir/b.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/b.tmesh" --mesh "$tmpdir/b.obj" --stats -o "$tmpdir/b.q.tmesh"
-  [[ "$(stat_of quantize separation_rows_embedding)" == 0 ]] || fail "$stderr"
+  once block-param block_param
+  trace_solve_no_rows "$tmpdir/b.obj" 45 "$tmpdir/b"
   run_tool 0 tmq-embed "$tmpdir/b.q.tmesh" "$tmpdir/b.obj" --prefix "$tmpdir/b" --stats
-  [[ "$(stat_of embed chord_turns)" == 1 ]] || fail "$stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/b.layout" "$tmpdir/b-quads.obj" --tmesh "$tmpdir/b.q.tmesh" --input "$tmpdir/b.obj"
+  [[ "$(stat_value embed chord_turns)" == 1 ]] || fail "$stderr"
+  layout_passes "$tmpdir/b" --tmesh "$tmpdir/b.q.tmesh" --input "$tmpdir/b.obj"
   [[ "$output" =~ \#P\ +475 ]] || fail "$output"
   [[ "$output" == *"check d_max <= alpha"*"pass"* ]] || fail "$output"
-  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
   [[ "$output" != *" fail"* ]] || fail "$output"
 }

@@ -11,23 +11,17 @@
 load helpers
 
 setup() {
-  require_tool tmq-gen
-  require_tool tmq-trace
-  require_tool tmq-quantize
-  require_tool tmq-embed
-  require_tool tmq-metrics
+  require_pipe_tools tmq-gen
 }
 
 @test "coincide: cones --n 12 at alpha 45: solve --mesh adds no row, tmq-embed by the chord route, every layout check passes" {
   run_tool 0 tmq-gen cones --n 12 -o "$tmpdir/c.obj"
-  run_tool 0 tmq-trace --alpha 45 "$tmpdir/c.obj" -o "$tmpdir/c.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/c.tmesh" --mesh "$tmpdir/c.obj" --stats -o "$tmpdir/c.q.tmesh"
+  trace_solve "$tmpdir/c.obj" 45 "$tmpdir/c"
   [[ "$stderr" == *"stats: separation_rounds 0"* ]] || fail "$stderr"
   [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
   run_tool 0 tmq-embed "$tmpdir/c.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c" --stats
   [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
-  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj"
-  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  layout_passes "$tmpdir/c"
   [[ "$output" != *" fail"* ]] || fail "$output"
 }
 
@@ -40,8 +34,7 @@ setup() {
 # tmq-embed embeds it").
 @test "coincide: cones --n 14 at alpha 45 passes the README pipe by the chord route, #P 2176, every check passes" {
   run_tool 0 tmq-gen cones --n 14 -o "$tmpdir/c.obj"
-  run_tool 0 tmq-trace --alpha 45 "$tmpdir/c.obj" -o "$tmpdir/c.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/c.tmesh" --mesh "$tmpdir/c.obj" --stats -o "$tmpdir/c.q.tmesh"
+  trace_solve "$tmpdir/c.obj" 45 "$tmpdir/c"
   [[ "$stderr" == *"stats: embedding_check tmq-embed"* ]] || fail "$stderr"
   run_tool 0 tmq-embed "$tmpdir/c.q.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/c" --stats
   [[ "$stderr" == *"stats: chord_route 1"* ]] || fail "$stderr"
@@ -53,6 +46,5 @@ assert m["patches"] == 2176, m["patches"]
 assert m["quad_base_complex_patches"] == m["patches"], m
 assert m["d_max"] <= 45, m["d_max"]
 PY
-  run_tool 0 tmq-metrics layout "$tmpdir/c.layout" "$tmpdir/c-quads.obj"
-  [[ "$output" == *"verdict"*"all checks pass"* ]] || fail "$output"
+  layout_passes "$tmpdir/c"
 }

@@ -13,19 +13,10 @@
 load helpers
 
 setup() {
-  require_tool tmq-embed
-  require_tool tmq-trace
-  require_tool tmq-gen
-  require_tool tmq-metrics
+  require_tool tmq-embed tmq-trace tmq-gen tmq-metrics
 }
 
-quantize_by_length() {
-  awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = $5; n--} {print}'
-}
-
-stat_of() {
-  sed -n "s/^tmq-embed: stats: $1 //p" <<<"$stderr"
-}
+stat_of() { stat_value embed "$1"; }
 
 @test "relax: the twisted cube: two passes raise MSJ_avg from 0.956 to >= 0.973 with the same layout, every check passing, same bytes again" {
   tmq-gen cube --twist-cones 2 -o "$tmpdir/tc.obj"
@@ -66,12 +57,10 @@ stat_of() {
 }
 
 @test "relax: shared rocker arm at alpha 15, the plain Dirichlet map (--param-dirichlet): one pass raises MSJ_avg to >= 0.9489 with the same patches, d_max and no lower msj_min" {
-  require_tool tmq-param
-  require_tool tmq-quantize
+  require_tool tmq-param tmq-quantize
   require_shared_data plain/rocker-arm.obj
   run_tool 0 tmq-param "$SHARED_DATA/plain/rocker-arm.obj" -o "$tmpdir/r.obj"
-  run_tool 0 tmq-trace --alpha 15 "$tmpdir/r.obj" -o "$tmpdir/r.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/r.tmesh" --mesh "$tmpdir/r.obj" -o "$tmpdir/r.q.tmesh"
+  trace_solve "$tmpdir/r.obj" 15 "$tmpdir/r"
   # (with the default weighted map the rocker arm's MSJ_avg is 0.960 already and a pass is not kept)
   run_tool 0 tmq-embed "$tmpdir/r.q.tmesh" "$tmpdir/r.obj" --prefix "$tmpdir/a" --stats --param-dirichlet
   local before=$(stat_of msj_avg) patches=$(stat_of patches) dmax=$(stat_of d_max) min=$(stat_of msj_min)

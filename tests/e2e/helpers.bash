@@ -12,11 +12,36 @@
 #   run_tool RC CMD [ARGS...]   run with separate stdout ($output) / stderr ($stderr);
 #                               if the exit code is not RC, print the command, the
 #                               exit code, stdout and stderr, and fail the test
-#   require_tool NAME           skip unless $TMQ_BIN/NAME exists
+#   require_tool NAME...        skip unless $TMQ_BIN/NAME exists, for each NAME
+#   require_pipe_tools [NAME...] require_tool for the README pipe's tmq-trace, tmq-quantize,
+#                               tmq-embed, tmq-metrics and each NAME
 #   require_shared_data [PATH]  skip unless $SHARED_DATA (or $SHARED_DATA/PATH) exists
 #   require_check_seamless      skip unless python3 and the checker are there
 #   json_value FILE EXPR        print the python expression EXPR evaluated with d =
 #                               the parsed JSON of FILE (e.g. 'd[0]["seamless"]')
+#   stat_value TOOL KEY         print VALUE of the --stats line "tmq-TOOL: stats: KEY VALUE"
+#                               in $stderr (nothing when there is none)
+#   quantize_by_length          filter a T-mesh (stdin to stdout): each arc's q set to its
+#                               length, a quantization with no ILP
+#   readme_pipe MESH ALPHA PREFIX [OPTIONS...]
+#                               the README pipe on MESH: tmq-trace --alpha ALPHA | tmq-quantize
+#                               solve - --mesh MESH | tmq-embed - MESH --prefix PREFIX OPTIONS,
+#                               exit 0 (of the pipe's last stage); $stderr: every stage's
+#   trace_solve MESH ALPHA OUT [OPTIONS...]
+#                               tmq-trace --alpha ALPHA MESH -o OUT.tmesh, then tmq-quantize
+#                               solve OUT.tmesh --mesh MESH --stats OPTIONS -o OUT.q.tmesh, each
+#                               exit 0 (OUT a path, e.g. $tmpdir/r); $stderr: tmq-quantize's
+#   trace_solve_no_rows MESH ALPHA OUT [OPTIONS...]
+#                               trace_solve, and fail unless solve --mesh added no separation
+#                               row for the embedding (separation_rows_embedding 0): tmq-embed
+#                               took the ILP's first solution
+#   layout_passes PREFIX [OPTIONS...]
+#                               tmq-metrics layout PREFIX.layout PREFIX-quads.obj OPTIONS, exit 0,
+#                               and its line "verdict  all checks pass" ($output: the report)
+#   embeds_same_again QTMESH MESH PREFIX [OPTIONS...]
+#                               tmq-embed QTMESH MESH --prefix $tmpdir/again OPTIONS, exit 0, and
+#                               fail unless its .layout, -quads.obj and -curves.obj have the
+#                               bytes of PREFIX's (same input, same bytes)
 #   once KEY CMD [ARGS...]      run CMD (a helper of the file, run_tool ...) once per
 #                               .bats file for KEY, with $tmpdir its own directory under
 #                               $BATS_FILE_TMPDIR; every caller (later, or parallel:
@@ -78,7 +103,14 @@ run_tool() {
 }
 
 require_tool() {
-  [[ -x "$TMQ_BIN/$1" ]] || skip "$1 not built (no $TMQ_BIN/$1)"
+  local t
+  for t in "$@"; do
+    [[ -x "$TMQ_BIN/$t" ]] || skip "$t not built (no $TMQ_BIN/$t)"
+  done
+}
+
+require_pipe_tools() {
+  require_tool tmq-trace tmq-quantize tmq-embed tmq-metrics "$@"
 }
 
 require_shared_data() {
@@ -96,6 +128,50 @@ json_value() {
 d = json.load(open(sys.argv[1]))
 v = eval(sys.argv[2])
 print(json.dumps(v, sort_keys=True) if isinstance(v, (dict, list, bool)) or v is None else v)' "$1" "$2"
+}
+
+stat_value() {
+  sed -n "s/^tmq-$1: stats: $2 //p" <<<"$stderr"
+}
+
+quantize_by_length() {
+  awk '$1 == "arcs" {n = $2; print; next} n > 0 && $1 !~ /^#/ {$7 = $5; n--} {print}'
+}
+
+readme_pipe() {
+  # (the paths as arguments of bash -c, not spliced into its script)
+  run_tool 0 bash -c 'm=$1 a=$2 p=$3; shift 3
+tmq-trace --alpha "$a" "$m" | tmq-quantize solve - --mesh "$m" | tmq-embed - "$m" --prefix "$p" "$@"' readme_pipe "$@"
+}
+
+trace_solve() {
+  local mesh=$1 alpha=$2 out=$3
+  shift 3
+  run_tool 0 tmq-trace --alpha "$alpha" "$mesh" -o "$out.tmesh"
+  run_tool 0 tmq-quantize solve "$out.tmesh" --mesh "$mesh" --stats "$@" -o "$out.q.tmesh"
+}
+
+trace_solve_no_rows() {
+  trace_solve "$@"
+  local rows
+  rows=$(stat_value quantize separation_rows_embedding)
+  [[ "$rows" == 0 ]] || fail "$1 at alpha $2: separation_rows_embedding '$rows': $stderr"
+}
+
+layout_passes() {
+  local prefix=$1
+  shift
+  run_tool 0 tmq-metrics layout "$prefix.layout" "$prefix-quads.obj" "$@"
+  assert_line --regexp '^verdict +all checks pass$'
+}
+
+embeds_same_again() {
+  local q=$1 mesh=$2 prefix=$3 x
+  shift 3
+  run_tool 0 tmq-embed "$q" "$mesh" --prefix "$tmpdir/again" "$@"
+  for x in .layout -quads.obj -curves.obj; do
+    cmp -s "$prefix$x" "$tmpdir/again$x" || fail "$(basename "$prefix")$x differs on a second run"
+  done
 }
 
 once() {
