@@ -112,7 +112,8 @@ internal_ms() {
 edge_length() { python3 "$REPO/scripts/bench_report.py" edge-length "$1" "$2"; }
 
 # pipeline DIR MESH ALPHA [QGP_PERCENT]: trace, quantize (solve --mesh), embed
-# (layout and quad mesh; without the quad mesh again if that fails), metrics.
+# (layout and quad mesh in one run; where only the quad mesh fails, tmq-embed --keep-layout
+# writes the layout alone, exit 8, and the run is exit 7 as a failed check), metrics.
 # With QGP_PERCENT: trace at ALPHA, tmq-quantize --objective qgp.
 pipeline() {
   local dir=$1 mesh=$2 a=$3 qgp=${4:-}
@@ -131,11 +132,13 @@ pipeline() {
   repeat "$dir" quantize tmq-quantize solve --stats --mesh model.obj "${qopt[@]}" model.tmesh -o quantized.tmesh
   local q=$?
   ((q == 0 || q == 8 || q == 9)) || return $q
-  stage "$dir" embed tmq-embed --stats "${eopt[@]}" quantized.tmesh model.obj -o model.layout --quads-obj quads.obj
+  stage "$dir" embed tmq-embed --stats --keep-layout "${eopt[@]}" quantized.tmesh model.obj -o model.layout --quads-obj quads.obj
   local e=$? quads=(quads.obj)
-  if ((e)); then
+  if ((e == 8)); then
     quads=()
-    stage "$dir" embed-layout tmq-embed --stats "${eopt[@]}" quantized.tmesh model.obj -o model.layout || return $e
+    e=7
+  elif ((e)); then
+    return $e
   fi
   stage "$dir" metrics tmq-metrics layout --json model.layout "${quads[@]}" --model "$(basename "$(dirname "$dir")")" \
     --stats trace.err --stats quantize.err -o metrics.json

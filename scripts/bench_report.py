@@ -210,8 +210,8 @@ def note_of(r):
         s = "%s exit %s: %s" % (r.failed_stage, r.stages[r.failed_stage]["rc"], r.message)
     elif r.message:
         s = r.message
-    if "embed-layout" in r.stages and r.failed_stage == "embed":
-        s += " (layout without quad mesh: exit %s)" % r.stages["embed-layout"]["rc"]
+    if r.failed_stage == "embed" and r.stages["embed"]["rc"] == "8":
+        s += " (the layout without quad mesh: --keep-layout)"
     s = s.replace("tmq-", "").strip()
     return s[:220] + ("…" if len(s) > 220 else "")
 

@@ -99,6 +99,38 @@ stat_of() { stat_value embed "$1"; }
   [[ "$output" == "$(cat "$tmpdir/a.layout")" ]]
 }
 
+# --keep-layout (make bench): the cube --n 1 quantized by length, its positions flattened to z = 0
+# (--no-weld: top and bottom then share positions): the side faces have no area, so every quad
+# there is inverted at every resolution and by every route, while the layout (from the
+# parametrization) embeds. Without the option exit 7 and nothing written; with it exit 8, the
+# bytes and stats of a run without quad outputs, no quad mesh or PLY. Where the quads embed it
+# changes nothing.
+@test "embed: --keep-layout: where only the quad mesh fails, the layout of a run without quads (exit 8); elsewhere the same bytes" {
+  tmq-gen cube --n 1 -o "$tmpdir/c.obj"
+  tmq-trace --alpha 15 "$tmpdir/c.obj" | quantize_by_length >"$tmpdir/c.tmesh"
+  awk '$1 == "v" { $4 = 0 } { print }' "$tmpdir/c.obj" >"$tmpdir/flat.obj"
+  run_tool 7 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/flat.obj" --no-weld --prefix "$tmpdir/n"
+  [[ "$stderr" == *"is inverted"* ]] || fail "$stderr"
+  [[ -z "$(ls "$tmpdir" | grep '^n')" ]] || fail "written: $(ls "$tmpdir")"
+  run_tool 8 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/flat.obj" --no-weld --prefix "$tmpdir/k" --keep-layout --stats
+  [[ "$stderr" == *"warning: no quad mesh ("*"k-quads.obj, "*"k-split.ply not written; the layout written, --keep-layout): quad "*"is inverted"* ]] ||
+    fail "$stderr"
+  [[ -f "$tmpdir/k.layout" && -f "$tmpdir/k-curves.obj" && ! -e "$tmpdir/k-quads.obj" && ! -e "$tmpdir/k-split.ply" ]] ||
+    fail "$(ls "$tmpdir")"
+  local keep_stats
+  keep_stats=$(grep 'stats:' <<<"$stderr" | grep -v '_ms ')
+  [[ "$keep_stats" != *quad_resolution* && "$(stat_value embed patches)" == 6 ]] || fail "$stderr"
+  run_tool 0 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/flat.obj" --no-weld -o "$tmpdir/o.layout" --curves-obj "$tmpdir/o-curves.obj" --stats
+  cmp "$tmpdir/k.layout" "$tmpdir/o.layout"
+  cmp "$tmpdir/k-curves.obj" "$tmpdir/o-curves.obj"
+  [[ "$keep_stats" == "$(grep 'stats:' <<<"$stderr" | grep -v '_ms ')" ]] || fail "stats differ: $keep_stats"
+  # where the quads embed: exit 0, the same four outputs
+  run_tool 0 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/a"
+  run_tool 0 tmq-embed "$tmpdir/c.tmesh" "$tmpdir/c.obj" --prefix "$tmpdir/b" --keep-layout
+  local x
+  for x in .layout -curves.obj -quads.obj -split.ply; do cmp "$tmpdir/a$x" "$tmpdir/b$x"; done
+}
+
 @test "embed: --quads and --edge-length set the density" {
   tmq-gen disk --n 2 -o "$tmpdir/d.obj"
   tmq-trace --alpha 15 "$tmpdir/d.obj" | quantize_by_length >"$tmpdir/d.tmesh"

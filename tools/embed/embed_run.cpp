@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 #include <memory>
@@ -68,21 +70,43 @@ void check_chord_homotopy(const SeamlessMesh& mesh, Layout& layout, int* moved) 
   check_homotopy_of(mesh, layout, &layout, moved);
 }
 
-EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
-                   const QuadOptions* quad_options) {
+namespace {
+
+// The routes of run_embed in their order; `layout_only` (keep_layout) gets the first route whose
+// layout passed while its quad mesh failed, finished as that route finishes a run without quads.
+EmbedRun embed_routes(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
+                      const QuadOptions* quad_options, std::optional<EmbedRun>& layout_only) {
   QuadOptions qo;
   if (quad_options) {
     qo = *quad_options;
     if (qo.edge_length <= 0 && qo.target_quads <= 0) qo.target_quads = std::max<long>(1, mesh.num_faces() / 2);
   }
-  auto attempt = [&](const TMesh& tm, const SeamlessMesh& m) {
+  // the quad mesh of r on m (with its relaxation); where it fails, r's layout kept first
+  // (finished by `finish`, which may refuse it: then not kept) and the quads' error rethrown
+  auto add_quads = [&](const SeamlessMesh& m, EmbedRun& r, const std::function<void(EmbedRun&)>& finish) {
+    try {
+      r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
+    } catch (const AlgorithmError&) {
+      if (qo.keep_layout && !layout_only) {
+        EmbedRun l;
+        l.embedded = std::move(r.embedded);
+        l.stats = r.stats;
+        try {
+          finish(l);
+          layout_only = std::move(l);
+        } catch (const AlgorithmError&) {
+        }
+      }
+      throw;
+    }
+    if (qo.relax_passes > 0) relax_separatrices(m, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
+  };
+  auto attempt = [&](const TMesh& tm, const SeamlessMesh& m, const std::function<void(EmbedRun&)>& finish) {
     EmbedRun r;
     r.embedded = embed_layout(tm, m, options, &r.stats);
     check_homotopy(m, r.embedded.layout);
-    if (quad_options) {
-      r.quads = make_quad_mesh(m, r.embedded, qo, &r.quad_stats);
-      if (qo.relax_passes > 0) relax_separatrices(m, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
-    }
+    if (quad_options) add_quads(m, r, finish);
+    finish(r);
     return r;
   };
   // the chord route, on the input with its grid points made vertices
@@ -92,20 +116,20 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     const ChordRoutes chords = chord_routes(t, build_quantized_layout(t), mesh, how);
     EmbedOptions co = options;
     co.chords = &chords;
+    auto finish = [&](EmbedRun& r) {
+      layout_to_input(chords.finer.finer, r.embedded.layout);
+      check_chord_homotopy(mesh, r.embedded.layout, &r.stats.boundary_ends_moved);
+      r.chord_route = true;
+      r.chord_points = chords.points;
+      r.chord_because = because;
+      r.chord_ends_along = how.ends_along;
+      r.chord_turns = how.turns;
+      r.ring_points = ring_points ? static_cast<long>(ring_points->size()) : 0;
+    };
     EmbedRun r;
     r.embedded = embed_layout(chords.finer.finer.tmesh, chords.finer.finer.mesh, co, &r.stats);
-    if (quad_options) {
-      r.quads = make_quad_mesh(chords.finer.finer.mesh, r.embedded, qo, &r.quad_stats);
-      if (qo.relax_passes > 0)
-        relax_separatrices(chords.finer.finer.mesh, r.embedded, qo, qo.relax_passes, r.quads, r.quad_stats, &r.relax);
-    }
-    layout_to_input(chords.finer.finer, r.embedded.layout);
-    check_chord_homotopy(mesh, r.embedded.layout, &r.stats.boundary_ends_moved);
-    r.chord_route = true;
-    r.chord_points = chords.points;
-    r.chord_because = because;
-    r.chord_ends_along = how.ends_along;
-    r.chord_turns = how.turns;
+    if (quad_options) add_quads(chords.finer.finer.mesh, r, finish);
+    finish(r);
     return r;
   };
   // the layout nodes' points chosen by length, else with the separatrices' first and last pieces
@@ -137,7 +161,7 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   if (options.chord_route_only) return chord_attempt("");
   std::string why;
   try {
-    return attempt(t, mesh);
+    return attempt(t, mesh, [](EmbedRun&) {});
   } catch (const SeparatrixError& e) {
     if (e.reason == "deviates more than alpha") throw;
     why = e.what();
@@ -152,11 +176,11 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
     const TMesh& tm = levels.empty() ? t : levels.back()->tmesh;
     levels.push_back(std::make_unique<Subdivision>(subdivide(m, tm)));
     try {
-      EmbedRun r = attempt(levels.back()->tmesh, levels.back()->mesh);
-      for (int i = static_cast<int>(levels.size()) - 1; i >= 0; --i) layout_to_input(*levels[i], r.embedded.layout);
-      r.subdivisions = level;
-      r.subdivided_because = why;
-      return r;
+      return attempt(levels.back()->tmesh, levels.back()->mesh, [&](EmbedRun& r) {
+        for (int i = static_cast<int>(levels.size()) - 1; i >= 0; --i) layout_to_input(*levels[i], r.embedded.layout);
+        r.subdivisions = level;
+        r.subdivided_because = why;
+      });
     } catch (const AlgorithmError& e) {
       finest = e.what();  // the next level, else the error below
     }
@@ -179,12 +203,24 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   if (ring.empty()) throw AlgorithmError(straight + "; by the chord route: " + chord);
   try {
     ring_points = &ring;
-    EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord);
-    r.ring_points = static_cast<long>(ring.size());
-    return r;
+    return chord_attempt(straight + "; by the chord route: " + chord);
   } catch (const AlgorithmError& e) {
     throw AlgorithmError(straight + "; by the chord route: " + chord + "; by the chord route with the edges at " +
                          "close cones split (" + std::to_string(ring.size()) + " points): " + e.what());
+  }
+}
+
+}  // namespace
+
+EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
+                   const QuadOptions* quad_options) {
+  std::optional<EmbedRun> layout_only;
+  try {
+    return embed_routes(t, mesh, options, quad_options, layout_only);
+  } catch (const AlgorithmError& e) {
+    if (!layout_only) throw;
+    layout_only->quads_failed = e.what();
+    return std::move(*layout_only);
   }
 }
 

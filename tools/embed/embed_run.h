@@ -49,13 +49,17 @@ struct EmbedRun {
   bool chord_ends_along = false;   // its second choice of the nodes' points (ChordChoice::ends_along)
   bool chord_turns = false;        // its third (ChordChoice::turns, node_turns.h)
   long ring_points = 0;            // points put on the edges at close cones (cone_rings.h)
+  std::string quads_failed;        // QuadOptions::keep_layout: why no route gave the quad mesh
+                                   // (quads empty; the rest as a run without quads gives it)
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the
 // input (the default: about half as many quads as the input has triangles).
 // Throws AlgorithmError with the errors on the input, on the finest mesh and
 // of the chord route when none of them gives the layout (and its quads); a separatrix deviating more than alpha is
-// thrown as it is, not retried.
+// thrown as it is, not retried. With QuadOptions::keep_layout, where only the quads failed on some
+// route, the first such route's layout is returned instead (quads_failed: that error): what a run
+// without quads returns, the routes being tried in the same order.
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                    const QuadOptions* quad_options);
 

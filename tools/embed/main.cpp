@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
   double edge_length = 0;
-  bool stats = false, no_weld = false, chord_route = false, chart_param = false, param_dirichlet = false;
+  bool stats = false, no_weld = false, chord_route = false, chart_param = false, param_dirichlet = false,
+       keep_layout = false;
   int relax_passes = 0, param_reweights = tmq::embed::LayoutParamEnergy{}.reweights;
   double alpha = 0;
   app.add_option("tmesh", tmesh_path, "quantized T-mesh (tmq-quantize solve), '-' for stdin")->required();
@@ -93,10 +94,14 @@ int main(int argc, char** argv) {
                  "classes and d); costs several "
                  "times the quad mesh's time")
       ->check(CLI::Range(0, 10));
+  app.add_flag("--keep-layout", keep_layout,
+               "where no route gives a quad mesh without inverted quads but one embeds the layout: write that "
+               "layout (and --curves-obj) as a run without --quads-obj / --ply would, no quad mesh or PLY, and "
+               "exit 8 with the quad mesh's error as a warning (default: exit 7, nothing written)");
   app.add_flag("--no-weld", no_weld, "do not merge vertices with identical positions");
   app.set_version_flag("--version", tmq::version_string());
   app.footer("Exit codes: 0 ok, 2 usage, 3 I/O, 4 parse, 5 topology, 6 parametrization, 7 a layout check failed\n"
-             "(nothing is written). Formats: formats/FORMATS.md, sections Layout and tmq-embed outputs.");
+             "(nothing is written), 8 with --keep-layout: the layout written, no quad mesh. Formats: formats/FORMATS.md, sections Layout and tmq-embed outputs.");
   if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
   if (!prefix.empty()) {
     if (output == "-") output = prefix + ".layout";
@@ -128,7 +133,14 @@ int main(int argc, char** argv) {
     qopt.relax_passes = relax_passes;
     qopt.param_energy.patch_aspect = !param_dirichlet;
     qopt.param_energy.reweights = param_dirichlet ? 0 : param_reweights;
+    qopt.keep_layout = keep_layout;
     tmq::embed::EmbedRun run = tmq::embed::run_embed(t, mesh, opt, want_quads ? &qopt : nullptr);
+    // --keep-layout where only the quads failed: the layout alone, as without quad outputs
+    const bool no_quads = !run.quads_failed.empty();
+    if (no_quads)
+      tmq::warn("tmq-embed", "no quad mesh (" + quads_obj + (quads_obj.empty() || ply.empty() ? "" : ", ") + ply +
+                                 " not written; the layout written, --keep-layout): " + run.quads_failed);
+    const bool with_quads = want_quads && !no_quads;
     tmq::embed::EmbedResult& r = run.embedded;
     const tmq::embed::EmbedStats& st = run.stats;
     const tmq::embed::QuadStats& qs = run.quad_stats;
@@ -154,7 +166,7 @@ int main(int argc, char** argv) {
                                                             "width 0), as without that it failed too")
                                               : std::string()) +
                              "): the straight route failed: " + run.chord_because);
-    if (want_quads) {
+    if (with_quads) {
       if (qs.flipped_triangles > 0)
         tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +
                                    " triangles of the patch maps are flipped (the quads are checked and fine)");
@@ -166,8 +178,8 @@ int main(int argc, char** argv) {
     // all outputs or none (formats/output.h)
     tmq::OutputSet out;
     out.add(output, [&](std::ostream& o) { tmq::write_layout(o, r.layout); });
-    if (!quads_obj.empty()) out.add(quads_obj, [&](std::ostream& o) { tmq::embed::write_quads_obj(o, qo.quads); });
-    if (!ply.empty()) out.add(ply, [&](std::ostream& o) { tmq::embed::write_split_ply(o, qo.split); });
+    if (with_quads && !quads_obj.empty()) out.add(quads_obj, [&](std::ostream& o) { tmq::embed::write_quads_obj(o, qo.quads); });
+    if (with_quads && !ply.empty()) out.add(ply, [&](std::ostream& o) { tmq::embed::write_split_ply(o, qo.split); });
     if (!curves_obj.empty()) out.add(curves_obj, [&](std::ostream& o) { tmq::embed::write_curves_obj(o, r.layout); });
     out.commit();
     if (stats) {
@@ -191,7 +203,7 @@ int main(int argc, char** argv) {
                 << "tmq-embed: stats: d_mean " << D(st.d_mean) << "\n"
                 << "tmq-embed: stats: combinatorial_ms " << D(st.combinatorial_ms) << "\n"
                 << "tmq-embed: stats: embedding_ms " << D(st.embedding_ms) << "\n";
-      if (want_quads)
+      if (with_quads)
         std::cerr << "tmq-embed: stats: quad_resolution " << qs.k << "\n"
                   << "tmq-embed: stats: quad_resolution_asked " << qs.k_asked << "\n"
                   << "tmq-embed: stats: quads " << qs.quads << "\n"
@@ -217,6 +229,6 @@ int main(int argc, char** argv) {
                   << "tmq-embed: stats: relax_msj_before " << D(run.relax.msj_before) << "\n"
                   << "tmq-embed: stats: relax_ms " << D(run.relax.ms) << "\n";
     }
-    return 0;
+    return no_quads ? static_cast<int>(tmq::ExitCode::flawed_output) : 0;
   });
 }

@@ -31,6 +31,9 @@ struct QuadOptions {
   // run_embed only: passes of the separatrix relaxation (separatrix_relax.h) after the quad
   // mesh; 0: the separatrices stay as embedded (tmq-embed --relax-passes)
   int relax_passes = 0;
+  // run_embed only: where no route gives the quad mesh but one gives the layout, the first such
+  // route's layout without quads (EmbedRun::quads_failed), not the error (tmq-embed --keep-layout)
+  bool keep_layout = false;
 };
 
 struct QuadStats {
