@@ -44,7 +44,7 @@ help:
 	@echo "make bench-quick  the same on a small set of models (< 3 min)"
 	@echo "make bench-scale  tmq-quantize at BRAIN scale: ILP sizes, solvers side by side (scripts/bench_scale.sh)"
 	@echo "make fuzz       libFuzzer + ASan/UBSan on every reader, FUZZ_SECONDS each (default 60)"
-	@echo "make asan       build with ASan + UBSan into build-asan/, run the unit tests, Bats and the demo"
+	@echo "make asan       build with ASan + UBSan into build-asan/, run the unit tests, Bats (JOBS at a time) and the demo"
 	@echo "make install    install the tools and scripts/tmq-run into PREFIX/bin (PREFIX=$(PREFIX))"
 	@echo "make clean      remove build/, bin/ and out/"
 
@@ -88,22 +88,26 @@ unit: $(UNIT_BIN)
 
 # The Bats files run JOBS at a time, and the tests within a file too (bats --jobs, which
 # needs GNU parallel: without it, one test at a time, said on stderr); 99-machine.bats
-# checks what the whole suite left behind, so it runs alone, after the others.
+# checks what the whole suite left behind, so it runs alone, after the others. `make asan`
+# runs the same (E2E_RUN) on its own binaries (TMQ_BIN).
 E2E_FILES := $(filter-out tests/e2e/99-machine.bats,$(sort $(wildcard tests/e2e/*.bats)))
 E2E_LAST  := tests/e2e/99-machine.bats
+define E2E_RUN
+rc=0; \
+if [ "$(JOBS)" -gt 1 ] && command -v parallel >/dev/null 2>&1; then \
+  echo "bats --jobs $(JOBS) --print-output-on-failure tests/e2e/*.bats (but $(E2E_LAST))"; \
+  bats --jobs $(JOBS) --print-output-on-failure $(E2E_FILES) || rc=1; \
+else \
+  [ "$(JOBS)" -gt 1 ] && echo "e2e: GNU parallel not found (Debian: parallel; make deps installs it): one test at a time" >&2; \
+  echo "bats --print-output-on-failure tests/e2e/*.bats (but $(E2E_LAST))"; \
+  bats --print-output-on-failure $(E2E_FILES) || rc=1; \
+fi; \
+echo "bats --print-output-on-failure $(E2E_LAST)"; \
+bats --print-output-on-failure $(E2E_LAST) || rc=1; \
+exit $$rc
+endef
 e2e: $(BINS)
-	@rc=0; \
-	if [ "$(JOBS)" -gt 1 ] && command -v parallel >/dev/null 2>&1; then \
-	  echo "bats --jobs $(JOBS) --print-output-on-failure tests/e2e/*.bats (but $(E2E_LAST))"; \
-	  bats --jobs $(JOBS) --print-output-on-failure $(E2E_FILES) || rc=1; \
-	else \
-	  [ "$(JOBS)" -gt 1 ] && echo "e2e: GNU parallel not found (Debian: parallel; make deps installs it): one test at a time" >&2; \
-	  echo "bats --print-output-on-failure tests/e2e/*.bats (but $(E2E_LAST))"; \
-	  bats --print-output-on-failure $(E2E_FILES) || rc=1; \
-	fi; \
-	echo "bats --print-output-on-failure $(E2E_LAST)"; \
-	bats --print-output-on-failure $(E2E_LAST) || rc=1; \
-	exit $$rc
+	@$(E2E_RUN)
 
 test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all $(UNIT_BIN)
@@ -152,8 +156,8 @@ asan: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) BUILD=build-asan BINDIR=build-asan/bin CXXFLAGS="-O1 -g $(SAN_FLAGS)" \
 	  all build-asan/unit_tests
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 build-asan/unit_tests --gtest_brief=1
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TMQ_BIN=$(CURDIR)/build-asan/bin \
-	  bats --print-output-on-failure tests/e2e
+	@export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TMQ_BIN=$(CURDIR)/build-asan/bin; \
+	  echo "TMQ_BIN=$$TMQ_BIN (ASan + UBSan)"; $(E2E_RUN)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TMQ_BIN=$(CURDIR)/build-asan/bin \
 	  DEMO_OUT=$(CURDIR)/out/asan-demo bash scripts/demo.sh
 
