@@ -6,6 +6,8 @@
 #include "tests/unit/gen_models.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/embed_run.h"
+#include "formats/errors.h"
+#include "tools/embed/quad_layout_param.h"
 #include "tools/embed/quad_pipeline.h"
 #include "tools/trace/motorcycle_graph.h"
 
@@ -67,6 +69,60 @@ TEST(EmbedLayoutParamEnergy, WhereItsQuadsAreWorseThePlainMapIsKept) {
   EXPECT_EQ(b.weighted_q.quads.positions.size(), b.plain_q.quads.positions.size());
   for (size_t i = 0; i < b.plain_q.quads.positions.size() && i < b.weighted_q.quads.positions.size(); ++i)
     ASSERT_EQ(norm(b.weighted_q.quads.positions[i] - b.plain_q.quads.positions[i]), 0) << "vertex " << i;
+}
+
+// LayoutParamSolver (one pattern and symbolic analysis for several energies, as make_quad_mesh
+// solves the weighted and the plain one) gives the same bits as optimize_layout_param alone
+// with each energy, whichever runs first; a run on other maps' count of patches is refused.
+TEST(EmbedLayoutParamEnergy, OneSolverForBothEnergiesGivesEachOnesOwnBits) {
+  const test::TracedModel icosa = test::traced_icosa();
+  embed::EmbedOptions opt;
+  opt.split_corners = true;
+  embed::QuadOptions qo;
+  const embed::EmbedRun run = embed::run_embed(icosa.t, icosa.mesh, opt, &qo);
+  const embed::SplitMesh& S = run.quads.split;
+  const Layout& L = run.embedded.layout;
+  const embed::SplitCharts charts0 = embed::split_charts(icosa.mesh, S);
+  std::vector<embed::PatchParam> params0;
+  for (size_t p = 0; p < L.patches.size(); ++p) params0.push_back(embed::parametrize_patch(S, charts0, L, static_cast<int>(p), false));
+  const embed::LayoutParamEnergy weighted, plain{false, 0}, twice{true, 2};
+  auto alone = [&](const embed::LayoutParamEnergy& e, embed::SplitCharts& c, std::vector<embed::PatchParam>& pm) {
+    c = charts0, pm = params0;
+    embed::LayoutParamStats st;
+    embed::optimize_layout_param(S, c, L, pm, &st, e);
+    return st;
+  };
+  embed::LayoutParamSolver solver(S, charts0, L, params0);
+  for (const embed::LayoutParamEnergy* e : {&plain, &weighted, &twice, &plain}) {
+    embed::SplitCharts c1, c2;
+    std::vector<embed::PatchParam> p1, p2;
+    const embed::LayoutParamStats s1 = alone(*e, c1, p1);
+    c2 = charts0, p2 = params0;
+    embed::LayoutParamStats s2;
+    solver.run(c2, p2, &s2, *e);
+    ASSERT_GT(s1.unknowns, 0);
+    EXPECT_EQ(s2.unknowns, s1.unknowns);
+    EXPECT_EQ(s2.reweights, e->reweights);
+    EXPECT_EQ(s2.orthogonality, s1.orthogonality);
+    EXPECT_EQ(s2.patches_blended, s1.patches_blended);
+    ASSERT_EQ(c2.arc_length, c1.arc_length);
+    ASSERT_EQ(p2.size(), p1.size());
+    for (size_t p = 0; p < p1.size(); ++p) {
+      ASSERT_EQ(p2[p].uv.size(), p1[p].uv.size());
+      for (size_t v = 0; v < p1[p].uv.size(); ++v) {
+        ASSERT_EQ(p2[p].uv[v].u, p1[p].uv[v].u) << "patch " << p << " vertex " << v;
+        ASSERT_EQ(p2[p].uv[v].v, p1[p].uv[v].v) << "patch " << p << " vertex " << v;
+      }
+    }
+  }
+  // the weighted and the plain maps differ (else the above shows nothing)
+  embed::SplitCharts cw, cp;
+  std::vector<embed::PatchParam> pw, pp;
+  alone(weighted, cw, pw), alone(plain, cp, pp);
+  EXPECT_NE(cw.arc_length, cp.arc_length);
+  std::vector<embed::PatchParam> fewer(params0.begin(), params0.end() - 1);
+  embed::SplitCharts c = charts0;
+  EXPECT_THROW(solver.run(c, fewer), AlgorithmError);
 }
 
 }  // namespace

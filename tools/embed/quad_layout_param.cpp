@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "formats/errors.h"
@@ -59,14 +60,35 @@ bool positive(const PatchParam& pp, const std::vector<Vec2>& uv) {
 
 }  // namespace
 
-void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, std::vector<PatchParam>& params,
-                           LayoutParamStats* stats, const LayoutParamEnergy& energy) {
-  LayoutParamStats st;
+// The unknowns of the global solve (one parameter per run of equal vertices inside an arc, two
+// coordinates per local vertex inside a patch), its matrix's pattern and symbolic analysis: all
+// fixed by the starting maps, the same for every energy.
+struct LayoutParamSolver::Impl {
+  const SplitMesh& S;
+  const Layout& L;
+  std::vector<std::vector<int>> run_col;  // per arc, per index into arc_vertices: its column (-1: a node)
+  std::vector<double> x0;                 // the starting maps' values of the unknowns
+  std::vector<std::vector<Affine>> expr;  // per patch, per local vertex: its position in the unknowns
+  std::vector<int> slot;  // per term of the assembly (in its order): its entry in H, ~entry for the entry's first term
+  Eigen::SparseMatrix<double> H;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  size_t patches = 0;
+
+  Impl(const SplitMesh& split, const SplitCharts& C, const Layout& layout, const std::vector<PatchParam>& params);
+  // Calls term(row, col, h, on_diagonal_of_its_triangle_edge) and rhs(row, value) for every term of
+  // the energy with per-triangle weights (su, sv), in a fixed order (the pattern's and the
+  // assembly's), then diag(c) for every column.
+  template <class Term, class Rhs>
+  void energy_terms(const std::vector<PatchParam>& params, const std::vector<std::vector<Vec2>>* weight, Term&& term,
+                    Rhs&& rhs) const;
+  Eigen::VectorXd solve(const std::vector<PatchParam>& params, const std::vector<std::vector<Vec2>>& weight);
+};
+
+LayoutParamSolver::Impl::Impl(const SplitMesh& split, const SplitCharts& C, const Layout& layout,
+                              const std::vector<PatchParam>& params)
+    : S(split), L(layout), patches(params.size()) {
   const size_t NA = S.arc_vertices.size();
-  // ---- unknowns: one parameter per run of equal vertices inside an arc (its first and last runs
-  // are the nodes), two coordinates per local vertex inside a patch
-  std::vector<std::vector<int>> run_col(NA);  // per arc, per index into arc_vertices: its column (-1: a node)
-  std::vector<double> x0;
+  run_col.resize(NA);
   for (size_t a = 0; a < NA; ++a) {
     const auto& vs = S.arc_vertices[a];
     const auto& acc = C.arc_length[a];
@@ -84,7 +106,7 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
       x0.push_back(acc[j] / acc.back());
     }
   }
-  std::vector<std::vector<Affine>> expr(params.size());
+  expr.resize(params.size());
   for (size_t p = 0; p < params.size(); ++p) {
     const PatchParam& pp = params[p];
     const int n = static_cast<int>(pp.pos.size());
@@ -109,11 +131,113 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
     }
   }
   const int N = static_cast<int>(x0.size());
+  if (N == 0) return;
+  // the pattern: every term's entry, duplicates summed in the terms' order (as setFromTriplets sums them)
+  std::vector<Eigen::Triplet<double>> trip;
+  energy_terms(params, nullptr, [&](int r, int c, double, bool) { trip.emplace_back(r, c, 0.0); }, [](int, double) {});
+  for (int c = 0; c < N; ++c) trip.emplace_back(c, c, 0.0);
+  H.resize(N, N);
+  H.setFromTriplets(trip.begin(), trip.end());
+  H.makeCompressed();
+  const int* outer = H.outerIndexPtr();
+  const int* inner = H.innerIndexPtr();
+  std::vector<char> seen(static_cast<size_t>(H.nonZeros()), 0);
+  slot.resize(trip.size());
+  for (size_t k = 0; k < trip.size(); ++k) {
+    const int r = trip[k].row(), c = trip[k].col();
+    const int at = static_cast<int>(std::lower_bound(inner + outer[c], inner + outer[c + 1], r) - inner);
+    slot[k] = seen[at] ? at : ~at;
+    seen[at] = 1;
+  }
+  ldlt.analyzePattern(H);  // the same pattern for every energy and reweighting
+}
+
+// Per triangle and edge ij (opposite corner k) cot(k)/2 (su (u_i - u_j)^2 + sv (v_i - v_j)^2), a
+// positive semidefinite quadratic form whatever the signs of the cotangents; triangles of no area
+// are left out.
+template <class Term, class Rhs>
+void LayoutParamSolver::Impl::energy_terms(const std::vector<PatchParam>& params, const std::vector<std::vector<Vec2>>* weight,
+                                           Term&& term, Rhs&& rhs) const {
+  for (size_t p = 0; p < params.size(); ++p) {
+    const PatchParam& pp = params[p];
+    for (size_t ti = 0; ti < pp.tris.size(); ++ti) {
+      const auto& t = pp.tris[ti];
+      const double su = weight ? (*weight)[p][ti].u : 1, sv = weight ? (*weight)[p][ti].v : 1;
+      const Vec3 e01 = pp.pos[t[1]] - pp.pos[t[0]], e02 = pp.pos[t[2]] - pp.pos[t[0]];
+      const double area2 = norm(cross(e01, e02));
+      const double scale = dot(e01, e01) + dot(e02, e02);
+      if (!(area2 > 1e-12 * scale)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+        const Vec3 a = pp.pos[i] - pp.pos[t[k]], b = pp.pos[j] - pp.pos[t[k]];
+        const double w = 0.5 * dot(a, b) / area2;
+        const Affine &ei = expr[p][i], &ej = expr[p][j];
+        // u_i - u_j = d + sum_r g_r x[c_r]
+        const Vec2 d = ei.c - ej.c;
+        int cols[4];
+        Vec2 g[4];
+        int nr = 0;
+        for (int r = 0; r < ei.n; ++r) cols[nr] = ei.col[r], g[nr++] = ei.a[r];
+        for (int r = 0; r < ej.n; ++r) cols[nr] = ej.col[r], g[nr++] = -1.0 * ej.a[r];
+        for (int r = 0; r < nr; ++r) {
+          rhs(cols[r], w * (su * g[r].u * d.u + sv * g[r].v * d.v));
+          for (int c = 0; c < nr; ++c) term(cols[r], cols[c], w * (su * g[r].u * g[c].u + sv * g[r].v * g[c].v), r == c);
+        }
+      }
+    }
+  }
+}
+
+Eigen::VectorXd LayoutParamSolver::Impl::solve(const std::vector<PatchParam>& params, const std::vector<std::vector<Vec2>>& weight) {
+  const int N = static_cast<int>(x0.size());
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
+  double trace = 0;
+  double* val = H.valuePtr();
+  size_t k = 0;
+  auto add = [&](double h) {
+    const int at = slot[k++];
+    if (at < 0) val[~at] = h;
+    else val[at] += h;
+  };
+  energy_terms(
+      params, &weight,
+      [&](int, int, double h, bool diagonal) {
+        add(h);
+        if (diagonal) trace += h;
+      },
+      [&](int r, double v) { rhs[r] -= v; });
+  // a faint pull towards the input maps keeps unknowns that no triangle with area holds
+  const double lambda = 1e-9 * (trace > 0 ? trace / N : 1);
+  for (int c = 0; c < N; ++c) add(lambda), rhs[c] += lambda * x0[c];
+  if (k != slot.size()) throw AlgorithmError("optimizing the layout's parametrization: the energy's terms changed");
+  ldlt.factorize(H);
+  if (ldlt.info() != Eigen::Success) throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be factored");
+  Eigen::VectorXd x = ldlt.solve(rhs);
+  if (ldlt.info() != Eigen::Success || !x.allFinite())
+    throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be solved");
+  return x;
+}
+
+LayoutParamSolver::LayoutParamSolver(const SplitMesh& split, const SplitCharts& charts, const Layout& layout,
+                                     const std::vector<PatchParam>& params)
+    : impl_(std::make_unique<Impl>(split, charts, layout, params)) {}
+
+LayoutParamSolver::~LayoutParamSolver() = default;
+
+void LayoutParamSolver::run(SplitCharts& C, std::vector<PatchParam>& params, LayoutParamStats* stats,
+                            const LayoutParamEnergy& energy) {
+  Impl& I = *impl_;
+  const SplitMesh& S = I.S;
+  const Layout& L = I.L;
+  if (params.size() != I.patches)
+    throw AlgorithmError("optimizing the layout's parametrization: " + std::to_string(params.size()) + " patch maps for a solver of " +
+                         std::to_string(I.patches));
+  LayoutParamStats st;
+  const size_t NA = S.arc_vertices.size();
+  const std::vector<std::vector<int>>& run_col = I.run_col;
+  const std::vector<std::vector<Affine>>& expr = I.expr;
+  const int N = static_cast<int>(I.x0.size());
   st.unknowns = N;
-  // ---- the energy: per triangle, with weights (su, sv), su |grad u|^2 + sv |grad v|^2 over its
-  // 3D triangle (the Dirichlet energy of (sqrt(su) u, sqrt(sv) v)): per triangle and edge ij
-  // (opposite corner k) cot(k)/2 (su (u_i - u_j)^2 + sv (v_i - v_j)^2), a positive semidefinite
-  // quadratic form whatever the signs of the cotangents; triangles of no area are left out
   if (N > 0) {
     // weights (s, 1/s): the patch's aspect (the first solve), then each triangle's own (reweighting)
     std::vector<std::vector<Vec2>> weight(params.size());
@@ -122,58 +246,7 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
       if (energy.patch_aspect) aspect[p] = patch_aspect(S, L, static_cast<int>(p));
       weight[p].assign(params[p].tris.size(), Vec2{aspect[p], 1 / aspect[p]});
     }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    bool analyzed = false;
-    auto solve = [&]() {
-      std::vector<Eigen::Triplet<double>> trip;
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
-      double trace = 0;
-      for (size_t p = 0; p < params.size(); ++p) {
-        const PatchParam& pp = params[p];
-        for (size_t ti = 0; ti < pp.tris.size(); ++ti) {
-          const auto& t = pp.tris[ti];
-          const double su = weight[p][ti].u, sv = weight[p][ti].v;
-          const Vec3 e01 = pp.pos[t[1]] - pp.pos[t[0]], e02 = pp.pos[t[2]] - pp.pos[t[0]];
-          const double area2 = norm(cross(e01, e02));
-          const double scale = dot(e01, e01) + dot(e02, e02);
-          if (!(area2 > 1e-12 * scale)) continue;
-          for (int k = 0; k < 3; ++k) {
-            const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-            const Vec3 a = pp.pos[i] - pp.pos[t[k]], b = pp.pos[j] - pp.pos[t[k]];
-            const double w = 0.5 * dot(a, b) / area2;
-            const Affine &ei = expr[p][i], &ej = expr[p][j];
-            // u_i - u_j = d + sum_r g_r x[c_r]
-            const Vec2 d = ei.c - ej.c;
-            int cols[4];
-            Vec2 g[4];
-            int nr = 0;
-            for (int r = 0; r < ei.n; ++r) cols[nr] = ei.col[r], g[nr++] = ei.a[r];
-            for (int r = 0; r < ej.n; ++r) cols[nr] = ej.col[r], g[nr++] = -1.0 * ej.a[r];
-            for (int r = 0; r < nr; ++r) {
-              rhs[cols[r]] -= w * (su * g[r].u * d.u + sv * g[r].v * d.v);
-              for (int c = 0; c < nr; ++c) {
-                const double h = w * (su * g[r].u * g[c].u + sv * g[r].v * g[c].v);
-                trip.emplace_back(cols[r], cols[c], h);
-                if (r == c) trace += h;
-              }
-            }
-          }
-        }
-      }
-      // a faint pull towards the input maps keeps unknowns that no triangle with area holds
-      const double lambda = 1e-9 * (trace > 0 ? trace / N : 1);
-      for (int c = 0; c < N; ++c) trip.emplace_back(c, c, lambda), rhs[c] += lambda * x0[c];
-      Eigen::SparseMatrix<double> H(N, N);
-      H.setFromTriplets(trip.begin(), trip.end());
-      if (!analyzed) ldlt.analyzePattern(H), analyzed = true;  // the same pattern every time
-      ldlt.factorize(H);
-      if (ldlt.info() != Eigen::Success) throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be factored");
-      Eigen::VectorXd x = ldlt.solve(rhs);
-      if (ldlt.info() != Eigen::Success || !x.allFinite())
-        throw AlgorithmError("optimizing the layout's parametrization: the energy's system cannot be solved");
-      return x;
-    };
-    Eigen::VectorXd x = solve();
+    Eigen::VectorXd x = I.solve(params, weight);
     // the rectangle position of a local vertex of patch p under x
     auto at = [&](size_t p, int v) {
       const Affine& e = expr[p][v];
@@ -198,7 +271,7 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
           weight[p][ti] = {s, 1 / s};
         }
       }
-      x = solve();
+      x = I.solve(params, weight);
       ++st.reweights;
     }
     // ---- every arc: the solved parameters where they keep the order along it, else a blend
@@ -276,6 +349,12 @@ void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, 
     }
   st.orthogonality = area > 0 ? sum / area : 0;
   if (stats) *stats = st;
+}
+
+
+void optimize_layout_param(const SplitMesh& S, SplitCharts& C, const Layout& L, std::vector<PatchParam>& params,
+                           LayoutParamStats* stats, const LayoutParamEnergy& energy) {
+  LayoutParamSolver(S, C, L, params).run(C, params, stats, energy);
 }
 
 }  // namespace tmq::embed

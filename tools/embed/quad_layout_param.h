@@ -38,6 +38,7 @@
 // solves again. Measured (issue #14, FORMATS.md): MSJ_avg rocker arm at 15 degrees
 // 0.947 -> 0.955 with the patch aspect, 0.960 with one reweighting.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "formats/layout.h"
@@ -72,5 +73,26 @@ struct LayoutParamStats {
 void optimize_layout_param(const SplitMesh& split, SplitCharts& charts, const Layout& layout,
                            std::vector<PatchParam>& params, LayoutParamStats* stats = nullptr,
                            const LayoutParamEnergy& energy = {});
+
+// The same, for several energies from the same starting maps: the global solve's unknowns, its
+// matrix's pattern (and each term's entry in it) and the symbolic analysis of its factorization are
+// made once, by the constructor, from the starting maps; each run assembles and factors only the
+// values. run(charts, params, ...) with charts and params equal to the constructor's gives the same
+// bits as optimize_layout_param on them (make_quad_mesh solves the weighted and the plain energy).
+class LayoutParamSolver {
+ public:
+  // split and layout must outlive the solver
+  LayoutParamSolver(const SplitMesh& split, const SplitCharts& charts, const Layout& layout,
+                    const std::vector<PatchParam>& params);
+  ~LayoutParamSolver();
+  LayoutParamSolver(const LayoutParamSolver&) = delete;
+  LayoutParamSolver& operator=(const LayoutParamSolver&) = delete;
+  void run(SplitCharts& charts, std::vector<PatchParam>& params, LayoutParamStats* stats = nullptr,
+           const LayoutParamEnergy& energy = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace tmq::embed

@@ -76,13 +76,14 @@ QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const Qu
     const bool weighted = opt.param_energy.patch_aspect || opt.param_energy.reweights > 0;
     SplitCharts plain_charts = charts;
     std::vector<PatchParam> plain_params = params;
-    optimize_layout_param(out.split, charts, L, params, &lps, weighted ? opt.param_energy : plain);
+    LayoutParamSolver solver(out.split, charts, L, params);  // one pattern and analysis for both energies
+    solver.run(charts, params, &lps, weighted ? opt.param_energy : plain);
     if (weighted) {
       // the weighted energy's map is kept only where its quads at k0 are better than the plain
       // Dirichlet energy's: a higher MSJ_avg, no inverted quad the plain map does not have, and a
       // minimum at least kWeightedMinShare of its (the weights can bunch an arc's samples)
       LayoutParamStats plain_stats;
-      optimize_layout_param(out.split, plain_charts, L, plain_params, &plain_stats, plain);
+      solver.run(plain_charts, plain_params, &plain_stats, plain);
       Sampled w = quads_at(charts, params, k0), pl = quads_at(plain_charts, plain_params, k0);
       const auto [wa, wm] = msj_figures(w.quads);
       const auto [pa, pm] = msj_figures(pl.quads);
