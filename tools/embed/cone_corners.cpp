@@ -43,10 +43,10 @@ void Embedding::restore_route(int u) {
 // The ends at cone v on a strip of width 0 (straight routes, moved nowhere yet), each as a line
 // from the cone: a separatrix that ends there traced back from it; moved ends get the lines
 // retraced along other edges of their runs (strip_corners.h).
-void Embedding::split_strip_cone(int v) {
+void Embedding::split_strip_cone(int v, const std::vector<int>& candidates) {
   std::vector<StripConeEnd> ends;
   std::vector<std::pair<int, bool>> which;  // (separatrix, at its start)
-  for (int s = 0; s < S; ++s) {
+  for (int s : candidates) {
     const SeparatrixKind kind = bc.separatrices[s].kind;
     const TracedLine& Lt = lines[s];
     if (kind == SeparatrixKind::boundary || Lt.segments.empty() || !routes[s].way.empty() || split_moves[s] > 0) continue;
@@ -136,16 +136,44 @@ void Embedding::split_corners_at_cones() {
   std::map<int, char> passed;
   for (const auto& [v, s] : passing)
     if (s < 0) passed[v] = 1;
-  for (const auto& [v, unused] : cones) {
+  // the separatrices by end vertex (separatrices_by_end), so that each cone looks at its own, not
+  // at every separatrix (3872 cones on tmq-gen cones --n 44); kept true over the sweep: a
+  // separatrix redrawn at a cone whose ends are no longer those indexed is indexed again
+  std::map<int, std::vector<int>> at_end = separatrices_by_end();
+  auto ends_of = [&](int s) {
+    const SeparatrixKind kind = bc.separatrices[s].kind;
+    if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) return std::pair<int, int>{-1, -1};
+    const int a = lines[s].points.front().vertex, b = lines[s].points.back().vertex;
+    return std::pair<int, int>{a, kind == SeparatrixKind::interior && b != a ? b : -1};
+  };
+  std::vector<std::pair<int, int>> indexed(S);
+  for (int s = 0; s < S; ++s) indexed[s] = ends_of(s);
+  auto reindex = [&](int s) {
+    const std::pair<int, int> now = ends_of(s);
+    if (now == indexed[s]) return;
+    for (int w : {indexed[s].first, indexed[s].second})
+      if (w >= 0) {
+        std::vector<int>& at = at_end[w];
+        at.erase(std::remove(at.begin(), at.end(), s), at.end());
+      }
+    for (int w : {now.first, now.second})
+      if (w >= 0) {
+        std::vector<int>& at = at_end[w];
+        at.insert(std::lower_bound(at.begin(), at.end(), s), s);
+      }
+    indexed[s] = now;
+  };
+  // the ends at cone v split where a corner there is wide (candidates: the separatrices at v)
+  auto split_at = [&](int v, const std::vector<int>& candidates) {
     // a cone on a strip of width 0 shares its iso-directions with the vertices at its UV point,
     // whose separatrices leave it along UV edges of length 0: no waypoints, but the ends may take
     // other edges along their directions there (strip_corners.h)
     if (has_zero_uv_edge(M, v)) {
-      split_strip_cone(v);
-      continue;
+      split_strip_cone(v, candidates);
+      return;
     }
     std::vector<SeparatrixEnd> ends;
-    for (int s = 0; s < S; ++s) {
+    for (int s : candidates) {
       const SeparatrixKind kind = bc.separatrices[s].kind;
       if (kind == SeparatrixKind::boundary || lines[s].segments.empty()) continue;
       const SeparatrixRoute& R = routes[s];
@@ -161,7 +189,7 @@ void Embedding::split_corners_at_cones() {
     }
     const std::vector<EndMove> moves = split_cone_corners(M, v, ends, kSplitCornersFrom, nullptr, nullptr,
                                                           [&](int w) { return passed.count(w) > 0; });
-    if (moves.empty()) continue;
+    if (moves.empty()) return;
     // every moved separatrix traced again; when one fails, none of this cone's moves is kept
     std::map<int, std::vector<Waypoint>> way;
     for (const EndMove& m : moves) {
@@ -187,7 +215,7 @@ void Embedding::split_corners_at_cones() {
       }
     } catch (const AlgorithmError&) {
       iso_turn = turns;
-      continue;
+      return;
     }
     for (auto& [s, line] : traced) {
       if (split_moves[s] == 0) unsplit[s] = {lines[s], routes[s].way, turns[s]};
@@ -196,6 +224,12 @@ void Embedding::split_corners_at_cones() {
     }
     for (const EndMove& m : moves) ++split_moves[ends[m.end].separatrix];
     split_ends += static_cast<int>(moves.size());
+  };
+  for (const auto& [v, unused] : cones) {
+    const auto found = at_end.find(v);
+    const std::vector<int> candidates = found == at_end.end() ? std::vector<int>{} : found->second;
+    split_at(v, candidates);
+    for (int s : candidates) reindex(s);  // only the separatrices at v were redrawn
   }
   const std::map<int, std::vector<int>> by_end = separatrices_by_end();
   for (const auto& [v, unused] : cones) {

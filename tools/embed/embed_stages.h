@@ -165,7 +165,8 @@ class Embedding {
   [[noreturn]] static void fail(const std::string& message);
 
  private:
-  void split_strip_cone(int v);
+  // candidates: the separatrices that may end at v, in increasing order (separatrices_by_end)
+  void split_strip_cone(int v, const std::vector<int>& candidates);
   // cone_bends.cpp: the separatrices round a cone redrawn where a corner there is too wide
   // (corner_bend.h), at most once per cone (bent_cones: the cones bent)
   // candidates: the separatrices that may end at v (separatrices_by_end), in increasing order;
