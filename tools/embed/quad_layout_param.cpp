@@ -132,23 +132,43 @@ LayoutParamSolver::Impl::Impl(const SplitMesh& split, const SplitCharts& C, cons
   }
   const int N = static_cast<int>(x0.size());
   if (N == 0) return;
-  // the pattern: every term's entry, duplicates summed in the terms' order (as setFromTriplets sums them)
-  std::vector<Eigen::Triplet<double>> trip;
-  energy_terms(params, nullptr, [&](int r, int c, double, bool) { trip.emplace_back(r, c, 0.0); }, [](int, double) {});
-  for (int c = 0; c < N; ++c) trip.emplace_back(c, c, 0.0);
-  H.resize(N, N);
-  H.setFromTriplets(trip.begin(), trip.end());
-  H.makeCompressed();
-  const int* outer = H.outerIndexPtr();
-  const int* inner = H.innerIndexPtr();
-  std::vector<char> seen(static_cast<size_t>(H.nonZeros()), 0);
-  slot.resize(trip.size());
-  for (size_t k = 0; k < trip.size(); ++k) {
-    const int r = trip[k].row(), c = trip[k].col();
-    const int at = static_cast<int>(std::lower_bound(inner + outer[c], inner + outer[c + 1], r) - inner);
-    slot[k] = seen[at] ? at : ~at;
-    seen[at] = 1;
+  // the pattern: per column its rows, sorted, once each (what setFromTriplets makes of the terms),
+  // and every term's entry in it; the terms' order is the assembly's, which sums an entry's terms
+  // in that order (as setFromTriplets does)
+  std::vector<int> term_row, term_col;
+  energy_terms(params, nullptr, [&](int r, int c, double, bool) { term_row.push_back(r), term_col.push_back(c); }, [](int, double) {});
+  for (int c = 0; c < N; ++c) term_row.push_back(c), term_col.push_back(c);
+  const size_t T = term_row.size();
+  std::vector<int> start(N + 1, 0);  // the terms by column, each column's in their order (a counting sort)
+  for (int c : term_col) ++start[c + 1];
+  for (int c = 0; c < N; ++c) start[c + 1] += start[c];
+  std::vector<int> by_col(T);
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (size_t k = 0; k < T; ++k) by_col[next[term_col[k]]++] = static_cast<int>(k);
   }
+  std::vector<int> outer(N + 1, 0), inner, where(N, -1), in_col(N, -1), seen_in(N, -1);
+  slot.resize(T);
+  for (int c = 0; c < N; ++c) {
+    const size_t first = inner.size();
+    for (int i = start[c]; i < start[c + 1]; ++i) {
+      const int r = term_row[by_col[i]];
+      if (in_col[r] != c) in_col[r] = c, inner.push_back(r);
+    }
+    std::sort(inner.begin() + static_cast<long>(first), inner.end());
+    for (size_t e = first; e < inner.size(); ++e) where[inner[e]] = static_cast<int>(e);
+    for (int i = start[c]; i < start[c + 1]; ++i) {
+      const int k = by_col[i], r = term_row[k];
+      slot[k] = seen_in[r] == c ? where[r] : ~where[r];
+      seen_in[r] = c;
+    }
+    outer[c + 1] = static_cast<int>(inner.size());
+  }
+  H.resize(N, N);
+  H.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), H.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), H.innerIndexPtr());
+  std::fill(H.valuePtr(), H.valuePtr() + inner.size(), 0.0);
   ldlt.analyzePattern(H);  // the same pattern for every energy and reweighting
 }
 
