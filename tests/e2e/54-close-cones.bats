@@ -34,3 +34,43 @@ setup() {
   run_tool 0 tmq-metrics layout "$tmpdir/h.layout" "$tmpdir/h-quads.obj"
   assert_output --partial "all checks pass"
 }
+
+# tests/fixtures/mesh/elk-close-cones.obj.gz: tmq-param --alpha 15 --align-cones 20
+# --align-each-stage --align-rounds 5 --curvature-weight 0.005 on the libcgal-demo elk (about
+# 60-90 s, so kept). Its valence-3 cones at mesh vertices 718 and 719 are one edge apart (0.35
+# chart units); the chart squeezes 334 degrees of surface angle into 270, so one patch corner at
+# 718 spans 227.7 degrees on the surface (102.1 in the chart) even along the separatrices'
+# iso-lines. Its bend has no room on the input (the disk must stay within 0.9 of the distance
+# to the other cone and be more than twice the first ring), the subdivided input and the chord
+# routes fail elsewhere: only the straight route with the edges at close cones split embeds it
+# (before: exit 7, quad 6936 of patch 141 inverted).
+@test "close cones: the elk's corner of 227.7 degrees next to another cone embeds by the straight route with the edges at close cones split; every check passes" {
+  gzip -dc "$REPO/tests/fixtures/mesh/elk-close-cones.obj.gz" > "$tmpdir/p.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/p.obj" -o "$tmpdir/t.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/t.tmesh" -o "$tmpdir/q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/q.tmesh" "$tmpdir/p.obj" --prefix "$tmpdir/e" --stats
+  grep -q "embedded by the straight route on the input with [0-9]* points on the edges at cones" <<<"$stderr" ||
+    fail "not by the straight route with the ring points: $stderr"
+  local ring
+  ring=$(sed -n 's/^tmq-embed: stats: ring_points //p' <<<"$stderr")
+  ((ring > 0)) || fail "no edges split at close cones: $stderr"
+  grep -qx "tmq-embed: stats: patches 221" <<<"$stderr" || fail "not the 221 patches of the solution: $stderr"
+  run_tool 0 tmq-metrics layout "$tmpdir/e.layout" "$tmpdir/e-quads.obj"
+  assert_output --partial "all checks pass"
+}
+
+# A patch corner reflex on the surface between its separatrices' iso-lines (tmq-gen's twisted
+# cone: about 240 degrees, the chart unchanged) is the parametrization's own: the straight
+# embedding accepts the layout, its quads are not valid. solve --mesh runs tmq-embed's route on
+# it (before: `embedding_check straight`, as on the elk above, whose quads tmq-embed refused).
+@test "solve --mesh: a corner reflex between its separatrices' iso-lines is checked by tmq-embed's route, not taken as straight" {
+  run_tool 0 tmq-gen cube --twist-cones 1 -o "$tmpdir/c.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/c.obj" -o "$tmpdir/c.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/c.tmesh" --mesh "$tmpdir/c.obj" --stats -o "$tmpdir/c.q.tmesh"
+  grep -qx "tmq-quantize: stats: embedding_check tmq-embed" <<<"$stderr" || fail "$stderr"
+  grep -qx "tmq-quantize: stats: separation_rows_embedding 0" <<<"$stderr" || fail "$stderr"
+  run_tool 0 tmq-gen cube -o "$tmpdir/p.obj"
+  run_tool 0 tmq-trace --alpha 15 "$tmpdir/p.obj" -o "$tmpdir/p.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/p.tmesh" --mesh "$tmpdir/p.obj" --stats -o "$tmpdir/p.q.tmesh"
+  grep -qx "tmq-quantize: stats: embedding_check straight" <<<"$stderr" || fail "the plain cube: $stderr"
+}

@@ -208,7 +208,8 @@ void Embedding::split_corners_at_cones() {
 // separatrices wider than 180 degrees on the surface fits no convex quad. When it would be narrower
 // with the two along their iso-lines, the one whose deviation opens it more is to blame (the
 // quantization can separate its ends); a reflex corner between iso-lines is the
-// parametrization's own (the quad check reports it).
+// parametrization's own (the quad check reports it; counted in chart_reflex_corners, so that
+// tmq-quantize solve --mesh runs tmq-embed's route with its quads on such a layout).
 void Embedding::check_corners() {
   std::map<int, std::vector<CurveEnd>> ends;  // by singular mesh vertex
   std::map<int, double> turn_of;               // curve end (2 s: start, 2 s + 1: end of separatrix s) -> turn to its iso-line
@@ -230,7 +231,15 @@ void Embedding::check_corners() {
   int reflex = 0;
   for (const auto& [v, e] : ends) {
     for (const VertexWedge& w : vertex_wedges(M, v, e)) {
-      if (w.surface < 180 || !(w.turned_surface < 180)) continue;
+      if (w.surface < 180) continue;
+      if (!(w.turned_surface < 180)) {  // the parametrization's own: the quad check refuses it
+        if (chart_reflex_corners++ == 0)
+          chart_reflex_corner = "the patch corner at mesh vertex " + std::to_string(v) + " spans " +
+                                format_tenths(w.surface) + " degrees on the surface (" + format_tenths(w.chart) +
+                                " in the parametrization; " + format_tenths(w.turned_surface) +
+                                " with its separatrices along their iso-lines)";
+        continue;
+      }
       // how much each end's deviation opens the wedge
       const double open_from = w.from >= 0 ? turn_of[w.from] : 0, open_to = w.to >= 0 ? -turn_of[w.to] : 0;
       const int pick_end = open_from >= open_to ? w.from : w.to;

@@ -49,6 +49,11 @@ struct EmbedStats {
   int bent = 0;  // interior separatrices embedded by a bent route (no straight segment in their class)
   int split_ends = 0;  // separatrix ends moved onto another mesh edge at a cone to split its surface angle,
                        // and separatrices redrawn round a cone for that (corner_bend.h)
+  // patch corners reflex on the surface even with both separatrices along their iso-lines (the
+  // parametrization's own, no separatrix to blame: the quad check refuses their quads), and the
+  // first described; checked by the straight embedding (cone_corners.cpp)
+  int chart_reflex_corners = 0;
+  std::string chart_reflex_corner;
   double d_max = 0, d_mean = 0;
   double combinatorial_ms = 0, embedding_ms = 0;
 };

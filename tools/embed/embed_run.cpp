@@ -172,19 +172,37 @@ EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions&
   }
   // cones with another singular vertex close by: the edges at them split near them too, so that
   // their corner bends have room (cone_rings.h), and the chord route again. (The straight route on
-  // that mesh was tried first at one time: it embedded none of the runs this is for, the shared
-  // horse IGM at alpha 45 and tmq-gen cones --n 18 / 22 at 45, and cost time in every
-  // tmq-quantize solve --mesh round that still fails.)
+  // that mesh first embedded none of the runs this is for, the shared horse IGM at alpha 45 and
+  // tmq-gen cones --n 18 / 22 at 45, and cost time in every tmq-quantize solve --mesh round that
+  // still fails: it comes last, below.)
   const std::vector<FacePoint> ring = close_cone_ring_points(mesh);
   if (ring.empty()) throw AlgorithmError(straight + "; by the chord route: " + chord);
+  const std::string ring_name = "close cones split (" + std::to_string(ring.size()) + " points)";
+  std::string failed;
   try {
     ring_points = &ring;
     EmbedRun r = chord_attempt(straight + "; by the chord route: " + chord);
     r.ring_points = static_cast<long>(ring.size());
     return r;
   } catch (const AlgorithmError& e) {
-    throw AlgorithmError(straight + "; by the chord route: " + chord + "; by the chord route with the edges at " +
-                         "close cones split (" + std::to_string(ring.size()) + " points): " + e.what());
+    failed = straight + "; by the chord route: " + chord + "; by the chord route with the edges at " + ring_name +
+             ": " + e.what();
+  }
+  // Last, the straight route (with the corner split and bends) on the input with those points made
+  // vertices: where two cones are one edge apart, a corner at one of them that is reflex on the
+  // surface between its separatrices' iso-lines (the parametrization's own) has no room for its
+  // bend on the input, and the chord route's grid points can fold the quads there (the elk by
+  // tmq-param --align-cones 20 --curvature-weight 0.005 at alpha 15: a corner of 227.7 degrees on
+  // the surface, 102.1 in the chart, at a valence-3 cone next to another).
+  try {
+    PointInsertion on_ring = insert_points(mesh, t, ring);
+    EmbedRun r = attempt(on_ring.finer.tmesh, on_ring.finer.mesh);
+    layout_to_input(on_ring.finer, r.embedded.layout);
+    r.ring_points = static_cast<long>(ring.size());
+    r.ring_because = failed;
+    return r;
+  } catch (const AlgorithmError& e) {
+    throw AlgorithmError(failed + "; by the straight route with the edges at " + ring_name + ": " + e.what());
   }
 }
 

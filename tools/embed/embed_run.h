@@ -49,12 +49,15 @@ struct EmbedRun {
   bool chord_ends_along = false;   // its second choice of the nodes' points (ChordChoice::ends_along)
   bool chord_turns = false;        // its third (ChordChoice::turns, node_turns.h)
   long ring_points = 0;            // points put on the edges at close cones (cone_rings.h)
+  std::string ring_because;        // the errors of every other route, when the straight route on
+                                   // the input with those points made vertices was used (the last)
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the
 // input (the default: about half as many quads as the input has triangles).
-// Throws AlgorithmError with the errors on the input, on the finest mesh and
-// of the chord route when none of them gives the layout (and its quads); a separatrix deviating more than alpha is
+// Throws AlgorithmError with the errors on the input, on the finest mesh, of
+// the chord route and, where cones are close, of the chord route and the straight route with the
+// edges at them split (cone_rings.h) when none of them gives the layout (and its quads); a separatrix deviating more than alpha is
 // thrown as it is, not retried.
 EmbedRun run_embed(const TMesh& t, const SeamlessMesh& mesh, const EmbedOptions& options,
                    const QuadOptions* quad_options);

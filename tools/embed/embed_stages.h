@@ -120,6 +120,10 @@ class Embedding {
     std::array<double, 2> turn{};
   };
   int split_ends = 0;
+  // check_corners: patch corners reflex on the surface even with their separatrices along their
+  // iso-lines (the parametrization's own: no separatrix to blame), and the first, described
+  int chart_reflex_corners = 0;
+  std::string chart_reflex_corner;
   std::vector<int> split_moves;
   std::vector<Unsplit> unsplit;
   std::vector<char> strip_moved;

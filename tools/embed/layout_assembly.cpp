@@ -269,6 +269,8 @@ void Embedding::fill_stats(const EmbedResult& res, EmbedStats* stats) const {
   stats->bent = static_cast<int>(std::count(bent.begin(), bent.end(), 1));
   stats->boundary_ends_moved = moved_boundary_ends;
   stats->split_ends = split_ends;
+  stats->chart_reflex_corners = chart_reflex_corners;
+  stats->chart_reflex_corner = chart_reflex_corner;
   stats->d_max = res.layout.d_max();
   stats->d_mean = res.layout.d_mean();
 }

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
       "meets the T-mesh arcs, made vertices of a finer mesh, straight inside each T-mesh patch, so no straight\n"
       "segment in its homotopy class is needed); where that fails too, every edge at a cone with another\n"
       "singular vertex too close for the disk is split near the cone (the same parametrization) and the\n"
-      "chord route is tried again with those points made vertices too. Checks: every patch four-sided, its corners at cones convex\n"
+      "chord route is tried again with those points made vertices too, and last the straight route on the input with only those points made vertices. Checks: every patch four-sided, its corners at cones convex\n"
       "on the surface, no T-junction, arcs meet only at nodes, cones = irregular nodes, d_max <= alpha, and\n"
       "with a quad output no inverted quad (exit 7; at a cone of valence 1 the patch corner's 2 x 2 grid cells\n"
       "are written as 3 quads round a new vertex, since no quad vertex of valence 1 is valid: a fold block).\n"
@@ -154,6 +154,10 @@ int main(int argc, char** argv) {
                                                             "width 0), as without that it failed too")
                                               : std::string()) +
                              "): the straight route failed: " + run.chord_because);
+    if (!run.ring_because.empty())
+      tmq::warn("tmq-embed", "embedded by the straight route on the input with " + std::to_string(run.ring_points) +
+                                 " points on the edges at cones with another singular vertex close by made vertices "
+                                 "(room for the corner bends there): " + run.ring_because);
     if (want_quads) {
       if (qs.flipped_triangles > 0)
         tmq::warn("tmq-embed", std::to_string(qs.flipped_triangles) +

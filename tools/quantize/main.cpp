@@ -177,7 +177,8 @@ int main(int argc, char** argv) {
     solve->add_option("--mesh", mesh_path,
                       "the seamless mesh the T-mesh was traced from: also separate the ends of separatrices that "
                       "cannot be embedded as a straight segment in their homotopy class, where tmq-embed's default run "
-                      "(layout and quad mesh) refuses the solution too");
+                      "(layout and quad mesh) refuses the solution too (that run also checks a layout embedded straight but "
+                      "with a patch corner reflex on the surface between its separatrices' iso-lines)");
     int max_rounds = 50;
     solve->add_option("--max-rounds", max_rounds, "at most this many separation rounds (default 50; 0: solve the paper's ILP only, the layout is not checked)")
         ->check(CLI::NonNegativeNumber);

@@ -174,8 +174,20 @@ QuantizeRun run_quantize(TMesh& t, const std::string& source_name, const Quantiz
       try {
         embed::EmbedOptions eo;
         eo.alpha = qgp ? kAlphaMax : run.model.alpha;
-        embed::embed_layout(t, layout, *options.mesh, eo);
-        run.embedding_check = "straight";
+        embed::EmbedStats es;
+        embed::embed_layout(t, layout, *options.mesh, eo, &es);
+        if (es.chart_reflex_corners == 0) {
+          run.embedding_check = "straight";
+        } else {
+          // a patch corner reflex on the surface between its separatrices' iso-lines: no row
+          // separates it, and the layout is valid, but its quads are not (the elk by tmq-param
+          // --align-cones 20 --curvature-weight 0.005 at alpha 15: 227.7 degrees at a cone next
+          // to another, accepted here and refused by tmq-embed): tmq-embed's route decides
+          refused = true;
+          problem = es.chart_reflex_corner + (es.chart_reflex_corners > 1 ? " (and " +
+                    std::to_string(es.chart_reflex_corners - 1) + " more such corners)" : std::string()) +
+                    ", which no convex quad fills (the parametrization's own: no separatrix to separate)";
+        }
       } catch (const embed::SeparatrixError& e) {
         refused = true;
         // The rows are made only here, but wanted only when tmq-embed's run refuses the solution
