@@ -51,12 +51,15 @@ struct EmbedRun {
   long ring_points = 0;            // points put on the edges at close cones (cone_rings.h)
   std::string quads_failed;        // QuadOptions::keep_layout: why no route gave the quad mesh
                                    // (quads empty; the rest as a run without quads gives it)
+  std::string ring_because;        // the errors of every other route, when the straight route on
+                                   // the input with those points made vertices was used (the last)
 };
 
 // quad_options null: no quad mesh. The quad density options refer to the
 // input (the default: about half as many quads as the input has triangles).
-// Throws AlgorithmError with the errors on the input, on the finest mesh and
-// of the chord route when none of them gives the layout (and its quads); a separatrix deviating more than alpha is
+// Throws AlgorithmError with the errors on the input, on the finest mesh, of
+// the chord route and, where cones are close, of the chord route and the straight route with the
+// edges at them split (cone_rings.h) when none of them gives the layout (and its quads); a separatrix deviating more than alpha is
 // thrown as it is, not retried. With QuadOptions::keep_layout, where only the quads failed on some
 // route, the first such route's layout is returned instead (quads_failed: that error): what a run
 // without quads returns, the routes being tried in the same order.
