@@ -81,8 +81,11 @@ TEST(BoundaryEnd, OnAnIntegerGridDiskEveryEndIsItsIsoLine) {
     }
     EXPECT_GT(to_boundary, 0) << static_cast<int>(fam);
     const embed::EmbedResult r = embed::embed_layout(t, m, {});
-    for (const LayoutSeparatrix& sp : r.layout.separatrices)
-      if (sp.kind == SeparatrixKind::to_boundary) EXPECT_EQ(sp.d, 0);
+    for (const LayoutSeparatrix& sp : r.layout.separatrices) {
+      if (sp.kind == SeparatrixKind::to_boundary) {
+        EXPECT_EQ(sp.d, 0);
+      }
+    }
   }
 }
 
