@@ -146,38 +146,32 @@ KeptSolution solve_with_cancellation(const Component& comp, int component, const
     }
     const std::function<void(double, int)> stage_done = cb.after_stage;
     StepwiseCancelResult r = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
-    if (select && options.select_each_trial) {
-      // The second pass, from all the cones again: every trial laid out, kept
-      // only when it is the best of this pass (the candidates of both count).
-      each_trial = true;
+    // A pass of the cancellation from all the cones again (the candidates of
+    // every pass count; `after` lays out each stage's end, or nothing).
+    auto pass_from_all_cones = [&](bool trials, const std::function<void(double, int)>& after) {
+      each_trial = trials;
       pass_first = stats.cone_candidates.size();
       st = all_cones.st;
       kept = all_cones.stats;
       kept_features = all_cones.features;
       energy = all_cones.energy;
-      cb.after_stage = nullptr;
-      const StepwiseCancelResult r2 = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
-      r.trials += r2.trials;
-      r.refused += r2.refused;
-      if (chosen_index < 0) r.pairs = r2.pairs;
-    }
-    if (select && options.select_both_holonomies) {
-      // One more pass of the stages, from all the cones again, with the other
-      // choice of the handle loops' holonomy (cone_cancel.h); its stages (and
-      // their alignments) are candidates like the first pass's. The field with
-      // all its cones is the same in both and is not laid out again.
+      cb.after_stage = after;
+      const StepwiseCancelResult rn = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
+      r.trials += rn.trials;
+      r.refused += rn.refused;
+      if (chosen_index < 0) r.pairs = rn.pairs;
+    };
+    // --alpha-each-trial: every trial laid out, kept only when it is the best of
+    // its pass.
+    if (select && options.select_each_trial) pass_from_all_cones(true, nullptr);
+    // --alpha-both-holonomies: the stages (and their alignments) with the other
+    // choice of the handle loops' holonomy (cone_cancel.h). The field with all
+    // its cones is the same in both and is not laid out again; without a handle
+    // (genus 0) both choices are one field, and there is no second pass.
+    const int genus = (2 - (mesh.num_vertices() - cf.conn.num_edges() + mesh.num_faces())) / 2;
+    if (select && options.select_both_holonomies && genus > 0) {
       keep_holonomy = !keep_holonomy;
-      each_trial = false;
-      pass_first = stats.cone_candidates.size();
-      st = all_cones.st;
-      kept = all_cones.stats;
-      kept_features = all_cones.features;
-      energy = all_cones.energy;
-      cb.after_stage = stage_done;
-      const StepwiseCancelResult r3 = cancel_stepwise(mesh, cf.conn, cones, sco, field_for, accept, cb);
-      r.trials += r3.trials;
-      r.refused += r3.refused;
-      if (chosen_index < 0) r.pairs = r3.pairs;
+      pass_from_all_cones(false, stage_done);
     }
     if (chosen_index >= 0) {
       chosen_candidate = static_cast<int>(first) + chosen_index;
