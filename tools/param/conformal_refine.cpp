@@ -15,21 +15,15 @@ ConformalRefineResult refine_conformal(SeamlessSolver& solver, const TriMesh& me
   for (int f = 0; f < nf; ++f) target_area += frames.area[f] * face_h[f] * face_h[f];
   std::vector<double> h(nf), angle(nf);
   for (int it = 0; it < iterations; ++it) {
-    // Local step: per face the similarity nearest to the Jacobian. With
-    // corner 0 at the frame's origin, J [p1 p2] = [q1 - q0, q2 - q0]; in the
-    // energy's convention a similarity has grad u = s (cos t, sin t) and
-    // grad v = s (-sin t, cos t).
+    // Local step: per face the similarity nearest to the Jacobian (rows
+    // grad u, grad v: map_gradients, frames.h); in the energy's convention a
+    // similarity has grad u = s (cos t, sin t) and grad v = s (-sin t, cos t).
     double area = 0;
     for (int f = 0; f < nf; ++f) {
-      const Vec2 p1 = frames.corner_xy[f][1], p2 = frames.corner_xy[f][2];
-      const double det = p1.u * p2.v - p1.v * p2.u;
-      const Vec2 q0 = best.uv[wedges.corner_wedge[3 * f]], q1 = best.uv[wedges.corner_wedge[3 * f + 1]],
-                 q2 = best.uv[wedges.corner_wedge[3 * f + 2]];
-      auto gradient = [&](int axis) {
-        const double d1 = q1[axis] - q0[axis], d2 = q2[axis] - q0[axis];
-        return Vec2{(d1 * p2.v - d2 * p1.v) / det, (p1.u * d2 - p2.u * d1) / det};
-      };
-      const Vec2 gu = gradient(0), gv = gradient(1);
+      Vec2 gu, gv;
+      if (!map_gradients(frames, f, best.uv[wedges.corner_wedge[3 * f]], best.uv[wedges.corner_wedge[3 * f + 1]],
+                         best.uv[wedges.corner_wedge[3 * f + 2]], gu, gv))
+        gu = gv = Vec2{};
       const double p = (gu.u + gv.v) / 2, q = (gu.v - gv.u) / 2;
       h[f] = std::hypot(p, q);
       angle[f] = std::atan2(q, p);

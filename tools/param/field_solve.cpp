@@ -11,21 +11,13 @@ std::vector<double> field_of_uv_map(const FaceFrames& frames, const std::vector<
   const int nf = frames.num_faces();
   std::vector<double> angle(nf, 0.0);
   for (int f = 0; f < nf; ++f) {
-    // corner 0 at the frame's origin: [x1 y1; x2 y2] g = [u1 - u0; u2 - u0]
-    const Vec2 p1 = frames.corner_xy[f][1], p2 = frames.corner_xy[f][2];
-    const double det = p1.u * p2.v - p1.v * p2.u;
-    if (det == 0) continue;
-    auto gradient = [&](int axis) {
-      const double d1 = corner_uv[3 * f + 1][axis] - corner_uv[3 * f][axis];
-      const double d2 = corner_uv[3 * f + 2][axis] - corner_uv[3 * f][axis];
-      return Vec2{(d1 * p2.v - d2 * p1.v) / det, (p1.u * d2 - p2.u * d1) / det};
-    };
-    const Vec2 gu = gradient(0);
+    Vec2 gu, gv;
+    if (!map_gradients(frames, f, corner_uv[3 * f], corner_uv[3 * f + 1], corner_uv[3 * f + 2], gu, gv))
+      continue;
     if (gu.u != 0 || gu.v != 0) {
       angle[f] = std::atan2(gu.v, gu.u);
-    } else {  // u constant on the face (a zero-area UV triangle): grad v turned by -pi/2
-      const Vec2 gv = gradient(1);
-      if (gv.u != 0 || gv.v != 0) angle[f] = std::atan2(-gv.u, gv.v);
+    } else if (gv.u != 0 || gv.v != 0) {  // u constant on the face (a zero-area UV triangle): grad v turned by -pi/2
+      angle[f] = std::atan2(-gv.u, gv.v);
     }
   }
   return angle;

@@ -89,4 +89,19 @@ FaceFrames compute_face_frames(const TriMesh& mesh) {
   return fr;
 }
 
+bool map_gradients(const FaceFrames& frames, int f, Vec2 q0, Vec2 q1, Vec2 q2, Vec2& grad_u,
+                   Vec2& grad_v) {
+  // corner 0 at the frame's origin: [x1 y1; x2 y2] g = [w1 - w0; w2 - w0]
+  const Vec2 p1 = frames.corner_xy[f][1], p2 = frames.corner_xy[f][2];
+  const double det = p1.u * p2.v - p1.v * p2.u;
+  if (det == 0) return false;
+  auto gradient = [&](int axis) {
+    const double d1 = q1[axis] - q0[axis], d2 = q2[axis] - q0[axis];
+    return Vec2{(d1 * p2.v - d2 * p1.v) / det, (p1.u * d2 - p2.u * d1) / det};
+  };
+  grad_u = gradient(0);
+  grad_v = gradient(1);
+  return true;
+}
+
 }  // namespace tmq

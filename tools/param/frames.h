@@ -40,6 +40,12 @@ struct FaceFrames {
 // small that its frame is not defined (zero-length edge).
 FaceFrames compute_face_frames(const TriMesh& mesh);
 
+// The gradients of u and v over face f, in its frame, of the map that takes
+// its corners to q0, q1, q2. False (and no output) where the frame's corners
+// span no area.
+bool map_gradients(const FaceFrames& frames, int f, Vec2 q0, Vec2 q1, Vec2 q2, Vec2& grad_u,
+                   Vec2& grad_v);
+
 // The angle of a 2D vector in (-pi, pi].
 double angle_of(Vec2 v);
 // Reduces an angle to (-pi, pi].
