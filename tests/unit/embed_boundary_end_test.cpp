@@ -62,10 +62,7 @@ TEST(BoundaryEnd, AnEndBeforeTheArcIsMovedToItsStart) {
 TEST(BoundaryEnd, OnAnIntegerGridDiskEveryEndIsItsIsoLine) {
   for (Family fam : {Family::disk, Family::slit}) {
     const SeamlessMesh m = test::generated_mesh(fam, 2);
-    trace::TraceOptions to;
-    to.alpha = 15;
-    TMesh t = trace::build_tmesh(m, to);
-    for (TArc& a : t.arcs) a.q = std::lround(a.length);
+    TMesh t = test::igm_quantized(m);
     const embed::QuantizedLayout L = embed::build_quantized_layout(t);
     const std::vector<embed::BoundaryEnd> ends = embed::boundary_ends(t, L.frames, L.cq, L.bc);
     int to_boundary = 0;

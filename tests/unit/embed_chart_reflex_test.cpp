@@ -11,19 +11,10 @@
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/embed/embed.h"
-#include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {
-
-TMesh quantized(const SeamlessMesh& m) {  // an integer-grid map: q = its arc lengths
-  trace::TraceOptions o;
-  o.alpha = 15;
-  TMesh t = trace::build_tmesh(m, o);
-  for (TArc& a : t.arcs) a.q = std::lround(a.length);
-  return t;
-}
 
 SeamlessMesh cube(int twist_cones) {
   GenerateOptions o;
@@ -36,7 +27,7 @@ SeamlessMesh cube(int twist_cones) {
 TEST(EmbedChartReflexCorners, TheStraightEmbeddingCountsTheTwistedCubesCornersAndDescribesTheFirst) {
   const SeamlessMesh m = cube(2);
   embed::EmbedStats st;
-  embed::embed_layout(quantized(m), m, {}, &st);  // the straight embedding accepts the layout
+  embed::embed_layout(test::igm_quantized(m), m, {}, &st);  // the straight embedding accepts the layout
   EXPECT_EQ(st.chart_reflex_corners, 2);
   EXPECT_NE(st.chart_reflex_corner.find("degrees on the surface"), std::string::npos) << st.chart_reflex_corner;
   EXPECT_NE(st.chart_reflex_corner.find("with its separatrices along their iso-lines"), std::string::npos)
@@ -46,7 +37,7 @@ TEST(EmbedChartReflexCorners, TheStraightEmbeddingCountsTheTwistedCubesCornersAn
 TEST(EmbedChartReflexCorners, ThePlainCubeHasNone) {
   const SeamlessMesh m = cube(0);
   embed::EmbedStats st;
-  embed::embed_layout(quantized(m), m, {}, &st);
+  embed::embed_layout(test::igm_quantized(m), m, {}, &st);
   EXPECT_EQ(st.chart_reflex_corners, 0);
   EXPECT_TRUE(st.chart_reflex_corner.empty());
 }

@@ -15,7 +15,6 @@
 #include "tools/embed/fold_block.h"
 #include "tools/embed/quad_pipeline.h"
 #include "tools/metrics/quad_base_complex.h"
-#include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/gen_models.h"
 
 namespace tmq {
@@ -28,10 +27,7 @@ struct Fold {
 
 Fold fold_layout() {
   Fold f{test::generated_mesh(Family::fold, 1), {}};
-  trace::TraceOptions o;
-  o.alpha = 15;
-  TMesh t = trace::build_tmesh(f.mesh, o);
-  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  TMesh t = test::igm_quantized(f.mesh);
   f.embedded = embed::embed_layout(t, f.mesh, {});
   return f;
 }

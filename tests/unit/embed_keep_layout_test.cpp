@@ -14,7 +14,7 @@
 #include "formats/tmesh.h"
 #include "tools/embed/embed_run.h"
 #include "tools/gen/generate.h"
-#include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {
@@ -34,10 +34,7 @@ TEST(EmbedKeepLayout, WhereOnlyTheQuadsFailTheLayoutOfARunWithoutQuads) {
   const SeamlessMesh cube = make_seamless_mesh(m);
   for (Vec3& p : m.positions) p.z = 0;
   const SeamlessMesh flat = make_seamless_mesh(std::move(m));
-  trace::TraceOptions to;
-  to.alpha = 15;
-  TMesh t = trace::build_tmesh(cube, to);
-  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  TMesh t = test::igm_quantized(cube);
   embed::EmbedOptions eo;
   eo.split_corners = true;
   embed::QuadOptions qo;

@@ -9,7 +9,6 @@
 #include "formats/errors.h"
 #include "tools/embed/quad_layout_param.h"
 #include "tools/embed/quad_pipeline.h"
-#include "tools/trace/motorcycle_graph.h"
 
 namespace tmq {
 namespace {
@@ -56,10 +55,7 @@ TEST(EmbedLayoutParamEnergy, WhereItsQuadsAreWorseThePlainMapIsKept) {
   o.params = size_params(Family::cube, Size::small);  // tmq-gen cube --twist-cones 2
   o.twist_cones = 2;
   const SeamlessMesh m = test::generated_mesh(o);
-  trace::TraceOptions to;
-  to.alpha = 15;
-  TMesh t = trace::build_tmesh(m, to);
-  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  TMesh t = test::igm_quantized(m);
   const Both b = both_maps(m, t);
   EXPECT_EQ(b.weighted.param_weighted_kept, 0);
   EXPECT_EQ(b.weighted.param_reweights, 1);  // done, not kept

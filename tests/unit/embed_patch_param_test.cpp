@@ -16,7 +16,7 @@
 #include "tools/embed/quad_mend.h"
 #include "tools/embed/quad_pipeline.h"
 #include "tools/metrics/quad_quality.h"
-#include "tools/trace/motorcycle_graph.h"
+#include "tests/unit/gen_models.h"
 #include "tests/unit/test_util.h"
 
 namespace tmq {
@@ -51,10 +51,7 @@ SeamlessMesh rectangle(int W, int H, int n, const std::function<Vec3(double, dou
 }
 
 embed::EmbedResult one_patch_layout(const SeamlessMesh& m) {
-  trace::TraceOptions o;
-  o.alpha = 15;
-  TMesh t = trace::build_tmesh(m, o);
-  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  TMesh t = test::igm_quantized(m);
   embed::EmbedResult r = embed::embed_layout(t, m, {});
   EXPECT_EQ(r.layout.patches.size(), 1u);
   return r;

@@ -10,19 +10,10 @@
 #include "tools/embed/embed_run.h"
 #include "tools/embed/mesh_split.h"
 #include "tools/embed/separatrix_relax.h"
-#include "tools/trace/motorcycle_graph.h"
 #include "tests/unit/gen_models.h"
 
 namespace tmq {
 namespace {
-
-TMesh quantized(const SeamlessMesh& m) {  // an integer-grid map: q = its arc lengths
-  trace::TraceOptions o;
-  o.alpha = 15;
-  TMesh t = trace::build_tmesh(m, o);
-  for (TArc& a : t.arcs) a.q = std::lround(a.length);
-  return t;
-}
 
 SeamlessMesh twisted_cube() {
   GenerateOptions o;
@@ -41,7 +32,7 @@ bool same_polyline(const LayoutArc& a, const LayoutArc& b) {
 
 TEST(EmbedSeparatrixRelax, TheTwistedCubeGetsBetterQuadsWithTheSameLayout) {
   const SeamlessMesh m = twisted_cube();
-  const TMesh t = quantized(m);
+  const TMesh t = test::igm_quantized(m);
   embed::QuadOptions qo;
   embed::EmbedOptions eo;
   eo.split_corners = true;
@@ -85,7 +76,7 @@ TEST(EmbedSeparatrixRelax, TheTwistedCubeGetsBetterQuadsWithTheSameLayout) {
 
 TEST(EmbedSeparatrixRelax, OneArcRedrawnRunsBetweenItsNodesInsideItsPatches) {
   const SeamlessMesh m = twisted_cube();
-  const TMesh t = quantized(m);
+  const TMesh t = test::igm_quantized(m);
   embed::EmbedOptions eo;
   eo.split_corners = true;
   const embed::EmbedResult E = embed::embed_layout(t, m, eo);
@@ -126,7 +117,7 @@ TEST(EmbedSeparatrixRelax, OneArcRedrawnRunsBetweenItsNodesInsideItsPatches) {
 
 TEST(EmbedSeparatrixRelax, FeatureArcsStayWhereTheyAre) {
   const SeamlessMesh m = test::generated_mesh(Family::feature, 2);
-  const TMesh t = quantized(m);
+  const TMesh t = test::igm_quantized(m);
   embed::EmbedOptions eo;
   eo.split_corners = true;
   const embed::EmbedResult E = embed::embed_layout(t, m, eo);

@@ -36,12 +36,19 @@ struct TracedModel {
   TMesh t;
 };
 
+// m traced at alpha and quantized by q = round(arc length): for an
+// integer-grid map a valid, consistent quantization.
+inline TMesh igm_quantized(const SeamlessMesh& m, double alpha = 15) {
+  trace::TraceOptions to;
+  to.alpha = alpha;
+  TMesh t = trace::build_tmesh(m, to);
+  for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  return t;
+}
+
 inline TracedModel traced_icosa() {
   TracedModel r{generated_mesh(Family::icosa, 3), {}};
-  trace::TraceOptions to;
-  to.alpha = 15;
-  r.t = trace::build_tmesh(r.mesh, to);
-  for (TArc& a : r.t.arcs) a.q = std::lround(a.length);
+  r.t = igm_quantized(r.mesh);
   return r;
 }
 
