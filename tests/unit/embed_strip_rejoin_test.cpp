@@ -12,6 +12,7 @@
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tests/unit/gen_models.h"
+#include "tests/unit/zero_strip_lines.h"
 #include "tools/embed/embed.h"
 #include "tools/embed/line_tracer.h"
 #include "tools/embed/quad_pipeline.h"
@@ -41,31 +42,7 @@ void expect_moves_rejoin(const SeamlessMesh& m, int* moved_cones) {
     const std::vector<int> cluster = embed::zero_uv_cluster(m, v);
     if (cluster.size() != 2) continue;
     const int w = cluster[1];
-    std::vector<embed::TracedLine> lines;
-    const int h0 = m.conn.vertex_halfedge[w];
-    for (int h = h0, steps = 0; steps < 20 && lines.size() < 2; ++steps) {
-      const int f = h / 3, c = h % 3;
-      const Vec2 e1 = m.uv(3 * f + (c + 1) % 3) - m.uv(h), e2 = m.uv(3 * f + (c + 2) % 3) - m.uv(h);
-      const int across = m.conn.twin[3 * f + (c + 1) % 3];
-      if (cross(e1, e2) > 0 && across >= 0) {
-        const int fa = across / 3, ka = (across % 3 + 2) % 3;
-        const Vec2 far = m.transition[3 * f + (c + 1) % 3].inverse().apply(m.uv(3 * fa + ka));
-        embed::LineStart st;
-        st.vertex = v;
-        st.halfedge = h;
-        st.direction = far - m.uv(h);
-        st.rotate = 1;
-        st.target = m.mesh.faces[fa][ka];
-        try {
-          embed::TracedLine l = embed::trace_line(m, st, "test line");
-          if (l.points.size() > 3 && l.points[1].kind == embed::CurvePoint::Kind::vertex && l.points[1].vertex == w)
-            lines.push_back(std::move(l));
-        } catch (const AlgorithmError&) {
-        }
-      }
-      h = m.conn.twin[prev_halfedge(h)];
-      if (h < 0 || h == h0) break;
-    }
+    std::vector<embed::TracedLine> lines = test::lines_through_strip(m, v, w, 3);
     if (lines.size() < 2) continue;
     const std::vector<char> movable(lines.size(), 1);
     const std::vector<embed::SharedEdgeMove> moves = embed::separate_shared_zero_edges(m, v, lines, movable, "test line");

@@ -18,6 +18,7 @@
 #include "tools/embed/zero_uv_edges.h"
 #include "tools/gen/generate.h"
 #include "tests/unit/gen_models.h"
+#include "tests/unit/zero_strip_lines.h"
 #include "tools/quantize/quantize.h"
 #include "tools/trace/motorcycle_graph.h"
 
@@ -80,32 +81,7 @@ TEST(EmbedStripSeparation, MovedEndsLeaveTheConeApartAndKeepTheirFarEnds) {
     if (cluster.size() != 2) continue;
     const int w = cluster[1];
     // two lines from v through two corners of w (directions into the faces of w with an area)
-    std::vector<embed::TracedLine> lines;
-    const int h0 = m.conn.vertex_halfedge[w];
-    for (int h = h0, steps = 0; steps < 20 && lines.size() < 2; ++steps) {
-      const int f = h / 3, c = h % 3;
-      const Vec2 e1 = m.uv(3 * f + (c + 1) % 3) - m.uv(h), e2 = m.uv(3 * f + (c + 2) % 3) - m.uv(h);
-      const int across = m.conn.twin[3 * f + (c + 1) % 3];
-      if (cross(e1, e2) > 0 && across >= 0) {
-        // through the face's interior to the vertex across its far edge
-        const int fa = across / 3, ka = (across % 3 + 2) % 3;
-        const Vec2 far = m.transition[3 * f + (c + 1) % 3].inverse().apply(m.uv(3 * fa + ka));
-        embed::LineStart st;
-        st.vertex = v;
-        st.halfedge = h;
-        st.direction = far - m.uv(h);
-        st.rotate = 1;
-        st.target = m.mesh.faces[fa][ka];
-        try {
-          embed::TracedLine l = embed::trace_line(m, st, "test line");
-          if (l.points.size() > 2 && l.points[1].kind == embed::CurvePoint::Kind::vertex && l.points[1].vertex == w)
-            lines.push_back(std::move(l));
-        } catch (const AlgorithmError&) {
-        }
-      }
-      h = m.conn.twin[prev_halfedge(h)];
-      if (h < 0 || h == h0) break;
-    }
+    std::vector<embed::TracedLine> lines = test::lines_through_strip(m, v, w, 2);
     if (lines.size() < 2) continue;
     const std::vector<char> movable(lines.size(), 1);
     const std::vector<embed::SharedEdgeMove> moves = embed::separate_shared_zero_edges(m, v, lines, movable, "test line");
