@@ -4,12 +4,10 @@
 
 namespace tmq {
 
-ConformalRefineResult refine_conformal(SeamlessSolver& solver, const TriMesh& mesh,
-                                       const Connectivity& conn, const FaceFrames& frames,
-                                       const Wedges& wedges, const std::vector<double>& face_h,
-                                       int iterations, const StiffeningOptions& options,
-                                       StiffeningResult& best) {
-  ConformalRefineResult out;
+void refine_conformal(SeamlessSolver& solver, const TriMesh& mesh, const Connectivity& conn,
+                      const FaceFrames& frames, const Wedges& wedges,
+                      const std::vector<double>& face_h, int iterations,
+                      const StiffeningOptions& options, StiffeningResult& best) {
   const int nf = mesh.num_faces();
   double target_area = 0;
   for (int f = 0; f < nf; ++f) target_area += frames.area[f] * face_h[f] * face_h[f];
@@ -37,15 +35,12 @@ ConformalRefineResult refine_conformal(SeamlessSolver& solver, const TriMesh& me
     StiffeningOptions so = options;
     so.initial_weight = best.weight;  // the weights that kept the last solution unfolded
     StiffeningResult next = solve_with_stiffening(solver, mesh, conn, frames, wedges, h, angle, so);
-    ++out.tried;
     if (next.flipped.size() > best.flipped.size()) break;
     best.uv = std::move(next.uv);
     best.y = std::move(next.y);
     best.flipped = std::move(next.flipped);
     best.weight = std::move(next.weight);
-    ++out.iterations;
   }
-  return out;
 }
 
 }  // namespace tmq

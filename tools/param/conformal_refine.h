@@ -25,19 +25,13 @@
 
 namespace tmq {
 
-struct ConformalRefineResult {
-  int iterations = 0;  // solves whose result was kept
-  int tried = 0;       // solves
-};
-
 // Refines `best` (a solution of `solver`, as solve_with_stiffening returns it)
 // in place by up to `iterations` local-global steps. A step is kept only when
 // it folds no more triangles than `best` (each step has its own stiffening
 // loop, `options`); the first that folds more ends the loop. The total of A_f h_f^2 stays that of `face_h` (no drift of the scale).
-ConformalRefineResult refine_conformal(SeamlessSolver& solver, const TriMesh& mesh,
-                                       const Connectivity& conn, const FaceFrames& frames,
-                                       const Wedges& wedges, const std::vector<double>& face_h,
-                                       int iterations, const StiffeningOptions& options,
-                                       StiffeningResult& best);
+void refine_conformal(SeamlessSolver& solver, const TriMesh& mesh, const Connectivity& conn,
+                      const FaceFrames& frames, const Wedges& wedges,
+                      const std::vector<double>& face_h, int iterations,
+                      const StiffeningOptions& options, StiffeningResult& best);
 
 }  // namespace tmq
