@@ -447,22 +447,35 @@ layout_pipe() {
   coarse_run "$SHARED_DATA/plain/rocker-arm.obj" 15 130
 }
 
+# quads_run NAME MESH ALPHA MAX_P MIN_MSJ [PARAM OPTIONS]: the README pipe with the quad mesh into
+# $tmpdir/NAME.*: every check passes, d_max <= ALPHA, #P <= MAX_P, MSJ_avg >= MIN_MSJ.
+quads_run() {
+  local n=$1 m=$2 a=$3 max=$4 msj=$5 p
+  shift 5
+  param_once "$n.obj" "$@" "$m"
+  run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
+  run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
+  run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" --prefix "$tmpdir/$n"
+  run_tool 0 tmq-metrics layout --json "$tmpdir/$n.layout" "$tmpdir/$n-quads.obj" -o "$tmpdir/$n.json"
+  [[ $(json_value "$tmpdir/$n.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/$n.json")"
+  p=$(json_value "$tmpdir/$n.json" 'd["patches"]')
+  ((p <= max)) || fail "$p patches"
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['d_max'] <= $a and d['msj_avg'] >= $msj else 1)" "$tmpdir/$n.json" ||
+    fail "d_max or MSJ_avg $(json_value "$tmpdir/$n.json" 'd["msj_avg"]')"
+}
+
 @test "param: --conformal-iterations 3 on the shared rocker arm at alpha 15: #P <= 90 (paper 159), MSJ_avg >= 0.975 (0.973 and 118 without)" {
   require_shared_data plain/rocker-arm.obj
   require_tool tmq-embed
   # measured: 74 patches, MSJ_avg 0.979, map orthogonality 0.991 (0.986 without)
-  param_once rc.obj --conformal-iterations 3 "$SHARED_DATA/plain/rocker-arm.obj"
-  run_tool 0 tmq-trace --alpha 15 "$tmpdir/rc.obj" -o "$tmpdir/rc.tmesh"
-  run_tool 0 tmq-quantize solve "$tmpdir/rc.tmesh" --mesh "$tmpdir/rc.obj" -o "$tmpdir/rc.q.tmesh"
-  run_tool 0 tmq-embed "$tmpdir/rc.q.tmesh" "$tmpdir/rc.obj" --prefix "$tmpdir/rc"
-  run_tool 0 tmq-metrics layout --json "$tmpdir/rc.layout" "$tmpdir/rc-quads.obj" -o "$tmpdir/rc.json"
-  [[ $(json_value "$tmpdir/rc.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/rc.json")"
-  local p m
-  p=$(json_value "$tmpdir/rc.json" 'd["patches"]')
-  m=$(json_value "$tmpdir/rc.json" 'd["msj_avg"]')
-  ((p <= 90)) || fail "$p patches"
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['d_max'] <= 15 and d['msj_avg'] >= 0.975 else 1)" "$tmpdir/rc.json" ||
-    fail "d_max or MSJ_avg $m"
+  quads_run rc "$SHARED_DATA/plain/rocker-arm.obj" 15 90 0.975 --conformal-iterations 3
+}
+
+@test "param: --conformal-target orthogonal on the shared rocker arm at alpha 15: #P <= 115 (paper 159), MSJ_avg >= 0.982 (0.979 with the similarity target)" {
+  require_shared_data plain/rocker-arm.obj
+  require_tool tmq-embed
+  # measured: 104 patches, MSJ_avg 0.986, map orthogonality 0.998 (0.991 with the similarity target)
+  quads_run ro "$SHARED_DATA/plain/rocker-arm.obj" 15 115 0.982 --conformal-iterations 3 --conformal-target orthogonal
 }
 
 @test "param: as coarse as measured: the shared block at alpha 35, #P <= 84 (paper 76)" {

@@ -125,5 +125,47 @@ TEST(ParamConformalRefine, LocalGlobalStepsMakeTheTorusMapNearlyConformal) {
   EXPECT_LT(five.conformal - 1, 0.5 * (plain.conformal - 1)) << five.conformal;
 }
 
+TEST(ParamConformalRefine, OrthogonalTargetsStraightenTheIsoLinesAndKeepTheStretch) {
+  // A field twisted along the torus (a smooth rotation added to it, no new cone) that no map
+  // follows at one scale: the Poisson fit shears. Local-global steps with either target
+  // (conformal_refine.h) bring its u- and v-lines back to right angles, with the constraints
+  // exact, no fold and the UV area of the target scale; the orthogonal target does it without
+  // evening out the spacings of the u- and v-lines (the stretch the similarity target removes).
+  Fielded t(test::torus(48, 16), 1.0);
+  for (int f = 0; f < t.mesh.num_faces(); ++f) {
+    Vec3 c;
+    for (int v : t.mesh.faces[f]) c = c + t.mesh.positions[v];
+    t.angle[f] += 0.35 * std::sin(std::atan2(c.y, c.x) * 2);
+  }
+  EXPECT_EQ(compute_cones(t.mesh, t.conn, t.frames, t.angle).is_cone, t.cones.is_cone);
+  double area = 0;
+  for (int f = 0; f < t.mesh.num_faces(); ++f) area += t.frames.area[f];
+  auto solve = [&](int iterations, RefineTarget target) {
+    FieldSolveOptions o;
+    o.conformal_iterations = iterations;
+    o.refine_target = target;
+    const FieldSolveResult r = solve_on_field(t.mesh, t.conn, t.frames, t.angle, t.feature, 2.0, o);
+    EXPECT_TRUE(r.flipped.empty()) << iterations;
+    EXPECT_LT(r.seam_residual, 1e-9) << iterations;
+    if (iterations > 0) {  // the refinement's scale: the target's UV area (h^2 times the surface's)
+      double uv_area = 0;
+      for (int f = 0; f < t.mesh.num_faces(); ++f)
+        uv_area += cross(r.corner_uv[3 * f + 1] - r.corner_uv[3 * f], r.corner_uv[3 * f + 2] - r.corner_uv[3 * f]) / 2;
+      EXPECT_NEAR(uv_area / (4 * area), 1, 0.05) << iterations;
+    }
+    TriMesh m = t.mesh;
+    m.uvs = r.corner_uv;
+    return measure_map_distortion(m);
+  };
+  // measured: orthogonality 0.973 / 0.9985 / 0.9984, conformal distortion 1.41 / 1.08 / 1.30
+  const MapDistortion plain = solve(0, RefineTarget::similarity);
+  const MapDistortion similar = solve(3, RefineTarget::similarity);
+  const MapDistortion orthogonal = solve(3, RefineTarget::orthogonal);
+  EXPECT_LT(plain.orthogonality, 0.98) << plain.orthogonality;
+  for (const MapDistortion& d : {similar, orthogonal})
+    EXPECT_LT(1 - d.orthogonality, 0.1 * (1 - plain.orthogonality)) << plain.orthogonality << " " << d.orthogonality;
+  EXPECT_GT(orthogonal.conformal, similar.conformal + 0.1) << similar.conformal << " " << orthogonal.conformal;
+}
+
 }  // namespace
 }  // namespace tmq

@@ -25,6 +25,18 @@
 
 namespace tmq {
 
+// What each local step takes as the face's new target:
+//  * similarity: the similarity nearest to the Jacobian (scale and rotation: the
+//    conformal part), so the map moves towards a conformal one;
+//  * orthogonal: the nearest Jacobian with orthogonal rows, grad u = a (cos t, sin t) and
+//    grad v = b (-sin t, cos t) with a, b > 0 (the iso-lines at right angles, the two
+//    spacings free within a ratio of kMaxOrthogonalStretch): the map moves towards one whose
+//    u- and v-lines meet at right angles, and absorbs what the constraints force in
+//    stretch along the lines rather than in shear (a quad's scaled Jacobian is the sine
+//    of its corner's angle, its aspect ratio does not count).
+enum class RefineTarget { similarity, orthogonal };
+constexpr double kMaxOrthogonalStretch = 2;
+
 // Refines `best` (a solution of `solver`, as solve_with_stiffening returns it)
 // in place by up to `iterations` local-global steps. A step is kept only when
 // it folds no more triangles than `best` (each step has its own stiffening
@@ -32,6 +44,7 @@ namespace tmq {
 void refine_conformal(SeamlessSolver& solver, const TriMesh& mesh, const Connectivity& conn,
                       const FaceFrames& frames, const Wedges& wedges,
                       const std::vector<double>& face_h, int iterations,
-                      const StiffeningOptions& options, StiffeningResult& best);
+                      const StiffeningOptions& options, StiffeningResult& best,
+                      RefineTarget target = RefineTarget::similarity);
 
 }  // namespace tmq

@@ -68,7 +68,8 @@ std::unique_ptr<FieldSolution> solve_field(const TriMesh& mesh, const Connectivi
   s->best = solve_with_stiffening(*s->solver, mesh, conn, frames, s->wedges, s->face_h, so);
   if (options.conformal_iterations > 0)
     refine_conformal(*s->solver, mesh, conn, frames, s->wedges, s->face_h,
-                     options.conformal_iterations, so, s->best);
+                     options.conformal_iterations, so, s->best,
+                     options.refine_target);
   step_done("poisson");
   return s;
 }

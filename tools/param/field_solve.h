@@ -50,6 +50,7 @@ struct FieldSolveOptions {
                                // 1 = the linearized cone metric); 0 = one scale h
   int conformal_iterations = 0;  // local-global steps towards a conformal map after the
                                // stiffening (conformal_refine.h); 0 = none
+  RefineTarget refine_target = RefineTarget::similarity;  // their local step's target
   double isolated_crease_length = 0;  // > 0: also release the isolated creases shorter than
                                // this (model units; release_isolated_creases, iso_lines.h)
   // Called after each step with its name: "cones", "iso-lines", "cut graph",

@@ -53,18 +53,20 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
   return solve_with_stiffening(solver, mesh, conn, frames, wedges, face_h, {}, options);
 }
 
-StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
-                                       const Connectivity& /*conn*/, const FaceFrames& frames,
-                                       const Wedges& wedges, const std::vector<double>& face_h,
-                                       const std::vector<double>& face_angle,
-                                       const StiffeningOptions& options) {
+namespace {
+
+// The stiffening loop round solve(weights) (one of SeamlessSolver's solves); a face's distortion
+// is measured against its face_h.
+template <typename Solve>
+StiffeningResult stiffen(SeamlessSolver& solver, const TriMesh& mesh, const FaceFrames& frames,
+                         const Wedges& wedges, const std::vector<double>& face_h,
+                         const StiffeningOptions& options, Solve solve) {
   const int nf = mesh.num_faces();
   std::vector<double> weight = options.initial_weight;
   if (static_cast<int>(weight.size()) != nf) weight.assign(nf, 1.0);
   StiffeningResult best;
   for (int round = 0; round <= options.max_rounds; ++round) {
-    std::vector<Vec2> uv =
-        face_angle.empty() ? solver.solve(weight, face_h) : solver.solve(weight, face_h, face_angle);
+    std::vector<Vec2> uv = solve(weight);
     std::vector<int> flipped = flipped_faces(mesh, wedges, uv);
     best.flips_per_round.push_back(static_cast<int>(flipped.size()));
     if (round == 0 || flipped.size() < best.flipped.size()) {
@@ -89,6 +91,27 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
     for (double& w : weight) w = std::min(w / lowest, 1e8);
   }
   return best;
+}
+
+}  // namespace
+
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& /*conn*/, const FaceFrames& frames,
+                                       const Wedges& wedges, const std::vector<double>& face_h,
+                                       const std::vector<double>& face_angle,
+                                       const StiffeningOptions& options) {
+  return stiffen(solver, mesh, frames, wedges, face_h, options, [&](const std::vector<double>& w) {
+    return face_angle.empty() ? solver.solve(w, face_h) : solver.solve(w, face_h, face_angle);
+  });
+}
+
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& /*conn*/, const FaceFrames& frames,
+                                       const Wedges& wedges, const FaceTargets& targets,
+                                       const std::vector<double>& face_h,
+                                       const StiffeningOptions& options) {
+  return stiffen(solver, mesh, frames, wedges, face_h, options,
+                 [&](const std::vector<double>& w) { return solver.solve(w, targets); });
 }
 
 }  // namespace tmq

@@ -59,5 +59,12 @@ StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& me
                                        const Wedges& wedges, const std::vector<double>& face_h,
                                        const std::vector<double>& face_angle,
                                        const StiffeningOptions& options);
+// The same with any target gradients (SeamlessSolver::solve with FaceTargets); face_h is the
+// scale a face's distortion is measured against.
+StiffeningResult solve_with_stiffening(SeamlessSolver& solver, const TriMesh& mesh,
+                                       const Connectivity& conn, const FaceFrames& frames,
+                                       const Wedges& wedges, const FaceTargets& targets,
+                                       const std::vector<double>& face_h,
+                                       const StiffeningOptions& options);
 
 }  // namespace tmq

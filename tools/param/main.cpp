@@ -189,10 +189,20 @@ int main(int argc, char** argv) {
                    "towards the most nearly conformal map with the same constraints "
                    "(conformal_refine.h; default 0 = none)")
         ->check(CLI::Range(0, 100));
+    std::string refine_target = "similarity";
+    app.add_option("--conformal-target", refine_target,
+                   "what those steps move each face towards: 'similarity' (the nearest "
+                   "rotation and scale: a conformal map) or 'orthogonal' (the nearest "
+                   "Jacobian whose u- and v-lines meet at right angles, their spacings free "
+                   "within a ratio of 2: the constraints' strain goes into stretch instead "
+                   "of shear; default similarity)")
+        ->check(CLI::IsMember({"similarity", "orthogonal"}));
     app.add_flag("--no-weld", no_weld, "do not merge vertices with equal positions");
     app.add_flag("--stats", stats, "print statistics and times per stage on stderr");
     if (auto rc = tmq::parse_command_line(app, argc, argv)) return *rc;
     opt.use_feature_lines = !no_lines;
+    opt.refine_target =
+        refine_target == "orthogonal" ? tmq::RefineTarget::orthogonal : tmq::RefineTarget::similarity;
     if (opt.select_alpha > 0 && cancel_opt->count() == 0) opt.cancel_cones = tmq::kDefaultSelectCancelCones;
     opt.crease_strips = !no_strips;
     tmq::MeshReadOptions ro;

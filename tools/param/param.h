@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "formats/mesh.h"
+#include "tools/param/conformal_refine.h"
 #include "tools/param/feature_graph.h"
 #include "tools/param/param_stats.h"
 
@@ -78,6 +79,7 @@ struct ParamOptions {
   int stiffening_rounds = 10;   // re-solves of the flip-removal loop (0 = none)
   int conformal_iterations = 0;  // local-global steps towards a conformal map after each
                                 // solve (conformal_refine.h); 0 = none
+  RefineTarget refine_target = RefineTarget::similarity;  // their local step's target
   double cone_metric = 0;       // the Poisson target's scale per face from the flat metric of
                                 // the field's cones at this strength (cone_metric.h); 0 = one h
   double select_alpha = 0;      // > 0: on components where cones are cancelled, keep the

@@ -62,7 +62,8 @@ AlignOutcome align_component(const ComponentState& st, int component, const Para
         solve_with_stiffening(*solver, mesh, st.conn, st.frames, s.wedges, s.face_h, so);
     if (options.conformal_iterations > 0)
       refine_conformal(*solver, mesh, st.conn, st.frames, s.wedges, s.face_h,
-                       options.conformal_iterations, so, best);
+                       options.conformal_iterations, so, best,
+                       options.refine_target);
     ++stats.align_solves;
     clock.lap("align");
     if (best.flipped.size() > s.best.flipped.size()) {

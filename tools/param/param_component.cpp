@@ -100,6 +100,7 @@ std::unique_ptr<ComponentState> solve_component(const Component& comp, const Com
   fo.stiffening_rounds = options.stiffening_rounds;
   fo.cone_metric = options.cone_metric;
   fo.conformal_iterations = options.conformal_iterations;
+  fo.refine_target = options.refine_target;
   fo.isolated_crease_length = 1.0 / h;  // shorter than one target edge
   fo.step_done = [&](const char* step) { clock.lap(step); };
   st->sol = solve_field(mesh, conn, st->frames, angle, cf.constraints, cf.feature, h, fo);

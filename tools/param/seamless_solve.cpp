@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -294,6 +295,25 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
 std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
                                         const std::vector<double>& face_h,
                                         const std::vector<double>& face_angle) {
+  return solve_with_rhs(face_weight, [&](int f, Vec2 grad, double s, double& bu, double& bv) {
+    const double th = face_angle[f];
+    const Vec2 X{std::cos(th), std::sin(th)}, Y{-std::sin(th), std::cos(th)};
+    bu += s * face_h[f] * dot(grad, X);
+    bv += s * face_h[f] * dot(grad, Y);
+  });
+}
+
+std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
+                                        const FaceTargets& targets) {
+  return solve_with_rhs(face_weight, [&](int f, Vec2 grad, double s, double& bu, double& bv) {
+    bu += s * dot(grad, targets.grad_u[f]);
+    bv += s * dot(grad, targets.grad_v[f]);
+  });
+}
+
+std::vector<Vec2> SeamlessSolver::solve_with_rhs(
+    const std::vector<double>& face_weight,
+    const std::function<void(int, Vec2, double, double&, double&)>& add_rhs) {
   const int nf = mesh_.num_faces(), nw = wedges_.count();
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(18 * static_cast<size_t>(nf));
@@ -306,8 +326,6 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
       const Vec2 d = p[(i + 2) % 3] - p[(i + 1) % 3];
       grad[i] = (1.0 / (2 * area)) * Vec2{-d.v, d.u};
     }
-    const double th = face_angle[f];
-    const Vec2 X{std::cos(th), std::sin(th)}, Y{-std::sin(th), std::cos(th)};
     const double s = area * face_weight[f];
     for (int i = 0; i < 3; ++i) {
       const int wi = wedges_.corner_wedge[3 * f + i];
@@ -317,8 +335,7 @@ std::vector<Vec2> SeamlessSolver::solve(const std::vector<double>& face_weight,
         trip.emplace_back(2 * wi, 2 * wj, k);
         trip.emplace_back(2 * wi + 1, 2 * wj + 1, k);
       }
-      b[2 * wi] += s * face_h[f] * dot(grad[i], X);
-      b[2 * wi + 1] += s * face_h[f] * dot(grad[i], Y);
+      add_rhs(f, grad[i], s, b[2 * wi], b[2 * wi + 1]);
     }
   }
   Eigen::SparseMatrix<double> L(2 * nw, 2 * nw);

@@ -27,6 +27,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -48,6 +49,13 @@ struct AlignmentRow {
   int corner_a = -1, corner_b = -1;
   std::vector<int> crossings;
   int axis = 0;
+};
+
+// Per-face target gradients, in the face frame (FaceFrames): the energy's term of face f is
+// |grad u - grad_u[f]|^2 + |grad v - grad_v[f]|^2 (the combed field's targets are
+// grad_u = h_f X_f, grad_v = h_f Y_f; conformal_refine.h builds others).
+struct FaceTargets {
+  std::vector<Vec2> grad_u, grad_v;
 };
 
 struct SeamlessStats {
@@ -84,6 +92,8 @@ class SeamlessSolver {
   std::vector<Vec2> solve(const std::vector<double>& face_weight,
                           const std::vector<double>& face_h,
                           const std::vector<double>& face_angle);
+  // The same with any target gradients per face (FaceTargets).
+  std::vector<Vec2> solve(const std::vector<double>& face_weight, const FaceTargets& targets);
 
   // The free unknowns y of the last solve, and the wedge uvs Q y of any y.
   const Eigen::VectorXd& last_solution() const { return last_y_; }
@@ -100,6 +110,10 @@ class SeamlessSolver {
   const SeamlessStats& stats() const { return stats_; }
 
  private:
+  // Assembles and solves the energy; add_rhs(f, grad_i, s, b_u, b_v) adds face f's term of the
+  // right-hand side of a wedge whose basis gradient in f is grad_i (s = A_f w_f).
+  std::vector<Vec2> solve_with_rhs(const std::vector<double>& face_weight,
+                                   const std::function<void(int, Vec2, double, double&, double&)>& add_rhs);
   const TriMesh& mesh_;
   const FaceFrames& frames_;
   const CombedField& field_;
