@@ -87,7 +87,25 @@ void refine_conformal(SeamlessSolver& solver, const TriMesh& mesh, const Connect
       }
       next = solve_with_stiffening(solver, mesh, conn, frames, wedges, goal, h, so);
     }
-    if (next.flipped.size() > best.flipped.size()) break;
+    if (next.flipped.size() > best.flipped.size()) {
+      // a part of the step: best + lambda (next - best) for lambda = 1/2, 1/4, ..., the first
+      // that folds no more than best (every constraint is linear in y, so each blend keeps
+      // them all); none: the loop ends
+      bool taken = false;
+      for (int i = 1; i <= kRefineBlends && !taken; ++i) {
+        const double lambda = std::ldexp(1.0, -i);
+        Eigen::VectorXd y = best.y + lambda * (next.y - best.y);
+        std::vector<Vec2> uv = solver.uv_of(y);
+        std::vector<int> flipped = flipped_faces(mesh, wedges, uv);
+        if (flipped.size() > best.flipped.size()) continue;
+        best.uv = std::move(uv);
+        best.y = std::move(y);
+        best.flipped = std::move(flipped);
+        taken = true;
+      }
+      if (!taken) break;
+      continue;
+    }
     best.uv = std::move(next.uv);
     best.y = std::move(next.y);
     best.flipped = std::move(next.flipped);

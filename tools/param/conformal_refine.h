@@ -36,11 +36,14 @@ namespace tmq {
 //    of its corner's angle, its aspect ratio does not count).
 enum class RefineTarget { similarity, orthogonal };
 constexpr double kMaxOrthogonalStretch = 2;
+constexpr int kRefineBlends = 4;
 
 // Refines `best` (a solution of `solver`, as solve_with_stiffening returns it)
-// in place by up to `iterations` local-global steps. A step is kept only when
-// it folds no more triangles than `best` (each step has its own stiffening
-// loop, `options`); the first that folds more ends the loop. The total of A_f h_f^2 stays that of `face_h` (no drift of the scale).
+// in place by up to `iterations` local-global steps. A step is kept when it
+// folds no more triangles than `best` (each step has its own stiffening loop,
+// `options`); else the first of 1/2, 1/4, ..., 2^-kRefineBlends of the way from
+// `best` towards it that folds no more is kept (the weights stay best's), and
+// when none does the loop ends. The total of A_f h_f^2 stays that of `face_h` (no drift of the scale).
 void refine_conformal(SeamlessSolver& solver, const TriMesh& mesh, const Connectivity& conn,
                       const FaceFrames& frames, const Wedges& wedges,
                       const std::vector<double>& face_h, int iterations,
