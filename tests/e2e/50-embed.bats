@@ -145,6 +145,20 @@ stat_of() { stat_value embed "$1"; }
   local k2=$(stat_of quad_resolution)
   ((k1 >= 2 && k2 == 2 * k1)) || fail "resolution $k1 for edge length 0.125, $k2 for 0.0625"
   run_tool 2 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads 10 --edge-length 1
+  # P%: P % of the input's bounding-box diagonal
+  local diag
+  diag=$(python3 -c "import math,sys; V=[list(map(float,l.split()[1:4])) for l in open(sys.argv[1]) if l.startswith('v ')]; print(math.dist([min(c) for c in zip(*V)], [max(c) for c in zip(*V)]))" "$tmpdir/d.obj")
+  run_tool 0 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads-obj "$tmpdir/q4.obj" --edge-length 2% --stats -o /dev/null
+  local k3=$(stat_of quad_resolution)
+  run_tool 0 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --quads-obj "$tmpdir/q5.obj" --edge-length "$(python3 -c "print($diag * 0.02)")" --stats -o /dev/null
+  local k4=$(stat_of quad_resolution)
+  ((k3 > 2 * k1 && k3 == k4)) || fail "resolution $k3 for edge length 2%, $k4 for 2 % of the diagonal $diag"
+  cmp "$tmpdir/q4.obj" "$tmpdir/q5.obj"
+  local bad
+  for bad in 0% -1% x% 1%% ''; do
+    run_tool 2 tmq-embed "$tmpdir/d.tmesh" "$tmpdir/d.obj" --edge-length "$bad"
+    [[ "$stderr" == *"--edge-length"* ]] || fail "$bad: $stderr"
+  done
 }
 
 @test "embed: shared spherer, trace | quantize | embed at alpha 5, 15, 35: checks pass, fewer patches for larger alpha" {

@@ -1,7 +1,10 @@
 // tmq-embed: quantized T-mesh + seamless mesh -> conforming quad layout on the
 // surface (paper, Section 6), written as a layout file and OBJ curves.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
+#include <string>
+#include <string_view>
 
 #include "formats/cli.h"
 #include "formats/cli_app.h"
@@ -50,7 +53,7 @@ int main(int argc, char** argv) {
       "tmq-embed"};
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
-  double edge_length = 0;
+  std::string edge_length;
   bool stats = false, no_weld = false, chord_route = false, chart_param = false, param_dirichlet = false,
        keep_layout = false;
   int relax_passes = 0, param_reweights = tmq::embed::LayoutParamEnergy{}.reweights;
@@ -66,8 +69,18 @@ int main(int argc, char** argv) {
                  "(each unless given explicitly)");
   auto* oq = app.add_option("--quads", quads, "quad mesh density: about N quads (default: half the input's triangles; a quad inverted as sampled is mended by moving its corners on the surface, and finer, with a warning, where that fails)")
                  ->check(CLI::PositiveNumber);
-  app.add_option("--edge-length", edge_length, "quad mesh density: about this 3D edge length (inverted quads mended, else finer, as for --quads)")
-      ->check(CLI::PositiveNumber)
+  app.add_option("--edge-length", edge_length,
+                 "quad mesh density: about this 3D edge length, or with a % sign that share of the input's "
+                 "bounding-box diagonal (1%: about the density of the paper's quad meshes, whose MSJ_avg its "
+                 "tables give) (inverted quads mended, else finer, as for --quads)")
+      ->check([](const std::string& s) -> std::string {
+        double x = 0;
+        const bool share = !s.empty() && s.back() == '%';
+        if (!tmq::parse_double(share ? std::string_view(s).substr(0, s.size() - 1) : std::string_view(s), x) ||
+            !(x > 0) || !std::isfinite(x))
+          return "must be a positive number, or one followed by % (got '" + s + "')";
+        return {};
+      })
       ->excludes(oq);
   app.add_option("--alpha", alpha, "bound for d_max in degrees, in [1, 45] (default: the T-mesh's alpha)")
       ->check(CLI::Range(tmq::kAlphaMin, tmq::kAlphaMax));
@@ -128,7 +141,16 @@ int main(int argc, char** argv) {
     const bool want_quads = !quads_obj.empty() || !ply.empty();
     tmq::embed::QuadOptions qopt;
     qopt.target_quads = quads;
-    qopt.edge_length = edge_length;
+    if (!edge_length.empty()) {
+      const bool share = edge_length.back() == '%';
+      double x = 0;
+      tmq::parse_double(share ? std::string_view(edge_length).substr(0, edge_length.size() - 1)
+                              : std::string_view(edge_length),
+                        x);
+      qopt.edge_length = share ? x / 100 * tmq::embed::bounding_box_diagonal(mesh) : x;
+      if (!(qopt.edge_length > 0))
+        throw tmq::UsageError("--edge-length " + edge_length + ": the mesh's bounding box has no extent");
+    }
     qopt.optimize_param = !chart_param;
     qopt.relax_passes = relax_passes;
     qopt.param_energy.patch_aspect = !param_dirichlet;

@@ -34,6 +34,16 @@ std::pair<double, double> msj_figures(const QuadMesh& q) {
 
 }  // namespace
 
+double bounding_box_diagonal(const SeamlessMesh& M) {
+  if (M.mesh.positions.empty()) return 0;
+  Vec3 lo = M.mesh.positions[0], hi = lo;
+  for (const Vec3& p : M.mesh.positions) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return norm(hi - lo);
+}
+
 QuadOutputs make_quad_mesh(const SeamlessMesh& M, const EmbedResult& E, const QuadOptions& opt, QuadStats* stats) {
   QuadOutputs out;
   const Layout& L = E.layout;

@@ -14,6 +14,11 @@
 
 namespace tmq::embed {
 
+// The diagonal of the mesh's bounding box (3D; 0 for no vertex): tmq-embed --edge-length P%
+// takes P % of it (1 %: about the density of the paper's depicted layout-aligned quad meshes,
+// whose MSJ_avg its tables give, 10^4 quads on each of its models whatever their tessellation).
+double bounding_box_diagonal(const SeamlessMesh& mesh);
+
 // The most quads tmq-embed writes (a work and memory bound: about 2 GB of
 // quad mesh); a density asking for more is a usage error (exit 2).
 constexpr double kMaxQuads = 20e6;
