@@ -448,14 +448,15 @@ layout_pipe() {
 }
 
 # quads_run NAME MESH ALPHA MAX_P MIN_MSJ [PARAM OPTIONS]: the README pipe with the quad mesh into
-# $tmpdir/NAME.*: every check passes, d_max <= ALPHA, #P <= MAX_P, MSJ_avg >= MIN_MSJ.
+# $tmpdir/NAME.*: every check passes, d_max <= ALPHA, #P <= MAX_P, MSJ_avg >= MIN_MSJ. The array
+# QUADS_EMBED, when set, holds more tmq-embed options.
 quads_run() {
   local n=$1 m=$2 a=$3 max=$4 msj=$5 p
   shift 5
   param_once "$n.obj" "$@" "$m"
   run_tool 0 tmq-trace --alpha "$a" "$tmpdir/$n.obj" -o "$tmpdir/$n.tmesh"
   run_tool 0 tmq-quantize solve "$tmpdir/$n.tmesh" --mesh "$tmpdir/$n.obj" -o "$tmpdir/$n.q.tmesh"
-  run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" --prefix "$tmpdir/$n"
+  run_tool 0 tmq-embed "$tmpdir/$n.q.tmesh" "$tmpdir/$n.obj" --prefix "$tmpdir/$n" "${QUADS_EMBED[@]}"
   run_tool 0 tmq-metrics layout --json "$tmpdir/$n.layout" "$tmpdir/$n-quads.obj" -o "$tmpdir/$n.json"
   [[ $(json_value "$tmpdir/$n.json" 'd["all_pass"]') == true ]] || fail "$(cat "$tmpdir/$n.json")"
   p=$(json_value "$tmpdir/$n.json" 'd["patches"]')
@@ -676,6 +677,18 @@ candidates_checked() {
   layout_pipe elk 10
   coarse_check elk 10 257
   ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
+}
+
+@test "param: the elk at alpha 10 as coarse as the paper and as square: #P <= 257 (paper 206), MSJ_avg >= 0.95 (orthogonal refinement, quads at 1 % of the diagonal, --relax-passes 3)" {
+  require_tool tmq-embed
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  # measured: 250 patches, d_max 9.63, MSJ_avg 0.9519 (0.9499 without the relaxation, 0.929 at the
+  # default density of half the input's triangles); map orthogonality 0.951. The pinned run above
+  # (244 patches, no refinement) has MSJ_avg 0.915 at 1 %.
+  local QUADS_EMBED=(--edge-length 1% --relax-passes 3)
+  quads_run elk10o "$elk" 10 257 0.95 --alpha 10 --align-cones 25 --align-each-stage --align-rounds 10 \
+    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
 }
 
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {
