@@ -110,24 +110,53 @@ print(*struct.unpack(">II", d[16:24]))' "$1"
   fi
 }
 
-@test "tmq-run: when only the quad mesh fails, the layout, metrics and pictures are still made" {
-  # A stand-in tmq-embed that refuses --quads-obj (as a failing quad mesh would)
-  # and otherwise runs the real one.
-  mkdir "$tmpdir/bin"
-  local t
-  for t in "$TMQ_BIN"/tmq-*; do ln -s "$t" "$tmpdir/bin/"; done
-  rm "$tmpdir/bin/tmq-embed"
-  printf '%s\n' '#!/usr/bin/env bash' \
-    'for a in "$@"; do [[ $a == --quads-obj ]] && { echo "tmq-embed: error: quad 1 of patch 0 is inverted" >&2; exit 7; }; done' \
-    "exec \"$TMQ_BIN/tmq-embed\" \"\$@\"" > "$tmpdir/bin/tmq-embed"
-  chmod +x "$tmpdir/bin/tmq-embed"
-  "$tmpdir/bin/tmq-embed" --help | grep -q -- --quads-obj || fail "tmq-embed --help names no --quads-obj"
+# stand_in_embed DIR OLD: DIR/tmq-embed, a stand-in whose quad mesh fails. With --keep-layout it
+# writes the layout (the real tmq-embed without the quad outputs) and exits 8, as tmq-embed does;
+# without it, exit 7 and nothing written. OLD = 1: an older tmq-embed, no --keep-layout in its
+# --help. Each run is a line of $tmpdir/embed-runs; the other tools are the real ones.
+stand_in_embed() {
+  local dir=$1 old=$2 t
+  mkdir "$dir"
+  for t in "$TMQ_BIN"/tmq-*; do ln -s "$t" "$dir/"; done
+  rm "$dir/tmq-embed"
+  {
+    echo '#!/usr/bin/env bash'
+    echo "echo \"\$*\" >>'$tmpdir/embed-runs'"
+    ((old)) && echo "[[ \$* == *--help* ]] && { '$TMQ_BIN/tmq-embed' --help | grep -v -- --keep-layout; exit 0; }"
+    echo 'keep=0 quads=0 args=()'
+    echo 'while (($#)); do case $1 in --keep-layout) keep=1 ;; --quads-obj|--ply) quads=1; shift ;; *) args+=("$1") ;; esac; shift; done'
+    echo "((quads)) || exec '$TMQ_BIN/tmq-embed' \"\${args[@]}\""
+    echo "((keep)) || { echo 'tmq-embed: error: quad 1 of patch 0 is inverted' >&2; exit 7; }"
+    echo "'$TMQ_BIN/tmq-embed' \"\${args[@]}\" || exit"
+    echo "echo 'tmq-embed: warning: quad 1 of patch 0 is inverted' >&2; exit 8"
+  } >"$dir/tmq-embed"
+  chmod +x "$dir/tmq-embed"
+}
+
+@test "tmq-run: when only the quad mesh fails, the layout, metrics and pictures are still made (tmq-embed run once, --keep-layout)" {
+  stand_in_embed "$tmpdir/bin" 0
+  stand_in_embed "$tmpdir/old" 1
+  "$tmpdir/bin/tmq-embed" --help | grep -q -- --keep-layout || fail "the stand-in's --help names no --keep-layout"
+  ! "$tmpdir/old/tmq-embed" --help | grep -q -- --keep-layout || fail "the old stand-in's --help names --keep-layout"
   tmq-gen icosa --n 3 --widths random --seed 1 -o "$tmpdir/icosa.obj"
-  TMQ_BIN="$tmpdir/bin" run_tool 7 "$RUN" "$tmpdir/icosa.obj" --size 200x150 -o "$tmpdir/r"
-  [[ "$stderr" == *"retrying tmq-embed without the quad mesh"* ]]
-  [[ -s "$tmpdir/r/model.layout" && -s "$tmpdir/r/metrics.json" && -s "$tmpdir/r/layout.png" ]]
-  [[ ! -e "$tmpdir/r/quads.obj" ]]
-  [[ $(json_value "$tmpdir/r/metrics.json" 'd["quads"]') == null ]]
+  local dir runs
+  for dir in bin old; do
+    rm -f "$tmpdir/embed-runs"
+    TMQ_BIN="$tmpdir/$dir" run "$RUN" "$tmpdir/icosa.obj" --size 200x150 -o "$tmpdir/r-$dir"
+    runs=$(grep -vc -- --help "$tmpdir/embed-runs")
+    if [[ $dir == bin ]]; then
+      ((status == 8 && runs == 1)) || fail "$dir: exit $status, $runs runs of tmq-embed: $output"
+      [[ "$output" == *"wrote the layout without the quad mesh"* ]] || fail "$output"
+    else  # the older tmq-embed: run again without the quad mesh
+      ((status == 7 && runs == 2)) || fail "$dir: exit $status, $runs runs of tmq-embed: $output"
+      [[ "$output" == *"retrying tmq-embed without the quad mesh"* ]] || fail "$output"
+    fi
+    [[ -s "$tmpdir/r-$dir/model.layout" && -s "$tmpdir/r-$dir/metrics.json" && -s "$tmpdir/r-$dir/layout.png" ]] ||
+      fail "$dir: $(ls "$tmpdir/r-$dir")"
+    [[ ! -e "$tmpdir/r-$dir/quads.obj" ]]
+    [[ $(json_value "$tmpdir/r-$dir/metrics.json" 'd["quads"]') == null ]]
+  done
+  cmp "$tmpdir/r-bin/model.layout" "$tmpdir/r-old/model.layout"
 }
 
 @test "embed_matrix.sh: the pipe on chosen inputs and alphas, one table; usage errors (exit 2)" {
