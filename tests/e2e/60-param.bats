@@ -691,6 +691,19 @@ candidates_checked() {
     --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
 }
 
+@test "param: the elk at alpha 15 as coarse as the paper and as square: #P <= 167 (paper 134), MSJ_avg >= 0.95 at 1 % of the diagonal (orthogonal refinement)" {
+  require_tool tmq-embed
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  # measured: 163 patches, d_max 13.44, MSJ_avg 0.951 (0.910 at the default density of half the
+  # input's triangles), map orthogonality 0.957. --align-cones 25: 169 patches, MSJ_avg 0.969. The
+  # fewest without the refinement were 176 patches, MSJ_avg 0.944 at 1 % (0.877), orthogonality
+  # 0.91 (--align-cones 20 --curvature-weight 0.003).
+  local QUADS_EMBED=(--edge-length 1%)
+  quads_run elk15o "$elk" 15 167 0.95 --alpha 15 --align-cones 23 --align-each-stage --align-rounds 10 \
+    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
+}
+
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed
