@@ -37,6 +37,14 @@ struct Fielded {
   }
 };
 
+// The signed UV area of a map given per corner (3 per face).
+double uv_area(const std::vector<Vec2>& corner_uv) {
+  double area = 0;
+  for (size_t c = 0; c + 2 < corner_uv.size(); c += 3)
+    area += cross(corner_uv[c + 1] - corner_uv[c], corner_uv[c + 2] - corner_uv[c]) / 2;
+  return area;
+}
+
 TEST(ParamConeMetric, ACubeWithItsEightConesIsAlreadyFlat) {
   // The angle defect is pi/2 at the corners (the cones' valence 3) and 0 on the
   // flat faces: nothing to rescale.
@@ -110,10 +118,7 @@ TEST(ParamConformalRefine, LocalGlobalStepsMakeTheTorusMapNearlyConformal) {
     EXPECT_TRUE(r.flipped.empty()) << iterations;
     EXPECT_LT(r.seam_residual, 1e-9) << iterations;
     // the scale is kept: about the uniform target's UV area (h^2 times the surface's)
-    double uv_area = 0;
-    for (int f = 0; f < t.mesh.num_faces(); ++f)
-      uv_area += cross(r.corner_uv[3 * f + 1] - r.corner_uv[3 * f], r.corner_uv[3 * f + 2] - r.corner_uv[3 * f]) / 2;
-    EXPECT_NEAR(uv_area / (4 * area), 1, 0.1) << iterations;
+    EXPECT_NEAR(uv_area(r.corner_uv) / (4 * area), 1, 0.1) << iterations;
     TriMesh m = t.mesh;
     m.uvs = r.corner_uv;
     return measure_map_distortion(m);
@@ -148,10 +153,7 @@ TEST(ParamConformalRefine, OrthogonalTargetsStraightenTheIsoLinesAndKeepTheStret
     EXPECT_TRUE(r.flipped.empty()) << iterations;
     EXPECT_LT(r.seam_residual, 1e-9) << iterations;
     if (iterations > 0) {  // the refinement's scale: the target's UV area (h^2 times the surface's)
-      double uv_area = 0;
-      for (int f = 0; f < t.mesh.num_faces(); ++f)
-        uv_area += cross(r.corner_uv[3 * f + 1] - r.corner_uv[3 * f], r.corner_uv[3 * f + 2] - r.corner_uv[3 * f]) / 2;
-      EXPECT_NEAR(uv_area / (4 * area), 1, 0.05) << iterations;
+      EXPECT_NEAR(uv_area(r.corner_uv) / (4 * area), 1, 0.05) << iterations;
     }
     TriMesh m = t.mesh;
     m.uvs = r.corner_uv;
