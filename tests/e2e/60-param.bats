@@ -679,6 +679,26 @@ candidates_checked() {
   ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
 }
 
+@test "param: the elk at alpha 5 as coarse as the paper and as square: #P <= 515 (paper 412), MSJ_avg >= 0.95 at 1 % of the diagonal (orthogonal refinement)" {
+  require_tool tmq-embed
+  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
+  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  # measured: 468 patches, d_max 4.21, MSJ_avg 0.965 (0.946 at the default density of half the
+  # input's triangles), map orthogonality 0.979. Without the refinement the fewest were 489
+  # patches at MSJ_avg 0.933 at 1 % (0.891). --align-rounds 3: 533; 10: 399 (MSJ_avg 0.972 at 1 %),
+  # at about twice the time (176 s against 95).
+  local QUADS_EMBED=(--edge-length 1%)
+  quads_run elk5o "$elk" 5 515 0.95 --alpha 5 --align-cones 17 --align-each-stage --align-rounds 5 \
+    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
+}
+
+@test "param: as coarse as measured and as square: the shared bunny at alpha 5, #P <= 1360 (paper 1088), MSJ_avg >= 0.95" {
+  require_shared_data plain/bunny.off
+  require_tool tmq-embed
+  # measured: 1212 patches, d_max 4.96, MSJ_avg 0.978 (0.983 at 1 % of the diagonal)
+  quads_run bunny5 "$SHARED_DATA/plain/bunny.off" 5 1360 0.95
+}
+
 @test "param: the elk at alpha 10 as coarse as the paper and as square: #P <= 257 (paper 206), MSJ_avg >= 0.95 (orthogonal refinement, quads at 1 % of the diagonal, --relax-passes 3)" {
   require_tool tmq-embed
   local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
