@@ -496,6 +496,13 @@ quads_run() {
     --align-cones 15 --align-each-stage --align-rounds 3
 }
 
+@test "param: as coarse as measured: the shared fertility at alpha 20, #P <= 201 (paper 161; --realign 1 below: <= 172)" {
+  require_shared_data plain/fertility.obj
+  require_tool tmq-embed
+  # measured: 178 patches, MSJ_avg 0.984
+  coarse_run "$SHARED_DATA/plain/fertility.obj" 20 201
+}
+
 @test "param: as coarse as measured: the shared fertility at alpha 30, #P <= 156 (paper 105)" {
   require_shared_data plain/fertility.obj
   require_tool tmq-embed
