@@ -686,17 +686,26 @@ candidates_checked() {
   ((COARSE_P < plain)) || fail "aligned $COARSE_P, not fewer than $plain"
 }
 
-@test "param: the elk at alpha 5 as coarse as the paper and as square: #P <= 515 (paper 412), MSJ_avg >= 0.95 at 1 % of the diagonal (orthogonal refinement)" {
-  require_tool tmq-embed
+# elk_orthogonal NAME ALPHA MAX_P ALIGN_DEG ROUNDS: quads_run on the libcgal-demo elk at ALPHA with
+# MSJ_avg >= 0.95, tmq-param --alpha ALPHA --align-cones ALIGN_DEG --align-rounds ROUNDS and the
+# options the issue 14 search found (curvature weight 0.004, both holonomies, three orthogonal
+# refinement steps); QUADS_EMBED as for quads_run. Skips without the libcgal-demo meshes.
+elk_orthogonal() {
+  local n=$1 a=$2 max=$3 deg=$4 rounds=$5
   local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
   [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
+  require_tool tmq-embed
+  quads_run "$n" "$elk" "$a" "$max" 0.95 --alpha "$a" --align-cones "$deg" --align-each-stage --align-rounds "$rounds" \
+    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
+}
+
+@test "param: the elk at alpha 5 as coarse as the paper and as square: #P <= 515 (paper 412), MSJ_avg >= 0.95 at 1 % of the diagonal (orthogonal refinement)" {
   # measured: 468 patches, d_max 4.21, MSJ_avg 0.965 (0.946 at the default density of half the
   # input's triangles), map orthogonality 0.979. Without the refinement the fewest were 489
   # patches at MSJ_avg 0.933 at 1 % (0.891). --align-rounds 3: 533; 10: 399 (MSJ_avg 0.972 at 1 %),
   # at about twice the time (176 s against 95).
   local QUADS_EMBED=(--edge-length 1%)
-  quads_run elk5o "$elk" 5 515 0.95 --alpha 5 --align-cones 17 --align-each-stage --align-rounds 5 \
-    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
+  elk_orthogonal elk5o 5 515 17 5
 }
 
 @test "param: as coarse as measured and as square: the shared bunny at alpha 5, #P <= 1360 (paper 1088), MSJ_avg >= 0.95" {
@@ -707,28 +716,20 @@ candidates_checked() {
 }
 
 @test "param: the elk at alpha 10 as coarse as the paper and as square: #P <= 257 (paper 206), MSJ_avg >= 0.95 (orthogonal refinement, quads at 1 % of the diagonal, --relax-passes 3)" {
-  require_tool tmq-embed
-  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
-  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
   # measured: 250 patches, d_max 9.63, MSJ_avg 0.9519 (0.9499 without the relaxation, 0.929 at the
   # default density of half the input's triangles); map orthogonality 0.951. The pinned run above
   # (244 patches, no refinement) has MSJ_avg 0.915 at 1 %.
   local QUADS_EMBED=(--edge-length 1% --relax-passes 3)
-  quads_run elk10o "$elk" 10 257 0.95 --alpha 10 --align-cones 25 --align-each-stage --align-rounds 10 \
-    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
+  elk_orthogonal elk10o 10 257 25 10
 }
 
 @test "param: the elk at alpha 15 as coarse as the paper and as square: #P <= 167 (paper 134), MSJ_avg >= 0.95 at 1 % of the diagonal (orthogonal refinement)" {
-  require_tool tmq-embed
-  local elk="$BATS_FILE_TMPDIR/cgal/data/meshes/elk.off"
-  [[ -f "$elk" ]] || skip "libcgal-demo meshes not installed ($CGAL_DATA; make deps installs libcgal-demo)"
   # measured: 163 patches, d_max 13.44, MSJ_avg 0.951 (0.910 at the default density of half the
   # input's triangles), map orthogonality 0.957. --align-cones 25: 169 patches, MSJ_avg 0.969. The
   # fewest without the refinement were 176 patches, MSJ_avg 0.944 at 1 % (0.877), orthogonality
   # 0.91 (--align-cones 20 --curvature-weight 0.003).
   local QUADS_EMBED=(--edge-length 1%)
-  quads_run elk15o "$elk" 15 167 0.95 --alpha 15 --align-cones 23 --align-each-stage --align-rounds 10 \
-    --curvature-weight 0.004 --alpha-both-holonomies --conformal-iterations 3 --conformal-target orthogonal
+  elk_orthogonal elk15o 15 167 23 10
 }
 
 @test "param: --realign 1 (not the default): the shared fertility at alpha 20, #P <= 172 (default field 178, paper 161)" {
