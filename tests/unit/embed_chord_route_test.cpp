@@ -143,12 +143,9 @@ TEST(EmbedChordRoute, ForcedOnTheIcosaItGivesTheStraightRoutesLayoutOnTheInput) 
 // mesh off the input's vertices.
 TEST(EmbedChordRoute, ForcedOnTmqGenConesAtAlpha45ItBendsAtGridPointsAndGivesTheSameLayout) {
   const SeamlessMesh M = test::generated_mesh(Family::cones, 3);  // tmq-gen cones: 3 blocks, 6 cone pairs
-  trace::TraceOptions to;
-  to.alpha = 45;
-  TMesh t = trace::build_tmesh(M, to);
-  QuantizeOptions qo;
-  qo.max_rounds = 0;
-  ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+  bool ok = false;
+  TMesh t = test::ilp_quantized(M, 45, &ok);
+  ASSERT_TRUE(ok);
   embed::EmbedOptions straight_opt;
   straight_opt.split_corners = true;
   const embed::QuadOptions quads;
@@ -266,12 +263,9 @@ TEST(EmbedChordRoute, GridPointsOnFeatureAndBoundaryArcsAreOnTheirMeshEdges) {
 // of any separatrix is on the point of the one before it (chord_routes threw before).
 TEST(EmbedChordRoute, ConsecutiveLayoutNodesTakeDifferentPointsWhereTracesCoincide) {
   const SeamlessMesh M = test::generated_mesh(Family::cones, 17);
-  trace::TraceOptions to;
-  to.alpha = 45;
-  TMesh t = trace::build_tmesh(M, to);
-  QuantizeOptions qo;
-  qo.max_rounds = 0;
-  ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+  bool ok = false;
+  TMesh t = test::ilp_quantized(M, 45, &ok);
+  ASSERT_TRUE(ok);
   const embed::QuantizedLayout l = embed::build_quantized_layout(t);
   const embed::ChordRoutes routes = embed::chord_routes(t, l, M);
   ASSERT_EQ(routes.ways.size(), l.bc.separatrices.size());

@@ -54,12 +54,9 @@ TEST(EmbedChordWaypoints, SteepFirstAndLastPointsAreSkippedButNotTheLastOneLeft)
 // tmq-gen cones at alpha 45 quantized by the ILP (bends at grid points).
 TEST(EmbedChordNodes, EveryPassageOfALayoutNodeSeesTheSameCandidatesOnce) {
   const SeamlessMesh M = test::generated_mesh(Family::cones, 3);
-  trace::TraceOptions to;
-  to.alpha = 45;
-  TMesh t = trace::build_tmesh(M, to);
-  QuantizeOptions qo;
-  qo.max_rounds = 0;
-  ASSERT_TRUE(run_quantize(t, "test", qo).report.ok());
+  bool ok = false;
+  TMesh t = test::ilp_quantized(M, 45, &ok);
+  ASSERT_TRUE(ok);
   const embed::QuantizedLayout l = embed::build_quantized_layout(t);
   const embed::ChordGrid grid(t, l, M);
   const embed::FeatureUnits fu = embed::feature_units(t, l.cq);

@@ -12,6 +12,7 @@
 #include "formats/seamless.h"
 #include "formats/tmesh.h"
 #include "tools/gen/generate.h"
+#include "tools/quantize/quantize.h"
 #include "tools/trace/motorcycle_graph.h"
 
 namespace tmq::test {
@@ -43,6 +44,18 @@ inline TMesh igm_quantized(const SeamlessMesh& m, double alpha = 15) {
   to.alpha = alpha;
   TMesh t = trace::build_tmesh(m, to);
   for (TArc& a : t.arcs) a.q = std::lround(a.length);
+  return t;
+}
+
+// m traced at alpha and quantized by the ILP alone (no separation rounds); *ok: the solve's report
+// is ok.
+inline TMesh ilp_quantized(const SeamlessMesh& m, double alpha, bool* ok) {
+  trace::TraceOptions to;
+  to.alpha = alpha;
+  TMesh t = trace::build_tmesh(m, to);
+  QuantizeOptions qo;
+  qo.max_rounds = 0;
+  *ok = run_quantize(t, "test", qo).report.ok();
   return t;
 }
 
