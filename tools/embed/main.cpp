@@ -53,7 +53,9 @@ int main(int argc, char** argv) {
       "tmq-embed"};
   std::string tmesh_path, mesh_path, output = "-", curves_obj, prefix, quads_obj, ply;
   long quads = 0;
-  std::string edge_length;
+  std::string edge_length;  // as given; its number and whether it ends in % (edge_share) below
+  double edge_value = 0;
+  bool edge_share = false;
   bool stats = false, no_weld = false, chord_route = false, chart_param = false, param_dirichlet = false,
        keep_layout = false;
   int relax_passes = 0, param_reweights = tmq::embed::LayoutParamEnergy{}.reweights;
@@ -73,11 +75,11 @@ int main(int argc, char** argv) {
                  "quad mesh density: about this 3D edge length, or with a % sign that share of the input's "
                  "bounding-box diagonal (1%: about the density of the paper's quad meshes, whose MSJ_avg its "
                  "tables give) (inverted quads mended, else finer, as for --quads)")
-      ->check([](const std::string& s) -> std::string {
-        double x = 0;
-        const bool share = !s.empty() && s.back() == '%';
-        if (!tmq::parse_double(share ? std::string_view(s).substr(0, s.size() - 1) : std::string_view(s), x) ||
-            !(x > 0) || !std::isfinite(x))
+      ->check([&](const std::string& s) -> std::string {  // parsed once, here
+        edge_share = !s.empty() && s.back() == '%';
+        if (!tmq::parse_double(edge_share ? std::string_view(s).substr(0, s.size() - 1) : std::string_view(s),
+                               edge_value) ||
+            !(edge_value > 0) || !std::isfinite(edge_value))
           return "must be a positive number, or one followed by % (got '" + s + "')";
         return {};
       })
@@ -142,12 +144,7 @@ int main(int argc, char** argv) {
     tmq::embed::QuadOptions qopt;
     qopt.target_quads = quads;
     if (!edge_length.empty()) {
-      const bool share = edge_length.back() == '%';
-      double x = 0;
-      tmq::parse_double(share ? std::string_view(edge_length).substr(0, edge_length.size() - 1)
-                              : std::string_view(edge_length),
-                        x);
-      qopt.edge_length = share ? x / 100 * tmq::embed::bounding_box_diagonal(mesh) : x;
+      qopt.edge_length = edge_share ? edge_value / 100 * tmq::embed::bounding_box_diagonal(mesh) : edge_value;
       if (!(qopt.edge_length > 0))
         throw tmq::UsageError("--edge-length " + edge_length + ": the mesh's bounding box has no extent");
     }
