@@ -1,9 +1,8 @@
 #include "tools/param/param_cancel.h"
 
-#include <functional>
-
 #include <algorithm>
 #include <complex>
+#include <functional>
 #include <memory>
 
 #include "tools/param/cone_cancel.h"
